@@ -1,0 +1,3 @@
+add_executable(platoon-sim platoon_sim.cpp)
+target_link_libraries(platoon-sim PRIVATE platoon::platoon CLI11::CLI11 platoon_warnings)
+target_compile_definitions(platoon-sim PRIVATE PLATOON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -1,0 +1,111 @@
+// platoon-sim: runs a platoon scenario in closed loop and writes log.csv, summary.json, the resolved
+// scenario and the paper's figures. Exit codes: 0 done, 2 usage or input error, 3 with --strict
+// when a guarantee was broken (funnel violation, collision, connectivity break or NaN command).
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "platoon/core/config_error.hpp"
+#include "platoon/io/experiment.hpp"
+
+namespace {
+
+constexpr int kUsageError = 2;
+constexpr int kGuaranteeBroken = 3;
+
+void warnAboutGains(const platoon::LoopGainReport& g, const platoon::Scenario& sc) {
+  // A discrete loop x[k+1] = (1 - gT) x[k] oscillates for gT > 1 and diverges for gT > 2.
+  if (g.bearing_gain_per_step > 1.0)
+    std::cerr << "platoon-sim: warning: bearing loop gain per step " << g.bearing_gain_per_step
+              << " > 1 at " << sc.sim.control_rate_hz << " Hz: expect oscillation; lower k_beta\n";
+  if (g.distance_gain_per_step > 1.0)
+    std::cerr << "platoon-sim: warning: distance loop gain per step " << g.distance_gain_per_step
+              << " > 1 at " << sc.sim.control_rate_hz << " Hz: expect oscillation; lower k_d\n";
+  platoon::LeaderManeuver m = platoon::makeLeaderManeuver(sc);
+  if (m.maxSpeed() > g.max_follow_speed)
+    std::cerr << "platoon-sim: warning: leader speed up to " << m.maxSpeed() << " m/s, but with k_d = "
+              << sc.sim.gains.k_d << " a follower reaches only " << g.max_follow_speed
+              << " m/s at 90% of its funnel: raise k_d\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Closed-loop simulation of a vision-based platoon under prescribed performance control"};
+  std::string scenario_file = std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml";
+  std::string output_dir;
+  std::size_t followers = 0;
+  double duration = 0.0;
+  long long seed = -1;
+  bool no_plots = false, force = false, quiet = false, strict = false;
+  std::vector<std::string> overrides;
+
+  app.add_option("scenario", scenario_file, "Scenario YAML file")->capture_default_str();
+  app.add_option("-o,--output", output_dir, "Results directory (default: results/<scenario name>)");
+  app.add_option("--followers", followers, "Number of followers N (overrides the scenario)")->check(CLI::Range(1, 1000));
+  app.add_option("--duration", duration, "Simulated time [s] (overrides the scenario)")->check(CLI::PositiveNumber);
+  app.add_option("--seed", seed, "Random seed (overrides the scenario)")->check(CLI::NonNegativeNumber);
+  app.add_option("--set", overrides, "Override a scenario key, e.g. --set k_d=0.3 --set leader.segments.0.v=0.2");
+  app.add_flag("--no-plots", no_plots, "Do not draw the figures");
+  app.add_flag("--force", force, "Replace results already in the output directory");
+  app.add_flag("-q,--quiet", quiet, "No progress on stderr");
+  app.add_flag("--strict", strict, "Exit with code 3 if a guarantee was broken");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : kUsageError;
+  }
+
+  if (followers > 0) overrides.push_back("followers=" + std::to_string(followers));
+  if (duration > 0.0) overrides.push_back("duration_s=" + std::to_string(duration));
+  if (seed >= 0) overrides.push_back("seed=" + std::to_string(seed));
+
+  try {
+    const platoon::Scenario sc = platoon::loadScenario(scenario_file, overrides);
+    platoon::ExperimentOptions opt;
+    opt.output_dir = output_dir.empty() ? "results/" + std::filesystem::path(scenario_file).stem().string() : output_dir;
+    opt.force = force;
+    opt.plots = !no_plots;
+    const auto start = std::chrono::steady_clock::now();
+    if (!quiet) {
+      // Only long runs report progress, once a wall-clock second.
+      auto last = start;
+      opt.progress = [&](double fraction, double t) {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last < std::chrono::seconds(1) && fraction < 1.0) return;
+        if (fraction >= 1.0 && now - start < std::chrono::seconds(1)) return;
+        last = now;
+        std::fprintf(stderr, "platoon-sim: %5.1f%%  t = %.1f / %.1f s\n", 100.0 * fraction, t, sc.sim.duration_s);
+      };
+    }
+    const auto res = platoon::runExperiment(sc, opt);
+    warnAboutGains(res.gains, sc);
+    if (opt.plots && !res.plots.ok) std::cerr << "platoon-sim: warning: " << res.plots.message << "\n";
+
+    const auto& m = res.metrics;
+    std::cout << "scenario            " << sc.name << " (" << sc.source << ")\n"
+              << "followers           " << sc.sim.followers << ", " << sc.sim.duration_s << " s at "
+              << sc.sim.control_rate_hz << " Hz, sensor " << sc.sensor << "\n"
+              << "funnel violations   " << m.funnel_violations << "\n"
+              << "collisions          " << m.collisions << "\n"
+              << "connectivity breaks " << m.connectivity_breaks << "\n"
+              << "nan commands        " << m.nan_commands << "\n"
+              << "distance range      " << m.min_distance_m << " .. " << m.max_distance_m << " m\n"
+              << "steady state (t >= " << m.steady_state_from_s << " s): max |e_d| = " << m.steady_state_max_abs_e_d_m
+              << " m, max |e_beta| = " << platoon::rad2deg(m.steady_state_max_abs_e_beta_rad) << " deg\n"
+              << "peak commands       |v| = " << m.max_abs_v << " m/s, |omega| = " << m.max_abs_omega << " rad/s\n"
+              << "real-time factor    " << res.timing.real_time_factor << "\n"
+              << "results             " << opt.output_dir << "/ (log.csv, summary.json, scenario.yaml"
+              << (res.plots.ok ? ", fig_*.png" : "") << ")\n";
+    const bool broken = m.funnel_violations || m.collisions || m.connectivity_breaks || m.nan_commands;
+    return strict && broken ? kGuaranteeBroken : 0;
+  } catch (const platoon::ConfigError& e) {
+    std::cerr << "platoon-sim: error: " << e.what() << "\n";
+    return kUsageError;
+  }
+}

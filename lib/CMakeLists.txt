@@ -1,0 +1,26 @@
+add_library(platoon
+  src/control/performance_function.cpp
+  src/control/ppc_controller.cpp
+  src/control/gain_check.cpp
+  src/kinematics/unicycle.cpp
+  src/kinematics/leader_maneuver.cpp
+  src/sim/ideal_sensor.cpp
+  src/sim/marker_loss_policy.cpp
+  src/sim/platoon_simulation.cpp
+  src/sim/run_metrics.cpp
+  src/io/scenario.cpp
+  src/io/output_dir.cpp
+  src/io/step_log.cpp
+  src/io/summary.cpp
+  src/io/plots.cpp
+  src/io/experiment.cpp
+)
+add_library(platoon::platoon ALIAS platoon)
+
+target_include_directories(platoon PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(platoon PUBLIC cxx_std_17)
+target_link_libraries(platoon
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp platoon_warnings)

@@ -1,0 +1,49 @@
+#pragma once
+// Small value types shared by every module. SI units throughout; angles in radians.
+// Frames and signs follow CONVENTIONS.md: world z up, heading phi counter-clockwise from world x,
+// body frame x forward / y left, bearing beta > 0 when the predecessor is to the LEFT.
+
+#include <cmath>
+
+namespace platoon {
+
+/// Planar pose of a vehicle's reference point (wheel-axle midpoint) in the world frame.
+struct Pose2 {
+  double x{0.0};    ///< [m]
+  double y{0.0};    ///< [m]
+  double phi{0.0};  ///< heading [rad], counter-clockwise from world x
+};
+
+/// Unicycle command (paper eq. 1): forward speed and turn rate.
+struct Command {
+  double v{0.0};      ///< linear velocity [m/s], > 0 forward
+  double omega{0.0};  ///< angular velocity [rad/s], > 0 turns left
+};
+
+/// Range and bearing of the predecessor's reference point in the follower's body frame.
+struct RangeBearing {
+  double range{0.0};    ///< d [m], planar distance between reference points
+  double bearing{0.0};  ///< beta [rad], atan2(p_y, p_x) of the predecessor in the body frame
+};
+
+/// What a sensor reports about the predecessor at one sample.
+struct Measurement {
+  bool visible{false};   ///< false: predecessor not seen (out of view, out of range, not found)
+  double range{0.0};     ///< d [m]; meaningful only when visible
+  double bearing{0.0};   ///< beta [rad]; meaningful only when visible
+};
+
+constexpr double kPi = 3.14159265358979323846;
+
+constexpr double deg2rad(double deg) { return deg * kPi / 180.0; }
+constexpr double rad2deg(double rad) { return rad * 180.0 / kPi; }
+
+/// Wraps an angle to (-pi, pi].
+inline double wrapAngle(double a) {
+  a = std::remainder(a, 2.0 * kPi);
+  return a <= -kPi ? a + 2.0 * kPi : a;
+}
+
+inline bool isFinite(double a) { return std::isfinite(a); }
+
+}  // namespace platoon

@@ -1,0 +1,42 @@
+#pragma once
+// One platoon-sim run: scenario -> closed loop -> results directory
+//   log.csv, summary.json, scenario.yaml (resolved copy), and the four figures (optional).
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "platoon/io/plots.hpp"
+#include "platoon/io/scenario.hpp"
+#include "platoon/io/summary.hpp"
+#include "platoon/sim/run_metrics.hpp"
+
+namespace platoon {
+
+struct ExperimentOptions {
+  std::string output_dir;   ///< results directory
+  bool force{false};        ///< replace results already in output_dir
+  bool plots{true};         ///< draw the figures with gnuplot
+  /// Called about every simulated second with (fraction done [0, 1], simulated time [s]).
+  std::function<void(double, double)> progress;
+};
+
+struct ExperimentResult {
+  RunMetrics metrics;
+  LoopGainReport gains;
+  RunTiming timing;
+  PlotResult plots;   ///< ok == false with an empty message when plots were not requested
+  std::string log_csv, summary_json, scenario_yaml;  ///< paths written
+};
+
+/// The files a run writes (what --force replaces).
+const std::vector<std::string>& experimentOutputs();
+
+/// Makes the sensor named by the scenario. @throws ConfigError for an unknown sensor.
+std::unique_ptr<Sensor> makeSensor(const Scenario& scenario);
+
+/// Runs the scenario and writes the results. @throws ConfigError for input/output problems (nothing
+/// half-written is left behind).
+ExperimentResult runExperiment(const Scenario& scenario, const ExperimentOptions& options);
+
+}  // namespace platoon

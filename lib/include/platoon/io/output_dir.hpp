@@ -1,0 +1,41 @@
+#pragma once
+// Output files are never silently overwritten and never left half-written:
+//   - prepareOutputDir refuses a directory that already holds files, unless `force`, in which case it
+//     removes only the files this run will write (a user's other files stay);
+//   - AtomicFile writes to "<name>.part" and renames on commit(); if the run fails before that,
+//     the destructor removes the partial file.
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace platoon {
+
+/// Creates `dir` (and parents). @throws ConfigError if it exists and is not empty (unless force),
+/// is not a directory, or cannot be created.
+void prepareOutputDir(const std::string& dir, bool force, const std::vector<std::string>& outputs);
+
+class AtomicFile {
+ public:
+  /// @throws ConfigError if the temporary file cannot be opened.
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  std::ofstream& stream() { return out_; }
+  /// Flushes, checks the stream, renames into place. @throws ConfigError on a write error.
+  void commit();
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::string part_;
+  std::ofstream out_;
+  bool committed_{false};
+};
+
+/// Writes a whole text file atomically.
+void writeTextFile(const std::string& path, const std::string& text);
+
+}  // namespace platoon

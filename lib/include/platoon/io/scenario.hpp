@@ -1,0 +1,49 @@
+#pragma once
+// Scenario files (YAML). Keys are the paper's symbols; a key holds SI units unless its name says
+// otherwise (`_deg`). Every key is optional except `leader.segments`; defaults are the paper's
+// values (Section IV). Unknown keys are errors, so a typo never silently falls back to a default.
+// data/scenarios/paper.yaml documents every key.
+
+#include <string>
+#include <vector>
+
+#include "platoon/core/field_of_view.hpp"
+#include "platoon/kinematics/leader_maneuver.hpp"
+#include "platoon/sim/ideal_sensor.hpp"
+#include "platoon/sim/platoon_simulation.hpp"
+
+namespace platoon {
+
+struct LeaderSpec {
+  std::vector<ManeuverSegment> segments;
+  double ramp_s{2.0};       ///< blend time between segments [s]
+  double start_speed{0.0};  ///< v_0 before the first segment [m/s]
+};
+
+struct Scenario {
+  std::string source;        ///< where it was read from (for messages)
+  std::string name;          ///< label for plots and summaries
+  SimulationConfig sim;      ///< platoon, PPC and timing
+  LeaderSpec leader;
+  std::string sensor{"ideal"};
+  FieldOfView camera;
+  RangeBearingNoise sensor_noise;
+  unsigned long long seed{1};
+  double steady_state_from_s{-1.0};  ///< < 0: computed from the funnels (defaultSteadyStateStart)
+};
+
+/// Reads and validates a scenario file. Each override is "dotted.key=value" (value in YAML syntax,
+/// e.g. "k_d=0.3", "initial.d=[0.9, 1.0]", "leader.segments.0.v=0.2") and is applied before
+/// validation. @throws ConfigError "file: key: reason" on any problem.
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Same, from YAML text; `source` names it in messages.
+Scenario parseScenario(const std::string& yaml_text, const std::string& source,
+                       const std::vector<std::string>& overrides = {});
+
+/// The resolved scenario as YAML (every key explicit, lists expanded); parses back to the same values.
+std::string toYaml(const Scenario& scenario);
+
+LeaderManeuver makeLeaderManeuver(const Scenario& scenario);
+
+}  // namespace platoon

@@ -1,0 +1,30 @@
+#pragma once
+#include <random>
+
+#include "platoon/core/field_of_view.hpp"
+#include "platoon/sim/sensor.hpp"
+
+namespace platoon {
+
+/// Optional zero-mean Gaussian measurement noise of the ideal sensor (0 = exact).
+struct RangeBearingNoise {
+  double range_sigma_m{0.0};      ///< [m]
+  double bearing_sigma_rad{0.0};  ///< [rad]
+};
+
+/// Exact d and beta from the poses, "not visible" outside the camera's range or angle of view.
+class IdealSensor final : public Sensor {
+ public:
+  explicit IdealSensor(const FieldOfView& fov, const RangeBearingNoise& noise = {},
+                       unsigned long long seed = 1);
+  Measurement measure(const std::vector<Pose2>& poses, std::size_t follower, double t) override;
+  std::string name() const override { return "ideal"; }
+
+ private:
+  FieldOfView fov_;
+  RangeBearingNoise noise_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> unit_{0.0, 1.0};
+};
+
+}  // namespace platoon

@@ -1,0 +1,90 @@
+#pragma once
+// Closed-loop platoon simulation, one control step at a time (the ViSP-tutorial loop:
+// update poses -> measure -> compute law -> apply velocity):
+//
+//   at t_k = k T:  every follower i measures vehicle i-1 with its own sensor, its PPC law computes
+//                  (v_i, omega_i), its marker-loss policy decides what to apply;
+//   over [t_k, t_k + T): followers move exactly on the arc of their constant command (zero-order
+//                  hold, as motors do between camera frames); the leader follows its continuous
+//                  maneuver, integrated with `leader_substeps` midpoint sub-steps.
+
+#include <memory>
+#include <vector>
+
+#include "platoon/control/ppc_controller.hpp"
+#include "platoon/kinematics/leader_maneuver.hpp"
+#include "platoon/sim/marker_loss_policy.hpp"
+#include "platoon/sim/sensor.hpp"
+
+namespace platoon {
+
+/// Initial state of follower i relative to vehicle i-1 (Assumption A1 is stated on d and beta).
+struct RelativeState {
+  double d{1.0};      ///< range [m]
+  double beta{0.0};   ///< bearing [rad]
+  double gamma{0.0};  ///< heading offset phi_i - phi_{i-1} [rad]
+};
+
+struct SimulationConfig {
+  std::size_t followers{7};        ///< N
+  double duration_s{60.0};         ///< simulated time [s]
+  double control_rate_hz{30.0};    ///< camera and control rate [Hz]
+  int leader_substeps{10};         ///< integration sub-steps of the leader per control period
+  Pose2 leader_start{};            ///< leader pose at t = 0
+  std::vector<RelativeState> initial;  ///< one per follower
+  PpcSpec spec{};
+  PpcGains gains{};
+  MarkerLossParams marker_loss{};
+};
+
+/// One follower at one control step.
+struct FollowerStep {
+  std::size_t follower{0};  ///< i in 1..N
+  Pose2 pose{};             ///< world pose at t_k
+  RangeBearing truth{};     ///< true (d, beta) to the predecessor
+  Measurement measured{};   ///< what its sensor reported
+  PpcOutput ppc{};          ///< PPC evaluation (meaningful when measured.visible)
+  FollowerMode mode{FollowerMode::lost_stop};
+  Command command{};        ///< command applied over [t_k, t_k + T)
+};
+
+/// The whole platoon at one control step.
+struct PlatoonStep {
+  std::size_t index{0};     ///< k
+  double t{0.0};            ///< t_k [s]
+  Pose2 leader{};           ///< leader pose at t_k
+  Command leader_command{}; ///< (v_0, omega_0) at t_k
+  std::vector<FollowerStep> followers;
+};
+
+class PlatoonSimulation {
+ public:
+  /// @throws ConfigError if the configuration is inconsistent (sizes, rates, PPC spec).
+  PlatoonSimulation(const SimulationConfig& config, LeaderManeuver maneuver, Sensor& sensor);
+
+  bool done() const { return k_ >= steps_; }
+  /// Measures, controls and logs the step at t_k, then moves everyone to t_{k+1}.
+  const PlatoonStep& step();
+
+  std::size_t totalSteps() const { return steps_; }
+  double period() const { return period_; }
+  const PpcController& controller() const { return controller_; }
+  const std::vector<Pose2>& poses() const { return poses_; }
+
+ private:
+  SimulationConfig config_;
+  LeaderManeuver maneuver_;
+  Sensor& sensor_;
+  PpcController controller_;  // same law for every follower; each keeps its own loss policy
+  std::vector<MarkerLossPolicy> loss_;
+  std::vector<Pose2> poses_;  // [0] leader, [i] follower i
+  double period_;
+  std::size_t steps_;
+  std::size_t k_{0};
+  PlatoonStep current_;
+};
+
+/// Places the followers one behind the other from the leader pose and the relative states.
+std::vector<Pose2> initialPoses(const Pose2& leader, const std::vector<RelativeState>& initial);
+
+}  // namespace platoon

@@ -1,0 +1,26 @@
+#pragma once
+// A sensor turns the true vehicle states into what one follower's camera reports about its
+// predecessor. The ideal sensor is geometric; the image sensor (render -> track) implements the
+// same interface, so the closed loop does not know which one it runs.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "platoon/core/types.hpp"
+
+namespace platoon {
+
+class Sensor {
+ public:
+  virtual ~Sensor() = default;
+  /// Measurement of vehicle `follower - 1` by vehicle `follower` (1 <= follower < poses.size()).
+  /// @param poses all vehicle poses at time t, poses[0] is the leader; vehicles further ahead may
+  ///              matter to an image sensor (they can appear in the picture)
+  /// @param t     time [s]
+  virtual Measurement measure(const std::vector<Pose2>& poses, std::size_t follower, double t) = 0;
+  /// Short name for logs and summaries ("ideal", "image").
+  virtual std::string name() const = 0;
+};
+
+}  // namespace platoon

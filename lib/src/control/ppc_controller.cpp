@@ -1,0 +1,113 @@
+#include "platoon/control/ppc_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "platoon/core/config_error.hpp"
+
+namespace platoon {
+namespace {
+
+void require(bool ok, const char* field, const std::string& what, double value) {
+  if (ok) return;
+  std::ostringstream msg;
+  msg << what << " (got " << value << ")";
+  throw ConfigError(field, msg.str());
+}
+
+// Clamps xi to [-(1-m) Ml, (1-m) Mu]; returns true when xi was on or beyond the funnel edge.
+bool clampInside(double& xi, double m_lower, double m_upper, double margin) {
+  const bool outside = !(xi > -m_lower && xi < m_upper);
+  xi = std::clamp(xi, -(1.0 - margin) * m_lower, (1.0 - margin) * m_upper);
+  return outside;
+}
+
+double saturate(double value, double limit, bool& saturated) {
+  saturated = limit > 0.0 && std::abs(value) > limit;
+  return saturated ? std::copysign(limit, value) : value;
+}
+
+}  // namespace
+
+const char* toString(ControlStatus status) {
+  switch (status) {
+    case ControlStatus::ok: return "ok";
+    case ControlStatus::outside_funnel_d: return "outside_funnel_d";
+    case ControlStatus::outside_funnel_beta: return "outside_funnel_beta";
+    case ControlStatus::outside_funnel_both: return "outside_funnel_both";
+    case ControlStatus::invalid_measurement: return "invalid_measurement";
+  }
+  return "unknown";
+}
+
+double transformedError(double xi, double m_lower, double m_upper) {
+  // log1p keeps full precision near xi = 0, where eps is nearly linear.
+  return std::log1p(xi / m_lower) - std::log1p(-xi / m_upper);
+}
+
+double transformedErrorDerivative(double xi, double m_lower, double m_upper) {
+  return (1.0 / m_lower + 1.0 / m_upper) / ((1.0 + xi / m_lower) * (1.0 - xi / m_upper));
+}
+
+void PpcController::validate(const PpcSpec& s, const PpcGains& g) {
+  require(std::isfinite(s.d_col) && s.d_col > 0.0, "d_col", "must be > 0", s.d_col);
+  require(std::isfinite(s.d_des) && s.d_des > s.d_col, "d_des", "must be > d_col", s.d_des);
+  require(std::isfinite(s.d_con) && s.d_con > s.d_des, "d_con", "must be > d_des", s.d_con);
+  require(std::isfinite(s.beta_con) && s.beta_con > 0.0 && s.beta_con < kPi / 2, "beta_con",
+          "must be in (0, 90) deg", rad2deg(s.beta_con));
+  const double m_max_d = std::max(s.d_des - s.d_col, s.d_con - s.d_des);
+  require(std::isfinite(s.rho_inf_d) && s.rho_inf_d > 0.0 && s.rho_inf_d < m_max_d, "rho_inf_d",
+          "must be in (0, max(d_des - d_col, d_con - d_des))", s.rho_inf_d);
+  require(std::isfinite(s.rho_inf_beta) && s.rho_inf_beta > 0.0 && s.rho_inf_beta < s.beta_con,
+          "rho_inf_beta", "must be in (0, beta_con)", rad2deg(s.rho_inf_beta));
+  require(std::isfinite(s.l_d) && s.l_d > 0.0, "l_d", "must be > 0", s.l_d);
+  require(std::isfinite(s.l_beta) && s.l_beta > 0.0, "l_beta", "must be > 0", s.l_beta);
+  require(std::isfinite(g.k_d) && g.k_d > 0.0, "k_d", "must be > 0", g.k_d);
+  require(std::isfinite(g.k_beta) && g.k_beta > 0.0, "k_beta", "must be > 0", g.k_beta);
+  require(std::isfinite(g.v_max) && g.v_max >= 0.0, "v_max", "must be >= 0 (0 = no limit)", g.v_max);
+  require(std::isfinite(g.omega_max) && g.omega_max >= 0.0, "omega_max",
+          "must be >= 0 (0 = no limit)", g.omega_max);
+  require(g.xi_margin > 0.0 && g.xi_margin < 1.0, "xi_margin", "must be in (0, 1)", g.xi_margin);
+}
+
+PpcController::PpcController(const PpcSpec& spec, const PpcGains& gains)
+    : spec_((validate(spec, gains), spec)),
+      gains_(gains),
+      funnel_d_(Funnel::fromMargins(spec.d_des - spec.d_col, spec.d_con - spec.d_des, spec.rho_inf_d,
+                                    spec.l_d)),
+      funnel_beta_(Funnel::fromMargins(spec.beta_con, spec.beta_con, spec.rho_inf_beta, spec.l_beta)) {}
+
+PpcOutput PpcController::compute(double d, double beta, double t) const {
+  PpcOutput out;
+  if (!std::isfinite(d) || !std::isfinite(beta) || !std::isfinite(t) || d <= 0.0) {
+    out.status = ControlStatus::invalid_measurement;  // zero command: never act on garbage
+    return out;
+  }
+  out.e_d = d - spec_.d_des;
+  out.e_beta = beta;
+  out.rho_d = funnel_d_.rho(t);
+  out.rho_beta = funnel_beta_.rho(t);
+
+  out.xi_d = out.e_d / out.rho_d;
+  out.xi_beta = out.e_beta / out.rho_beta;
+  const bool out_d = clampInside(out.xi_d, funnel_d_.m_lower, funnel_d_.m_upper, gains_.xi_margin);
+  const bool out_beta =
+      clampInside(out.xi_beta, funnel_beta_.m_lower, funnel_beta_.m_upper, gains_.xi_margin);
+  out.status = out_d && out_beta ? ControlStatus::outside_funnel_both
+               : out_d           ? ControlStatus::outside_funnel_d
+               : out_beta        ? ControlStatus::outside_funnel_beta
+                                 : ControlStatus::ok;
+
+  out.eps_d = transformedError(out.xi_d, funnel_d_.m_lower, funnel_d_.m_upper);
+  out.eps_beta = transformedError(out.xi_beta, funnel_beta_.m_lower, funnel_beta_.m_upper);
+  out.r_beta = transformedErrorDerivative(out.xi_beta, funnel_beta_.m_lower, funnel_beta_.m_upper);
+
+  const double v = gains_.k_d * out.eps_d;                                  // eq. (v_des)
+  const double omega = gains_.k_beta * out.r_beta * out.eps_beta / out.rho_beta;  // eq. (wmega_des)
+  out.command.v = saturate(v, gains_.v_max, out.v_saturated);
+  out.command.omega = saturate(omega, gains_.omega_max, out.omega_saturated);
+  return out;
+}
+
+}  // namespace platoon

@@ -1,0 +1,64 @@
+#include "platoon/io/experiment.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "platoon/core/config_error.hpp"
+#include "platoon/io/output_dir.hpp"
+#include "platoon/io/step_log.hpp"
+#include "platoon/sim/ideal_sensor.hpp"
+
+namespace platoon {
+
+const std::vector<std::string>& experimentOutputs() {
+  static const std::vector<std::string> files{
+      "log.csv", "summary.json", "scenario.yaml", "figures.gp", "figures.log", "fig_distance_errors.png",
+      "fig_heading_errors.png", "fig_distances.png", "fig_trajectories.png"};
+  return files;
+}
+
+std::unique_ptr<Sensor> makeSensor(const Scenario& sc) {
+  if (sc.sensor == "ideal") return std::make_unique<IdealSensor>(sc.camera, sc.sensor_noise, sc.seed);
+  throw ConfigError("sensor", "unknown sensor '" + sc.sensor + "'", sc.source);
+}
+
+ExperimentResult runExperiment(const Scenario& sc, const ExperimentOptions& opt) {
+  std::unique_ptr<Sensor> sensor = makeSensor(sc);
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), *sensor);
+  const PpcController& controller = sim.controller();
+  const double ss_from = sc.steady_state_from_s >= 0.0 ? sc.steady_state_from_s : defaultSteadyStateStart(controller);
+
+  prepareOutputDir(opt.output_dir, opt.force, experimentOutputs());
+  ExperimentResult res;
+  res.log_csv = opt.output_dir + "/log.csv";
+  res.summary_json = opt.output_dir + "/summary.json";
+  res.scenario_yaml = opt.output_dir + "/scenario.yaml";
+  res.gains = analyzeLoopGains(controller, sim.period());
+
+  AtomicFile log(res.log_csv);
+  StepLogWriter writer(log.stream(), controller);
+  RunMetricsAccumulator metrics(controller, sc.sim.followers, ss_from);
+  const auto every = static_cast<std::size_t>(std::max(1.0, std::round(sc.sim.control_rate_hz)));
+
+  const auto start = std::chrono::steady_clock::now();
+  while (!sim.done()) {
+    const PlatoonStep& step = sim.step();
+    writer.write(step);
+    metrics.add(step);
+    if (opt.progress && step.index % every == 0)
+      opt.progress(static_cast<double>(step.index) / static_cast<double>(sim.totalSteps()), step.t);
+  }
+  log.commit();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (opt.progress) opt.progress(1.0, sc.sim.duration_s);
+
+  res.metrics = metrics.metrics();
+  res.timing.wall_time_s = wall;
+  res.timing.real_time_factor = wall > 0.0 ? sc.sim.duration_s / wall : 0.0;
+  writeTextFile(res.scenario_yaml, toYaml(sc));
+  writeTextFile(res.summary_json, summaryJson(sc, res.metrics, res.gains, res.timing));
+  if (opt.plots) res.plots = plotPaperFigures(opt.output_dir, sc);
+  return res;
+}
+
+}  // namespace platoon

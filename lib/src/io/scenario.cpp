@@ -1,0 +1,382 @@
+#include "platoon/io/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "platoon/core/config_error.hpp"
+
+namespace platoon {
+namespace {
+
+std::string joinKey(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+/// Reads the keys of one YAML map, remembering which ones were used, so that leftovers can be
+/// reported as unknown keys. All errors name the full dotted key.
+class MapReader {
+ public:
+  MapReader(YAML::Node node, std::string prefix, const std::string& source)
+      : node_(std::move(node)), prefix_(std::move(prefix)), source_(source) {
+    if (node_ && !node_.IsNull() && !node_.IsMap()) fail(prefix_, "expected a map of keys");
+  }
+
+  bool has(const std::string& key) {
+    used_.insert(key);
+    return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+  }
+
+  double number(const std::string& key, double fallback) {
+    if (!has(key)) return fallback;
+    return toNumber(node_[key], joinKey(prefix_, key));
+  }
+
+  std::string text(const std::string& key, const std::string& fallback) {
+    if (!has(key)) return fallback;
+    const YAML::Node n = node_[key];
+    if (!n.IsScalar()) fail(joinKey(prefix_, key), "expected a string");
+    return n.Scalar();
+  }
+
+  long long integer(const std::string& key, long long fallback) {
+    if (!has(key)) return fallback;
+    const double v = toNumber(node_[key], joinKey(prefix_, key));
+    if (v != std::floor(v) || std::abs(v) > 9e15) fail(joinKey(prefix_, key), "expected a whole number");
+    return static_cast<long long>(v);
+  }
+
+  /// A scalar (same value for every entry) or a list of exactly `count` values (extra entries of
+  /// a longer list are ignored, so --followers can shrink a scenario).
+  std::vector<double> perFollower(const std::string& key, std::size_t count, double fallback) {
+    if (!has(key)) return std::vector<double>(count, fallback);
+    const YAML::Node n = node_[key];
+    const std::string k = joinKey(prefix_, key);
+    if (n.IsScalar()) return std::vector<double>(count, toNumber(n, k));
+    if (!n.IsSequence()) fail(k, "expected a number or a list of numbers");
+    if (n.size() < count) {
+      fail(k, "has " + std::to_string(n.size()) + " entries but there are " + std::to_string(count) +
+                  " followers");
+    }
+    std::vector<double> out;
+    for (std::size_t i = 0; i < count; ++i) out.push_back(toNumber(n[i], k + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+
+  YAML::Node child(const std::string& key) {
+    used_.insert(key);
+    return node_ && node_.IsMap() ? node_[key] : YAML::Node();
+  }
+
+  void rejectUnknownKeys() const {
+    if (!node_ || !node_.IsMap()) return;
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>();
+      if (!used_.count(key)) fail(joinKey(prefix_, key), "unknown key");
+    }
+  }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const {
+    throw ConfigError(key, reason, source_);
+  }
+
+ private:
+  double toNumber(const YAML::Node& n, const std::string& key) const {
+    double v = 0.0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) fail(key, "expected a number");
+    if (!std::isfinite(v)) fail(key, "must be finite");
+    return v;
+  }
+
+  YAML::Node node_;
+  std::string prefix_;
+  const std::string& source_;
+  std::set<std::string> used_;
+};
+
+// yaml-cpp's Node::operator= rebinds shared nodes, so walk the path with fresh copies.
+void applyOverride(YAML::Node& root, const std::string& assignment, const std::string& source) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError("--set", "expected key=value (got '" + assignment + "')", source);
+  const std::string path = assignment.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path, "cannot parse override value: " + e.msg, source);
+  }
+  std::vector<std::string> keys;
+  std::stringstream ss(path);
+  for (std::string k; std::getline(ss, k, '.');) keys.push_back(k);
+
+  // Walks into a list by index, or into a map by key (creating it).
+  auto descend = [&](YAML::Node parent, const std::string& key) -> YAML::Node {
+    if (!parent.IsSequence()) return parent[key];
+    std::size_t idx = 0;
+    try {
+      idx = std::stoul(key);
+    } catch (...) {
+      throw ConfigError(path, "'" + key + "' is not a list index", source);
+    }
+    if (idx >= parent.size()) throw ConfigError(path, "list index " + key + " out of range", source);
+    return parent[idx];
+  };
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) chain.push_back(descend(chain.back(), keys[i]));
+  YAML::Node target = descend(chain.back(), keys.back());
+  target = value;
+}
+
+LeaderSpec readLeader(MapReader& top, Pose2& start, int& substeps, const std::string& source) {
+  YAML::Node node = top.child("leader");
+  if (!node || !node.IsMap()) throw ConfigError("leader.segments", "required: the leader's maneuver", source);
+  MapReader r(node, "leader", source);
+  start.x = r.number("x", 0.0);
+  start.y = r.number("y", 0.0);
+  start.phi = deg2rad(r.number("phi_deg", 0.0));
+  substeps = static_cast<int>(r.integer("substeps", 10));
+
+  LeaderSpec spec;
+  spec.ramp_s = r.number("ramp_s", spec.ramp_s);
+  spec.start_speed = r.number("start_speed", spec.start_speed);
+  YAML::Node segs = r.child("segments");
+  if (!segs || !segs.IsSequence() || segs.size() == 0)
+    r.fail("leader.segments", "required: a non-empty list of segments");
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    const std::string prefix = "leader.segments[" + std::to_string(i) + "]";
+    MapReader s(segs[i], prefix, source);
+    ManeuverSegment seg;
+    const std::string type = s.text("type", "");
+    if (!parseSegmentType(type, seg.type))
+      s.fail(prefix + ".type", "expected straight, turn or s_curve (got '" + type + "')");
+    seg.duration_s = s.number("duration_s", 0.0);
+    seg.v = s.number("v", 0.0);
+    seg.omega = s.number("omega", 0.0);
+    s.rejectUnknownKeys();
+    spec.segments.push_back(seg);
+  }
+  r.rejectUnknownKeys();
+  return spec;
+}
+
+void validate(const Scenario& sc) {
+  const std::string& src = sc.source;
+  const SimulationConfig& c = sc.sim;
+  const PpcSpec& p = c.spec;
+  auto fail = [&](const std::string& key, const std::string& reason) { throw ConfigError(key, reason, src); };
+
+  if (c.followers < 1 || c.followers > 1000) fail("followers", "must be in 1..1000");
+  if (!(c.duration_s > 0.0)) fail("duration_s", "must be > 0");
+  if (!(c.control_rate_hz > 0.0 && c.control_rate_hz <= 1000.0)) fail("control_rate_hz", "must be in (0, 1000]");
+  if (c.leader_substeps < 1 || c.leader_substeps > 1000) fail("leader.substeps", "must be in 1..1000");
+  if (sc.sensor != "ideal") fail("sensor", "unknown sensor '" + sc.sensor + "' (available: ideal)");
+  if (!(sc.camera.range_m > 0.0)) fail("camera.range_m", "must be > 0");
+  if (!(sc.camera.aov_rad > 0.0 && sc.camera.aov_rad < kPi)) fail("camera.aov_deg", "must be in (0, 180)");
+  if (sc.sensor_noise.range_sigma_m < 0.0) fail("sensor_noise.range_sigma_m", "must be >= 0");
+  if (sc.sensor_noise.bearing_sigma_rad < 0.0) fail("sensor_noise.bearing_sigma_deg", "must be >= 0");
+  if (!(c.marker_loss.hold_s >= 0.0)) fail("marker_loss.hold_s", "must be >= 0");
+  if (sc.steady_state_from_s >= c.duration_s) fail("steady_state_from_s", "must be < duration_s");
+
+  // The PPC's own checks, reported under the scenario's key names.
+  try {
+    PpcController::validate(p, c.gains);
+  } catch (const ConfigError& e) {
+    const std::string& f = e.field();
+    fail(f == "beta_con" || f == "rho_inf_beta" ? f + "_deg" : f, e.reason());
+  }
+  // The constraints must fit the camera (paper, after eq. Md_Mbeta).
+  if (p.d_con > sc.camera.range_m)
+    fail("d_con", "must be <= camera.range_m = " + formatNumber(sc.camera.range_m) + " (the marker must stay detectable)");
+  if (p.beta_con > 0.5 * sc.camera.aov_rad + 1e-12)
+    fail("beta_con_deg", "must be <= camera.aov_deg / 2 = " + formatNumber(rad2deg(0.5 * sc.camera.aov_rad)));
+
+  // Assumption A1: every follower starts inside the constraints.
+  for (std::size_t i = 0; i < c.initial.size(); ++i) {
+    const RelativeState& s = c.initial[i];
+    const std::string idx = "[" + std::to_string(i) + "]";
+    if (!(s.d > p.d_col && s.d < p.d_con))
+      fail("initial.d" + idx, "follower " + std::to_string(i + 1) + " starts at d = " + formatNumber(s.d) +
+                                  " m, outside (d_col, d_con) = (" + formatNumber(p.d_col) + ", " +
+                                  formatNumber(p.d_con) + "): violates Assumption A1");
+    if (!(std::abs(s.beta) < p.beta_con))
+      fail("initial.beta_deg" + idx, "follower " + std::to_string(i + 1) + " starts at beta = " +
+                                         formatNumber(rad2deg(s.beta)) + " deg, not inside +-beta_con = " +
+                                         formatNumber(rad2deg(p.beta_con)) + " deg: violates Assumption A1");
+  }
+  try {
+    makeLeaderManeuver(sc);
+  } catch (const ConfigError& e) {
+    fail(e.field(), e.reason());
+  }
+}
+
+}  // namespace
+
+LeaderManeuver makeLeaderManeuver(const Scenario& sc) {
+  return LeaderManeuver(sc.leader.segments, sc.leader.ramp_s, sc.leader.start_speed);
+}
+
+Scenario parseScenario(const std::string& text, const std::string& source,
+                       const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError("", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg, source);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  for (const std::string& o : overrides) applyOverride(root, o, source);
+
+  Scenario sc;
+  sc.source = source;
+  MapReader top(root, "", source);
+  SimulationConfig& c = sc.sim;
+  PpcSpec& p = c.spec;
+  PpcGains& g = c.gains;
+
+  sc.name = top.text("name", "scenario");
+  const long long followers = top.integer("followers", 7);
+  if (followers < 1 || followers > 1000) top.fail("followers", "must be in 1..1000");
+  c.followers = static_cast<std::size_t>(followers);
+  c.duration_s = top.number("duration_s", 60.0);
+  c.control_rate_hz = top.number("control_rate_hz", 30.0);
+  const long long seed = top.integer("seed", 1);
+  if (seed < 0) top.fail("seed", "must be >= 0");
+  sc.seed = static_cast<unsigned long long>(seed);
+  sc.sensor = top.text("sensor", "ideal");
+  sc.steady_state_from_s = top.number("steady_state_from_s", -1.0);
+
+  p.d_des = top.number("d_des", p.d_des);
+  p.d_col = top.number("d_col", p.d_col);
+  p.d_con = top.number("d_con", p.d_con);
+  p.beta_con = deg2rad(top.number("beta_con_deg", rad2deg(p.beta_con)));
+  p.rho_inf_d = top.number("rho_inf_d", p.rho_inf_d);
+  p.rho_inf_beta = deg2rad(top.number("rho_inf_beta_deg", rad2deg(p.rho_inf_beta)));
+  p.l_d = top.number("l_d", p.l_d);
+  p.l_beta = top.number("l_beta", p.l_beta);
+  g.k_d = top.number("k_d", g.k_d);
+  g.k_beta = top.number("k_beta", g.k_beta);
+  g.v_max = top.number("v_max", g.v_max);
+  g.omega_max = top.number("omega_max", g.omega_max);
+  g.xi_margin = top.number("xi_margin", g.xi_margin);
+
+  {
+    MapReader r(top.child("camera"), "camera", source);
+    sc.camera.range_m = r.number("range_m", sc.camera.range_m);
+    sc.camera.aov_rad = deg2rad(r.number("aov_deg", rad2deg(sc.camera.aov_rad)));
+    r.rejectUnknownKeys();
+  }
+  {
+    MapReader r(top.child("sensor_noise"), "sensor_noise", source);
+    sc.sensor_noise.range_sigma_m = r.number("range_sigma_m", 0.0);
+    sc.sensor_noise.bearing_sigma_rad = deg2rad(r.number("bearing_sigma_deg", 0.0));
+    r.rejectUnknownKeys();
+  }
+  {
+    MapReader r(top.child("marker_loss"), "marker_loss", source);
+    c.marker_loss.hold_s = r.number("hold_s", c.marker_loss.hold_s);
+    r.rejectUnknownKeys();
+  }
+  {
+    MapReader r(top.child("initial"), "initial", source);
+    const auto d = r.perFollower("d", c.followers, p.d_des);
+    const auto beta = r.perFollower("beta_deg", c.followers, 0.0);
+    const auto gamma = r.perFollower("gamma_deg", c.followers, 0.0);
+    r.rejectUnknownKeys();
+    c.initial.clear();
+    for (std::size_t i = 0; i < c.followers; ++i)
+      c.initial.push_back(RelativeState{d[i], deg2rad(beta[i]), deg2rad(gamma[i])});
+  }
+  sc.leader = readLeader(top, c.leader_start, c.leader_substeps, source);
+  top.rejectUnknownKeys();
+
+  validate(sc);
+  return sc;
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("", "cannot open scenario file", path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseScenario(text.str(), path, overrides);
+}
+
+std::string toYaml(const Scenario& sc) {
+  const SimulationConfig& c = sc.sim;
+  const PpcSpec& p = c.spec;
+  const PpcGains& g = c.gains;
+  YAML::Emitter out;
+  out.SetDoublePrecision(15);
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << sc.name;
+  out << YAML::Key << "followers" << YAML::Value << c.followers;
+  out << YAML::Key << "duration_s" << YAML::Value << c.duration_s;
+  out << YAML::Key << "control_rate_hz" << YAML::Value << c.control_rate_hz;
+  out << YAML::Key << "seed" << YAML::Value << sc.seed;
+  out << YAML::Key << "sensor" << YAML::Value << sc.sensor;
+  out << YAML::Key << "sensor_noise" << YAML::Value << YAML::Flow << YAML::BeginMap
+      << YAML::Key << "range_sigma_m" << YAML::Value << sc.sensor_noise.range_sigma_m
+      << YAML::Key << "bearing_sigma_deg" << YAML::Value << rad2deg(sc.sensor_noise.bearing_sigma_rad)
+      << YAML::EndMap;
+  out << YAML::Key << "camera" << YAML::Value << YAML::Flow << YAML::BeginMap
+      << YAML::Key << "range_m" << YAML::Value << sc.camera.range_m
+      << YAML::Key << "aov_deg" << YAML::Value << rad2deg(sc.camera.aov_rad) << YAML::EndMap;
+  if (sc.steady_state_from_s >= 0.0)
+    out << YAML::Key << "steady_state_from_s" << YAML::Value << sc.steady_state_from_s;
+  out << YAML::Key << "d_des" << YAML::Value << p.d_des;
+  out << YAML::Key << "d_col" << YAML::Value << p.d_col;
+  out << YAML::Key << "d_con" << YAML::Value << p.d_con;
+  out << YAML::Key << "beta_con_deg" << YAML::Value << rad2deg(p.beta_con);
+  out << YAML::Key << "rho_inf_d" << YAML::Value << p.rho_inf_d;
+  out << YAML::Key << "rho_inf_beta_deg" << YAML::Value << rad2deg(p.rho_inf_beta);
+  out << YAML::Key << "l_d" << YAML::Value << p.l_d;
+  out << YAML::Key << "l_beta" << YAML::Value << p.l_beta;
+  out << YAML::Key << "k_d" << YAML::Value << g.k_d;
+  out << YAML::Key << "k_beta" << YAML::Value << g.k_beta;
+  out << YAML::Key << "v_max" << YAML::Value << g.v_max;
+  out << YAML::Key << "omega_max" << YAML::Value << g.omega_max;
+  out << YAML::Key << "xi_margin" << YAML::Value << g.xi_margin;
+  out << YAML::Key << "marker_loss" << YAML::Value << YAML::Flow << YAML::BeginMap
+      << YAML::Key << "hold_s" << YAML::Value << c.marker_loss.hold_s << YAML::EndMap;
+
+  std::vector<double> d, beta, gamma;
+  for (const RelativeState& s : c.initial) {
+    d.push_back(s.d);
+    beta.push_back(rad2deg(s.beta));
+    gamma.push_back(rad2deg(s.gamma));
+  }
+  out << YAML::Key << "initial" << YAML::Value << YAML::BeginMap
+      << YAML::Key << "d" << YAML::Value << YAML::Flow << d
+      << YAML::Key << "beta_deg" << YAML::Value << YAML::Flow << beta
+      << YAML::Key << "gamma_deg" << YAML::Value << YAML::Flow << gamma << YAML::EndMap;
+
+  out << YAML::Key << "leader" << YAML::Value << YAML::BeginMap
+      << YAML::Key << "x" << YAML::Value << c.leader_start.x
+      << YAML::Key << "y" << YAML::Value << c.leader_start.y
+      << YAML::Key << "phi_deg" << YAML::Value << rad2deg(c.leader_start.phi)
+      << YAML::Key << "substeps" << YAML::Value << c.leader_substeps
+      << YAML::Key << "start_speed" << YAML::Value << sc.leader.start_speed
+      << YAML::Key << "ramp_s" << YAML::Value << sc.leader.ramp_s
+      << YAML::Key << "segments" << YAML::Value << YAML::BeginSeq;
+  for (const ManeuverSegment& s : sc.leader.segments) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << toString(s.type)
+        << YAML::Key << "duration_s" << YAML::Value << s.duration_s << YAML::Key << "v" << YAML::Value << s.v
+        << YAML::Key << "omega" << YAML::Value << s.omega << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace platoon

@@ -1,0 +1,76 @@
+#include "platoon/sim/platoon_simulation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "platoon/core/config_error.hpp"
+#include "platoon/kinematics/unicycle.hpp"
+
+namespace platoon {
+
+std::vector<Pose2> initialPoses(const Pose2& leader, const std::vector<RelativeState>& initial) {
+  std::vector<Pose2> poses{leader};
+  for (const RelativeState& s : initial)
+    poses.push_back(poseBehind(poses.back(), RangeBearing{s.d, s.beta}, s.gamma));
+  return poses;
+}
+
+namespace {
+const SimulationConfig& checked(const SimulationConfig& c) {
+  if (c.followers < 1) throw ConfigError("followers", "must be >= 1");
+  if (c.initial.size() != c.followers) {
+    std::ostringstream msg;
+    msg << c.initial.size() << " relative states for " << c.followers << " followers";
+    throw ConfigError("initial", msg.str());
+  }
+  if (!(std::isfinite(c.duration_s) && c.duration_s > 0.0)) throw ConfigError("duration_s", "must be > 0");
+  if (!(std::isfinite(c.control_rate_hz) && c.control_rate_hz > 0.0))
+    throw ConfigError("control_rate_hz", "must be > 0");
+  if (c.leader_substeps < 1) throw ConfigError("leader.substeps", "must be >= 1");
+  return c;
+}
+}  // namespace
+
+PlatoonSimulation::PlatoonSimulation(const SimulationConfig& config, LeaderManeuver maneuver, Sensor& sensor)
+    : config_(checked(config)),
+      maneuver_(std::move(maneuver)),
+      sensor_(sensor),
+      controller_(config.spec, config.gains),
+      loss_(config.followers, MarkerLossPolicy(config.marker_loss)),
+      poses_(initialPoses(config.leader_start, config.initial)),
+      period_(1.0 / config.control_rate_hz),
+      steps_(static_cast<std::size_t>(std::llround(config.duration_s * config.control_rate_hz))) {
+  current_.followers.resize(config.followers);
+}
+
+const PlatoonStep& PlatoonSimulation::step() {
+  const double t = static_cast<double>(k_) * period_;
+  current_.index = k_;
+  current_.t = t;
+  current_.leader = poses_[0];
+  current_.leader_command = maneuver_.at(t);
+
+  // All followers sample at t_k before anyone moves.
+  for (std::size_t i = 1; i < poses_.size(); ++i) {
+    FollowerStep& f = current_.followers[i - 1];
+    f.follower = i;
+    f.pose = poses_[i];
+    f.truth = rangeBearing(poses_[i], poses_[i - 1]);
+    f.measured = sensor_.measure(poses_, i, t);
+    f.ppc = f.measured.visible ? controller_.compute(f.measured.range, f.measured.bearing, t) : PpcOutput{};
+    const bool seen = f.measured.visible && f.ppc.status != ControlStatus::invalid_measurement;
+    f.command = loss_[i - 1].apply(seen, f.ppc.command, t);
+    f.mode = loss_[i - 1].mode();
+  }
+
+  const double h = period_ / config_.leader_substeps;
+  for (int j = 0; j < config_.leader_substeps; ++j)
+    poses_[0] = integrateUnicycle(poses_[0], maneuver_.at(t + (j + 0.5) * h), h);
+  for (std::size_t i = 1; i < poses_.size(); ++i)
+    poses_[i] = integrateUnicycle(poses_[i], current_.followers[i - 1].command, period_);
+
+  ++k_;
+  return current_;
+}
+
+}  // namespace platoon

@@ -83,8 +83,10 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "platoon-sim: %5.1f%%  t = %.1f / %.1f s\n", 100.0 * fraction, t, sc.sim.duration_s);
       };
     }
+    warnAboutGains(platoon::analyzeLoopGains(platoon::PpcController(sc.sim.spec, sc.sim.gains),
+                                             1.0 / sc.sim.control_rate_hz),
+                   sc);
     const auto res = platoon::runExperiment(sc, opt);
-    warnAboutGains(res.gains, sc);
     if (opt.plots && !res.plots.ok) std::cerr << "platoon-sim: warning: " << res.plots.message << "\n";
 
     const auto& m = res.metrics;

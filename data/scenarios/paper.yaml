@@ -22,11 +22,12 @@ l_beta: 0.5                 # funnel rate [1/s]
 
 # Gains that hold the funnel at 30 Hz with a 0.3 m/s leader (README "Reproducing the paper").
 # The paper's own k_d = 0.005, k_beta = 0.001 are in paper-gains.yaml.
-k_d: 0.25                   # [m/s]
+k_d: 0.3                    # [m/s]
 k_beta: 0.0015              # [rad/s]
 v_max: 1.2                  # Pioneer 3-DX motor limit [m/s] (0 = none)
 omega_max: 5.0              # [rad/s] (0 = none)
 xi_margin: 1.0e-6           # xi is clamped to (1 - xi_margin) of the funnel edge
+bearing_step_limit: true    # sampled-data guard |omega| <= |beta| / T (README "Reproducing the paper")
 
 marker_loss: {hold_s: 0.5}  # hold the last command this long, then stop
 

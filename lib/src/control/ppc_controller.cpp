@@ -69,6 +69,8 @@ void PpcController::validate(const PpcSpec& s, const PpcGains& g) {
   require(std::isfinite(g.omega_max) && g.omega_max >= 0.0, "omega_max",
           "must be >= 0 (0 = no limit)", g.omega_max);
   require(g.xi_margin > 0.0 && g.xi_margin < 1.0, "xi_margin", "must be in (0, 1)", g.xi_margin);
+  require(std::isfinite(g.bearing_step_period_s) && g.bearing_step_period_s >= 0.0, "bearing_step_period_s",
+          "must be >= 0 (0 = off)", g.bearing_step_period_s);
 }
 
 PpcController::PpcController(const PpcSpec& spec, const PpcGains& gains)
@@ -104,7 +106,12 @@ PpcOutput PpcController::compute(double d, double beta, double t) const {
   out.r_beta = transformedErrorDerivative(out.xi_beta, funnel_beta_.m_lower, funnel_beta_.m_upper);
 
   const double v = gains_.k_d * out.eps_d;                                  // eq. (v_des)
-  const double omega = gains_.k_beta * out.r_beta * out.eps_beta / out.rho_beta;  // eq. (wmega_des)
+  double omega = gains_.k_beta * out.r_beta * out.eps_beta / out.rho_beta;  // eq. (wmega_des)
+  if (gains_.bearing_step_period_s > 0.0) {
+    const double one_step = std::abs(beta) / gains_.bearing_step_period_s;
+    out.omega_step_limited = std::abs(omega) > one_step;
+    if (out.omega_step_limited) omega = std::copysign(one_step, omega);
+  }
   out.command.v = saturate(v, gains_.v_max, out.v_saturated);
   out.command.omega = saturate(omega, gains_.omega_max, out.omega_saturated);
   return out;

@@ -30,6 +30,11 @@ class MapReader {
   MapReader(YAML::Node node, std::string prefix, const std::string& source)
       : node_(std::move(node)), prefix_(std::move(prefix)), source_(source) {
     if (node_ && !node_.IsNull() && !node_.IsMap()) fail(prefix_, "expected a map of keys");
+    // yaml-cpp keeps duplicate keys and lookups see only the first: refuse them.
+    std::set<std::string> seen;
+    if (node_ && node_.IsMap())
+      for (const auto& kv : node_)
+        if (!seen.insert(kv.first.as<std::string>()).second) fail(joinKey(prefix_, kv.first.as<std::string>()), "duplicate key");
   }
 
   bool has(const std::string& key) {
@@ -270,6 +275,9 @@ Scenario parseScenario(const std::string& text, const std::string& source,
   g.v_max = top.number("v_max", g.v_max);
   g.omega_max = top.number("omega_max", g.omega_max);
   g.xi_margin = top.number("xi_margin", g.xi_margin);
+  const std::string guard = top.text("bearing_step_limit", "true");
+  if (guard != "true" && guard != "false") top.fail("bearing_step_limit", "expected true or false");
+  g.bearing_step_period_s = guard == "true" ? 1.0 / c.control_rate_hz : 0.0;
 
   {
     MapReader r(top.child("camera"), "camera", source);
@@ -348,6 +356,7 @@ std::string toYaml(const Scenario& sc) {
   out << YAML::Key << "v_max" << YAML::Value << g.v_max;
   out << YAML::Key << "omega_max" << YAML::Value << g.omega_max;
   out << YAML::Key << "xi_margin" << YAML::Value << g.xi_margin;
+  out << YAML::Key << "bearing_step_limit" << YAML::Value << (g.bearing_step_period_s > 0.0);
   out << YAML::Key << "marker_loss" << YAML::Value << YAML::Flow << YAML::BeginMap
       << YAML::Key << "hold_s" << YAML::Value << c.marker_loss.hold_s << YAML::EndMap;
 

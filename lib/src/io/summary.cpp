@@ -33,6 +33,7 @@ std::string summaryJson(const Scenario& sc, const RunMetrics& m, const LoopGainR
   j["frames_marker_lost"] = m.frames_marker_lost;
   j["clamped_samples"] = m.clamped_samples;
   j["saturated_commands"] = m.saturated_commands;
+  j["step_limited_commands"] = m.step_limited_commands;
   j["nan_commands"] = m.nan_commands;
   j["wall_time_s"] = timing.wall_time_s;
   j["real_time_factor"] = timing.real_time_factor;

@@ -45,6 +45,7 @@ void RunMetricsAccumulator::add(const PlatoonStep& step) {
     if (s.mode == FollowerMode::tracking && s.ppc.status != ControlStatus::ok) ++m_.clamped_samples;
     if (s.mode == FollowerMode::tracking && (s.ppc.v_saturated || s.ppc.omega_saturated))
       ++m_.saturated_commands;
+    if (s.mode == FollowerMode::tracking && s.ppc.omega_step_limited) ++m_.step_limited_commands;
     if (!std::isfinite(s.command.v) || !std::isfinite(s.command.omega)) ++m_.nan_commands;
 
     f.min_distance_m = std::min(f.min_distance_m, d);

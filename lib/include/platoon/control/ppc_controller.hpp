@@ -10,6 +10,13 @@
 // with e_d = d - d_des and e_beta = beta. The guarantee holds in continuous time; at a sampled
 // rate a measurement may land on or outside the funnel. Then xi is clamped strictly inside
 // (-Ml, Mu) before the logarithm, the sample is flagged, and the output stays finite.
+//
+// Sampled-data guard (optional, bearing_step_period_s = T > 0): near the funnel edge the barrier's
+// local gain k_beta r^2 / rho_beta^2 grows without bound, so in a loop that holds omega for T
+// seconds a single noisy sample would rotate the bearing across the whole funnel. The guard caps
+// |omega| at |beta| / T, the turn that brings beta to zero in one period. Where the linearized
+// loop gain g_beta T is below 1 (the interior of the funnel, see gain_check.hpp) the law already
+// satisfies this cap, so the guard changes nothing there; as T -> 0 it vanishes.
 
 #include <cstdint>
 
@@ -38,6 +45,8 @@ struct PpcGains {
   double omega_max{0.0};  ///< |omega| limit [rad/s]; 0 = no saturation
   /// xi is clamped to [-(1-m) Ml, (1-m) Mu] before the log; m in (0, 1) bounds |eps| and r.
   double xi_margin{1e-6};
+  /// Sampled-data guard period T [s]: |omega| <= |beta| / T. 0 = off (the paper's law as is).
+  double bearing_step_period_s{0.0};
 };
 
 /// Outcome of one control step, in order of severity.
@@ -57,6 +66,7 @@ struct PpcOutput {
   ControlStatus status{ControlStatus::ok};
   bool v_saturated{false};    ///< |k_d eps_d| exceeded v_max
   bool omega_saturated{false};///< |omega| exceeded omega_max
+  bool omega_step_limited{false};  ///< the sampled-data guard capped |omega| at |beta| / T
   double e_d{0.0};            ///< distance error d - d_des [m]
   double e_beta{0.0};         ///< bearing error beta [rad]
   double rho_d{1.0};          ///< rho_d(t) [-]

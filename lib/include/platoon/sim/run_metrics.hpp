@@ -32,6 +32,7 @@ struct RunMetrics {
   std::size_t frames_marker_lost{0}; ///< follower-steps without a valid measurement
   std::size_t clamped_samples{0};    ///< follower-steps where the PPC clamped xi (measured outside)
   std::size_t saturated_commands{0}; ///< follower-steps where v or omega hit its limit
+  std::size_t step_limited_commands{0};  ///< follower-steps where the sampled-data guard capped omega
   std::size_t nan_commands{0};       ///< follower-steps with a non-finite command
   double first_violation_t{-1.0};    ///< [s], -1 if none
   double min_distance_m{0.0};

@@ -1,0 +1,54 @@
+# The simulation study of Verginis, Bechlioulis, Dimarogonas, Kyriakopoulos, "Decentralized 2-D
+# Control of Vehicular Platoons under Limited Visual Feedback", IROS 2015, Section IV.
+# SI units unless a key says otherwise (_deg). Every key is listed; see README "Scenario files".
+name: paper-gains
+followers: 7                # N
+duration_s: 90              # simulated time [s]
+control_rate_hz: 30         # camera and control rate [Hz]
+seed: 1
+sensor: ideal               # exact d and beta, "not visible" outside camera range and AoV
+sensor_noise: {range_sigma_m: 0, bearing_sigma_deg: 0}
+camera: {range_m: 2.0, aov_deg: 90}     # D = 2 m, AoV = 90 deg
+
+# Constraints and prescribed performance (paper values)
+d_des: 0.75                 # [m]
+d_col: 0.0375               # 0.05 d_des [m]
+d_con: 2.0                  # = D [m]
+beta_con_deg: 45            # = AoV / 2
+rho_inf_d: 0.0625           # steady-state bound on e_d [m]
+rho_inf_beta_deg: 1.15      # steady-state bound on e_beta [deg]
+l_d: 0.5                    # funnel rate [1/s]
+l_beta: 0.5                 # funnel rate [1/s]
+
+# The paper's own gains (Section IV). At 30 Hz with a 0.3 m/s leader they do NOT hold the funnel:
+# a follower cannot go faster than k_d eps_d, about 0.07 m/s (README "Reproducing the paper").
+k_d: 0.005                  # the paper's value [m/s]
+k_beta: 0.001               # the paper's value [rad/s]
+v_max: 1.2                  # Pioneer 3-DX motor limit [m/s] (0 = none)
+omega_max: 5.0              # [rad/s] (0 = none)
+xi_margin: 1.0e-6           # xi is clamped to (1 - xi_margin) of the funnel edge
+bearing_step_limit: true    # sampled-data guard |omega| <= |beta| / T (README "Reproducing the paper")
+
+marker_loss: {hold_s: 0.5}  # hold the last command this long, then stop
+
+# Initial state of follower i relative to vehicle i-1 (Assumption A1: d_col < d < d_con, |beta| < beta_con)
+initial:
+  d:         [1.00, 0.90, 1.10, 0.80, 1.20, 0.95, 1.05]   # [m]
+  beta_deg:  [5, -4, 6, -3, 4, -6, 3]                    # [deg]
+  gamma_deg: [-8, 6, -5, 8, -6, 5, -4]                   # phi_i - phi_{i-1} [deg]
+
+# Leader: starts at rest, cruises at 0.3 m/s, turns left, S-curve, turns right.
+leader:
+  x: 0
+  y: 0
+  phi_deg: 0
+  start_speed: 0
+  ramp_s: 3                 # half-cosine blend of speed and turn rate [s]
+  substeps: 10
+  segments:
+    - {type: straight, duration_s: 12, v: 0.3, omega: 0}
+    - {type: turn,     duration_s: 20, v: 0.3, omega: 0.06}    # left, R = 5 m
+    - {type: straight, duration_s: 8,  v: 0.3, omega: 0}
+    - {type: s_curve,  duration_s: 30, v: 0.3, omega: -0.08}   # right, then left
+    - {type: turn,     duration_s: 15, v: 0.3, omega: -0.06}   # right
+    - {type: straight, duration_s: 5,  v: 0.3, omega: 0}

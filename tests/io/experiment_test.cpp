@@ -1,0 +1,105 @@
+// A whole platoon-sim run into a directory: every promised file, with consistent content.
+#include "platoon/io/experiment.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "platoon/core/config_error.hpp"
+#include "test_helpers.hpp"
+
+namespace fs = std::filesystem;
+using namespace platoon;
+
+namespace {
+
+const std::string kPaper = std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml";
+
+fs::path tempDir(const std::string& tag) {
+  fs::path p = fs::temp_directory_path() / ("platoon-exp-" + std::to_string(::getpid()) + "-" + tag);
+  fs::remove_all(p);
+  return p;
+}
+
+std::vector<std::string> lines(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> out;
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+}  // namespace
+
+TEST(Experiment, WritesLogSummaryScenarioAndFigures) {
+  const fs::path dir = tempDir("full");
+  const Scenario sc = loadScenario(kPaper, {"followers=3", "duration_s=20"});
+  ExperimentOptions opt;
+  opt.output_dir = dir.string();
+  int progress_calls = 0;
+  opt.progress = [&](double f, double) {
+    EXPECT_GE(f, 0.0);
+    EXPECT_LE(f, 1.0);
+    ++progress_calls;
+  };
+  const ExperimentResult res = runExperiment(sc, opt);
+  EXPECT_GT(progress_calls, 10);
+
+  const auto log = lines(dir / "log.csv");
+  ASSERT_FALSE(log.empty());
+  EXPECT_EQ(log[0],
+            "t,follower,x,y,phi,d,beta,d_meas,beta_meas,e_d,e_beta,e_d_lower,e_d_upper,e_beta_lower,e_beta_upper,"
+            "v,omega,visible,status");
+  EXPECT_EQ(log.size(), 1u + 600u * 4u);  // header + 20 s * 30 Hz * (leader + 3 followers)
+  EXPECT_EQ(log[1].substr(0, 11), "0.000000,0,");
+  EXPECT_NE(log[2].find(",1,ok"), std::string::npos);
+
+  std::ifstream js(dir / "summary.json");
+  const auto j = nlohmann::json::parse(js);
+  for (const char* key : {"followers", "duration_s", "control_rate_hz", "sensor", "funnel_violations", "collisions",
+                          "connectivity_breaks", "min_distance_m", "max_distance_m", "max_abs_bearing_deg",
+                          "steady_state_from_s", "steady_state_max_abs_e_d_m", "steady_state_max_abs_e_beta_deg",
+                          "max_abs_v", "max_abs_omega", "frames_marker_lost", "nan_commands", "wall_time_s",
+                          "real_time_factor"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["followers"], 3);
+  EXPECT_EQ(j["sensor"], "ideal");
+  EXPECT_EQ(j["funnel_violations"], res.metrics.funnel_violations);
+  EXPECT_DOUBLE_EQ(j["min_distance_m"].get<double>(), res.metrics.min_distance_m);
+  EXPECT_EQ(j["per_follower"].size(), 3u);
+
+  const Scenario copy = loadScenario((dir / "scenario.yaml").string());
+  EXPECT_EQ(copy.sim.followers, 3u);
+  EXPECT_DOUBLE_EQ(copy.sim.duration_s, 20.0);
+
+  if (res.plots.ok) {
+    for (const char* png : {"fig_distance_errors.png", "fig_heading_errors.png", "fig_distances.png",
+                            "fig_trajectories.png"}) {
+      std::ifstream f(dir / png, std::ios::binary);
+      char magic[8] = {};
+      f.read(magic, 8);
+      EXPECT_EQ(std::string(magic + 1, 3), "PNG") << png;
+      EXPECT_GT(fs::file_size(dir / png), 10000u) << png;
+    }
+  } else {
+    ADD_FAILURE() << "figures not drawn: " << res.plots.message;
+  }
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".part") << e.path();
+  fs::remove_all(dir);
+}
+
+TEST(Experiment, NeverOverwritesWithoutForce) {
+  const fs::path dir = tempDir("again");
+  const Scenario sc = loadScenario(kPaper, {"followers=1", "duration_s=1"});
+  ExperimentOptions opt;
+  opt.output_dir = dir.string();
+  opt.plots = false;
+  runExperiment(sc, opt);
+  const auto before = fs::last_write_time(dir / "log.csv");
+  EXPECT_THROW(runExperiment(sc, opt), ConfigError);
+  EXPECT_EQ(fs::last_write_time(dir / "log.csv"), before);
+  opt.force = true;
+  EXPECT_NO_THROW(runExperiment(sc, opt));
+  fs::remove_all(dir);
+}

@@ -1,0 +1,83 @@
+#include "platoon/io/output_dir.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "platoon/core/config_error.hpp"
+#include "test_helpers.hpp"
+
+namespace fs = std::filesystem;
+using namespace platoon;
+
+namespace {
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("platoon-test-" + std::to_string(::getpid()) + "-" +
+                                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  TempDir() { fs::remove_all(path); }
+  ~TempDir() { fs::remove_all(path); }
+};
+void touch(const fs::path& p) { std::ofstream(p) << "x"; }
+}  // namespace
+
+TEST(OutputDir, CreatesMissingDirectories) {
+  TempDir t;
+  prepareOutputDir((t.path / "a" / "b").string(), false, {"log.csv"});
+  EXPECT_TRUE(fs::is_directory(t.path / "a" / "b"));
+}
+
+TEST(OutputDir, RefusesANonEmptyDirectoryWithoutForce) {
+  TempDir t;
+  fs::create_directories(t.path);
+  touch(t.path / "log.csv");
+  EXPECT_THROW(prepareOutputDir(t.path.string(), false, {"log.csv"}), ConfigError);
+  EXPECT_TRUE(fs::exists(t.path / "log.csv"));
+}
+
+TEST(OutputDir, ForceRemovesOnlyOurFiles) {
+  TempDir t;
+  fs::create_directories(t.path);
+  touch(t.path / "log.csv");
+  touch(t.path / "notes.txt");
+  prepareOutputDir(t.path.string(), true, {"log.csv", "summary.json"});
+  EXPECT_FALSE(fs::exists(t.path / "log.csv"));
+  EXPECT_TRUE(fs::exists(t.path / "notes.txt"));
+}
+
+TEST(OutputDir, RefusesAFile) {
+  TempDir t;
+  fs::create_directories(t.path);
+  touch(t.path / "f");
+  EXPECT_THROW(prepareOutputDir((t.path / "f").string(), true, {}), ConfigError);
+}
+
+TEST(AtomicFile, AppearsOnlyOnCommit) {
+  TempDir t;
+  fs::create_directories(t.path);
+  const fs::path p = t.path / "out.txt";
+  {
+    AtomicFile f(p.string());
+    f.stream() << "hello";
+    EXPECT_FALSE(fs::exists(p));
+    f.commit();
+  }
+  EXPECT_TRUE(fs::exists(p));
+  EXPECT_FALSE(fs::exists(p.string() + ".part"));
+}
+
+TEST(AtomicFile, AbandonedWriteLeavesNothing) {
+  TempDir t;
+  fs::create_directories(t.path);
+  const fs::path p = t.path / "out.txt";
+  {
+    AtomicFile f(p.string());
+    f.stream() << "half";
+  }  // e.g. an exception unwound past it
+  EXPECT_FALSE(fs::exists(p));
+  EXPECT_FALSE(fs::exists(p.string() + ".part"));
+}
+
+TEST(AtomicFile, UnwritableLocationIsAConfigError) {
+  EXPECT_THROW(AtomicFile("/nonexistent-dir/x.csv"), ConfigError);
+}

@@ -1,0 +1,84 @@
+#include "platoon/kinematics/leader_maneuver.hpp"
+
+#include "platoon/core/config_error.hpp"
+#include "test_helpers.hpp"
+
+using namespace platoon;
+
+namespace {
+LeaderManeuver bothWays() {
+  return LeaderManeuver({{SegmentType::straight, 10.0, 0.3, 0.0},
+                         {SegmentType::turn, 20.0, 0.3, 0.06},
+                         {SegmentType::s_curve, 30.0, 0.2, -0.08},
+                         {SegmentType::turn, 15.0, 0.3, -0.06}},
+                        3.0);
+}
+}  // namespace
+
+TEST(LeaderManeuver, StartsAtRestAndReachesCruise) {
+  const LeaderManeuver m = bothWays();
+  EXPECT_EQ(m.at(0.0).v, 0.0);
+  EXPECT_NEAR(m.at(1.5).v, 0.15, 1e-12);  // half-way through the half-cosine ramp
+  EXPECT_DOUBLE_EQ(m.at(5.0).v, 0.3);
+  EXPECT_DOUBLE_EQ(m.duration(), 75.0);
+}
+
+TEST(LeaderManeuver, ContinuousAndBounded) {
+  const LeaderManeuver m = bothWays();
+  const double dt = 1e-4;
+  Command prev = m.at(0.0);
+  for (double t = dt; t < 80.0; t += dt) {
+    const Command c = m.at(t);
+    ASSERT_LE(std::abs(c.v - prev.v), 1e-3) << "v jumps at t = " << t;
+    ASSERT_LE(std::abs(c.omega - prev.omega), 1e-3) << "omega jumps at t = " << t;
+    ASSERT_LE(std::abs(c.v), m.maxSpeed() + 1e-15);
+    ASSERT_LE(std::abs(c.omega), m.maxTurnRate() + 1e-15);
+    prev = c;
+  }
+}
+
+TEST(LeaderManeuver, TurnsBothWaysAndSCurveKeepsHeading) {
+  const LeaderManeuver m = bothWays();
+  double heading = 0.0, min_omega = 0.0, max_omega = 0.0, s_curve_heading = 0.0;
+  const double dt = 1e-3;
+  for (double t = 0.5 * dt; t < m.duration(); t += dt) {
+    const double w = m.at(t).omega;
+    heading += w * dt;
+    if (t >= 30.0 && t < 60.0) s_curve_heading += w * dt;
+    min_omega = std::min(min_omega, w);
+    max_omega = std::max(max_omega, w);
+  }
+  EXPECT_NEAR(max_omega, 0.08, 1e-6);  // the S-curve's second half
+  EXPECT_NEAR(min_omega, -0.08, 1e-6);
+  EXPECT_NEAR(s_curve_heading, 0.0, 1e-9);
+  // A turn of 20 s at 0.06 rad/s with 3 s half-cosine ramps at both ends turns 0.06 (20 - 3) rad.
+  EXPECT_NEAR(heading, 0.06 * 17.0 - 0.06 * 12.0, 1e-6);
+}
+
+TEST(LeaderManeuver, AfterTheEndDrivesStraight) {
+  const LeaderManeuver m = bothWays();
+  EXPECT_DOUBLE_EQ(m.at(100.0).v, 0.3);
+  EXPECT_EQ(m.at(100.0).omega, 0.0);
+}
+
+TEST(LeaderManeuver, RejectsBadSegments) {
+  EXPECT_THROW(LeaderManeuver({{SegmentType::turn, 0.0, 0.3, 0.1}}, 1.0), ConfigError);
+  EXPECT_THROW(LeaderManeuver({{SegmentType::turn, 5.0, std::nan(""), 0.1}}, 1.0), ConfigError);
+  EXPECT_THROW(LeaderManeuver({{SegmentType::turn, 5.0, 0.3, 0.1}}, -1.0), ConfigError);
+  try {
+    LeaderManeuver({{SegmentType::straight, 1.0, 0.3, 0.0}, {SegmentType::turn, -2.0, 0.3, 0.1}}, 1.0);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "leader.segments[1].duration_s");
+  }
+}
+
+TEST(LeaderManeuver, SegmentTypeNamesRoundTrip) {
+  for (SegmentType t : {SegmentType::straight, SegmentType::turn, SegmentType::s_curve}) {
+    SegmentType parsed{};
+    ASSERT_TRUE(parseSegmentType(toString(t), parsed));
+    EXPECT_EQ(parsed, t);
+  }
+  SegmentType dummy{};
+  EXPECT_FALSE(parseSegmentType("zigzag", dummy));
+}

@@ -1,0 +1,120 @@
+// The closed loop on the shipped scenarios, judged on the true states.
+#include "platoon/sim/platoon_simulation.hpp"
+
+#include "platoon/core/config_error.hpp"
+#include "platoon/io/scenario.hpp"
+#include "platoon/kinematics/unicycle.hpp"
+#include "platoon/sim/ideal_sensor.hpp"
+#include "platoon/sim/run_metrics.hpp"
+#include "test_helpers.hpp"
+
+using namespace platoon;
+
+namespace {
+
+RunMetrics run(const Scenario& sc) {
+  IdealSensor sensor(sc.camera, sc.sensor_noise, sc.seed);
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
+  RunMetricsAccumulator acc(sim.controller(), sc.sim.followers, defaultSteadyStateStart(sim.controller()));
+  const PpcSpec& p = sc.sim.spec;
+  while (!sim.done()) {
+    const PlatoonStep& s = sim.step();
+    for (const FollowerStep& f : s.followers) {  // the constraints at every step, directly
+      EXPECT_GT(f.truth.range, p.d_col);
+      EXPECT_LT(f.truth.range, p.d_con);
+      EXPECT_LT(std::abs(f.truth.bearing), p.beta_con);
+    }
+    acc.add(s);
+  }
+  return acc.metrics();
+}
+
+std::string scenarioPath(const std::string& name) { return std::string(PLATOON_DATA_DIR) + "/scenarios/" + name; }
+
+}  // namespace
+
+TEST(PaperScenario, ShippedGainsKeepEveryGuarantee) {
+  const Scenario sc = loadScenario(scenarioPath("paper.yaml"));
+  ASSERT_EQ(sc.sim.followers, 7u);
+  ASSERT_GE(sc.sim.duration_s, 60.0);
+  const RunMetrics m = run(sc);
+  EXPECT_EQ(m.funnel_violations, 0u);
+  EXPECT_EQ(m.collisions, 0u);
+  EXPECT_EQ(m.connectivity_breaks, 0u);
+  EXPECT_EQ(m.nan_commands, 0u);
+  EXPECT_EQ(m.frames_marker_lost, 0u);
+  // After the transient the errors stay within the paper's steady-state specification.
+  EXPECT_LE(m.steady_state_max_abs_e_d_m, 0.0625);
+  EXPECT_LE(m.steady_state_max_abs_e_beta_rad, deg2rad(1.15));
+  EXPECT_GT(m.steady_state_from_s, 10.0);
+}
+
+TEST(PaperScenario, PaperGainsCannotFollowARealisticLeader) {
+  // The finding behind paper-gains.yaml: with k_d = 0.005 a follower's speed is capped at
+  // k_d eps_d(clamped xi) ~ 0.07 m/s, far below the leader's 0.3 m/s, so the platoon breaks up.
+  const Scenario sc = loadScenario(scenarioPath("paper-gains.yaml"));
+  EXPECT_DOUBLE_EQ(sc.sim.gains.k_d, 0.005);
+  EXPECT_DOUBLE_EQ(sc.sim.gains.k_beta, 0.001);
+  IdealSensor sensor(sc.camera);
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
+  RunMetricsAccumulator acc(sim.controller(), sc.sim.followers, 12.0);
+  while (!sim.done()) acc.add(sim.step());
+  const RunMetrics& m = acc.metrics();
+  EXPECT_GT(m.funnel_violations, 0u);
+  EXPECT_GT(m.connectivity_breaks, 0u);
+  EXPECT_LT(m.max_abs_v, 0.1);
+  EXPECT_EQ(m.nan_commands, 0u);
+}
+
+TEST(ClosedLoop, BearingSignEndToEnd) {
+  // Leader parked 0.75 m ahead and 20 deg to the LEFT: beta > 0, omega > 0, the follower turns
+  // left (phi grows) and the bearing shrinks inside its funnel.
+  Scenario sc = loadScenario(scenarioPath("paper.yaml"), {"followers=1", "duration_s=8"});
+  sc.leader.segments = {{SegmentType::straight, 8.0, 0.0, 0.0}};
+  sc.sim.initial = {RelativeState{0.75, deg2rad(20), 0.0}};
+  IdealSensor sensor(sc.camera);
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
+  const PlatoonStep& first = sim.step();
+  EXPECT_GT(first.followers[0].measured.bearing, 0.0);
+  EXPECT_GT(first.followers[0].command.omega, 0.0);
+  const double phi0 = first.followers[0].pose.phi;
+  while (!sim.done()) sim.step();
+  const Pose2 end = sim.poses()[1];
+  EXPECT_GT(end.phi, phi0 + deg2rad(10));
+  const double beta_end = rangeBearing(end, sim.poses()[0]).bearing;
+  EXPECT_GT(beta_end, 0.0);  // approached from the left, no overshoot
+  EXPECT_LT(beta_end, sim.controller().funnelBeta().upper(8.0));
+}
+
+TEST(ClosedLoop, PredecessorOutOfViewStopsTheFollower) {
+  // A predecessor beyond the camera range is never seen: the follower must stay put, finite.
+  Scenario sc = loadScenario(scenarioPath("paper.yaml"), {"followers=1", "duration_s=2"});
+  sc.sim.initial = {RelativeState{2.5, 0.0, 0.0}};
+  IdealSensor sensor(sc.camera);
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
+  const Pose2 start = sim.poses()[1];
+  while (!sim.done()) {
+    const FollowerStep& f = sim.step().followers[0];
+    EXPECT_FALSE(f.measured.visible);
+    EXPECT_EQ(f.mode, FollowerMode::lost_stop);
+  }
+  EXPECT_POSE_NEAR(sim.poses()[1], start, 0.0);
+}
+
+TEST(ClosedLoop, FollowersMoveContinuouslyOnArcsBetweenSamples) {
+  Scenario sc = loadScenario(scenarioPath("paper.yaml"), {"followers=2", "duration_s=1"});
+  IdealSensor sensor(sc.camera);
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
+  const PlatoonStep s = sim.step();
+  for (std::size_t i = 1; i <= 2; ++i)
+    EXPECT_POSE_NEAR(sim.poses()[i], integrateUnicycle(s.followers[i - 1].pose, s.followers[i - 1].command, sim.period()),
+                     1e-15);
+}
+
+TEST(SimulationConfig, RejectsMismatchedInitialStates) {
+  SimulationConfig c;
+  c.followers = 3;
+  c.initial.resize(2);
+  IdealSensor sensor{FieldOfView{}};
+  EXPECT_THROW(PlatoonSimulation(c, LeaderManeuver({}, 1.0), sensor), ConfigError);
+}

@@ -52,7 +52,7 @@ TEST(Experiment, WritesLogSummaryScenarioAndFigures) {
             "t,follower,x,y,phi,d,beta,d_meas,beta_meas,e_d,e_beta,e_d_lower,e_d_upper,e_beta_lower,e_beta_upper,"
             "v,omega,visible,status");
   EXPECT_EQ(log.size(), 1u + 600u * 4u);  // header + 20 s * 30 Hz * (leader + 3 followers)
-  EXPECT_EQ(log[1].substr(0, 11), "0.000000,0,");
+  EXPECT_EQ(log[1].substr(0, 4), "0,0,");
   EXPECT_NE(log[2].find(",1,ok"), std::string::npos);
 
   std::ifstream js(dir / "summary.json");

@@ -12,7 +12,8 @@
 //   status                           ok | outside_funnel_d | outside_funnel_beta | outside_funnel_both |
 //                                    invalid_measurement | lost_hold | lost_stop | leader
 
-#include <fstream>
+#include <ostream>
+#include <string>
 
 #include "platoon/sim/platoon_simulation.hpp"
 
@@ -26,6 +27,7 @@ class StepLogWriter {
  private:
   std::ostream& out_;
   const PpcController& controller_;
+  std::string buf_;  // reused row buffer
 };
 
 /// Status column text: the loss mode when not tracking, the PPC status otherwise.

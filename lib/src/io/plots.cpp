@@ -34,12 +34,14 @@ std::string paperFiguresScript(const Scenario& sc, const std::string& log) {
 
   g << "\nset output 'fig_distance_errors.png'\nset title 'Distance errors e_d inside the funnel ("
     << sc.name << ")'\nset ylabel 'e_d [m]'\n"
+    << "set yrange [" << -1.2 * (p.d_des - p.d_col) << ":" << 1.2 * (p.d_con - p.d_des) << "]\n"
     << "plot for [i=1:N] log every N1::i using 1:10 with lines lw 1.2 title sprintf('e_{d,%d}', i), \\\n"
     << "     log every N1::1 using 1:12 with lines lw 2 lc rgb 'red' title '-M_l{/Symbol r}_d', \\\n"
     << "     log every N1::1 using 1:13 with lines lw 2 lc rgb 'red' dt 2 title 'M_u{/Symbol r}_d'\n";
 
   g << "\nset output 'fig_heading_errors.png'\nset title 'Heading errors e_{/Symbol b} inside the funnel ("
     << sc.name << ")'\nset ylabel 'e_{/Symbol b} [deg]'\n"
+    << "set yrange [" << -1.2 * rad2deg(p.beta_con) << ":" << 1.2 * rad2deg(p.beta_con) << "]\n"
     << "plot for [i=1:N] log every N1::i using 1:($11 * rad2deg) with lines lw 1.2 title sprintf('e_{{/Symbol b},%d}', i), \\\n"
     << "     log every N1::1 using 1:($14 * rad2deg) with lines lw 2 lc rgb 'red' title '-M{/Symbol r}_{/Symbol b}', \\\n"
     << "     log every N1::1 using 1:($15 * rad2deg) with lines lw 2 lc rgb 'red' dt 2 title 'M{/Symbol r}_{/Symbol b}'\n";

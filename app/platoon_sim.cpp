@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "platoon/core/config_error.hpp"
 #include "platoon/io/experiment.hpp"
@@ -45,11 +46,12 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
 
   app.add_option("scenario", scenario_file, "Scenario YAML file")->capture_default_str();
-  app.add_option("-o,--output", output_dir, "Results directory (default: results/<scenario name>)");
+  app.add_option("-o,--output", output_dir, "Results directory (default: results/<scenario file name>)");
   app.add_option("--followers", followers, "Number of followers N (overrides the scenario)")->check(CLI::Range(1, 1000));
   app.add_option("--duration", duration, "Simulated time [s] (overrides the scenario)")->check(CLI::PositiveNumber);
   app.add_option("--seed", seed, "Random seed (overrides the scenario)")->check(CLI::NonNegativeNumber);
-  app.add_option("--set", overrides, "Override a scenario key, e.g. --set k_d=0.3 --set leader.segments.0.v=0.2");
+  app.add_option("--set", overrides, "Override a scenario key, e.g. --set k_d=0.3 --set leader.segments.0.v=0.2")
+      ->allow_extra_args(false);  // one KEY=VALUE per --set, so a scenario file after it is not swallowed
   app.add_flag("--no-plots", no_plots, "Do not draw the figures");
   app.add_flag("--force", force, "Replace results already in the output directory");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
@@ -62,7 +64,12 @@ int main(int argc, char** argv) {
   }
 
   if (followers > 0) overrides.push_back("followers=" + std::to_string(followers));
-  if (duration > 0.0) overrides.push_back("duration_s=" + std::to_string(duration));
+  if (duration > 0.0) {
+    std::ostringstream d;
+    d.precision(17);
+    d << duration;
+    overrides.push_back("duration_s=" + d.str());
+  }
   if (seed >= 0) overrides.push_back("seed=" + std::to_string(seed));
 
   try {

@@ -63,6 +63,12 @@ check "existing results: says --force" grep -q -- "--force" "$tmp/again.err"
 "$sim" --followers 2 --duration 5 --no-plots -q -o "$tmp/run" --force > /dev/null 2>&1
 check "--force replaces" test $? -eq 0
 
+# --set before the scenario file does not swallow it
+"$sim" --set followers=2 "$data/scenarios/paper-gains.yaml" --duration 1 --no-plots -q -o "$tmp/order" > "$tmp/order.out" 2>&1
+check "--set then scenario: exit 0" test $? -eq 0
+check "--set then scenario: file used" grep -q '"scenario": "paper-gains"' "$tmp/order/summary.json"
+check "--set then scenario: override used" grep -q '"followers": 2' "$tmp/order/summary.json"
+
 # --strict: the paper's own gains break the guarantees -> exit 3 (and a gain warning)
 "$sim" "$data/scenarios/paper-gains.yaml" --duration 30 --no-plots -q --strict -o "$tmp/pg" > /dev/null 2> "$tmp/pg.err"
 check "--strict with paper gains exits 3" test $? -eq 3

@@ -5,6 +5,12 @@ option(PLATOON_BUILD_TESTS "Build the unit and integration tests" ON)
 option(PLATOON_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(PLATOON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+# ViSP first and once: its config sets CMAKE_CXX_STANDARD and appends -fopenmp -fPIC to the global
+# flags (CONVENTIONS.md section 3).
+find_package(VISP REQUIRED COMPONENTS visp_core visp_io visp_detection visp_robot)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(apriltag REQUIRED)  # the system library: tag bitmaps ViSP's bundled copy does not expose
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

@@ -8,6 +8,8 @@ add_library(platoon
   src/sim/marker_loss_policy.cpp
   src/sim/platoon_simulation.cpp
   src/sim/run_metrics.cpp
+  src/camera/camera_model.cpp
+  src/camera/mounting.cpp
   src/io/scenario.cpp
   src/io/output_dir.cpp
   src/io/step_log.cpp
@@ -21,6 +23,8 @@ target_include_directories(platoon PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(platoon PUBLIC cxx_std_17)
+# ViSP types (vpCameraParameters, vpImage, vpHomogeneousMatrix) appear in the camera, render and
+# perception headers. control/ and kinematics/ include none of them.
 target_link_libraries(platoon
-  PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp platoon_warnings)
+  PUBLIC nlohmann_json::nlohmann_json visp_core visp_io visp_detection visp_robot ${OpenCV_LIBS}
+  PRIVATE yaml-cpp apriltag::apriltag platoon_warnings)

@@ -6,7 +6,8 @@ function(platoon_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE platoon::platoon GTest::gtest_main platoon_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE PLATOON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  target_compile_definitions(${name} PRIVATE PLATOON_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                                             PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -23,6 +24,8 @@ platoon_add_test(test_sim
   sim/marker_loss_policy_test.cpp
   sim/platoon_simulation_test.cpp
   sim/funnel_property_test.cpp)
+platoon_add_test(test_camera
+  camera/camera_test.cpp)
 platoon_add_test(test_io
   io/scenario_test.cpp
   io/output_dir_test.cpp

@@ -1,0 +1,36 @@
+#pragma once
+// A follower's camera: ViSP intrinsics (vpCameraParameters, ViSP pixel convention: the centre of the
+// top-left pixel is (0, 0)), the image size, and the range up to which the marker is detectable.
+
+#include <visp3/core/vpCameraParameters.h>
+
+#include <string>
+
+namespace platoon {
+
+struct CameraModel {
+  vpCameraParameters cam;     ///< intrinsics (with or without distortion)
+  unsigned int width{640};    ///< [px]
+  unsigned int height{480};   ///< [px]
+  double range_m{2.0};        ///< detection range D [m]
+
+  /// Horizontal angle of view [rad], from the image borders (u = -0.5 and u = width - 0.5).
+  double horizontalAov() const;
+  /// Pixel (u, v) lies on the image: -0.5 <= u < width - 0.5, same for v.
+  bool inImage(double u, double v) const;
+  /// A camera-frame point [m] is in front, projects onto the image, and is within range
+  /// (planar range hypot(X, Z), as the paper's d).
+  bool sees(double X, double Y, double Z) const;
+};
+
+/// The default camera: 640x480, 90 deg horizontal AoV, px = py = 320, u0 = 320, v0 = 240, 2 m
+/// (identical to calib/camera-90deg.xml).
+CameraModel defaultCamera();
+
+/// Loads camera `name` from a ViSP camera XML file (vpXmlParserCamera). ViSP's own console output
+/// is suppressed. @throws ConfigError "file: camera 'name': reason" if the file, the camera or the
+/// model is missing, or the image size is not given.
+CameraModel loadCameraXml(const std::string& path, const std::string& name, bool with_distortion = false,
+                          double range_m = 2.0);
+
+}  // namespace platoon

@@ -1,0 +1,112 @@
+#include <visp3/core/vpMeterPixelConversion.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <sstream>
+
+#include "platoon/camera/camera_model.hpp"
+#include "platoon/camera/mounting.hpp"
+#include "platoon/core/config_error.hpp"
+#include "platoon/kinematics/unicycle.hpp"
+#include "test_helpers.hpp"
+
+using namespace platoon;
+
+namespace {
+const std::string kCalib = std::string(PLATOON_SOURCE_DIR) + "/calib/camera-90deg.xml";
+}
+
+TEST(CameraModel, DefaultFileIsThe90DegreeCamera) {
+  std::ostringstream captured;
+  std::streambuf* saved = std::cout.rdbuf(captured.rdbuf());
+  const CameraModel c = loadCameraXml(kCalib, "camera-90deg");
+  std::cout.rdbuf(saved);
+  EXPECT_EQ(captured.str(), "") << "ViSP chatter leaked to stdout";
+  EXPECT_EQ(c.width, 640u);
+  EXPECT_EQ(c.height, 480u);
+  EXPECT_DOUBLE_EQ(c.cam.get_px(), 320.0);
+  EXPECT_DOUBLE_EQ(c.cam.get_py(), 320.0);
+  EXPECT_DOUBLE_EQ(c.cam.get_u0(), 320.0);
+  EXPECT_DOUBLE_EQ(c.cam.get_v0(), 240.0);
+  EXPECT_NEAR(rad2deg(c.horizontalAov()), 90.0, 0.01);
+  const CameraModel d = defaultCamera();
+  EXPECT_DOUBLE_EQ(d.cam.get_px(), c.cam.get_px());
+  EXPECT_DOUBLE_EQ(d.cam.get_u0(), c.cam.get_u0());
+
+  const CameraModel with = loadCameraXml(kCalib, "camera-90deg", true);
+  EXPECT_EQ(with.cam.get_projModel(), vpCameraParameters::perspectiveProjWithDistortion);
+  EXPECT_DOUBLE_EQ(with.cam.get_kud(), 0.0);
+}
+
+TEST(CameraModel, LoadErrorsNameFileAndCamera) {
+  auto what = [](const std::string& path, const std::string& name) {
+    try {
+      loadCameraXml(path, name);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(what("/nonexistent.xml", "x"), "/nonexistent.xml: cannot open camera file");
+  EXPECT_NE(what(kCalib, "nope").find("camera 'nope': not found"), std::string::npos);
+  const auto bad = std::filesystem::temp_directory_path() / "platoon-bad-camera.xml";
+  std::ofstream(bad) << "<root><camera><name>x</name>";
+  EXPECT_NE(what(bad.string(), "x").find(bad.string() + ": camera 'x':"), std::string::npos);
+  std::filesystem::remove(bad);
+}
+
+TEST(CameraModel, SeesInsideViewAndRangeOnly) {
+  const CameraModel c = defaultCamera();
+  EXPECT_TRUE(c.sees(0.0, 0.0, 1.0));
+  EXPECT_FALSE(c.sees(0.0, 0.0, 2.0));     // at range
+  EXPECT_FALSE(c.sees(0.0, 0.0, -1.0));    // behind
+  EXPECT_TRUE(c.sees(0.99, 0.0, 1.0));     // 44.7 deg
+  EXPECT_FALSE(c.sees(1.01, 0.0, 1.0));    // 45.3 deg
+  EXPECT_FALSE(c.sees(0.0, 0.8, 1.0));     // below the image (v = 496)
+  EXPECT_FALSE(c.sees(1.3, 0.0, 1.6));     // in view (u = 580), but hypot(X, Z) = 2.06 > 2 m
+  EXPECT_TRUE(c.sees(1.2, 0.0, 1.55));     // hypot = 1.96
+}
+
+TEST(Mounting, DefaultMountsGiveHypotAndMinusX) {
+  // CONVENTIONS: with default mounts a marker at camera (X, Y, Z) is at range hypot(X, Z) and
+  // bearing atan2(-X, Z): a marker on the LEFT of the image (X < 0) has beta > 0.
+  const RangeBearing rb = predecessorFromMarkerCentre(-0.3, 0.1, 1.2, CameraMount{}, MarkerSpec{});
+  EXPECT_NEAR(rb.range, std::hypot(0.3, 1.2), 1e-12);
+  EXPECT_NEAR(rb.bearing, std::atan2(0.3, 1.2), 1e-12);
+  EXPECT_GT(rb.bearing, 0.0);
+}
+
+TEST(Mounting, MarkerFacingBackwardsIsFrontoParallelBehindIt) {
+  const vpHomogeneousMatrix cMo = markerInCamera(Pose2{0, 0, 0}, Pose2{1.0, 0, 0}, CameraMount{}, MarkerSpec{});
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(cMo[r][k], r == k ? 1.0 : 0.0, 1e-15);
+  EXPECT_NEAR(cMo[2][3], 1.0, 1e-15);
+}
+
+TEST(Mounting, UndoingTheMountsRecoversTheTruth) {
+  // Through the camera and back, for random poses and mounts: the same d and beta as the planar
+  // geometry, which is what the ideal sensor reports.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    const Pose2 pred{u(rng), u(rng), kPi * u(rng)};
+    const Pose2 self = poseBehind(pred, RangeBearing{1.0 + 0.8 * u(rng), 0.7 * u(rng)}, 0.5 * u(rng));
+    const CameraMount cam{0.2 * u(rng), 0.3 + 0.2 * u(rng)};
+    MarkerSpec tag;
+    tag.type = MarkerType::apriltag;
+    tag.forward_m = -0.2 + 0.1 * u(rng);
+    tag.height_m = 0.25 + 0.1 * u(rng);
+    MarkerSpec sphere;
+    sphere.height_m = 0.4 + 0.1 * u(rng);
+    const RangeBearing truth = rangeBearing(self, pred);
+    const RangeBearing a = predecessorFromMarker(markerInCamera(self, pred, cam, tag), cam, tag);
+    EXPECT_NEAR(a.range, truth.range, 1e-12);
+    EXPECT_NEAR(a.bearing, truth.bearing, 1e-12);
+    const vpHomogeneousMatrix cMs = markerInCamera(self, pred, cam, sphere);
+    const RangeBearing b = predecessorFromMarkerCentre(cMs[0][3], cMs[1][3], cMs[2][3], cam, sphere);
+    EXPECT_NEAR(b.range, truth.range, 1e-12);
+    EXPECT_NEAR(b.bearing, truth.bearing, 1e-12);
+  }
+}

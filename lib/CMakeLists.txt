@@ -10,6 +10,7 @@ add_library(platoon
   src/sim/run_metrics.cpp
   src/camera/camera_model.cpp
   src/camera/mounting.cpp
+  src/render/renderer.cpp
   src/io/scenario.cpp
   src/io/output_dir.cpp
   src/io/step_log.cpp
@@ -27,4 +28,4 @@ target_compile_features(platoon PUBLIC cxx_std_17)
 # perception headers. control/ and kinematics/ include none of them.
 target_link_libraries(platoon
   PUBLIC nlohmann_json::nlohmann_json visp_core visp_io visp_detection visp_robot ${OpenCV_LIBS}
-  PRIVATE yaml-cpp apriltag::apriltag platoon_warnings)
+  PRIVATE yaml-cpp apriltag::apriltag apriltag::apriltag-utils platoon_warnings)

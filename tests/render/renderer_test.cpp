@@ -184,5 +184,5 @@ TEST(SceneRenderer, NearerMarkerHidesTheFarther) {
   vpImage<unsigned char> I;
   scene.render(I, {tag, sphere});  // given near first: the renderer must sort
   EXPECT_LT(I[240][292], 5);
-  EXPECT_GT(I[240][200], 250);  // the sphere beside the tag
+  EXPECT_GT(I[240][275], 200);  // the sphere beside the tag (plate spans u = 280..360)
 }

@@ -1,3 +1,6 @@
 add_executable(platoon-sim platoon_sim.cpp)
 target_link_libraries(platoon-sim PRIVATE platoon::platoon CLI11::CLI11 platoon_warnings)
 target_compile_definitions(platoon-sim PRIVATE PLATOON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+add_executable(platoon-accuracy platoon_accuracy.cpp)
+target_link_libraries(platoon-accuracy PRIVATE platoon::platoon CLI11::CLI11 platoon_warnings)

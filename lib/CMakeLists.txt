@@ -8,9 +8,12 @@ add_library(platoon
   src/sim/marker_loss_policy.cpp
   src/sim/platoon_simulation.cpp
   src/sim/run_metrics.cpp
+  src/sim/accuracy_grid.cpp
   src/camera/camera_model.cpp
   src/camera/mounting.cpp
   src/render/renderer.cpp
+  src/perception/sphere_tracker.cpp
+  src/perception/apriltag_tracker.cpp
   src/io/scenario.cpp
   src/io/output_dir.cpp
   src/io/step_log.cpp

@@ -1,0 +1,33 @@
+#pragma once
+// AprilTag tracker on ViSP's vpDetectorAprilTag. Two corrections to what the detector returns:
+//   - its corners are in the AprilTag library's pixel convention (pixel centres at +0.5), half a
+//     pixel off ViSP's; the pose is computed with the principal point moved by +0.5 px to match;
+//   - its tag frame has y up and z towards the viewer; ours (mounting.hpp) has y down and z into the
+//     plate, so cMo = cMo_visp Rx(pi).
+// Planar pose flips: the detector also returns the second planar solution and both residuals. When
+// the two are close (ratio < 3), the solution whose plate is nearer to vertical wins: the marker
+// stands on a vehicle on the ground, so its normal is horizontal.
+
+#include <visp3/detection/vpDetectorAprilTag.h>
+
+#include "platoon/perception/marker_tracker.hpp"
+
+namespace platoon {
+
+class AprilTagTracker final : public MarkerTracker {
+ public:
+  AprilTagTracker(const CameraModel& camera, const CameraMount& mount, const MarkerSpec& marker,
+                  const TrackerOptions& options);
+  MarkerMeasurement track(const vpImage<unsigned char>& I) override;
+  std::string name() const override { return "apriltag"; }
+
+ private:
+  CameraModel camera_;
+  vpCameraParameters detector_cam_;  // principal point + 0.5 px
+  CameraMount mount_;
+  MarkerSpec marker_;
+  TrackerOptions opt_;
+  vpDetectorAprilTag detector_;
+};
+
+}  // namespace platoon

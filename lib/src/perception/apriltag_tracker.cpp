@@ -1,0 +1,118 @@
+#include "platoon/perception/apriltag_tracker.hpp"
+
+#include <visp3/core/vpMeterPixelConversion.h>
+
+#include <cmath>
+
+#include "platoon/core/config_error.hpp"
+#include "platoon/perception/sphere_tracker.hpp"
+
+namespace platoon {
+namespace {
+
+vpDetectorAprilTag::vpAprilTagFamily family(const std::string& f) {
+  if (f == "36h11") return vpDetectorAprilTag::TAG_36h11;
+  if (f == "25h9") return vpDetectorAprilTag::TAG_25h9;
+  if (f == "16h5") return vpDetectorAprilTag::TAG_16h5;
+  if (f == "standard41h12") return vpDetectorAprilTag::TAG_STANDARD41h12;
+  throw ConfigError("marker.tag_family", "unknown AprilTag family '" + f + "' (36h11, 25h9, 16h5, standard41h12)");
+}
+
+vpDetectorAprilTag::vpPoseEstimationMethod poseMethod(const std::string& m) {
+  if (m == "homography") return vpDetectorAprilTag::HOMOGRAPHY;
+  if (m == "vvs") return vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS;
+  if (m == "ortho_iteration") return vpDetectorAprilTag::HOMOGRAPHY_ORTHOGONAL_ITERATION;
+  throw ConfigError("tracker.pose_method", "unknown pose method '" + m + "' (homography, vvs, ortho_iteration)");
+}
+
+// ViSP's tag frame (y up, z towards the viewer) to ours (y down, z into the plate).
+vpHomogeneousMatrix toPlatoonFrame(const vpHomogeneousMatrix& cMo_visp) {
+  return cMo_visp * vpHomogeneousMatrix(0, 0, 0, kPi, 0, 0);
+}
+
+// |camera-frame y of the plate normal|: 0 for a vertical plate seen by a level camera.
+double tilt(const vpHomogeneousMatrix& cMo) { return std::abs(cMo[1][2]); }
+
+}  // namespace
+
+const char* toString(TrackStatus s) {
+  switch (s) {
+    case TrackStatus::ok: return "ok";
+    case TrackStatus::not_found: return "not_found";
+    case TrackStatus::cut_by_border: return "cut_by_border";
+    case TrackStatus::out_of_range: return "out_of_range";
+    case TrackStatus::implausible_shape: return "implausible_shape";
+    case TrackStatus::pose_ambiguous: return "pose_ambiguous";
+  }
+  return "unknown";
+}
+
+AprilTagTracker::AprilTagTracker(const CameraModel& camera, const CameraMount& mount, const MarkerSpec& marker,
+                                 const TrackerOptions& options)
+    : camera_(camera), mount_(mount), marker_(marker), opt_(options),
+      detector_(family(marker.tag_family), poseMethod(options.pose_method)) {
+  if (!(options.quad_decimate >= 1.0)) throw ConfigError("tracker.quad_decimate", "must be >= 1");
+  if (!(options.quad_sigma >= 0.0)) throw ConfigError("tracker.quad_sigma", "must be >= 0");
+  detector_.setAprilTagQuadDecimate(static_cast<float>(options.quad_decimate));
+  detector_.setAprilTagQuadSigma(static_cast<float>(options.quad_sigma));
+  detector_.setAprilTagNbThreads(1);
+  detector_cam_ = camera.cam;
+  if (camera.cam.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion)
+    detector_cam_.initPersProjWithDistortion(camera.cam.get_px(), camera.cam.get_py(), camera.cam.get_u0() + 0.5,
+                                             camera.cam.get_v0() + 0.5, camera.cam.get_kud(), camera.cam.get_kdu());
+  else
+    detector_cam_.initPersProjWithoutDistortion(camera.cam.get_px(), camera.cam.get_py(), camera.cam.get_u0() + 0.5,
+                                                camera.cam.get_v0() + 0.5);
+}
+
+MarkerMeasurement AprilTagTracker::track(const vpImage<unsigned char>& I) {
+  MarkerMeasurement out;
+  std::vector<vpHomogeneousMatrix> poses, poses2;
+  std::vector<double> err, err2;
+  vpImage<unsigned char> image = I;  // detect() takes a non-const reference in ViSP 3.5
+  detector_.detect(image, marker_.tag_size_m, detector_cam_, poses, &poses2, &err, &err2);
+  const std::vector<int> ids = detector_.getTagsId();
+  const auto corners = detector_.getTagsCorners();
+  for (std::size_t i = 0; i < ids.size() && i < poses.size(); ++i) {
+    if (ids[i] != opt_.tag_id) continue;
+    double cu = 0, cv = 0;
+    bool cut = false;
+    const double m = opt_.border_margin_px + 0.5;  // corners are in AprilTag's +0.5 convention
+    for (const vpImagePoint& p : corners[i]) {
+      cu += 0.25 * (p.get_u() - 0.5), cv += 0.25 * (p.get_v() - 0.5);
+      cut = cut || p.get_u() < m || p.get_v() < m || p.get_u() > I.getWidth() - m || p.get_v() > I.getHeight() - m;
+    }
+    out.u = cu, out.v = cv;
+    if (cut) {
+      out.status = TrackStatus::cut_by_border;
+      return out;
+    }
+    vpHomogeneousMatrix cMo = toPlatoonFrame(poses[i]);
+    const double e1 = err[i], e2 = i < err2.size() ? err2[i] : INFINITY;
+    if (std::isfinite(e2) && i < poses2.size()) {
+      const vpHomogeneousMatrix alt = toPlatoonFrame(poses2[i]);
+      // Close residuals: the plate stands vertical on its vehicle, take the more vertical one.
+      if (e2 < 3.0 * e1 && tilt(alt) < tilt(cMo)) cMo = alt;
+    }
+    out.marker_x = cMo[0][3], out.marker_y = cMo[1][3], out.marker_z = cMo[2][3];
+    if (!(std::hypot(cMo[0][3], cMo[2][3]) < camera_.range_m)) {
+      out.status = TrackStatus::out_of_range;
+      return out;
+    }
+    const RangeBearing rb = predecessorFromMarker(cMo, mount_, marker_);
+    out.status = TrackStatus::ok;
+    out.range = rb.range;
+    out.bearing = rb.bearing;
+    out.quality = 1.0 / (1.0 + 1e5 * e1);  // e1: ViSP's residual, ~1e-7 for a clean detection
+    return out;
+  }
+  return out;  // not_found
+}
+
+std::unique_ptr<MarkerTracker> makeTracker(const CameraModel& camera, const CameraMount& mount,
+                                           const MarkerSpec& marker, const TrackerOptions& options) {
+  if (marker.type == MarkerType::apriltag) return std::make_unique<AprilTagTracker>(camera, mount, marker, options);
+  return std::make_unique<SphereTracker>(camera, mount, marker, options);
+}
+
+}  // namespace platoon

@@ -56,6 +56,8 @@ MarkerMeasurement SphereTracker::trackIn(const vpImage<unsigned char>& I, int le
   // 1. Bright blobs.
   cv::Mat bin, labels, stats, centroids;
   cv::threshold(roi, bin, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  // Otsu always splits something: on a frame of noise alone the two classes barely differ.
+  if (cv::mean(roi, bin)[0] - cv::mean(roi, ~bin)[0] < opt_.min_contrast) return out;  // not_found
   const int n = cv::connectedComponentsWithStats(bin, labels, stats, centroids, 8, CV_32S);
   Blob best;
   double best_area = 0.0;

@@ -52,6 +52,7 @@ struct TrackerOptions {
   double quad_sigma{0.8};           ///< Gaussian blur before quad detection [px]
   // Sphere
   double min_area_px{12.0};         ///< smallest blob considered [px^2]
+  double min_contrast{20.0};        ///< bright class minus dark class, below which nothing is there [grey levels]
   double max_fit_rms_px{0.6};       ///< outline fit residual above which the blob is rejected [px]
   double max_minor_axis_error{0.1}; ///< relative misfit of the minor axis against a sphere's image
   int border_margin_px{2};          ///< a marker closer than this to the border is "cut"

@@ -1,0 +1,150 @@
+// Trackers on rendered, noisy 640x480 frames (sigma = 2 grey levels) against ground truth. The
+// accuracy targets are checked on a representative subset of the grid platoon-accuracy prints.
+#include "platoon/perception/apriltag_tracker.hpp"
+#include "platoon/perception/sphere_tracker.hpp"
+#include "platoon/sim/accuracy_grid.hpp"
+#include "platoon/kinematics/unicycle.hpp"
+#include "test_helpers.hpp"
+
+using namespace platoon;
+
+namespace {
+
+AccuracyGridSpec subset() {
+  AccuracyGridSpec g;
+  g.ranges_m = {0.3, 0.75, 1.25, 1.9};
+  g.bearings_deg = {-40, -20, 0, 25, 40};
+  g.yaws_deg = {-30, 0, 30};
+  g.frames_per_point = 1;
+  return g;
+}
+
+MarkerSpec marker(MarkerType type) {
+  MarkerSpec m;
+  m.type = type;
+  return m;
+}
+
+vpImage<unsigned char> frame(const std::vector<MarkerInView>& markers, double noise = 2.0) {
+  RenderOptions opt;
+  opt.noise_sigma = noise;
+  SceneRenderer scene(defaultCamera(), opt);
+  vpImage<unsigned char> I;
+  scene.render(I, markers);
+  return I;
+}
+
+MarkerInView at(const Pose2& carrier, const MarkerSpec& m, int id = 0) {
+  return MarkerInView{markerInCamera(Pose2{}, carrier, CameraMount{}, m), m, id};
+}
+
+}  // namespace
+
+TEST(AprilTagTracker, MeetsTheAccuracyTargets) {
+  const auto st = summarize(runAccuracyGrid(defaultCamera(), marker(MarkerType::apriltag), RenderOptions{},
+                                            TrackerOptions{}, subset()));
+  ASSERT_GT(st.in_view, 40u);
+  EXPECT_GE(st.valid_in_view, st.in_view * 95 / 100);  // nearly every fully visible tag is found
+  EXPECT_LE(st.range_err_median_pct, 0.5);
+  EXPECT_LE(st.range_err_max_pct, 2.0);
+  EXPECT_LE(st.bearing_err_median_deg, 0.1);
+  EXPECT_LE(st.bearing_err_max_deg, 0.3);
+  EXPECT_EQ(st.gross_errors, 0u);  // no valid measurement off by > 10 %, partly visible ones included
+}
+
+TEST(SphereTracker, MeetsTheAccuracyTargets) {
+  const auto st = summarize(runAccuracyGrid(defaultCamera(), marker(MarkerType::sphere), RenderOptions{},
+                                            TrackerOptions{}, subset()));
+  ASSERT_GT(st.in_view, 15u);
+  EXPECT_EQ(st.valid_in_view, st.in_view);
+  EXPECT_LE(st.range_err_median_pct, 1.0);
+  EXPECT_LE(st.range_err_max_pct, 3.0);
+  EXPECT_LE(st.bearing_err_median_deg, 0.15);
+  EXPECT_LE(st.bearing_err_max_deg, 0.4);
+  EXPECT_EQ(st.gross_errors, 0u);
+}
+
+TEST(Trackers, BearingSignThroughTheImage) {
+  // Predecessor 1 m ahead, 20 deg to the LEFT: its marker is on the left of the image, beta > 0.
+  for (MarkerType type : {MarkerType::sphere, MarkerType::apriltag}) {
+    const MarkerSpec m = marker(type);
+    const Pose2 pred{std::cos(deg2rad(20)), std::sin(deg2rad(20)), 0.0};
+    const vpImage<unsigned char> I = frame({at(pred, m)});
+    auto tracker = makeTracker(defaultCamera(), CameraMount{}, m, TrackerOptions{});
+    const MarkerMeasurement r = tracker->track(I);
+    ASSERT_TRUE(r.valid()) << toString(type) << ": " << toString(r.status);
+    EXPECT_LT(r.u, 320.0) << toString(type);
+    EXPECT_NEAR(r.bearing, deg2rad(20), deg2rad(0.3)) << toString(type);
+    EXPECT_NEAR(r.range, 1.0, 0.02) << toString(type);
+  }
+}
+
+TEST(Trackers, ReportNotVisibleRatherThanAWrongValue) {
+  const CameraModel cam = defaultCamera();
+  for (MarkerType type : {MarkerType::sphere, MarkerType::apriltag}) {
+    const MarkerSpec m = marker(type);
+    auto tracker = makeTracker(cam, CameraMount{}, m, TrackerOptions{});
+    // Nothing there.
+    EXPECT_EQ(tracker->track(frame({})).status, TrackStatus::not_found) << toString(type);
+    // Cut by the left border: bearing just under AoV/2 at 0.5 m.
+    const Pose2 edge{0.5 * std::cos(deg2rad(44)), 0.5 * std::sin(deg2rad(44)), 0.0};
+    const MarkerMeasurement cut = tracker->track(frame({at(edge, m)}));
+    EXPECT_FALSE(cut.valid()) << toString(type) << " " << toString(cut.status);
+    // Beyond the camera range (2 m): found, but not reported as a measurement.
+    tracker->reset();
+    const MarkerMeasurement far = tracker->track(frame({at(Pose2{2.2, 0.0, 0.0}, m)}));
+    EXPECT_FALSE(far.valid()) << toString(type) << " " << toString(far.status);
+  }
+}
+
+TEST(SphereTracker, RejectsBlobsThatAreNotASphere) {
+  // A bright square (e.g. a light or a white box) is not a sphere's image.
+  vpImage<unsigned char> I = frame({}, 0.0);
+  for (unsigned v = 200; v < 240; ++v)
+    for (unsigned u = 300; u < 340; ++u) I[v][u] = 230;
+  SphereTracker t(defaultCamera(), CameraMount{}, marker(MarkerType::sphere), TrackerOptions{});
+  EXPECT_EQ(t.track(I).status, TrackStatus::implausible_shape);
+}
+
+TEST(SphereTracker, PicksThePredecessorAmongSeveralSpheres) {
+  // The predecessor at 0.8 m and the vehicle ahead of it at 1.6 m, slightly to the side.
+  const MarkerSpec m = marker(MarkerType::sphere);
+  const vpImage<unsigned char> I = frame({at(Pose2{0.8, 0.05, 0}, m), at(Pose2{1.6, -0.25, 0}, m)});
+  SphereTracker t(defaultCamera(), CameraMount{}, m, TrackerOptions{});
+  const MarkerMeasurement r = t.track(I);
+  ASSERT_TRUE(r.valid());
+  EXPECT_NEAR(r.range, std::hypot(0.8, 0.05), 0.01);
+}
+
+TEST(AprilTagTracker, PicksThePredecessorsIdAmongSeveralTags) {
+  const MarkerSpec m = marker(MarkerType::apriltag);
+  const vpImage<unsigned char> I = frame({at(Pose2{0.9, 0.15, 0}, m, 4), at(Pose2{1.5, -0.3, 0}, m, 3)});
+  TrackerOptions opt;
+  opt.tag_id = 3;
+  AprilTagTracker t(defaultCamera(), CameraMount{}, m, opt);
+  const MarkerMeasurement r = t.track(I);
+  ASSERT_TRUE(r.valid());
+  EXPECT_NEAR(r.range, std::hypot(1.5, 0.3), 0.02);
+  opt.tag_id = 7;
+  AprilTagTracker absent(defaultCamera(), CameraMount{}, m, opt);
+  EXPECT_EQ(absent.track(I).status, TrackStatus::not_found);
+}
+
+TEST(AprilTagTracker, MountingIsUndone) {
+  // Camera 0.2 m forward and 0.3 m up; tag 0.25 m behind the predecessor's reference point, 0.3 m up.
+  MarkerSpec m = marker(MarkerType::apriltag);
+  m.forward_m = -0.25;
+  m.height_m = 0.3;
+  const CameraMount mount{0.2, 0.3};
+  const Pose2 pred{1.4, 0.2, deg2rad(10)};
+  RenderOptions opt;
+  SceneRenderer scene(defaultCamera(), opt);
+  vpImage<unsigned char> I;
+  scene.render(I, {MarkerInView{markerInCamera(Pose2{}, pred, mount, m), m, 0}});
+  AprilTagTracker t(defaultCamera(), mount, m, TrackerOptions{});
+  const MarkerMeasurement r = t.track(I);
+  ASSERT_TRUE(r.valid()) << toString(r.status);
+  const RangeBearing truth = rangeBearing(Pose2{}, pred);
+  EXPECT_NEAR(r.range, truth.range, 0.01 * truth.range);
+  EXPECT_NEAR(r.bearing, truth.bearing, deg2rad(0.3));
+}

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   double duration = 0.0;
   long long seed = -1;
   bool no_plots = false, force = false, quiet = false, strict = false;
+  std::string sensor, marker, record_dir;
   std::vector<std::string> overrides;
 
   app.add_option("scenario", scenario_file, "Scenario YAML file")->capture_default_str();
@@ -52,6 +53,11 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "Random seed (overrides the scenario)")->check(CLI::NonNegativeNumber);
   app.add_option("--set", overrides, "Override a scenario key, e.g. --set k_d=0.3 --set leader.segments.0.v=0.2")
       ->allow_extra_args(false);  // one KEY=VALUE per --set, so a scenario file after it is not swallowed
+  app.add_option("--sensor", sensor, "ideal (geometry) or image (render -> track); overrides the scenario")
+      ->check(CLI::IsMember({"ideal", "image"}));
+  app.add_option("--marker", marker, "Marker for the image sensor; overrides the scenario")
+      ->check(CLI::IsMember({"sphere", "apriltag"}));
+  app.add_option("--record", record_dir, "Record every camera frame and its ground truth in DIR (image sensor)");
   app.add_flag("--no-plots", no_plots, "Do not draw the figures");
   app.add_flag("--force", force, "Replace results already in the output directory");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
@@ -71,6 +77,8 @@ int main(int argc, char** argv) {
     overrides.push_back("duration_s=" + d.str());
   }
   if (seed >= 0) overrides.push_back("seed=" + std::to_string(seed));
+  if (!sensor.empty()) overrides.push_back("sensor=" + sensor);
+  if (!marker.empty()) overrides.push_back("marker.type=" + marker);
 
   try {
     const platoon::Scenario sc = platoon::loadScenario(scenario_file, overrides);
@@ -78,6 +86,7 @@ int main(int argc, char** argv) {
     opt.output_dir = output_dir.empty() ? "results/" + std::filesystem::path(scenario_file).stem().string() : output_dir;
     opt.force = force;
     opt.plots = !no_plots;
+    opt.record_dir = record_dir;
     const auto start = std::chrono::steady_clock::now();
     if (!quiet) {
       // Only long runs report progress, once a wall-clock second.
@@ -99,7 +108,8 @@ int main(int argc, char** argv) {
     const auto& m = res.metrics;
     std::cout << "scenario            " << sc.name << " (" << sc.source << ")\n"
               << "followers           " << sc.sim.followers << ", " << sc.sim.duration_s << " s at "
-              << sc.sim.control_rate_hz << " Hz, sensor " << sc.sensor << "\n"
+              << sc.sim.control_rate_hz << " Hz, sensor " << sc.sensor
+              << (sc.sensor == "image" ? std::string(" (") + platoon::toString(sc.marker.type) + ")" : "") << "\n"
               << "funnel violations   " << m.funnel_violations << "\n"
               << "collisions          " << m.collisions << "\n"
               << "connectivity breaks " << m.connectivity_breaks << "\n"
@@ -108,7 +118,15 @@ int main(int argc, char** argv) {
               << "steady state (t >= " << m.steady_state_from_s << " s): max |e_d| = " << m.steady_state_max_abs_e_d_m
               << " m, max |e_beta| = " << platoon::rad2deg(m.steady_state_max_abs_e_beta_rad) << " deg\n"
               << "peak commands       |v| = " << m.max_abs_v << " m/s, |omega| = " << m.max_abs_omega << " rad/s\n"
-              << "real-time factor    " << res.timing.real_time_factor << "\n"
+              << "real-time factor    " << res.timing.real_time_factor << "\n";
+    if (sc.sensor == "image")
+      std::cout << "measurement error   range median " << m.range_error_median_m << " m, max " << m.range_error_max_m
+                << " m; bearing median " << platoon::rad2deg(m.bearing_error_median_rad) << " deg, max "
+                << platoon::rad2deg(m.bearing_error_max_rad) << " deg\n"
+                << "frames lost         " << m.frames_marker_lost << " of " << m.follower_steps << "\n"
+                << "per frame           render " << res.timing.render_ms_median << " ms, track "
+                << res.timing.track_ms_median << " ms (medians)\n";
+    std::cout
               << "results             " << opt.output_dir << "/ (log.csv, summary.json, scenario.yaml"
               << (res.plots.ok ? ", fig_*.png" : "") << ")\n";
     const bool broken = m.funnel_violations || m.collisions || m.connectivity_breaks || m.nan_commands;

@@ -5,6 +5,7 @@ add_library(platoon
   src/kinematics/unicycle.cpp
   src/kinematics/leader_maneuver.cpp
   src/sim/ideal_sensor.cpp
+  src/sim/image_sensor.cpp
   src/sim/marker_loss_policy.cpp
   src/sim/platoon_simulation.cpp
   src/sim/run_metrics.cpp
@@ -20,6 +21,7 @@ add_library(platoon
   src/io/summary.cpp
   src/io/plots.cpp
   src/io/experiment.cpp
+  src/io/frame_recorder.cpp
 )
 add_library(platoon::platoon ALIAS platoon)
 

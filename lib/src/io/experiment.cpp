@@ -1,12 +1,16 @@
+#include "platoon/core/stats.hpp"
 #include "platoon/io/experiment.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 #include "platoon/core/config_error.hpp"
+#include "platoon/io/frame_recorder.hpp"
 #include "platoon/io/output_dir.hpp"
 #include "platoon/io/step_log.hpp"
 #include "platoon/sim/ideal_sensor.hpp"
+#include "platoon/sim/image_sensor.hpp"
 
 namespace platoon {
 
@@ -19,8 +23,12 @@ const std::vector<std::string>& experimentOutputs() {
 
 std::unique_ptr<Sensor> makeSensor(const Scenario& sc) {
   if (sc.sensor == "ideal") return std::make_unique<IdealSensor>(sc.camera, sc.sensor_noise, sc.seed);
+  if (sc.sensor == "image")
+    return std::make_unique<ImageSensor>(
+        ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker}, sc.sim.followers);
   throw ConfigError("sensor", "unknown sensor '" + sc.sensor + "'", sc.source);
 }
+
 
 ExperimentResult runExperiment(const Scenario& sc, const ExperimentOptions& opt) {
   std::unique_ptr<Sensor> sensor = makeSensor(sc);
@@ -28,7 +36,14 @@ ExperimentResult runExperiment(const Scenario& sc, const ExperimentOptions& opt)
   const PpcController& controller = sim.controller();
   const double ss_from = sc.steady_state_from_s >= 0.0 ? sc.steady_state_from_s : defaultSteadyStateStart(controller);
 
+  auto* camera = dynamic_cast<ImageSensor*>(sensor.get());
+  if (!opt.record_dir.empty() && !camera) throw ConfigError("--record", "needs the image sensor (--sensor image)", sc.source);
   prepareOutputDir(opt.output_dir, opt.force, experimentOutputs());
+  std::unique_ptr<FrameRecorder> recorder;
+  if (!opt.record_dir.empty()) {
+    recorder = std::make_unique<FrameRecorder>(opt.record_dir, sc, opt.force);
+    camera->setFrameHook([&](const ImageSensor::FrameInfo& info, const vpImage<unsigned char>& I) { recorder->record(info, I); });
+  }
   ExperimentResult res;
   res.log_csv = opt.output_dir + "/log.csv";
   res.summary_json = opt.output_dir + "/summary.json";
@@ -49,12 +64,17 @@ ExperimentResult runExperiment(const Scenario& sc, const ExperimentOptions& opt)
       opt.progress(static_cast<double>(step.index) / static_cast<double>(sim.totalSteps()), step.t);
   }
   log.commit();
+  if (recorder) recorder->finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (opt.progress) opt.progress(1.0, sc.sim.duration_s);
 
   res.metrics = metrics.metrics();
   res.timing.wall_time_s = wall;
   res.timing.real_time_factor = wall > 0.0 ? sc.sim.duration_s / wall : 0.0;
+  if (camera) {
+    res.timing.render_ms_median = median(camera->timing().render_ms);
+    res.timing.track_ms_median = median(camera->timing().track_ms);
+  }
   writeTextFile(res.scenario_yaml, toYaml(sc));
   writeTextFile(res.summary_json, summaryJson(sc, res.metrics, res.gains, res.timing));
   if (opt.plots) res.plots = plotPaperFigures(opt.output_dir, sc);

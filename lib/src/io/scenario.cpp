@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -185,9 +186,29 @@ void validate(const Scenario& sc) {
   if (!(c.duration_s > 0.0)) fail("duration_s", "must be > 0");
   if (!(c.control_rate_hz > 0.0 && c.control_rate_hz <= 1000.0)) fail("control_rate_hz", "must be in (0, 1000]");
   if (c.leader_substeps < 1 || c.leader_substeps > 1000) fail("leader.substeps", "must be in 1..1000");
-  if (sc.sensor != "ideal") fail("sensor", "unknown sensor '" + sc.sensor + "' (available: ideal)");
-  if (!(sc.camera.range_m > 0.0)) fail("camera.range_m", "must be > 0");
-  if (!(sc.camera.aov_rad > 0.0 && sc.camera.aov_rad < kPi)) fail("camera.aov_deg", "must be in (0, 180)");
+  if (sc.sensor != "ideal" && sc.sensor != "image")
+    fail("sensor", "unknown sensor '" + sc.sensor + "' (available: ideal, image)");
+  const MarkerSpec& mk = sc.marker;
+  if (!(mk.sphere_radius_m > 0.0)) fail("marker.sphere_radius_m", "must be > 0");
+  if (!(mk.tag_size_m > 0.0)) fail("marker.tag_size_m", "must be > 0");
+  if (mk.type == MarkerType::sphere && mk.forward_m != 0.0)
+    fail("marker.forward_m", "a sphere must sit straight above the reference point (0): its orientation is not seen");
+  static const char* families[] = {"36h11", "25h9", "16h5", "standard41h12"};
+  if (std::find(std::begin(families), std::end(families), mk.tag_family) == std::end(families))
+    fail("marker.tag_family", "unknown AprilTag family '" + mk.tag_family + "' (36h11, 25h9, 16h5, standard41h12)");
+  const RenderOptions& ro = sc.render;
+  if (ro.supersampling < 1 || ro.supersampling > 16) fail("render.supersampling", "must be in 1..16");
+  if (!(ro.background >= 0.0 && ro.background <= 255.0)) fail("render.background", "must be in [0, 255]");
+  if (!(ro.noise_sigma >= 0.0)) fail("render.noise_sigma", "must be >= 0");
+  if (!(ro.blur_sigma >= 0.0)) fail("render.blur_sigma", "must be >= 0");
+  if (!(ro.ambient >= 0.0 && ro.ambient <= 1.0)) fail("render.ambient", "must be in [0, 1]");
+  if (!(ro.sphere_albedo > 0.0 && ro.sphere_albedo <= 1.0)) fail("render.sphere_albedo", "must be in (0, 1]");
+  if (!(std::hypot(ro.light_x, ro.light_y, ro.light_z) > 0.0)) fail("render.light", "must not be zero");
+  if (!(sc.tracker.quad_decimate >= 1.0)) fail("tracker.quad_decimate", "must be >= 1");
+  if (!(sc.tracker.quad_sigma >= 0.0)) fail("tracker.quad_sigma", "must be >= 0");
+  const std::string& pm = sc.tracker.pose_method;
+  if (pm != "homography" && pm != "vvs" && pm != "ortho_iteration")
+    fail("tracker.pose_method", "unknown pose method '" + pm + "' (homography, vvs, ortho_iteration)");
   if (sc.sensor_noise.range_sigma_m < 0.0) fail("sensor_noise.range_sigma_m", "must be >= 0");
   if (sc.sensor_noise.bearing_sigma_rad < 0.0) fail("sensor_noise.bearing_sigma_deg", "must be >= 0");
   if (!(c.marker_loss.hold_s >= 0.0)) fail("marker_loss.hold_s", "must be >= 0");
@@ -203,7 +224,7 @@ void validate(const Scenario& sc) {
   // The constraints must fit the camera (paper, after eq. Md_Mbeta).
   if (p.d_con > sc.camera.range_m)
     fail("d_con", "must be <= camera.range_m = " + formatNumber(sc.camera.range_m) + " (the marker must stay detectable)");
-  if (p.beta_con > 0.5 * sc.camera.aov_rad + 1e-12)
+  if (p.beta_con > 0.5 * sc.camera.aov_rad + 1e-5)  // 1e-5 rad: u0 = 320 on 640 px makes AoV 89.99993 deg
     fail("beta_con_deg", "must be <= camera.aov_deg / 2 = " + formatNumber(rad2deg(0.5 * sc.camera.aov_rad)));
 
   // Assumption A1: every follower starts inside the constraints.
@@ -282,7 +303,68 @@ Scenario parseScenario(const std::string& text, const std::string& source,
   {
     MapReader r(top.child("camera"), "camera", source);
     sc.camera.range_m = r.number("range_m", sc.camera.range_m);
-    sc.camera.aov_rad = deg2rad(r.number("aov_deg", rad2deg(sc.camera.aov_rad)));
+    if (!(sc.camera.range_m > 0.0)) r.fail("camera.range_m", "must be > 0");
+    sc.camera_file = r.text("file", "");
+    sc.camera_name = r.text("name", sc.camera_name);
+    sc.camera_distortion = r.text("distortion", "false") == "true";
+    sc.camera_mount.forward_m = r.number("forward_m", 0.0);
+    sc.camera_mount.height_m = r.number("height_m", 0.0);
+    if (!sc.camera_file.empty()) {
+      if (r.has("aov_deg")) r.fail("camera.aov_deg", "give either camera.file or camera.aov_deg, not both");
+      // Relative paths are relative to the scenario file.
+      std::string path = sc.camera_file;
+      const auto slash = source.find_last_of('/');
+      if (!path.empty() && path[0] != '/' && slash != std::string::npos) path = source.substr(0, slash + 1) + path;
+      try {
+        sc.camera_model = loadCameraXml(path, sc.camera_name, sc.camera_distortion, sc.camera.range_m);
+      } catch (const ConfigError& e) {
+        r.fail("camera.file", e.what());
+      }
+    } else {
+      const double aov = deg2rad(r.number("aov_deg", 90.0));
+      if (!(aov > 0.0 && aov < kPi)) r.fail("camera.aov_deg", "must be in (0, 180)");
+      const double f = 320.0 / std::tan(0.5 * aov);  // 640 x 480, square pixels (initFromFov)
+      sc.camera_model.cam.initPersProjWithoutDistortion(f, f, 320.0, 240.0);
+      sc.camera_model.range_m = sc.camera.range_m;
+    }
+    sc.camera.aov_rad = sc.camera_model.horizontalAov();
+    r.rejectUnknownKeys();
+  }
+  {
+    MapReader r(top.child("marker"), "marker", source);
+    MarkerSpec& m = sc.marker;
+    const std::string type = r.text("type", "sphere");
+    if (!parseMarkerType(type, m.type)) r.fail("marker.type", "expected sphere or apriltag (got '" + type + "')");
+    m.sphere_radius_m = r.number("sphere_radius_m", m.sphere_radius_m);
+    m.tag_size_m = r.number("tag_size_m", m.tag_size_m);
+    m.tag_family = r.text("tag_family", m.tag_family);
+    m.forward_m = r.number("forward_m", m.forward_m);
+    m.height_m = r.number("height_m", m.height_m);
+    r.rejectUnknownKeys();
+  }
+  {
+    MapReader r(top.child("render"), "render", source);
+    RenderOptions& o = sc.render;
+    o.supersampling = static_cast<int>(r.integer("supersampling", o.supersampling));
+    o.background = r.number("background", o.background);
+    o.ground = r.text("ground", o.ground ? "true" : "false") == "true";
+    o.ground_square_m = r.number("ground_square_m", o.ground_square_m);
+    o.noise_sigma = r.number("noise_sigma", o.noise_sigma);
+    o.blur_sigma = r.number("blur_sigma", o.blur_sigma);
+    o.sphere_albedo = r.number("sphere_albedo", o.sphere_albedo);
+    o.ambient = r.number("ambient", o.ambient);
+    o.light_x = r.number("light_x", o.light_x);
+    o.light_y = r.number("light_y", o.light_y);
+    o.light_z = r.number("light_z", o.light_z);
+    r.rejectUnknownKeys();
+  }
+  {
+    MapReader r(top.child("tracker"), "tracker", source);
+    TrackerOptions& o = sc.tracker;
+    o.pose_method = r.text("pose_method", o.pose_method);
+    o.quad_decimate = r.number("quad_decimate", o.quad_decimate);
+    o.quad_sigma = r.number("quad_sigma", o.quad_sigma);
+    o.max_fit_rms_px = r.number("max_fit_rms_px", o.max_fit_rms_px);
     r.rejectUnknownKeys();
   }
   {
@@ -308,6 +390,8 @@ Scenario parseScenario(const std::string& text, const std::string& source,
   }
   sc.leader = readLeader(top, c.leader_start, c.leader_substeps, source);
   top.rejectUnknownKeys();
+  sc.render.seed = sc.seed;
+  sc.render.camera_height_m = sc.camera_mount.height_m;
 
   validate(sc);
   return sc;
@@ -339,8 +423,39 @@ std::string toYaml(const Scenario& sc) {
       << YAML::Key << "bearing_sigma_deg" << YAML::Value << rad2deg(sc.sensor_noise.bearing_sigma_rad)
       << YAML::EndMap;
   out << YAML::Key << "camera" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "range_m" << YAML::Value << sc.camera.range_m
-      << YAML::Key << "aov_deg" << YAML::Value << rad2deg(sc.camera.aov_rad) << YAML::EndMap;
+      << YAML::Key << "range_m" << YAML::Value << sc.camera.range_m;
+  if (sc.camera_file.empty())
+    out << YAML::Key << "aov_deg" << YAML::Value << rad2deg(sc.camera.aov_rad);
+  else
+    out << YAML::Key << "file" << YAML::Value << sc.camera_file << YAML::Key << "name" << YAML::Value << sc.camera_name
+        << YAML::Key << "distortion" << YAML::Value << sc.camera_distortion;
+  out << YAML::Key << "forward_m" << YAML::Value << sc.camera_mount.forward_m << YAML::Key << "height_m"
+      << YAML::Value << sc.camera_mount.height_m << YAML::EndMap;
+  out << YAML::Key << "marker" << YAML::Value << YAML::Flow << YAML::BeginMap
+      << YAML::Key << "type" << YAML::Value << toString(sc.marker.type)
+      << YAML::Key << "sphere_radius_m" << YAML::Value << sc.marker.sphere_radius_m
+      << YAML::Key << "tag_size_m" << YAML::Value << sc.marker.tag_size_m
+      << YAML::Key << "tag_family" << YAML::Value << sc.marker.tag_family
+      << YAML::Key << "forward_m" << YAML::Value << sc.marker.forward_m
+      << YAML::Key << "height_m" << YAML::Value << sc.marker.height_m << YAML::EndMap;
+  const RenderOptions& ro = sc.render;
+  out << YAML::Key << "render" << YAML::Value << YAML::Flow << YAML::BeginMap
+      << YAML::Key << "supersampling" << YAML::Value << ro.supersampling
+      << YAML::Key << "background" << YAML::Value << ro.background
+      << YAML::Key << "ground" << YAML::Value << ro.ground
+      << YAML::Key << "ground_square_m" << YAML::Value << ro.ground_square_m
+      << YAML::Key << "noise_sigma" << YAML::Value << ro.noise_sigma
+      << YAML::Key << "blur_sigma" << YAML::Value << ro.blur_sigma
+      << YAML::Key << "sphere_albedo" << YAML::Value << ro.sphere_albedo
+      << YAML::Key << "ambient" << YAML::Value << ro.ambient
+      << YAML::Key << "light_x" << YAML::Value << ro.light_x
+      << YAML::Key << "light_y" << YAML::Value << ro.light_y
+      << YAML::Key << "light_z" << YAML::Value << ro.light_z << YAML::EndMap;
+  out << YAML::Key << "tracker" << YAML::Value << YAML::Flow << YAML::BeginMap
+      << YAML::Key << "pose_method" << YAML::Value << sc.tracker.pose_method
+      << YAML::Key << "quad_decimate" << YAML::Value << sc.tracker.quad_decimate
+      << YAML::Key << "quad_sigma" << YAML::Value << sc.tracker.quad_sigma
+      << YAML::Key << "max_fit_rms_px" << YAML::Value << sc.tracker.max_fit_rms_px << YAML::EndMap;
   if (sc.steady_state_from_s >= 0.0)
     out << YAML::Key << "steady_state_from_s" << YAML::Value << sc.steady_state_from_s;
   out << YAML::Key << "d_des" << YAML::Value << p.d_des;

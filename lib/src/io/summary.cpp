@@ -13,6 +13,7 @@ std::string summaryJson(const Scenario& sc, const RunMetrics& m, const LoopGainR
   j["duration_s"] = sc.sim.duration_s;
   j["control_rate_hz"] = sc.sim.control_rate_hz;
   j["sensor"] = sc.sensor;
+  j["marker"] = sc.sensor == "image" ? toString(sc.marker.type) : "none";
   j["seed"] = sc.seed;
   j["k_d"] = sc.sim.gains.k_d;
   j["k_beta"] = sc.sim.gains.k_beta;
@@ -35,6 +36,12 @@ std::string summaryJson(const Scenario& sc, const RunMetrics& m, const LoopGainR
   j["saturated_commands"] = m.saturated_commands;
   j["step_limited_commands"] = m.step_limited_commands;
   j["nan_commands"] = m.nan_commands;
+  j["range_error_median_m"] = m.range_error_median_m;
+  j["range_error_max_m"] = m.range_error_max_m;
+  j["bearing_error_median_deg"] = rad2deg(m.bearing_error_median_rad);
+  j["bearing_error_max_deg"] = rad2deg(m.bearing_error_max_rad);
+  j["render_ms_median"] = timing.render_ms_median;
+  j["track_ms_median"] = timing.track_ms_median;
   j["wall_time_s"] = timing.wall_time_s;
   j["real_time_factor"] = timing.real_time_factor;
   j["loop_gain_check"] = {{"distance_gain_per_step", g.distance_gain_per_step},

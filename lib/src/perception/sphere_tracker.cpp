@@ -1,5 +1,6 @@
 #include "platoon/perception/sphere_tracker.hpp"
 
+
 #include <visp3/core/vpMeterPixelConversion.h>
 #include <visp3/core/vpPixelMeterConversion.h>
 #include <visp3/core/vpSphere.h>
@@ -7,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <random>
 #include <vector>
 
 namespace platoon {
@@ -26,6 +28,40 @@ struct Blob {
   double reach{0};  // from the centroid to the farthest bounding-box corner [px]
   bool touches_border{false};
 };
+
+struct EllipseFit {
+  bool ok{false};
+  cv::RotatedRect box;
+  double a{0}, b{0};    // semi-axes [px], a >= b
+  double ca{1}, sa{0};  // major-axis direction
+  double rms{0};        // over `scored`
+  std::vector<double> residuals;  // radial distance of each scored point to the ellipse [px]
+};
+
+// Fits `points` (cv::fitEllipseDirect) and scores `scored` (default: the same points).
+EllipseFit fitEllipse(const std::vector<cv::Point2f>& points, const std::vector<cv::Point2f>* scored = nullptr) {
+  EllipseFit f;
+  if (points.size() < 5) return f;
+  f.box = cv::fitEllipseDirect(points);
+  f.a = 0.5 * std::max(f.box.size.width, f.box.size.height);
+  f.b = 0.5 * std::min(f.box.size.width, f.box.size.height);
+  if (!(f.a > 1.0 && f.b > 0.5 && f.a < 1e4)) return f;
+  const double ang = (f.box.size.width >= f.box.size.height ? f.box.angle : f.box.angle + 90.0) * kPi / 180.0;
+  f.ca = std::cos(ang), f.sa = std::sin(ang);
+  double ss = 0.0;
+  const std::vector<cv::Point2f>& pts = scored ? *scored : points;
+  for (const cv::Point2f& p : pts) {
+    const double x = (p.x - f.box.center.x) * f.ca + (p.y - f.box.center.y) * f.sa;
+    const double y = -(p.x - f.box.center.x) * f.sa + (p.y - f.box.center.y) * f.ca;
+    const double rho = std::hypot(x, y);
+    const double r_el = rho > 0.0 ? 1.0 / std::sqrt(std::pow(x / rho / f.a, 2) + std::pow(y / rho / f.b, 2)) : f.a;
+    f.residuals.push_back(std::abs(rho - r_el));
+    ss += (rho - r_el) * (rho - r_el);
+  }
+  f.rms = std::sqrt(ss / static_cast<double>(pts.size()));
+  f.ok = true;
+  return f;
+}
 
 }  // namespace
 
@@ -125,25 +161,36 @@ MarkerMeasurement SphereTracker::trackIn(const vpImage<unsigned char>& I, int le
     return out;
   }
 
-  // 3. Ellipse and its residual (radial distance to the fitted ellipse).
-  const cv::RotatedRect el = cv::fitEllipseDirect(edge);
-  const double a = 0.5 * std::max(el.size.width, el.size.height);
-  const double bmin = 0.5 * std::min(el.size.width, el.size.height);
-  const double ang = (el.size.width >= el.size.height ? el.angle : el.angle + 90.0) * kPi / 180.0;
-  const double ca = std::cos(ang), sa = std::sin(ang);
-  double ss = 0.0;
-  for (const cv::Point2f& p : edge) {
-    const double x = (p.x - el.center.x) * ca + (p.y - el.center.y) * sa;
-    const double y = -(p.x - el.center.x) * sa + (p.y - el.center.y) * ca;
-    const double rho = std::hypot(x, y);
-    const double r_el = 1.0 / std::sqrt(std::pow(x / rho / a, 2) + std::pow(y / rho / bmin, 2));
-    ss += (rho - r_el) * (rho - r_el);
+  // 3. Ellipse fit. A sphere further ahead that peeks out behind the predecessor's merges into the
+  //    same blob and bends part of the outline; then a RANSAC over 5-point fits finds the dominant
+  //    ellipse and the fit is redone on its inliers.
+  const std::size_t all_points = edge.size();
+  EllipseFit fit = fitEllipse(edge);
+  if (!(fit.rms < opt_.max_fit_rms_px)) {
+    std::mt19937 rng(12345);  // deterministic: the same frame gives the same answer
+    std::uniform_int_distribution<std::size_t> pick(0, edge.size() - 1);
+    std::vector<cv::Point2f> consensus;
+    for (int it = 0; it < 200; ++it) {
+      std::vector<cv::Point2f> five;
+      for (int k = 0; k < 5; ++k) five.push_back(edge[pick(rng)]);
+      const EllipseFit trial = fitEllipse(five, &edge);
+      if (!trial.ok) continue;
+      std::vector<cv::Point2f> inliers;
+      for (std::size_t k = 0; k < edge.size(); ++k)
+        if (trial.residuals[k] < 0.5) inliers.push_back(edge[k]);
+      if (inliers.size() > consensus.size()) consensus.swap(inliers);
+    }
+    if (consensus.size() >= all_points / 2) {
+      edge.swap(consensus);
+      fit = fitEllipse(edge);
+    }
   }
-  const double rms = std::sqrt(ss / static_cast<double>(edge.size()));
-  if (!(rms < opt_.max_fit_rms_px) || !(a > 1.0)) {
+  if (!fit.ok || !(fit.rms < opt_.max_fit_rms_px) || edge.size() < all_points / 2) {
     out.status = TrackStatus::implausible_shape;
     return out;
   }
+  const cv::RotatedRect& el = fit.box;
+  const double a = fit.a, bmin = fit.b, ca = fit.ca, sa = fit.sa, rms = fit.rms;
 
   // 4. The cone through the major-axis ends.
   double x1 = 0, y1 = 0, x2 = 0, y2 = 0;

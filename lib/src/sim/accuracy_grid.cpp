@@ -1,3 +1,4 @@
+#include "platoon/core/stats.hpp"
 #include "platoon/sim/accuracy_grid.hpp"
 
 #include <visp3/core/vpMeterPixelConversion.h>
@@ -11,11 +12,6 @@
 namespace platoon {
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
 
 bool onImage(const CameraModel& c, double u, double v, double margin) {
   return u >= margin - 0.5 && v >= margin - 0.5 && u <= c.width - 0.5 - margin && v <= c.height - 0.5 - margin;

@@ -1,3 +1,4 @@
+#include "platoon/core/stats.hpp"
 #include "platoon/sim/run_metrics.hpp"
 
 #include <algorithm>
@@ -48,6 +49,10 @@ void RunMetricsAccumulator::add(const PlatoonStep& step) {
     if (s.mode == FollowerMode::tracking && s.ppc.omega_step_limited) ++m_.step_limited_commands;
     if (!std::isfinite(s.command.v) || !std::isfinite(s.command.omega)) ++m_.nan_commands;
 
+    if (s.measured.visible) {
+      range_errors_.push_back(std::abs(s.measured.range - d));
+      bearing_errors_.push_back(std::abs(wrapAngle(s.measured.bearing - beta)));
+    }
     f.min_distance_m = std::min(f.min_distance_m, d);
     f.max_distance_m = std::max(f.max_distance_m, d);
     f.max_abs_bearing_rad = std::max(f.max_abs_bearing_rad, std::abs(beta));
@@ -64,6 +69,19 @@ void RunMetricsAccumulator::add(const PlatoonStep& step) {
     m_.max_abs_v = std::max(m_.max_abs_v, std::abs(s.command.v));
     m_.max_abs_omega = std::max(m_.max_abs_omega, std::abs(s.command.omega));
   }
+}
+
+}  // namespace platoon
+
+namespace platoon {
+
+const RunMetrics& RunMetricsAccumulator::metrics() {
+  m_.range_error_median_m = median(range_errors_);
+  m_.bearing_error_median_rad = median(bearing_errors_);
+  m_.range_error_max_m = range_errors_.empty() ? 0.0 : *std::max_element(range_errors_.begin(), range_errors_.end());
+  m_.bearing_error_max_rad =
+      bearing_errors_.empty() ? 0.0 : *std::max_element(bearing_errors_.begin(), bearing_errors_.end());
+  return m_;
 }
 
 }  // namespace platoon

@@ -17,6 +17,7 @@ struct ExperimentOptions {
   std::string output_dir;   ///< results directory
   bool force{false};        ///< replace results already in output_dir
   bool plots{true};         ///< draw the figures with gnuplot
+  std::string record_dir;   ///< image sensor: record every frame there (empty = no)
   /// Called about every simulated second with (fraction done [0, 1], simulated time [s]).
   std::function<void(double, double)> progress;
 };

@@ -7,7 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "platoon/camera/camera_model.hpp"
+#include "platoon/camera/mounting.hpp"
 #include "platoon/core/field_of_view.hpp"
+#include "platoon/perception/marker_tracker.hpp"
+#include "platoon/render/renderer.hpp"
 #include "platoon/kinematics/leader_maneuver.hpp"
 #include "platoon/sim/ideal_sensor.hpp"
 #include "platoon/sim/platoon_simulation.hpp"
@@ -25,8 +29,16 @@ struct Scenario {
   std::string name;          ///< label for plots and summaries
   SimulationConfig sim;      ///< platoon, PPC and timing
   LeaderSpec leader;
-  std::string sensor{"ideal"};
-  FieldOfView camera;
+  std::string sensor{"ideal"};     ///< "ideal" or "image"
+  FieldOfView camera;              ///< range and AoV of camera_model (what the ideal sensor uses)
+  CameraModel camera_model;        ///< intrinsics: calib file or 640 x 480 at camera.aov_deg
+  std::string camera_file;         ///< ViSP camera XML, empty = built from camera.aov_deg
+  std::string camera_name{"camera-90deg"};
+  bool camera_distortion{false};   ///< use the file's perspectiveProjWithDistortion model
+  CameraMount camera_mount;
+  MarkerSpec marker;
+  RenderOptions render;            ///< image sensor only
+  TrackerOptions tracker;          ///< image sensor only
   RangeBearingNoise sensor_noise;
   unsigned long long seed{1};
   double steady_state_from_s{-1.0};  ///< < 0: computed from the funnels (defaultSteadyStateStart)

@@ -13,6 +13,8 @@ namespace platoon {
 struct RunTiming {
   double wall_time_s{0.0};       ///< simulation loop including logging [s]
   double real_time_factor{0.0};  ///< simulated seconds per wall second
+  double render_ms_median{0.0};  ///< image sensor: per frame [ms]
+  double track_ms_median{0.0};   ///< image sensor: per frame [ms]
 };
 
 std::string summaryJson(const Scenario& scenario, const RunMetrics& metrics, const LoopGainReport& gains,

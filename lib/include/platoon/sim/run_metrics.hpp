@@ -43,6 +43,11 @@ struct RunMetrics {
   double steady_state_max_abs_e_beta_rad{0.0};
   double max_abs_v{0.0};             ///< followers [m/s]
   double max_abs_omega{0.0};         ///< followers [rad/s]
+  // Measured against true (d, beta), over the follower-steps with a measurement.
+  double range_error_median_m{0.0};
+  double range_error_max_m{0.0};
+  double bearing_error_median_rad{0.0};
+  double bearing_error_max_rad{0.0};
   std::vector<FollowerMetrics> per_follower;
 };
 
@@ -51,11 +56,13 @@ class RunMetricsAccumulator {
   /// @param steady_state_from_s errors are "steady state" from this time on [s]
   RunMetricsAccumulator(const PpcController& controller, std::size_t followers, double steady_state_from_s);
   void add(const PlatoonStep& step);
-  const RunMetrics& metrics() const { return m_; }
+  /// The metrics so far (medians are computed here).
+  const RunMetrics& metrics();
 
  private:
   const PpcController& controller_;
   RunMetrics m_;
+  std::vector<double> range_errors_, bearing_errors_;
 };
 
 /// Default start of the steady state: when both funnels are within 10 % of their final width.

@@ -23,4 +23,10 @@ class Sensor {
   virtual std::string name() const = 0;
 };
 
+/// Per-frame costs of an image sensor [ms] (empty for sensors without images).
+struct SensorTiming {
+  std::vector<double> render_ms;
+  std::vector<double> track_ms;
+};
+
 }  // namespace platoon

@@ -1,0 +1,37 @@
+#pragma once
+// Records what each follower's camera saw, as test footage for platoon-track:
+//   DIR/camera.xml                     the camera (ViSP XML, both models)
+//   DIR/marker.yaml                    the marker and mounts
+//   DIR/follower-<i>/image-%06d.png    frames
+//   DIR/follower-<i>/ground_truth.csv  frame,t,range_m,bearing_rad,visible (visible = the marker is
+//                                      wholly on the image and within range)
+
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "platoon/io/scenario.hpp"
+#include "platoon/sim/image_sensor.hpp"
+
+namespace platoon {
+
+class FrameRecorder {
+ public:
+  /// @throws ConfigError if DIR exists and is not empty (unless force) or cannot be written.
+  FrameRecorder(const std::string& dir, const Scenario& scenario, bool force);
+  void record(const ImageSensor::FrameInfo& info, const vpImage<unsigned char>& I);
+  /// Flushes the ground-truth files. @throws ConfigError on a write error.
+  void finish();
+
+ private:
+  std::string dir_;
+  std::vector<std::unique_ptr<std::ofstream>> truth_;  // [i - 1]
+};
+
+/// Writes a camera as a ViSP XML file with both models (the distortion model with its kud, kdu, or
+/// zero), keeping vpXmlParserCamera's console output out of ours. @throws ConfigError.
+void saveCameraXml(const std::string& path, const CameraModel& camera, const std::string& name,
+                   const std::string& info = "");
+
+}  // namespace platoon

@@ -1,0 +1,81 @@
+#include "platoon/io/frame_recorder.hpp"
+
+#include <visp3/core/vpXmlParserCamera.h>
+#include <visp3/io/vpImageIo.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "platoon/core/config_error.hpp"
+#include "platoon/io/output_dir.hpp"
+
+namespace fs = std::filesystem;
+
+namespace platoon {
+
+void saveCameraXml(const std::string& path, const CameraModel& camera, const std::string& name, const std::string& info) {
+  std::error_code ec;
+  fs::remove(path, ec);  // vpXmlParserCamera refuses to overwrite a model that is already there
+  vpCameraParameters plain, distorted;
+  plain.initPersProjWithoutDistortion(camera.cam.get_px(), camera.cam.get_py(), camera.cam.get_u0(), camera.cam.get_v0());
+  const bool has = camera.cam.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion;
+  distorted.initPersProjWithDistortion(camera.cam.get_px(), camera.cam.get_py(), camera.cam.get_u0(), camera.cam.get_v0(),
+                                       has ? camera.cam.get_kud() : 0.0, has ? camera.cam.get_kdu() : 0.0);
+  std::ostringstream chatter;
+  std::streambuf* saved = std::cout.rdbuf(chatter.rdbuf());
+  vpXmlParserCamera parser;
+  const int a = parser.save(plain, path, name, camera.width, camera.height, info);
+  const int b = parser.save(distorted, path, name, camera.width, camera.height);
+  std::cout.rdbuf(saved);
+  if (a != vpXmlParserCamera::SEQUENCE_OK || b != vpXmlParserCamera::SEQUENCE_OK)
+    throw ConfigError("", "cannot write camera file", path);
+}
+
+FrameRecorder::FrameRecorder(const std::string& dir, const Scenario& sc, bool force) : dir_(dir) {
+  std::vector<std::string> ours{"camera.xml", "marker.yaml"};
+  for (std::size_t i = 1; i <= sc.sim.followers; ++i) ours.push_back("follower-" + std::to_string(i));
+  std::error_code ec;
+  if (force && fs::is_directory(dir, ec))
+    for (const std::string& f : ours) fs::remove_all(fs::path(dir) / f, ec);
+  prepareOutputDir(dir, false, {});
+  saveCameraXml(dir + "/camera.xml", sc.camera_model, sc.camera_name, "recorded by platoon-sim");
+  std::ostringstream marker;
+  marker << "# The marker on every vehicle and the camera mount of every follower (platoon-sim --record).\n"
+         << "marker: {type: " << toString(sc.marker.type) << ", sphere_radius_m: " << sc.marker.sphere_radius_m
+         << ", tag_size_m: " << sc.marker.tag_size_m << ", tag_family: " << sc.marker.tag_family
+         << ", forward_m: " << sc.marker.forward_m << ", height_m: " << sc.marker.height_m << "}\n"
+         << "camera_mount: {forward_m: " << sc.camera_mount.forward_m << ", height_m: " << sc.camera_mount.height_m << "}\n"
+         << "# AprilTag ids: vehicle k carries id k (the leader 0); follower i looks for id i - 1.\n";
+  writeTextFile(dir + "/marker.yaml", marker.str());
+  for (std::size_t i = 1; i <= sc.sim.followers; ++i) {
+    const std::string sub = dir + "/follower-" + std::to_string(i);
+    fs::create_directories(sub, ec);
+    if (ec) throw ConfigError("", "cannot create directory: " + ec.message(), sub);
+    auto f = std::make_unique<std::ofstream>(sub + "/ground_truth.csv");
+    if (!*f) throw ConfigError("", "cannot open for writing", sub + "/ground_truth.csv");
+    *f << "frame,t,range_m,bearing_rad,visible\n";
+    truth_.push_back(std::move(f));
+  }
+}
+
+void FrameRecorder::record(const ImageSensor::FrameInfo& info, const vpImage<unsigned char>& I) {
+  char name[64];
+  std::snprintf(name, sizeof name, "/follower-%zu/image-%06zu.png", info.follower, info.frame);
+  vpImageIo::write(I, dir_ + name);
+  std::ofstream& f = *truth_[info.follower - 1];
+  char row[160];
+  std::snprintf(row, sizeof row, "%zu,%.6f,%.9g,%.9g,%d\n", info.frame, info.t, info.truth.range, info.truth.bearing,
+                info.fully_in_view ? 1 : 0);
+  f << row;
+}
+
+void FrameRecorder::finish() {
+  for (auto& f : truth_) {
+    f->flush();
+    if (!*f) throw ConfigError("", "write error in ground_truth.csv", dir_);
+  }
+}
+
+}  // namespace platoon

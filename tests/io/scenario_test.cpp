@@ -44,7 +44,8 @@ TEST(Scenario, PaperFileHoldsThePaperParameters) {
   EXPECT_DOUBLE_EQ(p.l_d, 0.5);
   EXPECT_DOUBLE_EQ(p.l_beta, 0.5);
   EXPECT_DOUBLE_EQ(sc.camera.range_m, 2.0);
-  EXPECT_NEAR(sc.camera.aov_rad, deg2rad(90), 1e-15);
+  // From the image borders of the 640 px, px = 320, u0 = 320 camera: 89.99993 deg.
+  EXPECT_NEAR(sc.camera.aov_rad, std::atan(320.5 / 320.0) + std::atan(319.5 / 320.0), 1e-15);
   EXPECT_DOUBLE_EQ(sc.sim.control_rate_hz, 30.0);
   EXPECT_GE(sc.sim.duration_s, 60.0);
 }

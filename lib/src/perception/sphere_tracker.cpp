@@ -102,7 +102,8 @@ MarkerMeasurement SphereTracker::trackIn(const vpImage<unsigned char>& I, int le
     const int bw = stats.at<int>(k, cv::CC_STAT_WIDTH), bh = stats.at<int>(k, cv::CC_STAT_HEIGHT);
     if (area < opt_.min_area_px || area <= best_area) continue;
     const double fill = area / (static_cast<double>(bw) * bh);
-    if (fill < 0.6 || std::max(bw, bh) > 2.5 * std::min(bw, bh)) continue;  // not a disc-like blob
+    // Loose: spheres further ahead may merge into the blob; the outline fit judges the shape.
+    if (fill < 0.3 || std::max(bw, bh) > 4 * std::min(bw, bh)) continue;
     const int bx = left + stats.at<int>(k, cv::CC_STAT_LEFT), by = top + stats.at<int>(k, cv::CC_STAT_TOP);
     best_area = area;
     best.u = left + centroids.at<double>(k, 0);

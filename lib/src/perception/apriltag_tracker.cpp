@@ -2,6 +2,7 @@
 
 #include <visp3/core/vpMeterPixelConversion.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "platoon/core/config_error.hpp"
@@ -66,27 +67,56 @@ AprilTagTracker::AprilTagTracker(const CameraModel& camera, const CameraMount& m
 }
 
 MarkerMeasurement AprilTagTracker::track(const vpImage<unsigned char>& I) {
+  const int W = static_cast<int>(I.getWidth()), H = static_cast<int>(I.getHeight());
+  MarkerMeasurement m;
+  if (have_last_) {
+    const double grow = std::max(24.0, 0.5 * std::max(last_right_ - last_left_, last_bottom_ - last_top_));
+    m = trackIn(I, std::max(0, static_cast<int>(last_left_ - grow)), std::max(0, static_cast<int>(last_top_ - grow)),
+                std::min(W, static_cast<int>(last_right_ + grow) + 1), std::min(H, static_cast<int>(last_bottom_ + grow) + 1));
+  }
+  if (!m.valid()) m = trackIn(I, 0, 0, W, H);
+  have_last_ = m.valid();
+  return m;
+}
+
+MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, int left, int top, int right, int bottom) {
   MarkerMeasurement out;
+  const bool whole = left == 0 && top == 0 && right == static_cast<int>(I.getWidth()) &&
+                     bottom == static_cast<int>(I.getHeight());
+  // detect() takes a non-const image in ViSP 3.5: always hand it our own copy (or crop).
+  window_.resize(static_cast<unsigned>(bottom - top), static_cast<unsigned>(right - left));
+  for (int r = top; r < bottom; ++r) std::copy(I[r] + left, I[r] + right, window_[r - top]);
+  vpCameraParameters cam = detector_cam_;  // principal point in window coordinates
+  if (!whole) {
+    if (cam.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion)
+      cam.initPersProjWithDistortion(cam.get_px(), cam.get_py(), cam.get_u0() - left, cam.get_v0() - top, cam.get_kud(),
+                                     cam.get_kdu());
+    else
+      cam.initPersProjWithoutDistortion(cam.get_px(), cam.get_py(), cam.get_u0() - left, cam.get_v0() - top);
+  }
   std::vector<vpHomogeneousMatrix> poses, poses2;
   std::vector<double> err, err2;
-  vpImage<unsigned char> image = I;  // detect() takes a non-const reference in ViSP 3.5
-  detector_.detect(image, marker_.tag_size_m, detector_cam_, poses, &poses2, &err, &err2);
+  detector_.detect(window_, marker_.tag_size_m, cam, poses, &poses2, &err, &err2);
   const std::vector<int> ids = detector_.getTagsId();
   const auto corners = detector_.getTagsCorners();
   for (std::size_t i = 0; i < ids.size() && i < poses.size(); ++i) {
     if (ids[i] != opt_.tag_id) continue;
     double cu = 0, cv = 0;
     bool cut = false;
-    const double m = opt_.border_margin_px + 0.5;  // corners are in AprilTag's +0.5 convention
+    const double m = opt_.border_margin_px;
+    double l = 1e9, t = 1e9, r = -1e9, b = -1e9;
     for (const vpImagePoint& p : corners[i]) {
-      cu += 0.25 * (p.get_u() - 0.5), cv += 0.25 * (p.get_v() - 0.5);
-      cut = cut || p.get_u() < m || p.get_v() < m || p.get_u() > I.getWidth() - m || p.get_v() > I.getHeight() - m;
+      const double u = p.get_u() - 0.5 + left, v = p.get_v() - 0.5 + top;  // ViSP convention, full image
+      cu += 0.25 * u, cv += 0.25 * v;
+      l = std::min(l, u), t = std::min(t, v), r = std::max(r, u), b = std::max(b, v);
+      cut = cut || u < m || v < m || u > I.getWidth() - 1.0 - m || v > I.getHeight() - 1.0 - m;
     }
     out.u = cu, out.v = cv;
     if (cut) {
       out.status = TrackStatus::cut_by_border;
       return out;
     }
+    last_left_ = l, last_top_ = t, last_right_ = r, last_bottom_ = b;
     vpHomogeneousMatrix cMo = toPlatoonFrame(poses[i]);
     const double e1 = err[i], e2 = i < err2.size() ? err2[i] : INFINITY;
     if (std::isfinite(e2) && i < poses2.size()) {

@@ -171,7 +171,7 @@ MarkerMeasurement SphereTracker::trackIn(const vpImage<unsigned char>& I, int le
     std::mt19937 rng(12345);  // deterministic: the same frame gives the same answer
     std::uniform_int_distribution<std::size_t> pick(0, edge.size() - 1);
     std::vector<cv::Point2f> consensus;
-    for (int it = 0; it < 200; ++it) {
+    for (int it = 0; it < 60; ++it) {  // 70 % inliers: P(no clean sample in 60) ~ 1e-5
       std::vector<cv::Point2f> five;
       for (int k = 0; k < 5; ++k) five.push_back(edge[pick(rng)]);
       const EllipseFit trial = fitEllipse(five, &edge);

@@ -167,24 +167,36 @@ void renderTexturedSquare(vpImage<unsigned char>& I, const vpCameraParameters& c
   const auto pattern = samplePattern(opt.supersampling);
   const int n = static_cast<int>(pattern.size());
   const double px = cam.get_px(), py = cam.get_py(), u0 = cam.get_u0(), v0 = cam.get_v0();
+  const int W = static_cast<int>(texture.getWidth()), H = static_cast<int>(texture.getHeight());
+  // Texel hit by the ray through image point (u, v), or -1 when it misses the square.
+  auto texel = [&](double u, double v) -> int {
+    const double x = (u - u0) / px, y = (v - v0) / py;
+    const double t = nT / (nx * x + ny * y + nz);  // ray (x, y, 1) meets the plane
+    if (!(t > 0.0)) return -1;
+    const double dx = t * x - tx, dy = t * y - ty, dz = t - tz;  // P - T, camera frame
+    const double ox = cMo[0][0] * dx + cMo[1][0] * dy + cMo[2][0] * dz;  // R^T (P - T)
+    const double oy = cMo[0][1] * dx + cMo[1][1] * dy + cMo[2][1] * dz;
+    if (!(ox >= -h && ox < h && oy >= -h && oy < h)) return -1;
+    const int c = std::min(W - 1, static_cast<int>((ox + h) * texels_per_m_u));
+    const int r = std::min(H - 1, static_cast<int>((oy + h) * texels_per_m_v));
+    return r * W + c;
+  };
   for (int v = box.top; v <= box.bottom; ++v) {
     for (int u = box.left; u <= box.right; ++u) {
+      // A pixel whose four corners hit the same texel lies wholly in it (a convex footprint in a
+      // convex texel): no need to supersample it.
+      const int k = texel(u - 0.5, v - 0.5);
+      if (k >= 0 && k == texel(u + 0.5, v - 0.5) && k == texel(u - 0.5, v + 0.5) && k == texel(u + 0.5, v + 0.5)) {
+        I[v][u] = texture.bitmap[k];
+        continue;
+      }
       double sum = 0.0;
       int hits = 0;
       for (const auto& [sx, sy] : pattern) {
-        {
-          const double x = (u + sx - u0) / px, y = (v + sy - v0) / py;
-          const double t = nT / (nx * x + ny * y + nz);  // ray (x, y, 1) meets the plane
-          if (!(t > 0.0)) continue;
-          const double dx = t * x - tx, dy = t * y - ty, dz = t - tz;  // P - T, camera frame
-          const double ox = cMo[0][0] * dx + cMo[1][0] * dy + cMo[2][0] * dz;  // R^T (P - T)
-          const double oy = cMo[0][1] * dx + cMo[1][1] * dy + cMo[2][1] * dz;
-          if (!(ox >= -h && ox < h && oy >= -h && oy < h)) continue;
-          const auto c = static_cast<unsigned>((ox + h) * texels_per_m_u);
-          const auto r = static_cast<unsigned>((oy + h) * texels_per_m_v);
-          sum += texture[std::min(r, texture.getHeight() - 1)][std::min(c, texture.getWidth() - 1)];
-          ++hits;
-        }
+        const int q = texel(u + sx, v + sy);
+        if (q < 0) continue;
+        sum += texture.bitmap[q];
+        ++hits;
       }
       if (hits == 0) continue;
       I[v][u] = toGrey((sum + (n - hits) * I[v][u]) / n);
@@ -211,28 +223,34 @@ SceneRenderer::SceneRenderer(const CameraModel& camera, const RenderOptions& opt
     }
   }
   if (opt_.noise_sigma > 0.0) {
-    std::normal_distribution<float> n(0.0f, static_cast<float>(opt_.noise_sigma));
+    // Rounding the noise first is exact: the pixel values it is added to are integers.
+    std::normal_distribution<double> n(0.0, opt_.noise_sigma);
     noise_.resize(1u << 20);
-    for (float& x : noise_) x = n(rng_);
+    for (std::int16_t& x : noise_) x = static_cast<std::int16_t>(std::clamp(std::lround(n(rng_)), -255L, 255L));
   }
 }
 
 const AprilTagBitmap& SceneRenderer::tagBitmap(const std::string& family, int id) {
   for (const auto& t : textures_)
     if (t.first.first == family && t.first.second == id) return t.second;
-  textures_.emplace_back(std::make_pair(family, id), aprilTagTexture(family, id));
+  textures_.emplace_back(std::make_pair(family, id), aprilTagTexture(family, id, 1));  // one texel per module
   return textures_.back().second;
 }
 
 void SceneRenderer::addNoise(vpImage<unsigned char>& I) {
   // Pre-drawn samples from a random offset each frame: the same distribution, at memcpy speed.
-  const std::size_t mask = noise_.size() - 1;
-  std::size_t k = static_cast<std::size_t>(rng_()) & mask;
+  std::size_t k = static_cast<std::size_t>(rng_()) & (noise_.size() - 1);
   unsigned char* p = I.bitmap;
   const std::size_t n = static_cast<std::size_t>(I.getWidth()) * I.getHeight();
-  for (std::size_t i = 0; i < n; ++i, k = (k + 1) & mask) {
-    const int v = static_cast<int>(std::lround(p[i] + noise_[k]));
-    p[i] = static_cast<unsigned char>(std::clamp(v, 0, 255));
+  for (std::size_t i = 0; i < n;) {
+    const std::size_t chunk = std::min(n - i, noise_.size() - k);  // contiguous: vectorizes
+    const std::int16_t* z = noise_.data() + k;
+    for (std::size_t j = 0; j < chunk; ++j) {
+      const int v = p[i + j] + z[j];
+      p[i + j] = static_cast<unsigned char>(v < 0 ? 0 : (v > 255 ? 255 : v));
+    }
+    i += chunk;
+    k = 0;
   }
 }
 

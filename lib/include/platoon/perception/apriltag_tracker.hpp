@@ -4,6 +4,8 @@
 //     pixel off ViSP's; the pose is computed with the principal point moved by +0.5 px to match;
 //   - its tag frame has y up and z towards the viewer; ours (mounting.hpp) has y down and z into the
 //     plate, so cMo = cMo_visp Rx(pi).
+// Speed: after a detection, the next frame is searched in a window around the last corners (the
+// whole frame again if the tag is not there).
 // Planar pose flips: the detector also returns the second planar solution and both residuals. When
 // the two are close (ratio < 3), the solution whose plate is nearer to vertical wins: the marker
 // stands on a vehicle on the ground, so its normal is horizontal.
@@ -19,15 +21,22 @@ class AprilTagTracker final : public MarkerTracker {
   AprilTagTracker(const CameraModel& camera, const CameraMount& mount, const MarkerSpec& marker,
                   const TrackerOptions& options);
   MarkerMeasurement track(const vpImage<unsigned char>& I) override;
+  void reset() override { have_last_ = false; }
   std::string name() const override { return "apriltag"; }
 
  private:
+  /// Detects in the window [left, right) x [top, bottom) of I; corners in full-image coordinates.
+  MarkerMeasurement trackIn(const vpImage<unsigned char>& I, int left, int top, int right, int bottom);
+
   CameraModel camera_;
   vpCameraParameters detector_cam_;  // principal point + 0.5 px
   CameraMount mount_;
   MarkerSpec marker_;
   TrackerOptions opt_;
   vpDetectorAprilTag detector_;
+  vpImage<unsigned char> window_;
+  bool have_last_{false};
+  double last_left_{0}, last_top_{0}, last_right_{0}, last_bottom_{0};  // last corners' bounding box [px]
 };
 
 }  // namespace platoon

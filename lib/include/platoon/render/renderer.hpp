@@ -7,6 +7,7 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/core/vpImage.h>
 
+#include <cstdint>
 #include <memory>
 #include <random>
 #include <vector>
@@ -79,7 +80,7 @@ class SceneRenderer {
   RenderOptions opt_;
   vpImage<unsigned char> background_;
   std::vector<std::pair<std::pair<std::string, int>, AprilTagBitmap>> textures_;
-  std::vector<float> noise_;  // pre-drawn N(0, sigma) samples, read from a random offset per frame
+  std::vector<std::int16_t> noise_;  // pre-drawn N(0, sigma) samples, rounded, read from a random offset per frame
   std::mt19937_64 rng_;
 };
 

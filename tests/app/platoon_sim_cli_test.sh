@@ -69,6 +69,26 @@ check "--set then scenario: exit 0" test $? -eq 0
 check "--set then scenario: file used" grep -q '"scenario": "paper-gains"' "$tmp/order/summary.json"
 check "--set then scenario: override used" grep -q '"followers": 2' "$tmp/order/summary.json"
 
+# the image sensor and the recorder
+"$sim" --sensor image --marker apriltag --followers 2 --duration 1 --no-plots -q -o "$tmp/img" \
+  --record "$tmp/frames" > "$tmp/img.out" 2>&1
+check "image run: exit 0" test $? -eq 0
+check "image run: summary names the marker" grep -q '"marker": "apriltag"' "$tmp/img/summary.json"
+check "image run: render time" grep -q '"render_ms_median": [0-9]' "$tmp/img/summary.json"
+check "image run: prints measurement error" grep -q "measurement error" "$tmp/img.out"
+check "record: camera.xml" grep -q "<px>320</px>" "$tmp/frames/camera.xml"
+check "record: marker.yaml" grep -q "type: apriltag" "$tmp/frames/marker.yaml"
+check "record: 30 frames of follower 2" test "$(ls "$tmp/frames/follower-2" | grep -c '^image-.*\.png$')" -eq 30
+check "record: ground truth header" test "$(head -n 1 "$tmp/frames/follower-1/ground_truth.csv")" = "frame,t,range_m,bearing_rad,visible"
+check "record: ground truth rows" test "$(wc -l < "$tmp/frames/follower-1/ground_truth.csv")" -eq 31
+check "record: camera.xml loads back" grep -q "image_width>640" "$tmp/frames/camera.xml"
+"$sim" --record "$tmp/frames2" --duration 1 -q -o "$tmp/noimg" > /dev/null 2> "$tmp/rec.err"
+check "record without image sensor: exit 2" test $? -eq 2
+check "record without image sensor: says why" grep -q -- "--record: needs the image sensor" "$tmp/rec.err"
+"$sim" --sensor image --set marker.tag_family=99h1 -o "$tmp/badfam" > /dev/null 2> "$tmp/fam.err"
+check "bad tag family: exit 2" test $? -eq 2
+check "bad tag family: names key" grep -q "marker.tag_family: unknown AprilTag family" "$tmp/fam.err"
+
 # --strict: the paper's own gains break the guarantees -> exit 3 (and a gain warning)
 "$sim" "$data/scenarios/paper-gains.yaml" --duration 30 --no-plots -q --strict -o "$tmp/pg" > /dev/null 2> "$tmp/pg.err"
 check "--strict with paper gains exits 3" test $? -eq 3

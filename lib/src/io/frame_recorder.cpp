@@ -40,7 +40,7 @@ FrameRecorder::FrameRecorder(const std::string& dir, const Scenario& sc, bool fo
   if (force && fs::is_directory(dir, ec))
     for (const std::string& f : ours) fs::remove_all(fs::path(dir) / f, ec);
   prepareOutputDir(dir, false, {});
-  saveCameraXml(dir + "/camera.xml", sc.camera_model, sc.camera_name, "recorded by platoon-sim");
+  saveCameraXml(dir + "/camera.xml", sc.camera_model, sc.camera_name, "<source>platoon-sim --record</source>");
   std::ostringstream marker;
   marker << "# The marker on every vehicle and the camera mount of every follower (platoon-sim --record).\n"
          << "marker: {type: " << toString(sc.marker.type) << ", sphere_radius_m: " << sc.marker.sphere_radius_m

@@ -323,7 +323,8 @@ Scenario parseScenario(const std::string& text, const std::string& source,
     } else {
       const double aov = deg2rad(r.number("aov_deg", 90.0));
       if (!(aov > 0.0 && aov < kPi)) r.fail("camera.aov_deg", "must be in (0, 180)");
-      const double f = 320.0 / std::tan(0.5 * aov);  // 640 x 480, square pixels (initFromFov)
+      // 640 x 480, square pixels (as initFromFov); rounded so that 90 deg gives exactly 320.
+      const double f = std::round(320.0 / std::tan(0.5 * aov) * 1e9) / 1e9;
       sc.camera_model.cam.initPersProjWithoutDistortion(f, f, 320.0, 240.0);
       sc.camera_model.range_m = sc.camera.range_m;
     }

@@ -30,7 +30,8 @@ class FrameRecorder {
 };
 
 /// Writes a camera as a ViSP XML file with both models (the distortion model with its kud, kdu, or
-/// zero), keeping vpXmlParserCamera's console output out of ours. @throws ConfigError.
+/// zero), keeping vpXmlParserCamera's console output out of ours. `info` is an XML fragment
+/// (vpXmlParserCamera stores it as additional_information). @throws ConfigError.
 void saveCameraXml(const std::string& path, const CameraModel& camera, const std::string& name,
                    const std::string& info = "");
 

@@ -6,9 +6,28 @@ followers: 7                # N
 duration_s: 90              # simulated time [s]
 control_rate_hz: 30         # camera and control rate [Hz]
 seed: 1
-sensor: ideal               # exact d and beta, "not visible" outside camera range and AoV
-sensor_noise: {range_sigma_m: 0, bearing_sigma_deg: 0}
-camera: {range_m: 2.0, aov_deg: 90}     # D = 2 m, AoV = 90 deg
+sensor: ideal               # ideal: exact d and beta, "not visible" outside camera range and AoV
+                            # image: render each camera's frame, track the marker (--sensor image)
+sensor_noise: {range_sigma_m: 0, bearing_sigma_deg: 0}   # ideal sensor only
+
+# Camera: D = 2 m, AoV = 90 deg (640 x 480, px = py = 320). Instead of aov_deg, a ViSP camera file:
+#   camera: {range_m: 2.0, file: ../../calib/camera-90deg.xml, name: camera-90deg, distortion: false}
+# (relative paths are relative to this file). forward_m / height_m: camera on the follower.
+camera: {range_m: 2.0, aov_deg: 90, forward_m: 0, height_m: 0}
+
+# Marker on every vehicle (image sensor). sphere: radius on a mast height_m above the reference
+# point; apriltag: plate on the rear (forward_m < 0), tag_size_m = black-square edge, vehicle k
+# carries id k. With the default mounts (all 0) range = hypot(X, Z), bearing = atan2(-X, Z).
+marker: {type: sphere, sphere_radius_m: 0.05, tag_size_m: 0.16, tag_family: 36h11, forward_m: 0, height_m: 0}
+
+# Rendering (image sensor): s^2 samples per pixel, background grey, sensor noise [grey levels],
+# blur [px], Lambertian sphere with ambient fraction and a light direction in the camera frame.
+render: {supersampling: 4, background: 60, ground: false, ground_square_m: 0.5, noise_sigma: 2,
+         blur_sigma: 0, sphere_albedo: 0.95, ambient: 0.5, light_x: -0.3, light_y: -0.6, light_z: -1}
+
+# Trackers: AprilTag pose method (homography | vvs | ortho_iteration), quad_decimate/quad_sigma;
+# sphere outline fit residual above which a blob is rejected [px].
+tracker: {pose_method: vvs, quad_decimate: 2, quad_sigma: 0.8, max_fit_rms_px: 0.6}
 
 # Constraints and prescribed performance (paper values)
 d_des: 0.75                 # [m]

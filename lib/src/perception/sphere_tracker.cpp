@@ -167,7 +167,9 @@ MarkerMeasurement SphereTracker::trackIn(const vpImage<unsigned char>& I, int le
   //    ellipse and the fit is redone on its inliers.
   const std::size_t all_points = edge.size();
   EllipseFit fit = fitEllipse(edge);
-  if (!(fit.rms < opt_.max_fit_rms_px)) {
+  // A clean outline in sigma = 2 noise fits to about 0.1-0.2 px; a bump from a merged sphere shows
+  // as a larger residual long before it is rejected, and would bias the fit: look for consensus.
+  if (!(fit.rms < 0.3)) {
     std::mt19937 rng(12345);  // deterministic: the same frame gives the same answer
     std::uniform_int_distribution<std::size_t> pick(0, edge.size() - 1);
     std::vector<cv::Point2f> consensus;
@@ -178,7 +180,7 @@ MarkerMeasurement SphereTracker::trackIn(const vpImage<unsigned char>& I, int le
       if (!trial.ok) continue;
       std::vector<cv::Point2f> inliers;
       for (std::size_t k = 0; k < edge.size(); ++k)
-        if (trial.residuals[k] < 0.5) inliers.push_back(edge[k]);
+        if (trial.residuals[k] < 0.35) inliers.push_back(edge[k]);
       if (inliers.size() > consensus.size()) consensus.swap(inliers);
     }
     if (consensus.size() >= all_points / 2) {

@@ -8,7 +8,7 @@ option(PLATOON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 # ViSP first and once: its config sets CMAKE_CXX_STANDARD and appends -fopenmp -fPIC to the global
 # flags (CONVENTIONS.md section 3).
 find_package(VISP REQUIRED COMPONENTS visp_core visp_io visp_detection visp_robot)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
 find_package(apriltag REQUIRED)  # the system library: tag bitmaps ViSP's bundled copy does not expose
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -12,6 +12,7 @@ add_library(platoon
   src/sim/accuracy_grid.cpp
   src/camera/camera_model.cpp
   src/camera/mounting.cpp
+  src/camera/camera_file.cpp
   src/render/renderer.cpp
   src/perception/sphere_tracker.cpp
   src/perception/apriltag_tracker.cpp
@@ -22,6 +23,8 @@ add_library(platoon
   src/io/plots.cpp
   src/io/experiment.cpp
   src/io/frame_recorder.cpp
+  src/io/image_sequence.cpp
+  src/io/track_run.cpp
 )
 add_library(platoon::platoon ALIAS platoon)
 

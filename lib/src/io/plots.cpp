@@ -62,8 +62,10 @@ std::string paperFiguresScript(const Scenario& sc, const std::string& log) {
   return g.str();
 }
 
-PlotResult plotPaperFigures(const std::string& dir, const Scenario& sc) {
-  writeTextFile(dir + "/figures.gp", paperFiguresScript(sc));
+PlotResult plotPaperFigures(const std::string& dir, const Scenario& sc) { return runGnuplot(dir, paperFiguresScript(sc)); }
+
+PlotResult runGnuplot(const std::string& dir, const std::string& script) {
+  writeTextFile(dir + "/figures.gp", script);
   const std::string cmd = "cd " + shellQuote(dir) + " && gnuplot figures.gp > figures.log 2>&1";
   const int rc = std::system(cmd.c_str());
   if (rc == 0) return PlotResult{true, {}};

@@ -22,4 +22,7 @@ std::string paperFiguresScript(const Scenario& scenario, const std::string& log_
 /// Writes figures.gp into `dir` and runs gnuplot there; gnuplot's own output goes to figures.log.
 PlotResult plotPaperFigures(const std::string& dir, const Scenario& scenario);
 
+/// Writes `script` as `dir`/figures.gp and runs gnuplot on it in `dir`.
+PlotResult runGnuplot(const std::string& dir, const std::string& script);
+
 }  // namespace platoon

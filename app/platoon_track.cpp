@@ -1,0 +1,71 @@
+// platoon-track: replays recorded camera footage through a marker tracker (and optionally the
+// follower's PPC controller) and writes track.csv, summary.json, plots and overlays.
+// Exit codes: 0 done, 2 usage or input error (nothing written).
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "platoon/core/config_error.hpp"
+#include "platoon/io/track_run.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Replay a recorded sequence through a marker tracker and the PPC controller"};
+  platoon::TrackOptions o;
+  std::string marker = "apriltag";
+  bool quiet = false, no_plots = false;
+  app.add_option("-i,--input", o.input, "Image pattern (frames/image-%04d.png), directory or video file")->required();
+  app.add_option("--camera", o.camera_file, "Camera file: ViSP .xml or OpenCV .yml/.yaml")->required();
+  app.add_option("--camera-name", o.camera_name, "Camera name in a ViSP file")->capture_default_str();
+  app.add_option("--marker", marker, "apriltag or sphere")->check(CLI::IsMember({"apriltag", "sphere"}))->capture_default_str();
+  app.add_option("--tag-family", o.marker.tag_family, "AprilTag family")->capture_default_str();
+  app.add_option("--tag-id", o.tracker.tag_id, "AprilTag id of the predecessor")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--tag-size", o.marker.tag_size_m, "AprilTag black-square edge [m]")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--sphere-radius", o.marker.sphere_radius_m, "Sphere radius [m]")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--camera-forward", o.mount.forward_m, "Camera forward of the follower's reference point [m]")->capture_default_str();
+  app.add_option("--camera-height", o.mount.height_m, "Camera height above the reference point [m]")->capture_default_str();
+  app.add_option("--marker-forward", o.marker.forward_m, "Marker forward of the predecessor's reference point [m] (< 0 behind)")->capture_default_str();
+  app.add_option("--marker-height", o.marker.height_m, "Marker height above the predecessor's reference point [m]")->capture_default_str();
+  auto* fps = app.add_option("--fps", o.fps, "Frame rate [Hz] (default: frame index at 30 Hz)")->check(CLI::PositiveNumber);
+  app.add_option("--timestamps", o.timestamps_file, "CSV with columns frame,t [s]")->excludes(fps);
+  app.add_option("--controller", o.controller_file, "Scenario YAML: run its PPC controller on the measurements");
+  app.add_option("--ground-truth", o.ground_truth_file, "CSV with frame,range_m,bearing_rad[,visible] (as platoon-sim --record writes)");
+  app.add_option("-o,--output", o.output_dir, "Results directory (default: results/track-<input name>)");
+  app.add_flag("--overlay", o.overlay, "Write annotated frames to <output>/overlay/");
+  app.add_flag("--no-plots", no_plots, "Do not draw the plots");
+  app.add_flag("--force", o.force, "Replace results already in the output directory");
+  app.add_flag("-q,--quiet", quiet, "Only errors on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  platoon::parseMarkerType(marker, o.marker.type);
+  o.plots = !no_plots;
+  if (o.output_dir.empty()) {
+    std::filesystem::path in(o.input);
+    const std::string stem = (in.has_filename() && in.filename() != "." ? in : in.parent_path()).filename().string();
+    o.output_dir = "results/track-" + (stem.find('%') != std::string::npos ? in.parent_path().filename().string() : stem);
+  }
+  if (!quiet) o.log = [](const std::string& line) { std::fprintf(stderr, "platoon-track: %s\n", line.c_str()); };
+  try {
+    const platoon::TrackResult r = platoon::runTrack(o);
+    std::cout << "frames              " << r.frames << " (" << r.detected << " detected, " << r.not_detected
+              << " not detected, " << r.unreadable << " unreadable, " << r.missing << " missing, " << r.wrong_size
+              << " of another size)\n"
+              << "tracker             " << r.tracker_ms_median << " ms median, " << r.tracker_ms_p95 << " ms p95\n"
+              << "throughput          " << r.frames_per_second << " frames/s\n";
+    if (r.compared > 0)
+      std::cout << "vs ground truth     range error median " << r.range_error_median_pct << " %, max "
+                << r.range_error_max_pct << " %; bearing error median " << r.bearing_error_median_deg << " deg, max "
+                << r.bearing_error_max_deg << " deg (" << r.compared << " frames)\n";
+    std::cout << "results             " << o.output_dir << "/ (track.csv, summary.json"
+              << (o.plots ? ", fig_*.png" : "") << (o.overlay ? ", overlay/" : "") << ")\n";
+    return 0;
+  } catch (const platoon::ConfigError& e) {
+    std::cerr << "platoon-track: error: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,42 @@
+#pragma once
+// Camera files as users have them: a ViSP camera XML (vpXmlParserCamera, with or without the kud/kdu
+// distortion model) or an OpenCV calibration YAML (camera_matrix, distortion_coefficients with
+// k1 k2 p1 p2 [k3], image_width, image_height). A frame from a camera with distortion is undistorted
+// once per frame with maps computed once per sequence; trackers then see an ideal pinhole camera.
+
+#include <opencv2/core.hpp>
+#include <visp3/core/vpArray2D.h>
+#include <visp3/core/vpImage.h>
+
+#include <string>
+
+#include "platoon/camera/camera_model.hpp"
+
+namespace platoon {
+
+struct CameraFile {
+  CameraModel pinhole;       ///< intrinsics without distortion: what trackers use after undistortion
+  vpCameraParameters visp;   ///< as read, for a ViSP file (may carry kud, kdu)
+  cv::Mat K, D;              ///< as read, for an OpenCV file (D empty for ViSP)
+  bool distorted{false};     ///< frames need undistortion
+  std::string format;        ///< "visp-xml" or "opencv-yaml"
+};
+
+/// Loads by extension (.xml: ViSP, .yml/.yaml: OpenCV). For a ViSP file `name` selects the camera
+/// (its distortion model when present). @throws ConfigError "file: field: reason".
+CameraFile loadCameraFile(const std::string& path, const std::string& name, double range_m = 2.0);
+
+class Undistorter {
+ public:
+  explicit Undistorter(const CameraFile& camera);
+  /// Undistorts `in` into `out` (a copy when there is no distortion).
+  void apply(const vpImage<unsigned char>& in, vpImage<unsigned char>& out) const;
+
+ private:
+  const CameraFile& camera_;
+  cv::Mat map1_, map2_;                    // OpenCV model
+  vpArray2D<int> mapU_, mapV_;             // ViSP model
+  vpArray2D<float> mapDu_, mapDv_;
+};
+
+}  // namespace platoon

@@ -1,0 +1,55 @@
+#pragma once
+// platoon-track: a recorded sequence through a tracker (and optionally the follower's controller).
+// Outputs in the results directory:
+//   track.csv     frame,t,file,status,detected,range_m,bearing_rad,quality,e_d,e_beta,v,omega
+//                 (+ e_d_lower,e_d_upper,e_beta_lower,e_beta_upper with a controller;
+//                  + range_true_m,bearing_true_rad,range_err_m,bearing_err_rad with ground truth),
+//                 one row per input frame, flushed row by row so an interrupted run leaves a valid file
+//   summary.json  counts, range/bearing statistics, tracker ms (median, p95), frames per second,
+//                 ground-truth errors
+//   overlay/      annotated frames (with overlay)
+//   figures.gp, fig_range_bearing.png (+ fig_funnels.png with a controller)
+// Time: from a timestamps CSV (frame,t), else frame / fps, else frame / 30 Hz.
+
+#include <functional>
+#include <string>
+
+#include "platoon/camera/mounting.hpp"
+#include "platoon/perception/marker_tracker.hpp"
+
+namespace platoon {
+
+struct TrackOptions {
+  std::string input;                  ///< printf pattern, directory or video
+  std::string camera_file;            ///< ViSP .xml or OpenCV .yml/.yaml
+  std::string camera_name{"camera-90deg"};  ///< camera in a ViSP file
+  MarkerSpec marker;
+  CameraMount mount;
+  TrackerOptions tracker;             ///< tracker.tag_id: the predecessor's id
+  double fps{0.0};                    ///< > 0: t = frame / fps
+  std::string timestamps_file;        ///< CSV frame,t
+  std::string controller_file;        ///< scenario YAML: run its PPC law and marker-loss policy
+  std::string ground_truth_file;      ///< CSV with frame, range_m, bearing_rad [, visible]
+  std::string output_dir;
+  bool overlay{false};
+  bool plots{true};
+  bool force{false};
+  /// Called for each frame that is not ok or not detected (reason) and every ~100 frames (progress).
+  std::function<void(const std::string&)> log;
+};
+
+struct TrackResult {
+  std::size_t frames{0}, detected{0}, not_detected{0}, unreadable{0}, missing{0}, wrong_size{0};
+  double frames_per_second{0.0};
+  double tracker_ms_median{0.0}, tracker_ms_p95{0.0};
+  double range_error_median_pct{0.0}, range_error_max_pct{0.0};
+  double bearing_error_median_deg{0.0}, bearing_error_max_deg{0.0};
+  std::size_t compared{0};  ///< frames with ground truth visible and a detection
+  std::string summary_json, track_csv;
+};
+
+/// Runs it. @throws ConfigError (nothing written) on a bad input, camera, timestamps, ground truth
+/// or controller file, or an output directory that is not empty without force.
+TrackResult runTrack(const TrackOptions& options);
+
+}  // namespace platoon

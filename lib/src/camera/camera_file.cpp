@@ -1,0 +1,91 @@
+#include "platoon/camera/camera_file.hpp"
+
+#include <visp3/core/vpImageTools.h>
+#include <visp3/core/vpXmlParserCamera.h>
+
+#include <filesystem>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "platoon/core/config_error.hpp"
+
+namespace platoon {
+
+CameraFile loadCameraFile(const std::string& path, const std::string& name, double range_m) {
+  CameraFile c;
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".xml") {
+    c.format = "visp-xml";
+    try {
+      c.pinhole = loadCameraXml(path, name, true, range_m);  // the distortion model, if present
+      c.visp = c.pinhole.cam;
+      c.distorted = c.visp.get_kud() != 0.0 || c.visp.get_kdu() != 0.0;
+      c.pinhole.cam.initPersProjWithoutDistortion(c.visp.get_px(), c.visp.get_py(), c.visp.get_u0(), c.visp.get_v0());
+    } catch (const ConfigError&) {
+      c.pinhole = loadCameraXml(path, name, false, range_m);  // only the plain model
+      c.visp = c.pinhole.cam;
+    }
+    return c;
+  }
+  if (ext != ".yml" && ext != ".yaml") throw ConfigError("", "camera file must be ViSP .xml or OpenCV .yml/.yaml", path);
+  c.format = "opencv-yaml";
+  if (!std::filesystem::exists(path)) throw ConfigError("", "cannot open camera file", path);
+  cv::FileStorage fs;
+  try {
+    fs.open(path, cv::FileStorage::READ);
+  } catch (const cv::Exception& e) {
+    throw ConfigError("", "not an OpenCV calibration file (it needs the %YAML:1.0 header)", path);
+  }
+  if (!fs.isOpened()) throw ConfigError("", "cannot read camera file", path);
+  auto need = [&](const char* key) {
+    cv::FileNode n = fs[key];
+    if (n.empty()) throw ConfigError(key, "missing", path);
+    return n;
+  };
+  int w = 0, h = 0;
+  need("image_width") >> w;
+  need("image_height") >> h;
+  need("camera_matrix") >> c.K;
+  need("distortion_coefficients") >> c.D;
+  if (w <= 0 || h <= 0) throw ConfigError("image_width", "image size must be > 0", path);
+  if (c.K.rows != 3 || c.K.cols != 3) throw ConfigError("camera_matrix", "must be 3x3", path);
+  c.K.convertTo(c.K, CV_64F);
+  c.D.convertTo(c.D, CV_64F);
+  const double fx = c.K.at<double>(0, 0), fy = c.K.at<double>(1, 1);
+  if (!(fx > 0 && fy > 0)) throw ConfigError("camera_matrix", "fx and fy must be > 0", path);
+  c.pinhole.width = static_cast<unsigned>(w);
+  c.pinhole.height = static_cast<unsigned>(h);
+  c.pinhole.range_m = range_m;
+  c.pinhole.cam.initPersProjWithoutDistortion(fx, fy, c.K.at<double>(0, 2), c.K.at<double>(1, 2));
+  c.visp = c.pinhole.cam;
+  c.distorted = cv::countNonZero(c.D != 0.0) > 0;
+  return c;
+}
+
+Undistorter::Undistorter(const CameraFile& camera) : camera_(camera) {
+  if (!camera.distorted) return;
+  const auto w = camera.pinhole.width, h = camera.pinhole.height;
+  if (camera.format == "opencv-yaml")
+    cv::initUndistortRectifyMap(camera.K, camera.D, cv::noArray(), camera.K,
+                                cv::Size(static_cast<int>(w), static_cast<int>(h)), CV_16SC2, map1_, map2_);
+  else
+    vpImageTools::initUndistortMap(camera.visp, w, h, mapU_, mapV_, mapDu_, mapDv_);
+}
+
+void Undistorter::apply(const vpImage<unsigned char>& in, vpImage<unsigned char>& out) const {
+  if (!camera_.distorted) {
+    out = in;
+    return;
+  }
+  if (camera_.format == "opencv-yaml") {
+    out.resize(in.getHeight(), in.getWidth());
+    const cv::Mat src(static_cast<int>(in.getHeight()), static_cast<int>(in.getWidth()), CV_8UC1,
+                      const_cast<unsigned char*>(in.bitmap));
+    cv::Mat dst(static_cast<int>(out.getHeight()), static_cast<int>(out.getWidth()), CV_8UC1, out.bitmap);
+    cv::remap(src, dst, map1_, map2_, cv::INTER_LINEAR);
+  } else {
+    vpImageTools::remap(in, mapU_, mapV_, mapDu_, mapDv_, out);
+  }
+}
+
+}  // namespace platoon

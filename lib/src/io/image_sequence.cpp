@@ -1,0 +1,127 @@
+#include "platoon/io/image_sequence.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <regex>
+
+#include "platoon/core/config_error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace platoon {
+namespace {
+
+bool isImageFile(const fs::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".pgm" || e == ".ppm" || e == ".bmp";
+}
+
+std::string regexEscape(const std::string& s) {
+  static const std::regex special(R"([.^$|()\[\]{}*+?\\])");
+  return std::regex_replace(s, special, R"(\$&)");
+}
+
+}  // namespace
+
+const char* toString(FrameStatus s) {
+  switch (s) {
+    case FrameStatus::ok: return "ok";
+    case FrameStatus::unreadable: return "unreadable";
+    case FrameStatus::missing: return "missing";
+    case FrameStatus::wrong_size: return "wrong_size";
+  }
+  return "unknown";
+}
+
+ImageSequence::ImageSequence(const std::string& input, unsigned w, unsigned h) : width_(w), height_(h) {
+  std::error_code ec;
+  const auto pct = input.find('%');
+  if (pct != std::string::npos) {
+    // printf pattern: one %d / %0Nd conversion in the file name.
+    kind_ = "pattern";
+    const fs::path pattern(input);
+    const fs::path dir = pattern.has_parent_path() ? pattern.parent_path() : fs::path(".");
+    const std::string name = pattern.filename().string();
+    static const std::regex conv(R"(%(0?)(\d*)d)");
+    std::smatch m;
+    if (!std::regex_search(name, m, conv)) throw ConfigError("", "pattern needs one %d or %0Nd", input);
+    const std::string digits = m[2].str().empty() ? "\\d+" : (m[1].str().empty() ? " *\\d+" : "\\d{" + m[2].str() + "}");
+    const std::regex file_re(regexEscape(m.prefix().str()) + "(" + digits + ")" + regexEscape(m.suffix().str()));
+    std::map<std::size_t, std::string> found;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      std::smatch fm;
+      const std::string fn = e.path().filename().string();
+      if (std::regex_match(fn, fm, file_re)) found[std::stoul(fm[1].str())] = e.path().string();
+    }
+    if (found.empty()) throw ConfigError("", "no file matches the pattern", input);
+    for (std::size_t i = found.begin()->first; i <= found.rbegin()->first; ++i) {
+      const auto it = found.find(i);
+      entries_.push_back(Entry{i, it == found.end() ? std::string() : it->second});
+    }
+  } else if (fs::is_directory(input, ec)) {
+    kind_ = "directory";
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(input, ec))
+      if (e.is_regular_file() && isImageFile(e.path())) files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw ConfigError("", "directory holds no image files (png, jpg, pgm, ppm, bmp)", input);
+    for (std::size_t i = 0; i < files.size(); ++i) entries_.push_back(Entry{i, files[i]});
+  } else if (fs::is_regular_file(input, ec)) {
+    kind_ = "video";
+    video_ = std::make_unique<cv::VideoCapture>(input);
+    if (!video_->isOpened()) throw ConfigError("", "cannot open as a video (and it is no pattern or directory)", input);
+    const double n = video_->get(cv::CAP_PROP_FRAME_COUNT);
+    video_frames_ = n > 0 ? static_cast<std::size_t>(n) : 0;
+  } else {
+    throw ConfigError("", "no such file, directory or pattern", input);
+  }
+}
+
+std::size_t ImageSequence::size() const { return video_ ? video_frames_ : entries_.size(); }
+
+bool ImageSequence::next(SequenceFrame& f) {
+  cv::Mat img;
+  f.reason.clear();
+  if (video_) {
+    cv::Mat raw;
+    if (!video_->read(raw) || raw.empty()) return false;
+    f.index = pos_++;
+    f.file.clear();
+    if (raw.channels() == 3) cv::cvtColor(raw, img, cv::COLOR_BGR2GRAY);
+    else img = raw;
+  } else {
+    if (pos_ >= entries_.size()) return false;
+    const Entry& e = entries_[pos_++];
+    f.index = e.index;
+    f.file = e.path.empty() ? std::string() : fs::path(e.path).filename().string();
+    if (e.path.empty()) {
+      f.status = FrameStatus::missing;
+      f.reason = "no file for this index";
+      return true;
+    }
+    img = cv::imread(e.path, cv::IMREAD_GRAYSCALE);
+    if (img.empty()) {
+      f.status = FrameStatus::unreadable;
+      f.reason = "cannot decode " + f.file;
+      return true;
+    }
+  }
+  if ((width_ && static_cast<unsigned>(img.cols) != width_) || (height_ && static_cast<unsigned>(img.rows) != height_)) {
+    f.status = FrameStatus::wrong_size;
+    f.reason = std::to_string(img.cols) + "x" + std::to_string(img.rows) + " but the camera is " +
+               std::to_string(width_) + "x" + std::to_string(height_);
+    return true;
+  }
+  f.status = FrameStatus::ok;
+  f.image.resize(static_cast<unsigned>(img.rows), static_cast<unsigned>(img.cols));
+  for (int r = 0; r < img.rows; ++r) std::copy(img.ptr<unsigned char>(r), img.ptr<unsigned char>(r) + img.cols, f.image[r]);
+  return true;
+}
+
+}  // namespace platoon

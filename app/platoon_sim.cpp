@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   double duration = 0.0;
   long long seed = -1;
   bool no_plots = false, force = false, quiet = false, strict = false;
-  std::string sensor, marker, record_dir;
+  std::string sensor, marker, record_dir, record_format = "png";
   std::vector<std::string> overrides;
 
   app.add_option("scenario", scenario_file, "Scenario YAML file")->capture_default_str();
@@ -58,6 +58,8 @@ int main(int argc, char** argv) {
   app.add_option("--marker", marker, "Marker for the image sensor; overrides the scenario")
       ->check(CLI::IsMember({"sphere", "apriltag"}));
   app.add_option("--record", record_dir, "Record every camera frame and its ground truth in DIR (image sensor)");
+  app.add_option("--record-format", record_format, "png (lossless) or jpg (quality 80)")
+      ->check(CLI::IsMember({"png", "jpg"}))->capture_default_str();
   app.add_flag("--no-plots", no_plots, "Do not draw the figures");
   app.add_flag("--force", force, "Replace results already in the output directory");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
@@ -87,6 +89,7 @@ int main(int argc, char** argv) {
     opt.force = force;
     opt.plots = !no_plots;
     opt.record_dir = record_dir;
+    opt.record_format = record_format;
     const auto start = std::chrono::steady_clock::now();
     if (!quiet) {
       // Only long runs report progress, once a wall-clock second.

@@ -41,7 +41,7 @@ ExperimentResult runExperiment(const Scenario& sc, const ExperimentOptions& opt)
   prepareOutputDir(opt.output_dir, opt.force, experimentOutputs());
   std::unique_ptr<FrameRecorder> recorder;
   if (!opt.record_dir.empty()) {
-    recorder = std::make_unique<FrameRecorder>(opt.record_dir, sc, opt.force);
+    recorder = std::make_unique<FrameRecorder>(opt.record_dir, sc, opt.force, opt.record_format);
     camera->setFrameHook([&](const ImageSensor::FrameInfo& info, const vpImage<unsigned char>& I) { recorder->record(info, I); });
   }
   ExperimentResult res;

@@ -1,11 +1,11 @@
 #include "platoon/io/frame_recorder.hpp"
 
 #include <visp3/core/vpXmlParserCamera.h>
-#include <visp3/io/vpImageIo.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "platoon/core/config_error.hpp"
@@ -33,7 +33,9 @@ void saveCameraXml(const std::string& path, const CameraModel& camera, const std
     throw ConfigError("", "cannot write camera file", path);
 }
 
-FrameRecorder::FrameRecorder(const std::string& dir, const Scenario& sc, bool force) : dir_(dir) {
+FrameRecorder::FrameRecorder(const std::string& dir, const Scenario& sc, bool force, const std::string& format)
+    : dir_(dir), format_(format) {
+  if (format != "png" && format != "jpg") throw ConfigError("--record-format", "expected png or jpg (got '" + format + "')");
   std::vector<std::string> ours{"camera.xml", "marker.yaml"};
   for (std::size_t i = 1; i <= sc.sim.followers; ++i) ours.push_back("follower-" + std::to_string(i));
   std::error_code ec;
@@ -62,8 +64,11 @@ FrameRecorder::FrameRecorder(const std::string& dir, const Scenario& sc, bool fo
 
 void FrameRecorder::record(const ImageSensor::FrameInfo& info, const vpImage<unsigned char>& I) {
   char name[64];
-  std::snprintf(name, sizeof name, "/follower-%zu/image-%06zu.png", info.follower, info.frame);
-  vpImageIo::write(I, dir_ + name);
+  std::snprintf(name, sizeof name, "/follower-%zu/image-%06zu.%s", info.follower, info.frame, format_.c_str());
+  const cv::Mat view(static_cast<int>(I.getHeight()), static_cast<int>(I.getWidth()), CV_8UC1,
+                     const_cast<unsigned char*>(I.bitmap));
+  if (!cv::imwrite(dir_ + name, view, {cv::IMWRITE_JPEG_QUALITY, 80}))
+    throw ConfigError("", "cannot write frame", dir_ + name);
   std::ofstream& f = *truth_[info.follower - 1];
   char row[160];
   std::snprintf(row, sizeof row, "%zu,%.6f,%.9g,%.9g,%d\n", info.frame, info.t, info.truth.range, info.truth.bearing,

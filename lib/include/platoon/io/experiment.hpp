@@ -18,6 +18,7 @@ struct ExperimentOptions {
   bool force{false};        ///< replace results already in output_dir
   bool plots{true};         ///< draw the figures with gnuplot
   std::string record_dir;   ///< image sensor: record every frame there (empty = no)
+  std::string record_format{"png"};  ///< png or jpg
   /// Called about every simulated second with (fraction done [0, 1], simulated time [s]).
   std::function<void(double, double)> progress;
 };

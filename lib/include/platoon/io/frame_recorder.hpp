@@ -2,7 +2,7 @@
 // Records what each follower's camera saw, as test footage for platoon-track:
 //   DIR/camera.xml                     the camera (ViSP XML, both models)
 //   DIR/marker.yaml                    the marker and mounts
-//   DIR/follower-<i>/image-%06d.png    frames
+//   DIR/follower-<i>/image-%06d.png    frames (or .jpg)
 //   DIR/follower-<i>/ground_truth.csv  frame,t,range_m,bearing_rad,visible (visible = the marker is
 //                                      wholly on the image and within range)
 
@@ -19,13 +19,15 @@ namespace platoon {
 class FrameRecorder {
  public:
   /// @throws ConfigError if DIR exists and is not empty (unless force) or cannot be written.
-  FrameRecorder(const std::string& dir, const Scenario& scenario, bool force);
+  /// @param format "png" (lossless) or "jpg" (quality 80: about 10x smaller for noisy frames)
+  FrameRecorder(const std::string& dir, const Scenario& scenario, bool force, const std::string& format = "png");
   void record(const ImageSensor::FrameInfo& info, const vpImage<unsigned char>& I);
   /// Flushes the ground-truth files. @throws ConfigError on a write error.
   void finish();
 
  private:
   std::string dir_;
+  std::string format_;
   std::vector<std::unique_ptr<std::ofstream>> truth_;  // [i - 1]
 };
 

@@ -38,7 +38,8 @@ std::vector<AccuracySample> runAccuracyGrid(const CameraModel& camera, const Mar
 
 AccuracyStats summarize(const std::vector<AccuracySample>& samples);
 
-/// Whether the marker of `carrier` is wholly on `follower`'s image (2 px margin) and within range.
+/// Whether the marker is wholly on the image (2 px margin), within range, and for a tag, facing the
+/// camera within 70 deg.
 bool markerFullyInView(const CameraModel& camera, const vpHomogeneousMatrix& cMo, const MarkerSpec& marker);
 
 }  // namespace platoon

@@ -34,8 +34,11 @@ platoon_add_test(test_perception
 platoon_add_test(test_io
   io/scenario_test.cpp
   io/output_dir_test.cpp
-  io/experiment_test.cpp)
+  io/experiment_test.cpp
+  io/track_run_test.cpp)
 
 # The app as a user runs it: exit codes, messages, files.
 add_test(NAME app.platoon_sim_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_sim_cli_test.sh $<TARGET_FILE:platoon-sim> ${PROJECT_SOURCE_DIR}/data)
+add_test(NAME app.platoon_track_cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_track_cli_test.sh $<TARGET_FILE:platoon-track> ${PROJECT_SOURCE_DIR}/data)

@@ -73,6 +73,13 @@ std::string num(double v) {
   return b;
 }
 
+// Inputs a user may feed to another tool (time, measurements): round-trip exact.
+std::string exact(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -192,8 +199,8 @@ TrackResult runTrack(const TrackOptions& o) {
             (f.reason.empty() ? "" : ": " + f.reason));
 
     // Row.
-    csv << f.index << ',' << num(t) << ',' << f.file << ',' << status << ',' << (m.valid() ? 1 : 0) << ',';
-    if (m.valid()) csv << num(m.range) << ',' << num(m.bearing) << ',' << num(m.quality) << ',';
+    csv << f.index << ',' << exact(t) << ',' << f.file << ',' << status << ',' << (m.valid() ? 1 : 0) << ',';
+    if (m.valid()) csv << exact(m.range) << ',' << exact(m.bearing) << ',' << num(m.quality) << ',';
     else csv << ",,,";
     std::string extra;
     if (ppc) {

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# platoon-track as a user runs it on the shipped footage: outputs, exit codes and messages.
+# Usage: platoon_track_cli_test.sh PLATOON_TRACK DATA_DIR
+set -u
+track=$1
+data=$2
+seq="$data/sequences/apriltag"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+check() {
+  local name=$1; shift
+  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name"; fi
+}
+
+"$track" --help > "$tmp/help" 2>&1
+check "help exits 0" test $? -eq 0
+
+# A full run: pattern input, ViSP camera, controller, ground truth, overlay, plots.
+"$track" -i "$seq/follower-1/image-%06d.jpg" --camera "$seq/camera.xml" --marker apriltag --tag-id 0 --fps 15 \
+  --controller "$data/scenarios/paper.yaml" --ground-truth "$seq/follower-1/ground_truth.csv" --overlay \
+  -o "$tmp/run" -q > "$tmp/run.out" 2>&1
+check "run exits 0" test $? -eq 0
+check "track.csv header" test "$(head -n 1 "$tmp/run/track.csv" | cut -d, -f1-12)" = "frame,t,file,status,detected,range_m,bearing_rad,quality,e_d,e_beta,v,omega"
+check "one row per frame" test "$(wc -l < "$tmp/run/track.csv")" -eq 121
+check "summary frames" grep -q '"frames": 120' "$tmp/run/summary.json"
+check "summary fps" grep -q '"frames_per_second": [0-9]' "$tmp/run/summary.json"
+check "summary ground truth" grep -q '"range_error_median_pct"' "$tmp/run/summary.json"
+check "overlay frames" test "$(ls "$tmp/run/overlay" | wc -l)" -eq 120
+check "plots" test -s "$tmp/run/fig_range_bearing.png" -a -s "$tmp/run/fig_funnels.png"
+check "prints throughput" grep -q "frames/s" "$tmp/run.out"
+
+# Directory input gives the same rows.
+"$track" -i "$seq/follower-1" --camera "$seq/camera.xml" --marker apriltag --fps 15 --no-plots -q -o "$tmp/dir" > /dev/null 2>&1
+check "directory input exits 0" test $? -eq 0
+check "directory input: 120 frames" grep -q '"frames": 120' "$tmp/dir/summary.json"
+
+# Never overwrite silently.
+"$track" -i "$seq/follower-1" --camera "$seq/camera.xml" --marker apriltag -q --no-plots -o "$tmp/dir" > /dev/null 2> "$tmp/again.err"
+check "existing output: exit 2" test $? -eq 2
+check "existing output: says --force" grep -q -- "--force" "$tmp/again.err"
+
+bad() {  # bad NAME EXPECTED ARGS...
+  local name=$1 expected=$2; shift 2
+  "$track" "$@" -o "$tmp/out-$name" -q > /dev/null 2> "$tmp/$name.err"
+  local rc=$?
+  check "$name: exit 2" test $rc -eq 2
+  check "$name: message" grep -q -- "$expected" "$tmp/$name.err"
+  check "$name: one line" test "$(wc -l < "$tmp/$name.err")" -eq 1
+  check "$name: nothing written" test ! -e "$tmp/out-$name"
+}
+bad nomatch "$tmp/none-%04d.png: no file matches the pattern" -i "$tmp/none-%04d.png" --camera "$seq/camera.xml"
+bad nocam "$tmp/missing.xml: cannot open camera file" -i "$seq/follower-1" --camera "$tmp/missing.xml"
+bad camname "camera 'front': not found" -i "$seq/follower-1" --camera "$seq/camera.xml" --camera-name front
+printf 'frame,t\n0,abc\n' > "$tmp/stamps.csv"
+bad stamps "$tmp/stamps.csv: line 2, t: not a number" -i "$seq/follower-1" --camera "$seq/camera.xml" --timestamps "$tmp/stamps.csv"
+printf '%%YAML:1.0\nimage_width: 640\n' > "$tmp/cam.yml"
+bad yaml "$tmp/cam.yml: image_height: missing" -i "$seq/follower-1" --camera "$tmp/cam.yml"
+
+echo "$pass passed, $fail failed"
+test "$fail" -eq 0

@@ -1,0 +1,214 @@
+// platoon-track's engine on the shipped footage: ground truth within the perception targets,
+// injected faults logged row by row, and the controller replay against the library.
+#include "platoon/io/track_run.hpp"
+
+#include "platoon/camera/camera_file.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "platoon/core/config_error.hpp"
+#include "platoon/io/scenario.hpp"
+#include "platoon/sim/marker_loss_policy.hpp"
+#include "test_helpers.hpp"
+
+namespace fs = std::filesystem;
+using namespace platoon;
+
+namespace {
+
+const std::string kData = PLATOON_DATA_DIR;
+
+fs::path tempDir(const std::string& tag) {
+  fs::path p = fs::temp_directory_path() / ("platoon-track-" + std::to_string(::getpid()) + "-" + tag);
+  fs::remove_all(p);
+  return p;
+}
+
+TrackOptions shipped(const std::string& marker, const fs::path& out) {
+  TrackOptions o;
+  const std::string seq = kData + "/sequences/" + marker;
+  o.input = seq + "/follower-1/image-%06d.jpg";
+  o.camera_file = seq + "/camera.xml";
+  parseMarkerType(marker, o.marker.type);
+  o.fps = 15.0;
+  o.ground_truth_file = seq + "/follower-1/ground_truth.csv";
+  o.output_dir = out.string();
+  o.plots = false;
+  return o;
+}
+
+std::vector<std::vector<std::string>> readRows(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(TrackRun, ShippedAprilTagSequenceMatchesGroundTruth) {
+  const fs::path out = tempDir("tag");
+  const TrackResult r = runTrack(shipped("apriltag", out));
+  EXPECT_EQ(r.frames, 120u);
+  EXPECT_GE(r.compared, 100u);
+  EXPECT_LE(r.range_error_median_pct, 0.5);
+  EXPECT_LE(r.range_error_max_pct, 2.0);
+  EXPECT_LE(r.bearing_error_median_deg, 0.1);
+  EXPECT_LE(r.bearing_error_max_deg, 0.3);
+  fs::remove_all(out);
+}
+
+TEST(TrackRun, ShippedSphereSequenceMatchesGroundTruth) {
+  const fs::path out = tempDir("sphere");
+  const TrackResult r = runTrack(shipped("sphere", out));
+  EXPECT_EQ(r.frames, 120u);
+  EXPECT_GE(r.compared, 95u);
+  EXPECT_LE(r.range_error_median_pct, 1.0);
+  EXPECT_LE(r.range_error_max_pct, 3.0);
+  EXPECT_LE(r.bearing_error_median_deg, 0.15);
+  EXPECT_LE(r.bearing_error_max_deg, 0.4);
+  fs::remove_all(out);
+}
+
+TEST(TrackRun, InjectedFaultsAreLoggedAndEveryOtherFrameProcessed) {
+  // 20 frames of the tag footage as PNG, then: frame 3 truncated, 5 empty, 8 of another size,
+  // 11 deleted (a missing index), 14 without a marker.
+  const fs::path in = tempDir("faults-in"), out = tempDir("faults-out");
+  fs::create_directories(in);
+  const std::string seq = kData + "/sequences/apriltag/follower-1/";
+  for (int k = 0; k < 20; ++k) {
+    char src[32], dst[32];
+    std::snprintf(src, sizeof src, "image-%06d.jpg", k);
+    std::snprintf(dst, sizeof dst, "frame-%04d.png", k);
+    cv::imwrite((in / dst).string(), cv::imread(seq + src, cv::IMREAD_GRAYSCALE));
+  }
+  fs::resize_file(in / "frame-0003.png", fs::file_size(in / "frame-0003.png") / 2);
+  std::ofstream(in / "frame-0005.png", std::ios::trunc).close();
+  cv::imwrite((in / "frame-0008.png").string(), cv::Mat(240, 320, CV_8UC1, cv::Scalar(60)));
+  fs::remove(in / "frame-0011.png");
+  cv::imwrite((in / "frame-0014.png").string(), cv::Mat(480, 640, CV_8UC1, cv::Scalar(60)));
+
+  TrackOptions o = shipped("apriltag", out);
+  o.input = (in / "frame-%04d.png").string();
+  o.ground_truth_file.clear();
+  std::vector<std::string> log;
+  o.log = [&](const std::string& s) { log.push_back(s); };
+  const TrackResult r = runTrack(o);
+  EXPECT_EQ(r.frames, 20u);
+  EXPECT_EQ(r.unreadable, 2u);
+  EXPECT_EQ(r.wrong_size, 1u);
+  EXPECT_EQ(r.missing, 1u);
+  EXPECT_EQ(r.not_detected, 1u);
+  EXPECT_EQ(r.detected, 15u);
+
+  const auto rows = readRows(out / "track.csv");
+  ASSERT_EQ(rows.size(), 21u);  // header + one row per frame, the missing one included
+  const std::map<int, std::string> faults{{3, "unreadable"}, {5, "unreadable"}, {8, "wrong_size"}, {11, "missing"}, {14, "not_found"}};
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const int frame = std::stoi(rows[i][0]);
+    EXPECT_EQ(frame, static_cast<int>(i - 1));
+    const auto it = faults.find(frame);
+    EXPECT_EQ(rows[i][3], it == faults.end() ? "ok" : it->second) << "frame " << frame;
+    EXPECT_EQ(rows[i][4], it == faults.end() ? "1" : "0") << "frame " << frame;
+  }
+  EXPECT_GE(log.size(), 5u);  // each fault is reported with a reason
+  fs::remove_all(in);
+  fs::remove_all(out);
+}
+
+TEST(TrackRun, ControllerReplayMatchesTheLibrary) {
+  const fs::path out = tempDir("ctl");
+  TrackOptions o = shipped("sphere", out);
+  o.controller_file = kData + "/scenarios/paper.yaml";
+  runTrack(o);
+  const Scenario sc = loadScenario(o.controller_file);
+  const PpcController ppc(sc.sim.spec, sc.sim.gains);
+  MarkerLossPolicy loss(sc.sim.marker_loss);
+  const auto rows = readRows(out / "track.csv");
+  ASSERT_EQ(rows.size(), 121u);
+  const double t0 = std::stod(rows[1][1]);
+  std::size_t lost = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double t = std::stod(rows[i][1]) - t0;
+    const bool detected = rows[i][4] == "1";
+    PpcOutput expected;
+    if (detected) expected = ppc.compute(std::stod(rows[i][5]), std::stod(rows[i][6]), t);
+    const Command cmd = loss.apply(detected, expected.command, t);
+    EXPECT_NEAR(std::stod(rows[i][10]), cmd.v, 1e-8 * (1.0 + std::abs(cmd.v))) << "row " << i;
+    EXPECT_NEAR(std::stod(rows[i][11]), cmd.omega, 1e-8 * (1.0 + std::abs(cmd.omega))) << "row " << i;
+    lost += detected ? 0 : 1;
+  }
+  EXPECT_GT(lost, 10u);  // the sequence exercises hold-then-stop and recovery
+  fs::remove_all(out);
+}
+
+TEST(TrackRun, BadInputsAreOneLineErrorsAndWriteNothing) {
+  const fs::path out = tempDir("bad");
+  const std::string seq = kData + "/sequences/apriltag/";
+  auto error = [&](TrackOptions o) {
+    o.output_dir = out.string();
+    try {
+      runTrack(o);
+    } catch (const ConfigError& e) {
+      EXPECT_FALSE(fs::exists(out)) << e.what();
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  TrackOptions o = shipped("apriltag", out);
+  TrackOptions a = o;
+  a.input = "/nonexistent/frame-%04d.png";
+  EXPECT_NE(error(a).find("/nonexistent/frame-%04d.png: no file matches the pattern"), std::string::npos);
+  TrackOptions b = o;
+  b.camera_file = "/nonexistent/cam.xml";
+  EXPECT_NE(error(b).find("/nonexistent/cam.xml: cannot open camera file"), std::string::npos);
+  TrackOptions c = o;
+  c.camera_name = "nope";
+  EXPECT_NE(error(c).find("camera 'nope': not found"), std::string::npos);
+  const fs::path stamps = fs::temp_directory_path() / ("platoon-stamps-" + std::to_string(::getpid()) + ".csv");
+  std::ofstream(stamps) << "frame,t\n0,0.0\n1,zero point one\n";
+  TrackOptions d = o;
+  d.fps = 0;
+  d.timestamps_file = stamps.string();
+  EXPECT_NE(error(d).find(stamps.string() + ": line 3, t: not a number"), std::string::npos);
+  std::ofstream(stamps) << "frame,time\n0,0.0\n";
+  EXPECT_NE(error(d).find(stamps.string() + ": t: column missing"), std::string::npos);
+  fs::remove(stamps);
+}
+
+TEST(CameraFile, OpenCvYamlLoadsAndUndistortionIsApplied) {
+  const fs::path yml = fs::temp_directory_path() / ("platoon-cam-" + std::to_string(::getpid()) + ".yml");
+  {
+    cv::FileStorage fs(yml.string(), cv::FileStorage::WRITE);
+    fs << "image_width" << 640 << "image_height" << 480;
+    fs << "camera_matrix" << (cv::Mat_<double>(3, 3) << 320, 0, 320, 0, 320, 240, 0, 0, 1);
+    fs << "distortion_coefficients" << (cv::Mat_<double>(1, 5) << -0.1, 0.01, 0, 0, 0);
+  }
+  const CameraFile c = loadCameraFile(yml.string(), "");
+  EXPECT_EQ(c.format, "opencv-yaml");
+  EXPECT_TRUE(c.distorted);
+  EXPECT_DOUBLE_EQ(c.pinhole.cam.get_px(), 320.0);
+  EXPECT_EQ(c.pinhole.width, 640u);
+  // A pixel near the corner moves under undistortion; the centre does not.
+  vpImage<unsigned char> I(480, 640, 0), U;
+  for (unsigned v = 0; v < 480; ++v)
+    for (unsigned u = 0; u < 640; ++u) I[v][u] = static_cast<unsigned char>((u / 16 + v / 16) % 2 ? 200 : 20);
+  Undistorter(c).apply(I, U);
+  EXPECT_EQ(U[240][320], I[240][320]);
+  int changed = 0;
+  for (unsigned v = 0; v < 40; ++v)
+    for (unsigned u = 0; u < 40; ++u) changed += U[v][u] != I[v][u];
+  EXPECT_GT(changed, 100);
+  fs::remove(yml);
+}

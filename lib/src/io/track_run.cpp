@@ -92,14 +92,16 @@ std::string plotScript(bool controller) {
     << "set datafile separator comma\nset datafile columnheaders\n"
     << "set terminal pngcairo size 1100,750 enhanced font 'sans,11'\nset grid\nset xlabel 't [s]'\n"
     << "set output 'fig_range_bearing.png'\nset multiplot layout 2,1\n"
-    << "set ylabel 'range [m]'\nplot 'track.csv' using 2:6 with linespoints pt 7 ps 0.4 title 'range'\n"
-    << "set ylabel 'bearing [deg]'\nplot 'track.csv' using 2:($7*180/pi) with linespoints pt 7 ps 0.4 title 'bearing'\n"
+    << "# An empty field (no detection) must break the line, not be bridged: hence ok(N).\n"
+    << "ok(n) = valid(n) ? column(n) : NaN\n"
+    << "set ylabel 'range [m]'\nplot 'track.csv' using 2:(ok(6)) with linespoints pt 7 ps 0.4 title 'range'\n"
+    << "set ylabel 'bearing [deg]'\nplot 'track.csv' using 2:(ok(7)*180/pi) with linespoints pt 7 ps 0.4 title 'bearing'\n"
     << "unset multiplot\n";
   if (controller)
     g << "set output 'fig_funnels.png'\nset multiplot layout 2,1\n"
-      << "set ylabel 'e_d [m]'\nplot 'track.csv' using 2:9 with lines lw 1.5 title 'e_d', "
+      << "set ylabel 'e_d [m]'\nplot 'track.csv' using 2:(ok(9)) with lines lw 1.5 title 'e_d', "
          "'' using 2:13 with lines lc rgb 'red' title 'funnel', '' using 2:14 with lines lc rgb 'red' notitle\n"
-      << "set ylabel 'e_{/Symbol b} [deg]'\nplot 'track.csv' using 2:($10*180/pi) with lines lw 1.5 title 'e_{/Symbol b}', "
+      << "set ylabel 'e_{/Symbol b} [deg]'\nplot 'track.csv' using 2:(ok(10)*180/pi) with lines lw 1.5 title 'e_{/Symbol b}', "
          "'' using 2:($15*180/pi) with lines lc rgb 'red' title 'funnel', '' using 2:($16*180/pi) with lines lc rgb 'red' notitle\n"
       << "unset multiplot\n";
   g << "set output\n";

@@ -31,6 +31,16 @@ vpHomogeneousMatrix toPlatoonFrame(const vpHomogeneousMatrix& cMo_visp) {
   return cMo_visp * vpHomogeneousMatrix(0, 0, 0, kPi, 0, 0);
 }
 
+// The same camera with its principal point moved by (du, dv) pixels.
+vpCameraParameters shifted(const vpCameraParameters& c, double du, double dv) {
+  vpCameraParameters s;
+  if (c.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion)
+    s.initPersProjWithDistortion(c.get_px(), c.get_py(), c.get_u0() + du, c.get_v0() + dv, c.get_kud(), c.get_kdu());
+  else
+    s.initPersProjWithoutDistortion(c.get_px(), c.get_py(), c.get_u0() + du, c.get_v0() + dv);
+  return s;
+}
+
 // |camera-frame y of the plate normal|: 0 for a vertical plate seen by a level camera.
 double tilt(const vpHomogeneousMatrix& cMo) { return std::abs(cMo[1][2]); }
 
@@ -57,13 +67,7 @@ AprilTagTracker::AprilTagTracker(const CameraModel& camera, const CameraMount& m
   detector_.setAprilTagQuadDecimate(static_cast<float>(options.quad_decimate));
   detector_.setAprilTagQuadSigma(static_cast<float>(options.quad_sigma));
   detector_.setAprilTagNbThreads(1);
-  detector_cam_ = camera.cam;
-  if (camera.cam.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion)
-    detector_cam_.initPersProjWithDistortion(camera.cam.get_px(), camera.cam.get_py(), camera.cam.get_u0() + 0.5,
-                                             camera.cam.get_v0() + 0.5, camera.cam.get_kud(), camera.cam.get_kdu());
-  else
-    detector_cam_.initPersProjWithoutDistortion(camera.cam.get_px(), camera.cam.get_py(), camera.cam.get_u0() + 0.5,
-                                                camera.cam.get_v0() + 0.5);
+  detector_cam_ = shifted(camera.cam, 0.5, 0.5);  // AprilTag's pixel centres are at +0.5
 }
 
 MarkerMeasurement AprilTagTracker::track(const vpImage<unsigned char>& I) {
@@ -86,14 +90,7 @@ MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, int 
   // detect() takes a non-const image in ViSP 3.5: always hand it our own copy (or crop).
   window_.resize(static_cast<unsigned>(bottom - top), static_cast<unsigned>(right - left));
   for (int r = top; r < bottom; ++r) std::copy(I[r] + left, I[r] + right, window_[r - top]);
-  vpCameraParameters cam = detector_cam_;  // principal point in window coordinates
-  if (!whole) {
-    if (cam.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion)
-      cam.initPersProjWithDistortion(cam.get_px(), cam.get_py(), cam.get_u0() - left, cam.get_v0() - top, cam.get_kud(),
-                                     cam.get_kdu());
-    else
-      cam.initPersProjWithoutDistortion(cam.get_px(), cam.get_py(), cam.get_u0() - left, cam.get_v0() - top);
-  }
+  const vpCameraParameters cam = whole ? detector_cam_ : shifted(detector_cam_, -left, -top);  // window coordinates
   std::vector<vpHomogeneousMatrix> poses, poses2;
   std::vector<double> err, err2;
   detector_.detect(window_, marker_.tag_size_m, cam, poses, &poses2, &err, &err2);

@@ -3,6 +3,8 @@
 #include "platoon/io/track_run.hpp"
 
 #include "platoon/camera/camera_file.hpp"
+#include "platoon/io/image_sequence.hpp"
+#include <opencv2/videoio.hpp>
 
 #include <unistd.h>
 
@@ -211,4 +213,30 @@ TEST(CameraFile, OpenCvYamlLoadsAndUndistortionIsApplied) {
     for (unsigned u = 0; u < 40; ++u) changed += U[v][u] != I[v][u];
   EXPECT_GT(changed, 100);
   fs::remove(yml);
+}
+
+TEST(ImageSequence, ReadsAVideoFile) {
+  // 10 frames of the tag footage written as MJPG video, read back through OpenCV videoio.
+  const fs::path video = fs::temp_directory_path() / ("platoon-seq-" + std::to_string(::getpid()) + ".avi");
+  {
+    cv::VideoWriter w(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15.0, cv::Size(640, 480), false);
+    if (!w.isOpened()) GTEST_SKIP() << "this OpenCV build cannot write MJPG video";
+    for (int k = 0; k < 10; ++k) {
+      char name[64];
+      std::snprintf(name, sizeof name, "/sequences/apriltag/follower-1/image-%06d.jpg", k);
+      w.write(cv::imread(kData + name, cv::IMREAD_GRAYSCALE));
+    }
+  }
+  ImageSequence seq(video.string(), 640, 480);
+  EXPECT_EQ(seq.kind(), "video");
+  SequenceFrame f;
+  std::size_t n = 0;
+  while (seq.next(f)) {
+    EXPECT_EQ(f.status, FrameStatus::ok);
+    EXPECT_EQ(f.index, n);
+    EXPECT_EQ(f.image.getWidth(), 640u);
+    ++n;
+  }
+  EXPECT_EQ(n, 10u);
+  fs::remove(video);
 }

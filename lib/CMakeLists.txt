@@ -16,6 +16,8 @@ add_library(platoon
   src/render/renderer.cpp
   src/perception/sphere_tracker.cpp
   src/perception/apriltag_tracker.cpp
+  src/calib/calibration.cpp
+  src/calib/patterns.cpp
   src/io/scenario.cpp
   src/io/output_dir.cpp
   src/io/step_log.cpp
@@ -25,6 +27,7 @@ add_library(platoon
   src/io/frame_recorder.cpp
   src/io/image_sequence.cpp
   src/io/track_run.cpp
+  src/io/calibration_run.cpp
 )
 add_library(platoon::platoon ALIAS platoon)
 

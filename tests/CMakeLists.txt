@@ -31,6 +31,8 @@ platoon_add_test(test_render
   render/renderer_test.cpp)
 platoon_add_test(test_perception
   perception/tracker_test.cpp)
+platoon_add_test(test_calib
+  calib/calibration_test.cpp)
 platoon_add_test(test_io
   io/scenario_test.cpp
   io/output_dir_test.cpp

@@ -15,22 +15,28 @@ namespace fs = std::filesystem;
 
 namespace platoon {
 
-void saveCameraXml(const std::string& path, const CameraModel& camera, const std::string& name, const std::string& info) {
+void saveCameraXml(const std::string& path, const vpCameraParameters& plain, const vpCameraParameters& distorted,
+                   unsigned width, unsigned height, const std::string& name, const std::string& info) {
   std::error_code ec;
   fs::remove(path, ec);  // vpXmlParserCamera refuses to overwrite a model that is already there
-  vpCameraParameters plain, distorted;
-  plain.initPersProjWithoutDistortion(camera.cam.get_px(), camera.cam.get_py(), camera.cam.get_u0(), camera.cam.get_v0());
-  const bool has = camera.cam.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion;
-  distorted.initPersProjWithDistortion(camera.cam.get_px(), camera.cam.get_py(), camera.cam.get_u0(), camera.cam.get_v0(),
-                                       has ? camera.cam.get_kud() : 0.0, has ? camera.cam.get_kdu() : 0.0);
   std::ostringstream chatter;
   std::streambuf* saved = std::cout.rdbuf(chatter.rdbuf());
   vpXmlParserCamera parser;
-  const int a = parser.save(plain, path, name, camera.width, camera.height, info);
-  const int b = parser.save(distorted, path, name, camera.width, camera.height);
+  const int a = parser.save(plain, path, name, width, height, info);
+  const int b = parser.save(distorted, path, name, width, height);
   std::cout.rdbuf(saved);
   if (a != vpXmlParserCamera::SEQUENCE_OK || b != vpXmlParserCamera::SEQUENCE_OK)
     throw ConfigError("", "cannot write camera file", path);
+}
+
+void saveCameraXml(const std::string& path, const CameraModel& camera, const std::string& name, const std::string& info) {
+  const vpCameraParameters& c = camera.cam;
+  vpCameraParameters plain, distorted;
+  plain.initPersProjWithoutDistortion(c.get_px(), c.get_py(), c.get_u0(), c.get_v0());
+  const bool has = c.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion;
+  distorted.initPersProjWithDistortion(c.get_px(), c.get_py(), c.get_u0(), c.get_v0(), has ? c.get_kud() : 0.0,
+                                       has ? c.get_kdu() : 0.0);
+  saveCameraXml(path, plain, distorted, camera.width, camera.height, name, info);
 }
 
 FrameRecorder::FrameRecorder(const std::string& dir, const Scenario& sc, bool force, const std::string& format)

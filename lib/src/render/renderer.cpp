@@ -143,11 +143,16 @@ AprilTagBitmap aprilTagTexture(const std::string& family, int id, int pixels_per
 
 void renderTexturedSquare(vpImage<unsigned char>& I, const vpCameraParameters& cam, const vpHomogeneousMatrix& cMo,
                           double size_m, const vpImage<unsigned char>& texture, const RenderOptions& opt) {
-  const double h = 0.5 * size_m;
+  renderTexturedRect(I, cam, cMo, size_m, size_m, texture, opt);
+}
+
+void renderTexturedRect(vpImage<unsigned char>& I, const vpCameraParameters& cam, const vpHomogeneousMatrix& cMo,
+                        double width_m, double height_m, const vpImage<unsigned char>& texture, const RenderOptions& opt) {
+  const double hw = 0.5 * width_m, hh = 0.5 * height_m;
   std::vector<vpColVector> corners;
   for (int k = 0; k < 4; ++k) {
     vpColVector o(4);
-    o[0] = (k == 1 || k == 2) ? h : -h, o[1] = (k >= 2) ? h : -h, o[2] = 0.0, o[3] = 1.0;
+    o[0] = (k == 1 || k == 2) ? hw : -hw, o[1] = (k >= 2) ? hh : -hh, o[2] = 0.0, o[3] = 1.0;
     const vpColVector c = cMo * o;
     if (!(c[2] > 1e-3)) return;  // crosses or is behind the camera plane: not drawn
     vpColVector p(3);
@@ -163,7 +168,7 @@ void renderTexturedSquare(vpImage<unsigned char>& I, const vpCameraParameters& c
   if (box.empty()) return;
 
   // Texel (r, c) covers o x in [c, c + 1) size / W - size / 2, and likewise o y for rows.
-  const double texels_per_m_u = texture.getWidth() / size_m, texels_per_m_v = texture.getHeight() / size_m;
+  const double texels_per_m_u = texture.getWidth() / width_m, texels_per_m_v = texture.getHeight() / height_m;
   const auto pattern = samplePattern(opt.supersampling);
   const int n = static_cast<int>(pattern.size());
   const double px = cam.get_px(), py = cam.get_py(), u0 = cam.get_u0(), v0 = cam.get_v0();
@@ -176,9 +181,9 @@ void renderTexturedSquare(vpImage<unsigned char>& I, const vpCameraParameters& c
     const double dx = t * x - tx, dy = t * y - ty, dz = t - tz;  // P - T, camera frame
     const double ox = cMo[0][0] * dx + cMo[1][0] * dy + cMo[2][0] * dz;  // R^T (P - T)
     const double oy = cMo[0][1] * dx + cMo[1][1] * dy + cMo[2][1] * dz;
-    if (!(ox >= -h && ox < h && oy >= -h && oy < h)) return -1;
-    const int c = std::min(W - 1, static_cast<int>((ox + h) * texels_per_m_u));
-    const int r = std::min(H - 1, static_cast<int>((oy + h) * texels_per_m_v));
+    if (!(ox >= -hw && ox < hw && oy >= -hh && oy < hh)) return -1;
+    const int c = std::min(W - 1, static_cast<int>((ox + hw) * texels_per_m_u));
+    const int r = std::min(H - 1, static_cast<int>((oy + hh) * texels_per_m_v));
     return r * W + c;
   };
   for (int v = box.top; v <= box.bottom; ++v) {

@@ -31,9 +31,13 @@ class FrameRecorder {
   std::vector<std::unique_ptr<std::ofstream>> truth_;  // [i - 1]
 };
 
-/// Writes a camera as a ViSP XML file with both models (the distortion model with its kud, kdu, or
-/// zero), keeping vpXmlParserCamera's console output out of ours. `info` is an XML fragment
-/// (vpXmlParserCamera stores it as additional_information). @throws ConfigError.
+/// Writes a ViSP camera XML with both models, perspectiveProjWithoutDistortion (`plain`) and
+/// perspectiveProjWithDistortion (`distorted`), keeping vpXmlParserCamera's console output out of
+/// ours. `info` is an XML fragment (stored as additional_information). @throws ConfigError.
+void saveCameraXml(const std::string& path, const vpCameraParameters& plain, const vpCameraParameters& distorted,
+                   unsigned width, unsigned height, const std::string& name, const std::string& info = "");
+
+/// A camera whose distortion model is its intrinsics with its kud, kdu (or 0).
 void saveCameraXml(const std::string& path, const CameraModel& camera, const std::string& name,
                    const std::string& info = "");
 

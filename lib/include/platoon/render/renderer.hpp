@@ -65,6 +65,10 @@ AprilTagBitmap aprilTagTexture(const std::string& family, int id, int pixels_per
 void renderTexturedSquare(vpImage<unsigned char>& I, const vpCameraParameters& cam, const vpHomogeneousMatrix& cMo,
                           double size_m, const vpImage<unsigned char>& texture, const RenderOptions& opt);
 
+/// The same for a rectangle width_m x height_m (texture columns along o x, rows along o y).
+void renderTexturedRect(vpImage<unsigned char>& I, const vpCameraParameters& cam, const vpHomogeneousMatrix& cMo,
+                        double width_m, double height_m, const vpImage<unsigned char>& texture, const RenderOptions& opt);
+
 /// The whole frame of one camera: background (and floor), markers far to near, noise, blur.
 class SceneRenderer {
  public:

@@ -1,0 +1,21 @@
+#pragma once
+// Printable calibration targets and markers, as 8-bit images at a given DPI: print at 100 % scale
+// (no "fit to page") and the stated sizes hold; measure a square after printing anyway.
+
+#include <opencv2/core.hpp>
+
+#include <string>
+
+#include "platoon/calib/calibration.hpp"
+
+namespace platoon {
+
+/// Chessboard with target.board inner corners ((W+1) x (H+1) squares of target.square_m), or a
+/// circle grid (dark circles of diameter square_m / 2 on white), with a white margin [m].
+cv::Mat makeTargetImage(const CalibrationTarget& target, double dpi, double margin_m = 0.01);
+
+/// An AprilTag whose black square is `tag_size_m`, with its white border, a white margin and a
+/// caption (family, id, size). @throws ConfigError for an unknown family or id.
+cv::Mat makeAprilTagImage(const std::string& family, int id, double tag_size_m, double dpi, double margin_m = 0.01);
+
+}  // namespace platoon

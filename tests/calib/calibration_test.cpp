@@ -1,0 +1,272 @@
+// platoon-calibrate's engine on synthetic views: a chessboard rendered as a textured plane with a
+// known camera, then warped by radial distortion. Checks what the tool recovers, what the files it
+// writes reproject, and that they load back unchanged.
+#include "platoon/io/calibration_run.hpp"
+
+#include <unistd.h>
+#include <visp3/core/vpMeterPixelConversion.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "platoon/calib/patterns.hpp"
+#include "platoon/camera/camera_file.hpp"
+#include "platoon/core/config_error.hpp"
+#include "platoon/render/renderer.hpp"
+#include "test_helpers.hpp"
+
+namespace fs = std::filesystem;
+using namespace platoon;
+
+namespace {
+
+// The true camera: ViSP's distortion model, u = u0 + px x (1 + kud r^2) (= OpenCV k1 only).
+constexpr double kPx = 400.0, kPy = 402.0, kU0 = 322.3, kV0 = 238.6, kK1 = -0.12;
+const CalibrationTarget kTarget{PatternType::chessboard, cv::Size(9, 6), 0.03};
+
+struct Board {
+  vpImage<unsigned char> texture;  // 12 x 9 squares: the 10 x 7 board and one white square around
+  double width_m, height_m;
+};
+
+Board board() {
+  const int s = 16;  // texels per square
+  Board b;
+  b.texture.resize(9 * s, 12 * s, 255);
+  for (int r = 0; r < 7; ++r)
+    for (int c = 0; c < 10; ++c)
+      if ((r + c) % 2 == 0)
+        for (int y = 0; y < s; ++y)
+          for (int x = 0; x < s; ++x) b.texture[(r + 1) * s + y][(c + 1) * s + x] = 0;
+  b.width_m = 12 * kTarget.square_m, b.height_m = 9 * kTarget.square_m;
+  return b;
+}
+
+// Inner corner (c, r) in the board frame (origin at the texture centre).
+vpColVector corner(int c, int r) {
+  vpColVector o(4);
+  o[0] = (c + 2 - 6) * kTarget.square_m, o[1] = (r + 2 - 4.5) * kTarget.square_m, o[2] = 0, o[3] = 1;
+  return o;
+}
+
+void distortNormalized(double x, double y, double& xd, double& yd) {
+  const double g = 1.0 + kK1 * (x * x + y * y);
+  xd = x * g, yd = y * g;
+}
+
+// Render the pinhole view, then resample it so that pixel (u, v) of the distorted image shows what
+// the undistorted ray through it sees.
+cv::Mat view(const vpHomogeneousMatrix& cMo, const Board& b) {
+  vpCameraParameters cam;
+  cam.initPersProjWithoutDistortion(kPx, kPy, kU0, kV0);
+  RenderOptions opt;
+  opt.background = 110;
+  opt.noise_sigma = 0.0;
+  opt.supersampling = 4;
+  vpImage<unsigned char> I(480, 640, 110);
+  renderTexturedRect(I, cam, cMo, b.width_m, b.height_m, b.texture, opt);
+  cv::Mat pin(480, 640, CV_8UC1, I.bitmap);
+  cv::Mat mapx(480, 640, CV_32F), mapy(480, 640, CV_32F);
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 640; ++u) {
+      const double xd = (u - kU0) / kPx, yd = (v - kV0) / kPy;
+      double x = xd, y = yd;  // invert the distortion by fixed-point iteration
+      for (int k = 0; k < 20; ++k) {
+        const double g = 1.0 + kK1 * (x * x + y * y);
+        x = xd / g, y = yd / g;
+      }
+      mapx.at<float>(v, u) = static_cast<float>(kU0 + kPx * x);
+      mapy.at<float>(v, u) = static_cast<float>(kV0 + kPy * y);
+    }
+  cv::Mat out;
+  cv::remap(pin, out, mapx, mapy, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(110));
+  return out;
+}
+
+std::vector<vpHomogeneousMatrix> viewPoses() {
+  std::vector<vpHomogeneousMatrix> p;
+  const double tilt[][3] = {{0, 0, 0},     {25, 0, 0},   {-25, 0, 0},  {0, 25, 0},    {0, -25, 0},
+                            {20, 20, 10},  {-20, 20, -10}, {20, -20, 5}, {-20, -20, -5}, {0, 0, 30},
+                            {30, 10, 0},   {-10, 30, 15},  {10, -30, -15}, {15, 15, 45},  {-15, -15, -30}};
+  const double off[][3] = {{0, 0, 0.55},      {0.08, 0.05, 0.6},   {-0.08, -0.05, 0.6}, {0.1, -0.07, 0.65},
+                           {-0.1, 0.07, 0.65}, {0.12, 0.08, 0.7},  {-0.12, 0.08, 0.7},  {0.12, -0.08, 0.7},
+                           {-0.12, -0.08, 0.7}, {0.0, 0.0, 0.5},   {0.05, -0.1, 0.75},  {-0.15, 0.02, 0.7},
+                           {0.15, -0.02, 0.7},  {0.0, 0.1, 0.6},   {0.0, -0.1, 0.6}};
+  for (int k = 0; k < 15; ++k)
+    p.emplace_back(off[k][0], off[k][1], off[k][2], vpMath::rad(tilt[k][0]), vpMath::rad(tilt[k][1]), vpMath::rad(tilt[k][2]));
+  return p;
+}
+
+struct Views {
+  fs::path dir;
+  std::vector<vpHomogeneousMatrix> poses;
+  Views() : dir(fs::temp_directory_path() / ("platoon-calib-" + std::to_string(::getpid()))), poses(viewPoses()) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const Board b = board();
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "view-%02zu.png", k);
+      cv::imwrite((dir / name).string(), view(poses[k], b));
+    }
+  }
+  ~Views() { fs::remove_all(dir); }
+};
+
+const Views& views() {
+  static const Views v;
+  return v;
+}
+
+CalibrateOptions options(const fs::path& out) {
+  CalibrateOptions o;
+  o.input = views().dir.string();
+  o.target = kTarget;
+  o.xml_out = (out / "camera.xml").string();
+  o.yaml_out = (out / "camera.yml").string();
+  o.marker_size_m = 0.16;
+  o.range_m = 2.0;
+  return o;
+}
+
+}  // namespace
+
+TEST(Calibration, RecoversTheCameraFromSyntheticViews) {
+  const fs::path out = views().dir / "out";
+  fs::create_directories(out);
+  const CalibrateOutcome c = runCalibration(options(out));
+  const CalibrationResult& r = c.result;
+  ASSERT_GE(r.view_names.size(), 12u);
+  EXPECT_NEAR(r.K.at<double>(0, 0), kPx, 0.005 * kPx);
+  EXPECT_NEAR(r.K.at<double>(1, 1), kPy, 0.005 * kPy);
+  EXPECT_NEAR(r.K.at<double>(0, 2), kU0, 1.0);
+  EXPECT_NEAR(r.K.at<double>(1, 2), kV0, 1.0);
+  EXPECT_LT(r.opencv.rms_px, 0.2);
+  EXPECT_LT(r.visp_distorted_fit.rms_px, 0.2);
+  EXPECT_GT(r.visp_plain_fit.rms_px, r.visp_distorted_fit.rms_px);  // the distortion is real
+  EXPECT_NEAR(r.visp_distorted.get_kud(), kK1, 0.01);
+
+  // The ViSP model as written and read back reprojects the true board corners (true poses) to
+  // where the renderer put them.
+  const CameraModel written = loadCameraXml((out / "camera.xml").string(), "camera", true);
+  double worst = 0.0;
+  for (const vpHomogeneousMatrix& cMo : views().poses)
+    for (int rr = 0; rr < 6; ++rr)
+      for (int cc = 0; cc < 9; ++cc) {
+        const vpColVector p = cMo * corner(cc, rr);
+        double xd = 0, yd = 0;
+        distortNormalized(p[0] / p[2], p[1] / p[2], xd, yd);
+        const double u_true = kU0 + kPx * xd, v_true = kV0 + kPy * yd;
+        double u = 0, v = 0;
+        vpMeterPixelConversion::convertPoint(written.cam, p[0] / p[2], p[1] / p[2], u, v);
+        worst = std::max(worst, std::hypot(u - u_true, v - v_true));
+      }
+  EXPECT_LT(worst, 0.5);
+  // The true horizontal AoV: rays through the border middles, undistorted (about 82 deg). The
+  // paper's beta_con = 45 deg does not fit in half of it, and the report must say so.
+  auto undistort = [](double xd) {
+    double x = xd;
+    for (int k = 0; k < 30; ++k) x = xd / (1.0 + kK1 * x * x);
+    return x;
+  };
+  const double aov = rad2deg(std::atan(undistort((639.5 - kU0) / kPx)) - std::atan(undistort((-0.5 - kU0) / kPx)));
+  std::ifstream js(out / "calibration-report.json");
+  const std::string report((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
+  const auto at = report.find("\"aov_horizontal_deg\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_NEAR(std::stod(report.substr(at + 22)), aov, 0.3);
+  EXPECT_NE(c.report_text.find("does NOT fit in half the AoV"), std::string::npos) << c.report_text;
+  EXPECT_TRUE(fs::exists(out / "calibration-report.json"));
+  fs::remove_all(out);
+}
+
+TEST(Calibration, FilesLoadBackUnchanged) {
+  const fs::path out = views().dir / "roundtrip";
+  fs::create_directories(out);
+  const CalibrationResult r = runCalibration(options(out)).result;
+  const CameraModel plain = loadCameraXml((out / "camera.xml").string(), "camera", false);
+  const CameraModel dist = loadCameraXml((out / "camera.xml").string(), "camera", true);
+  EXPECT_EQ(plain.width, 640u);
+  EXPECT_EQ(plain.height, 480u);
+  EXPECT_DOUBLE_EQ(plain.cam.get_px(), r.visp_plain.get_px());
+  EXPECT_DOUBLE_EQ(plain.cam.get_py(), r.visp_plain.get_py());
+  EXPECT_DOUBLE_EQ(plain.cam.get_u0(), r.visp_plain.get_u0());
+  EXPECT_DOUBLE_EQ(plain.cam.get_v0(), r.visp_plain.get_v0());
+  EXPECT_DOUBLE_EQ(dist.cam.get_kud(), r.visp_distorted.get_kud());
+  EXPECT_DOUBLE_EQ(dist.cam.get_kdu(), r.visp_distorted.get_kdu());
+  EXPECT_DOUBLE_EQ(dist.cam.get_px(), r.visp_distorted.get_px());
+  const CameraFile yml = loadCameraFile((out / "camera.yml").string(), "");
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(yml.K.at<double>(i, j), r.K.at<double>(i, j));
+  for (int k = 0; k < 5; ++k) EXPECT_DOUBLE_EQ(yml.D.at<double>(k), r.D.at<double>(k));
+  // The same files through platoon-track's loader.
+  const CameraFile xml = loadCameraFile((out / "camera.xml").string(), "camera");
+  EXPECT_TRUE(xml.distorted);
+  EXPECT_DOUBLE_EQ(xml.visp.get_kud(), r.visp_distorted.get_kud());
+  fs::remove_all(out);
+}
+
+TEST(Calibration, BadInputsAreClearErrors) {
+  const fs::path out = views().dir / "bad";
+  fs::create_directories(out);
+  auto error = [&](CalibrateOptions o) {
+    try {
+      runCalibration(o);
+    } catch (const ConfigError& e) {
+      EXPECT_FALSE(fs::exists(o.xml_out)) << e.what();
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const fs::path empty = views().dir / "empty";
+  fs::create_directories(empty);
+  CalibrateOptions a = options(out);
+  a.input = empty.string();
+  EXPECT_NE(error(a).find("directory holds no image files"), std::string::npos);
+
+  const fs::path blank = views().dir / "blank";
+  fs::create_directories(blank);
+  for (int k = 0; k < 6; ++k) cv::imwrite((blank / ("b" + std::to_string(k) + ".png")).string(), cv::Mat(480, 640, CV_8UC1, cv::Scalar(90)));
+  CalibrateOptions b = options(out);
+  b.input = blank.string();
+  EXPECT_NE(error(b).find("was found in none of 6 images"), std::string::npos);
+
+  const fs::path mixed = views().dir / "mixed";
+  fs::create_directories(mixed);
+  fs::copy_file(views().dir / "view-00.png", mixed / "a.png");
+  cv::imwrite((mixed / "b.png").string(), cv::Mat(240, 320, CV_8UC1, cv::Scalar(90)));
+  CalibrateOptions c = options(out);
+  c.input = mixed.string();
+  EXPECT_NE(error(c).find("b.png: image is 320x240 but the first was 640x480"), std::string::npos);
+
+  CalibrateOptions d = options(out);
+  d.target.board = cv::Size(8, 8);  // wrong board size
+  EXPECT_NE(error(d).find("was found in none of 15 images"), std::string::npos);
+
+  CalibrateOptions e = options(out);
+  e.target.square_m = 0.0;
+  EXPECT_NE(error(e).find("--square: must be > 0"), std::string::npos);
+  e.target.square_m = -0.02;
+  EXPECT_NE(error(e).find("--square: must be > 0"), std::string::npos);
+
+  CalibrateOptions f = options(out);
+  f.xml_out = "/nonexistent-dir/camera.xml";
+  EXPECT_NE(error(f).find("/nonexistent-dir: directory does not exist"), std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST(Patterns, HaveTheirPhysicalSizeAtTheirDpi) {
+  const cv::Mat board = makeTargetImage(kTarget, 300.0, 0.01);
+  // 10 x 7 squares of 30 mm + 2 x 10 mm margins at 300 dpi.
+  EXPECT_EQ(board.cols, static_cast<int>(std::lround(0.32 / 0.0254 * 300)));
+  EXPECT_EQ(board.rows, static_cast<int>(std::lround(0.23 / 0.0254 * 300)));
+  EXPECT_FALSE(detectTarget(board, kTarget).empty());  // the printed board is detectable
+  const CalibrationTarget circles{PatternType::circles, cv::Size(7, 5), 0.02};
+  EXPECT_FALSE(detectTarget(makeTargetImage(circles, 150.0), circles).empty());
+  const CalibrationTarget acircles{PatternType::acircles, cv::Size(4, 11), 0.02};
+  EXPECT_FALSE(detectTarget(makeTargetImage(acircles, 150.0), acircles).empty());
+  const cv::Mat tag = makeAprilTagImage("36h11", 3, 0.16, 300.0);
+  EXPECT_NEAR(tag.cols, (0.16 * 10 / 8 + 0.02) / 0.0254 * 300, 10);  // white border included
+}

@@ -7,3 +7,6 @@ target_link_libraries(platoon-accuracy PRIVATE platoon::platoon CLI11::CLI11 pla
 
 add_executable(platoon-track platoon_track.cpp)
 target_link_libraries(platoon-track PRIVATE platoon::platoon CLI11::CLI11 platoon_warnings)
+
+add_executable(platoon-calibrate platoon_calibrate.cpp)
+target_link_libraries(platoon-calibrate PRIVATE platoon::platoon CLI11::CLI11 platoon_warnings)

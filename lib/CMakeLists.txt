@@ -18,6 +18,7 @@ add_library(platoon
   src/perception/apriltag_tracker.cpp
   src/calib/calibration.cpp
   src/calib/patterns.cpp
+  src/calib/synthetic_views.cpp
   src/io/scenario.cpp
   src/io/output_dir.cpp
   src/io/step_log.cpp

@@ -12,9 +12,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "platoon/calib/patterns.hpp"
+#include "platoon/calib/synthetic_views.hpp"
 #include "platoon/camera/camera_file.hpp"
 #include "platoon/core/config_error.hpp"
-#include "platoon/render/renderer.hpp"
 #include "test_helpers.hpp"
 
 namespace fs = std::filesystem;
@@ -22,94 +22,20 @@ using namespace platoon;
 
 namespace {
 
-// The true camera: ViSP's distortion model, u = u0 + px x (1 + kud r^2) (= OpenCV k1 only).
-constexpr double kPx = 400.0, kPy = 402.0, kU0 = 322.3, kV0 = 238.6, kK1 = -0.12;
+const SyntheticCamera kCam;  // px 400, py 402, u0 322.3, v0 238.6, k1 = kud = -0.12
 const CalibrationTarget kTarget{PatternType::chessboard, cv::Size(9, 6), 0.03};
-
-struct Board {
-  vpImage<unsigned char> texture;  // 12 x 9 squares: the 10 x 7 board and one white square around
-  double width_m, height_m;
-};
-
-Board board() {
-  const int s = 16;  // texels per square
-  Board b;
-  b.texture.resize(9 * s, 12 * s, 255);
-  for (int r = 0; r < 7; ++r)
-    for (int c = 0; c < 10; ++c)
-      if ((r + c) % 2 == 0)
-        for (int y = 0; y < s; ++y)
-          for (int x = 0; x < s; ++x) b.texture[(r + 1) * s + y][(c + 1) * s + x] = 0;
-  b.width_m = 12 * kTarget.square_m, b.height_m = 9 * kTarget.square_m;
-  return b;
-}
-
-// Inner corner (c, r) in the board frame (origin at the texture centre).
-vpColVector corner(int c, int r) {
-  vpColVector o(4);
-  o[0] = (c + 2 - 6) * kTarget.square_m, o[1] = (r + 2 - 4.5) * kTarget.square_m, o[2] = 0, o[3] = 1;
-  return o;
-}
-
-void distortNormalized(double x, double y, double& xd, double& yd) {
-  const double g = 1.0 + kK1 * (x * x + y * y);
-  xd = x * g, yd = y * g;
-}
-
-// Render the pinhole view, then resample it so that pixel (u, v) of the distorted image shows what
-// the undistorted ray through it sees.
-cv::Mat view(const vpHomogeneousMatrix& cMo, const Board& b) {
-  vpCameraParameters cam;
-  cam.initPersProjWithoutDistortion(kPx, kPy, kU0, kV0);
-  RenderOptions opt;
-  opt.background = 110;
-  opt.noise_sigma = 0.0;
-  opt.supersampling = 4;
-  vpImage<unsigned char> I(480, 640, 110);
-  renderTexturedRect(I, cam, cMo, b.width_m, b.height_m, b.texture, opt);
-  cv::Mat pin(480, 640, CV_8UC1, I.bitmap);
-  cv::Mat mapx(480, 640, CV_32F), mapy(480, 640, CV_32F);
-  for (int v = 0; v < 480; ++v)
-    for (int u = 0; u < 640; ++u) {
-      const double xd = (u - kU0) / kPx, yd = (v - kV0) / kPy;
-      double x = xd, y = yd;  // invert the distortion by fixed-point iteration
-      for (int k = 0; k < 20; ++k) {
-        const double g = 1.0 + kK1 * (x * x + y * y);
-        x = xd / g, y = yd / g;
-      }
-      mapx.at<float>(v, u) = static_cast<float>(kU0 + kPx * x);
-      mapy.at<float>(v, u) = static_cast<float>(kV0 + kPy * y);
-    }
-  cv::Mat out;
-  cv::remap(pin, out, mapx, mapy, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(110));
-  return out;
-}
-
-std::vector<vpHomogeneousMatrix> viewPoses() {
-  std::vector<vpHomogeneousMatrix> p;
-  const double tilt[][3] = {{0, 0, 0},     {25, 0, 0},   {-25, 0, 0},  {0, 25, 0},    {0, -25, 0},
-                            {20, 20, 10},  {-20, 20, -10}, {20, -20, 5}, {-20, -20, -5}, {0, 0, 30},
-                            {30, 10, 0},   {-10, 30, 15},  {10, -30, -15}, {15, 15, 45},  {-15, -15, -30}};
-  const double off[][3] = {{0, 0, 0.55},      {0.08, 0.05, 0.6},   {-0.08, -0.05, 0.6}, {0.1, -0.07, 0.65},
-                           {-0.1, 0.07, 0.65}, {0.12, 0.08, 0.7},  {-0.12, 0.08, 0.7},  {0.12, -0.08, 0.7},
-                           {-0.12, -0.08, 0.7}, {0.0, 0.0, 0.5},   {0.05, -0.1, 0.75},  {-0.15, 0.02, 0.7},
-                           {0.15, -0.02, 0.7},  {0.0, 0.1, 0.6},   {0.0, -0.1, 0.6}};
-  for (int k = 0; k < 15; ++k)
-    p.emplace_back(off[k][0], off[k][1], off[k][2], vpMath::rad(tilt[k][0]), vpMath::rad(tilt[k][1]), vpMath::rad(tilt[k][2]));
-  return p;
-}
+const double kPx = kCam.px, kPy = kCam.py, kU0 = kCam.u0, kV0 = kCam.v0, kK1 = kCam.k1;
 
 struct Views {
   fs::path dir;
   std::vector<vpHomogeneousMatrix> poses;
-  Views() : dir(fs::temp_directory_path() / ("platoon-calib-" + std::to_string(::getpid()))), poses(viewPoses()) {
+  Views() : dir(fs::temp_directory_path() / ("platoon-calib-" + std::to_string(::getpid()))), poses(syntheticBoardPoses()) {
     fs::remove_all(dir);
     fs::create_directories(dir);
-    const Board b = board();
     for (std::size_t k = 0; k < poses.size(); ++k) {
       char name[32];
       std::snprintf(name, sizeof name, "view-%02zu.png", k);
-      cv::imwrite((dir / name).string(), view(poses[k], b));
+      cv::imwrite((dir / name).string(), renderChessboardView(kTarget, kCam, poses[k]));
     }
   }
   ~Views() { fs::remove_all(dir); }
@@ -155,13 +81,14 @@ TEST(Calibration, RecoversTheCameraFromSyntheticViews) {
   for (const vpHomogeneousMatrix& cMo : views().poses)
     for (int rr = 0; rr < 6; ++rr)
       for (int cc = 0; cc < 9; ++cc) {
-        const vpColVector p = cMo * corner(cc, rr);
-        double xd = 0, yd = 0;
-        distortNormalized(p[0] / p[2], p[1] / p[2], xd, yd);
-        const double u_true = kU0 + kPx * xd, v_true = kV0 + kPy * yd;
+        // The corner's undistorted normalized coordinates, from the true camera's pinhole part.
+        const cv::Point2d truth = trueCornerPixel(kTarget, kCam, cMo, cc, rr);
+        SyntheticCamera pin = kCam;
+        pin.k1 = 0.0;
+        const cv::Point2d ideal = trueCornerPixel(kTarget, pin, cMo, cc, rr);
         double u = 0, v = 0;
-        vpMeterPixelConversion::convertPoint(written.cam, p[0] / p[2], p[1] / p[2], u, v);
-        worst = std::max(worst, std::hypot(u - u_true, v - v_true));
+        vpMeterPixelConversion::convertPoint(written.cam, (ideal.x - kU0) / kPx, (ideal.y - kV0) / kPy, u, v);
+        worst = std::max(worst, std::hypot(u - truth.x, v - truth.y));
       }
   EXPECT_LT(worst, 0.5);
   // The true horizontal AoV: rays through the border middles, undistorted (about 82 deg). The

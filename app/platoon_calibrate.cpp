@@ -1,0 +1,117 @@
+// platoon-calibrate: calibrates a camera from views of a chessboard or circle grid and writes the
+// camera files platoon-sim and platoon-track read; or writes a printable target (--make-pattern).
+// Exit codes: 0 done, 2 usage or input error (nothing written).
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "platoon/calib/patterns.hpp"
+#include "platoon/calib/synthetic_views.hpp"
+#include "platoon/core/config_error.hpp"
+#include "platoon/io/calibration_run.hpp"
+
+namespace {
+
+bool parseBoard(const std::string& s, cv::Size& board) {
+  int w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X')) return false;
+  board = cv::Size(w, h);
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Calibrate a camera from views of a target, or write a printable target"};
+  platoon::CalibrateOptions o;
+  std::string pattern = "chessboard", board = "9x6", make_pattern, make_views, output;
+  double dpi = 300.0, tag_size = 0.16;
+  int tag_id = 0;
+  std::string tag_family = "36h11";
+  bool quiet = false;
+  app.add_option("-i,--input", o.input, "Views: printf pattern (views/img-%02d.png) or directory");
+  app.add_option("--pattern", pattern, "chessboard, circles or acircles (asymmetric circles)")
+      ->check(CLI::IsMember({"chessboard", "circles", "acircles"}))->capture_default_str();
+  app.add_option("--board", board, "Inner corners (chessboard) or circles, WxH; 9x6 = a 10x7-square board")->capture_default_str();
+  app.add_option("--square", o.target.square_m, "Square side or circle spacing [m]")->capture_default_str();
+  app.add_option("-o,--output", output, "ViSP camera XML to write (default camera.xml; with --make-pattern, the PNG)");
+  app.add_option("--yaml", o.yaml_out, "Also write an OpenCV calibration YAML");
+  app.add_option("--camera-name", o.camera_name, "Camera name in the XML")->capture_default_str();
+  app.add_flag("--fix-aspect-ratio", o.fix_aspect_ratio, "Estimate one focal length (fx = fy)");
+  app.add_option("--marker-size", o.marker_size_m, "Marker size [m] for the feasibility report")->check(CLI::PositiveNumber);
+  app.add_option("--range", o.range_m, "Range [m] for the feasibility report (the paper: 2)")->check(CLI::PositiveNumber);
+  app.add_option("--beta-con", o.beta_con_deg, "Connectivity bearing [deg] to check against AoV / 2")->capture_default_str();
+  app.add_flag("--force", o.force, "Replace existing output files");
+  app.add_option("--make-pattern", make_pattern, "Write a printable target instead: chessboard, circles, acircles or apriltag")
+      ->check(CLI::IsMember({"chessboard", "circles", "acircles", "apriltag"}));
+  app.add_option("--make-views", make_views,
+                 "Write 15 synthetic chessboard views (a 640x480 camera, px 400, k1 -0.12) to DIR, to try the workflow");
+  app.add_option("--dpi", dpi, "Printer resolution for --make-pattern")->check(CLI::Range(50.0, 2400.0))->capture_default_str();
+  app.add_option("--tag-family", tag_family, "AprilTag family for --make-pattern apriltag")->capture_default_str();
+  app.add_option("--tag-id", tag_id, "AprilTag id for --make-pattern apriltag")->capture_default_str();
+  app.add_option("--tag-size", tag_size, "AprilTag black-square edge [m] for --make-pattern apriltag")->capture_default_str();
+  app.add_flag("-q,--quiet", quiet, "Only errors on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  auto fail = [](const std::string& msg) {
+    std::cerr << "platoon-calibrate: error: " << msg << "\n";
+    return 2;
+  };
+  if (!parseBoard(board, o.target.board)) return fail("--board: expected WxH, e.g. 9x6 (got '" + board + "')");
+  try {
+    if (!make_pattern.empty()) {
+      if (output.empty()) return fail("--make-pattern needs -o FILE.png");
+      if (std::filesystem::exists(output) && !o.force) return fail(output + ": exists (use --force to replace it)");
+      cv::Mat img;
+      if (make_pattern == "apriltag") {
+        if (!(tag_size > 0.0)) return fail("--tag-size: must be > 0");
+        img = platoon::makeAprilTagImage(tag_family, tag_id, tag_size, dpi);
+      } else {
+        platoon::parsePatternType(make_pattern, o.target.pattern);
+        if (!(o.target.square_m > 0.0)) return fail("--square: must be > 0");
+        img = platoon::makeTargetImage(o.target, dpi);
+      }
+      if (!cv::imwrite(output, img)) return fail(output + ": cannot write");
+      if (!quiet)
+        std::cout << "wrote " << output << ": " << img.cols << " x " << img.rows << " px = " << img.cols * 25.4 / dpi << " x "
+                  << img.rows * 25.4 / dpi << " mm at " << dpi << " dpi (print at 100 %)\n";
+      return 0;
+    }
+    if (!make_views.empty()) {
+      if (!(o.target.square_m > 0.0)) return fail("--square: must be > 0");
+      std::error_code ec;
+      if (std::filesystem::exists(make_views) && !std::filesystem::is_empty(make_views, ec) && !o.force)
+        return fail(make_views + ": not empty (use --force)");
+      std::filesystem::create_directories(make_views, ec);
+      o.target.pattern = platoon::PatternType::chessboard;
+      const platoon::SyntheticCamera camera;
+      const auto poses = platoon::syntheticBoardPoses();
+      for (std::size_t k = 0; k < poses.size(); ++k) {
+        char name[32];
+        std::snprintf(name, sizeof name, "/view-%02zu.png", k);
+        if (!cv::imwrite(make_views + name, platoon::renderChessboardView(o.target, camera, poses[k])))
+          return fail(make_views + name + ": cannot write");
+      }
+      if (!quiet) std::cout << "wrote " << poses.size() << " views to " << make_views << "/\n";
+      return 0;
+    }
+    if (o.input.empty()) return fail("-i,--input is required (or --make-pattern, --make-views)");
+    platoon::parsePatternType(pattern, o.target.pattern);
+    o.xml_out = output.empty() ? "camera.xml" : output;
+    if (!quiet) o.log = [](const std::string& s) { std::fprintf(stderr, "platoon-calibrate: %s\n", s.c_str()); };
+    const platoon::CalibrateOutcome c = platoon::runCalibration(o);
+    std::cout << c.report_text << "wrote               " << o.xml_out << (o.yaml_out.empty() ? "" : ", " + o.yaml_out)
+              << ", " << c.report_json << "\n";
+    return 0;
+  } catch (const platoon::ConfigError& e) {
+    return fail(e.what());
+  }
+}

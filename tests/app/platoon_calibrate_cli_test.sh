@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# platoon-calibrate as a user runs it: patterns, synthetic views, calibration, errors.
+# Usage: platoon_calibrate_cli_test.sh PLATOON_CALIBRATE PLATOON_TRACK DATA_DIR
+set -u
+cal=$1
+track=$2
+data=$3
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+check() {
+  local name=$1; shift
+  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name"; fi
+}
+
+"$cal" --make-pattern chessboard --board 9x6 --square 0.025 --dpi 100 -o "$tmp/board.png" > "$tmp/p.out" 2>&1
+check "pattern: exit 0" test $? -eq 0
+check "pattern: states its size" grep -q "= 270.* x 195.* mm at 100 dpi" "$tmp/p.out"
+"$cal" --make-pattern apriltag --tag-id 5 --tag-size 0.1 --dpi 100 -o "$tmp/tag.png" > /dev/null 2>&1
+check "apriltag pattern: exit 0" test $? -eq 0 -a -s "$tmp/tag.png"
+
+"$cal" --make-views "$tmp/views" --board 9x6 --square 0.03 -q
+check "views: 15" test "$(ls "$tmp/views" | wc -l)" -eq 15
+"$cal" -i "$tmp/views" --board 9x6 --square 0.03 -o "$tmp/out/camera.xml" --yaml "$tmp/out/camera.yml" \
+  --marker-size 0.16 --range 2 -q > "$tmp/cal.out" 2> "$tmp/cal.err"
+check "calibration without out dir: exit 2" test $? -eq 2
+check "says the directory is missing" grep -q "$tmp/out: directory does not exist" "$tmp/cal.err"
+mkdir -p "$tmp/out"
+"$cal" -i "$tmp/views" --board 9x6 --square 0.03 -o "$tmp/out/camera.xml" --yaml "$tmp/out/camera.yml" \
+  --marker-size 0.16 --range 2 -q > "$tmp/cal.out" 2>&1
+check "calibration: exit 0" test $? -eq 0
+check "report: RMS" grep -q "RMS reprojection" "$tmp/cal.out"
+check "report: marker size" grep -q "0.160 m at 2.00 m is" "$tmp/cal.out"
+check "report json" grep -q '"aov_horizontal_deg"' "$tmp/out/calibration-report.json"
+check "xml has both models" test "$(grep -c "<type>perspectiveProj" "$tmp/out/camera.xml")" -eq 2
+check "yaml has the standard keys" grep -q "per_view_reprojection_errors" "$tmp/out/camera.yml"
+"$cal" -i "$tmp/views" --board 9x6 --square 0.03 -o "$tmp/out/camera.xml" -q > /dev/null 2> "$tmp/again.err"
+check "existing output: exit 2" test $? -eq 2
+check "existing output: says --force" grep -q -- "--force" "$tmp/again.err"
+# The files feed platoon-track.
+"$track" -i "$data/sequences/apriltag/follower-1" --camera "$tmp/out/camera.yml" --marker apriltag -q --no-plots -o "$tmp/t1" > /dev/null 2>&1
+check "platoon-track reads the yaml" test $? -eq 0
+"$track" -i "$data/sequences/apriltag/follower-1" --camera "$tmp/out/camera.xml" --camera-name camera --marker apriltag -q --no-plots -o "$tmp/t2" > /dev/null 2>&1
+check "platoon-track reads the xml" test $? -eq 0
+
+bad() {  # bad NAME EXPECTED ARGS...
+  local name=$1 expected=$2; shift 2
+  "$cal" "$@" -o "$tmp/bad-$name.xml" -q > /dev/null 2> "$tmp/$name.err"
+  local rc=$?
+  check "$name: exit 2" test $rc -eq 2
+  check "$name: message" grep -q -- "$expected" "$tmp/$name.err"
+  check "$name: nothing written" test ! -e "$tmp/bad-$name.xml"
+}
+mkdir -p "$tmp/empty"
+bad empty "directory holds no image files" -i "$tmp/empty" --square 0.03
+bad board "was found in none of 15 images" -i "$tmp/views" --board 7x7 --square 0.03
+bad square0 "--square: must be > 0" -i "$tmp/views" --square 0
+bad squareneg "--square: must be > 0" -i "$tmp/views" --square -0.03
+bad boardfmt "--board: expected WxH" -i "$tmp/views" --board nine --square 0.03
+"$cal" -i "$tmp/views" --square 0.03 -o /proc/nope/camera.xml -q > /dev/null 2> "$tmp/unw.err"
+check "unwritable output: exit 2" test $? -eq 2
+check "unwritable output: message" grep -q "/proc/nope" "$tmp/unw.err"
+
+echo "$pass passed, $fail failed"
+test "$fail" -eq 0

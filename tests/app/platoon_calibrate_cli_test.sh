@@ -5,14 +5,7 @@ set -u
 cal=$1
 track=$2
 data=$3
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-check() {
-  local name=$1; shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name"; fi
-}
+source "$(dirname "$0")/common.sh"
 
 "$cal" --make-pattern chessboard --board 9x6 --square 0.025 --dpi 100 -o "$tmp/board.png" > "$tmp/p.out" 2>&1
 check "pattern: exit 0" test $? -eq 0
@@ -62,5 +55,4 @@ bad boardfmt "--board: expected WxH" -i "$tmp/views" --board nine --square 0.03
 check "unwritable output: exit 2" test $? -eq 2
 check "unwritable output: message" grep -q "/proc/nope" "$tmp/unw.err"
 
-echo "$pass passed, $fail failed"
-test "$fail" -eq 0
+finish

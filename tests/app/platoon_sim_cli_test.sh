@@ -4,14 +4,7 @@
 set -u
 sim=$1
 data=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-check() {  # check NAME CONDITION...
-  local name=$1; shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name"; fi
-}
+source "$(dirname "$0")/common.sh"
 
 # --help works and exits 0
 "$sim" --help > "$tmp/help.txt" 2>&1
@@ -96,5 +89,4 @@ check "paper gains warn about k_d" grep -q "raise k_d" "$tmp/pg.err"
 "$sim" --duration 20 --no-plots -q --strict -o "$tmp/ok" > /dev/null 2>&1
 check "--strict with shipped gains exits 0" test $? -eq 0
 
-echo "$pass passed, $fail failed"
-test "$fail" -eq 0
+finish

@@ -5,14 +5,7 @@ set -u
 track=$1
 data=$2
 seq="$data/sequences/apriltag"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-check() {
-  local name=$1; shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name"; fi
-}
+source "$(dirname "$0")/common.sh"
 
 "$track" --help > "$tmp/help" 2>&1
 check "help exits 0" test $? -eq 0
@@ -58,5 +51,4 @@ bad stamps "$tmp/stamps.csv: line 2, t: not a number" -i "$seq/follower-1" --cam
 printf '%%YAML:1.0\nimage_width: 640\n' > "$tmp/cam.yml"
 bad yaml "$tmp/cam.yml: image_height: missing" -i "$seq/follower-1" --camera "$tmp/cam.yml"
 
-echo "$pass passed, $fail failed"
-test "$fail" -eq 0
+finish

@@ -8,8 +8,9 @@
 //      the covered fraction (I - background) / (limb - background), integrated across the edge,
 //      puts it (exact for a box-filtered edge, unlike a level crossing); the limb brightness is
 //      extrapolated from the inside profile, since a shaded sphere darkens towards its limb;
-//   3. fit an ellipse (cv::fitEllipseDirect), reject poor fits and outlines whose minor axis does not
-//      match the sphere predicted from the major axis;
+//   3. fit an ellipse (cv::fitEllipseDirect); when the residual is high (another sphere further ahead
+//      merged into the blob), a RANSAC over 5-point fits finds the dominant outline; reject poor fits
+//      and outlines whose minor axis does not match the sphere predicted from the major axis;
 //   4. D = R / sin(a) from the rays through the major-axis ends (not from the blob's area, which
 //      under-reads the radius), centre direction = the bisector of the two rays.
 

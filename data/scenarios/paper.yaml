@@ -22,7 +22,7 @@ marker: {type: sphere, sphere_radius_m: 0.05, tag_size_m: 0.16, tag_family: 36h1
 
 # Rendering (image sensor): s^2 samples per pixel, background grey, sensor noise [grey levels],
 # blur [px], Lambertian sphere with ambient fraction and a light direction in the camera frame.
-render: {supersampling: 4, background: 60, ground: false, ground_square_m: 0.5, noise_sigma: 2,
+render: {supersampling: 3, background: 60, ground: false, ground_square_m: 0.5, noise_sigma: 2,
          blur_sigma: 0, sphere_albedo: 0.95, ambient: 0.5, light_x: -0.3, light_y: -0.6, light_z: -1}
 
 # Trackers: AprilTag pose method (homography | vvs | ortho_iteration), quad_decimate/quad_sigma;

@@ -173,7 +173,10 @@ MarkerMeasurement SphereTracker::trackIn(const vpImage<unsigned char>& I, int le
     std::mt19937 rng(12345);  // deterministic: the same frame gives the same answer
     std::uniform_int_distribution<std::size_t> pick(0, edge.size() - 1);
     std::vector<cv::Point2f> consensus;
-    for (int it = 0; it < 60; ++it) {  // 70 % inliers: P(no clean sample in 60) ~ 1e-5
+    // Adaptive RANSAC: stop once a clean 5-point sample was drawn with probability 0.999 given the
+    // best inlier ratio w so far, N = log(0.001) / log(1 - w^5), and at 60 draws at most.
+    double needed = 60.0;
+    for (int it = 0; it < 60 && it < needed; ++it) {
       std::vector<cv::Point2f> five;
       for (int k = 0; k < 5; ++k) five.push_back(edge[pick(rng)]);
       const EllipseFit trial = fitEllipse(five, &edge);
@@ -181,7 +184,11 @@ MarkerMeasurement SphereTracker::trackIn(const vpImage<unsigned char>& I, int le
       std::vector<cv::Point2f> inliers;
       for (std::size_t k = 0; k < edge.size(); ++k)
         if (trial.residuals[k] < 0.35) inliers.push_back(edge[k]);
-      if (inliers.size() > consensus.size()) consensus.swap(inliers);
+      if (inliers.size() > consensus.size()) {
+        consensus.swap(inliers);
+        const double w5 = std::pow(static_cast<double>(consensus.size()) / static_cast<double>(edge.size()), 5.0);
+        needed = w5 >= 1.0 ? 0.0 : std::log(0.001) / std::log(1.0 - w5);
+      }
     }
     if (consensus.size() >= all_points / 2) {
       edge.swap(consensus);

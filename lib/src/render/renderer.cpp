@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
@@ -70,6 +72,23 @@ void destroyFamily(const std::string& f, apriltag_family_t* fam) {
   else if (f == "standard41h12") tagStandard41h12_destroy(fam);
 }
 
+// 2^20 pre-drawn N(0, sigma) samples, one table per sigma shared by every camera (each reads it from
+// its own seeded random offset every frame). Rounding first is exact: pixel values are integers.
+std::shared_ptr<const std::vector<std::int16_t>> noiseTable(double sigma) {
+  static std::mutex mutex;
+  static std::map<double, std::shared_ptr<const std::vector<std::int16_t>>> tables;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& t = tables[sigma];
+  if (!t) {
+    std::mt19937_64 rng(0x5eed);
+    std::normal_distribution<double> n(0.0, sigma);
+    auto v = std::make_shared<std::vector<std::int16_t>>(1u << 20);
+    for (std::int16_t& x : *v) x = static_cast<std::int16_t>(std::clamp(std::lround(n(rng)), -255L, 255L));
+    t = v;
+  }
+  return t;
+}
+
 }  // namespace
 
 void renderSphere(vpImage<unsigned char>& I, const vpCameraParameters& cam, double X, double Y, double Z, double R,
@@ -93,28 +112,46 @@ void renderSphere(vpImage<unsigned char>& I, const vpCameraParameters& cam, doub
   const double px = cam.get_px(), py = cam.get_py(), u0 = cam.get_u0(), v0 = cam.get_v0();
   const double full = 255.0 * opt.sphere_albedo;
 
+  // Shade of the ray through image point (u, v), or -1 when it misses the sphere.
+  auto shade = [&](double u, double v) -> double {
+    const double x = (u - u0) / px, y = (v - v0) / py;
+    // |t d - C|^2 = R^2 with d = (x, y, 1): nearest root.
+    const double dd = x * x + y * y + 1.0;
+    const double dc = x * X + y * Y + Z;
+    const double disc = dc * dc - dd * cc;
+    if (disc < 0.0) return -1.0;
+    const double t = (dc - std::sqrt(disc)) / dd;
+    const double nx = (t * x - X) / R, ny = (t * y - Y) / R, nz = (t - Z) / R;
+    const double lambert = std::max(0.0, nx * L[0] + ny * L[1] + nz * L[2]);
+    return full * (opt.ambient + (1.0 - opt.ambient) * lambert);
+  };
+  // Whether the pixel corners of the rows above and below the current row see the sphere; each
+  // corner is shared by four pixels, so it is evaluated once.
+  const int cols = box.right - box.left + 2;
+  std::vector<char> above(static_cast<std::size_t>(cols)), below(static_cast<std::size_t>(cols));
+  for (int k = 0; k < cols; ++k) above[k] = shade(box.left - 0.5 + k, box.top - 0.5) >= 0.0;
   for (int v = box.top; v <= box.bottom; ++v) {
+    for (int k = 0; k < cols; ++k) below[k] = shade(box.left - 0.5 + k, v + 0.5) >= 0.0;
     for (int u = box.left; u <= box.right; ++u) {
+      // A pixel whose four corners see the sphere holds no edge (the silhouette is convex) and its
+      // shading is smooth across it: one sample at its centre is the box-filter value to second order.
+      const int k = u - box.left;
+      if (above[k] && above[k + 1] && below[k] && below[k + 1]) {
+        I[v][u] = toGrey(shade(u, v));
+        continue;
+      }
       double sum = 0.0;
       int hits = 0;
       for (const auto& [ox, oy] : pattern) {
-        {
-          const double x = (u + ox - u0) / px, y = (v + oy - v0) / py;
-          // |t d - C|^2 = R^2 with d = (x, y, 1): nearest root.
-          const double dd = x * x + y * y + 1.0;
-          const double dc = x * X + y * Y + Z;
-          const double disc = dc * dc - dd * cc;
-          if (disc < 0.0) continue;
-          const double t = (dc - std::sqrt(disc)) / dd;
-          const double nx = (t * x - X) / R, ny = (t * y - Y) / R, nz = (t - Z) / R;
-          const double lambert = std::max(0.0, nx * L[0] + ny * L[1] + nz * L[2]);
-          sum += full * (opt.ambient + (1.0 - opt.ambient) * lambert);
-          ++hits;
-        }
+        const double g = shade(u + ox, v + oy);
+        if (g < 0.0) continue;
+        sum += g;
+        ++hits;
       }
       if (hits == 0) continue;
       I[v][u] = toGrey((sum + (n - hits) * I[v][u]) / n);
     }
+    above.swap(below);
   }
 }
 
@@ -186,12 +223,17 @@ void renderTexturedRect(vpImage<unsigned char>& I, const vpCameraParameters& cam
     const int r = std::min(H - 1, static_cast<int>((oy + hh) * texels_per_m_v));
     return r * W + c;
   };
+  // Texels at the pixel corners of the rows above and below (each corner evaluated once).
+  const int cols = box.right - box.left + 2;
+  std::vector<int> above(static_cast<std::size_t>(cols)), below(static_cast<std::size_t>(cols));
+  for (int k = 0; k < cols; ++k) above[k] = texel(box.left - 0.5 + k, box.top - 0.5);
   for (int v = box.top; v <= box.bottom; ++v) {
+    for (int k = 0; k < cols; ++k) below[k] = texel(box.left - 0.5 + k, v + 0.5);
     for (int u = box.left; u <= box.right; ++u) {
       // A pixel whose four corners hit the same texel lies wholly in it (a convex footprint in a
       // convex texel): no need to supersample it.
-      const int k = texel(u - 0.5, v - 0.5);
-      if (k >= 0 && k == texel(u + 0.5, v - 0.5) && k == texel(u - 0.5, v + 0.5) && k == texel(u + 0.5, v + 0.5)) {
+      const int c = u - box.left, k = above[c];
+      if (k >= 0 && k == above[c + 1] && k == below[c] && k == below[c + 1]) {
         I[v][u] = texture.bitmap[k];
         continue;
       }
@@ -206,6 +248,7 @@ void renderTexturedRect(vpImage<unsigned char>& I, const vpCameraParameters& cam
       if (hits == 0) continue;
       I[v][u] = toGrey((sum + (n - hits) * I[v][u]) / n);
     }
+    above.swap(below);
   }
 }
 
@@ -227,12 +270,7 @@ SceneRenderer::SceneRenderer(const CameraModel& camera, const RenderOptions& opt
       }
     }
   }
-  if (opt_.noise_sigma > 0.0) {
-    // Rounding the noise first is exact: the pixel values it is added to are integers.
-    std::normal_distribution<double> n(0.0, opt_.noise_sigma);
-    noise_.resize(1u << 20);
-    for (std::int16_t& x : noise_) x = static_cast<std::int16_t>(std::clamp(std::lround(n(rng_)), -255L, 255L));
-  }
+  if (opt_.noise_sigma > 0.0) noise_ = noiseTable(opt_.noise_sigma);
 }
 
 const AprilTagBitmap& SceneRenderer::tagBitmap(const std::string& family, int id) {
@@ -244,12 +282,13 @@ const AprilTagBitmap& SceneRenderer::tagBitmap(const std::string& family, int id
 
 void SceneRenderer::addNoise(vpImage<unsigned char>& I) {
   // Pre-drawn samples from a random offset each frame: the same distribution, at memcpy speed.
-  std::size_t k = static_cast<std::size_t>(rng_()) & (noise_.size() - 1);
+  const std::vector<std::int16_t>& noise = *noise_;
+  std::size_t k = static_cast<std::size_t>(rng_()) & (noise.size() - 1);
   unsigned char* p = I.bitmap;
   const std::size_t n = static_cast<std::size_t>(I.getWidth()) * I.getHeight();
   for (std::size_t i = 0; i < n;) {
-    const std::size_t chunk = std::min(n - i, noise_.size() - k);  // contiguous: vectorizes
-    const std::int16_t* z = noise_.data() + k;
+    const std::size_t chunk = std::min(n - i, noise.size() - k);  // contiguous: vectorizes
+    const std::int16_t* z = noise.data() + k;
     for (std::size_t j = 0; j < chunk; ++j) {
       const int v = p[i + j] + z[j];
       p[i + j] = static_cast<unsigned char>(v < 0 ? 0 : (v > 255 ? 255 : v));
@@ -259,11 +298,70 @@ void SceneRenderer::addNoise(vpImage<unsigned char>& I) {
   }
 }
 
+namespace {
+
+// Projected outline of a marker: the plate's 4 corners (tag) or the bounding box's (sphere, which
+// is inside the image of its bounding cube). Empty when any point is not in front of the camera.
+std::vector<cv::Point2d> outline(const MarkerInView& m, const vpCameraParameters& cam, double plate_m) {
+  std::vector<cv::Point2d> pts;
+  if (m.spec.type == MarkerType::apriltag) {
+    const double h = 0.5 * plate_m;
+    for (int k = 0; k < 4; ++k) {
+      vpColVector o(4);
+      o[0] = (k == 1 || k == 2) ? h : -h, o[1] = (k >= 2) ? h : -h, o[2] = 0.0, o[3] = 1.0;
+      const vpColVector c = m.cMo * o;
+      if (!(c[2] > 1e-3)) return {};
+      double u = 0, v = 0;
+      vpMeterPixelConversion::convertPoint(cam, c[0] / c[2], c[1] / c[2], u, v);
+      pts.emplace_back(u, v);
+    }
+    return pts;
+  }
+  const double R = m.spec.sphere_radius_m, X = m.cMo[0][3], Y = m.cMo[1][3], Z = m.cMo[2][3];
+  if (!(Z - R > 1e-3)) return {};
+  double umin = 1e9, umax = -1e9, vmin = 1e9, vmax = -1e9;
+  for (int k = 0; k < 8; ++k) {
+    double u = 0, v = 0;
+    const double z = Z + ((k & 4) ? R : -R);
+    vpMeterPixelConversion::convertPoint(cam, (X + ((k & 1) ? R : -R)) / z, (Y + ((k & 2) ? R : -R)) / z, u, v);
+    umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v), vmax = std::max(vmax, v);
+  }
+  return {{umin, vmin}, {umax, vmin}, {umax, vmax}, {umin, vmax}};
+}
+
+// All points strictly inside the convex quad q (either winding).
+bool insideConvex(const std::vector<cv::Point2d>& pts, const std::vector<cv::Point2d>& q) {
+  for (const cv::Point2d& p : pts) {
+    int sign = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const cv::Point2d a = q[i], b = q[(i + 1) % q.size()];
+      const double cr = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+      const int s = cr > 1e-9 ? 1 : cr < -1e-9 ? -1 : 0;
+      if (s == 0 || (sign != 0 && s != sign)) return false;
+      sign = s;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 void SceneRenderer::render(vpImage<unsigned char>& I, std::vector<MarkerInView> markers) {
   I = background_;
   std::sort(markers.begin(), markers.end(),
             [](const MarkerInView& a, const MarkerInView& b) { return a.cMo[2][3] > b.cMo[2][3]; });  // far first
-  for (const MarkerInView& m : markers) {
+  // Occlusion culling: a marker wholly behind a nearer tag's opaque plate is not drawn (in a platoon
+  // most of the tags further ahead are).
+  std::vector<std::vector<cv::Point2d>> outlines;
+  for (const MarkerInView& m : markers)
+    outlines.push_back(outline(m, camera_.cam,
+                               m.spec.type == MarkerType::apriltag ? tagBitmap(m.spec.tag_family, m.tag_id).plateSize(m.spec.tag_size_m) : 0.0));
+  for (std::size_t i = 0; i < markers.size(); ++i) {
+    const MarkerInView& m = markers[i];
+    bool hidden = false;
+    for (std::size_t j = i + 1; j < markers.size() && !hidden && !outlines[i].empty(); ++j)
+      hidden = markers[j].spec.type == MarkerType::apriltag && outlines[j].size() == 4 && insideConvex(outlines[i], outlines[j]);
+    if (hidden) continue;
     if (m.spec.type == MarkerType::sphere) {
       renderSphere(I, camera_.cam, m.cMo[0][3], m.cMo[1][3], m.cMo[2][3], m.spec.sphere_radius_m, opt_);
     } else {
@@ -275,7 +373,7 @@ void SceneRenderer::render(vpImage<unsigned char>& I, std::vector<MarkerInView> 
     cv::Mat view(static_cast<int>(I.getHeight()), static_cast<int>(I.getWidth()), CV_8UC1, I.bitmap);
     cv::GaussianBlur(view, view, cv::Size(0, 0), opt_.blur_sigma);
   }
-  if (!noise_.empty()) addNoise(I);
+  if (noise_) addNoise(I);
 }
 
 }  // namespace platoon

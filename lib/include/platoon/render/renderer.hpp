@@ -19,7 +19,7 @@ namespace platoon {
 
 /// Look of the scene and the sensor.
 struct RenderOptions {
-  int supersampling{4};          ///< s: s^2 samples per pixel, >= 1
+  int supersampling{3};          ///< s: s^2 samples per pixel, >= 1 (3: edges to ~0.06 px)
   double background{60.0};       ///< background grey level [0, 255]
   bool ground{false};            ///< draw a checkered floor below the horizon (needs camera height > 0)
   double ground_square_m{0.5};   ///< floor checker size [m]
@@ -84,7 +84,8 @@ class SceneRenderer {
   RenderOptions opt_;
   vpImage<unsigned char> background_;
   std::vector<std::pair<std::pair<std::string, int>, AprilTagBitmap>> textures_;
-  std::vector<std::int16_t> noise_;  // pre-drawn N(0, sigma) samples, rounded, read from a random offset per frame
+  std::shared_ptr<const std::vector<std::int16_t>> noise_;  // N(0, sigma) samples, rounded; shared, read
+                                                            // from this camera's own random offset per frame
   std::mt19937_64 rng_;
 };
 

@@ -178,6 +178,15 @@ AprilTagBitmap aprilTagTexture(const std::string& family, int id, int pixels_per
   return out;
 }
 
+double aprilTagPlateRatio(const std::string& family) {
+  static std::mutex mutex;
+  static std::map<std::string, double> ratios;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto it = ratios.find(family);
+  if (it == ratios.end()) it = ratios.emplace(family, aprilTagTexture(family, 0, 1).plateSize(1.0)).first;
+  return it->second;
+}
+
 void renderTexturedSquare(vpImage<unsigned char>& I, const vpCameraParameters& cam, const vpHomogeneousMatrix& cMo,
                           double size_m, const vpImage<unsigned char>& texture, const RenderOptions& opt) {
   renderTexturedRect(I, cam, cMo, size_m, size_m, texture, opt);

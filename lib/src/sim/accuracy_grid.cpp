@@ -38,7 +38,7 @@ bool markerFullyInView(const CameraModel& camera, const vpHomogeneousMatrix& cMo
   // within 70 deg of the line of sight.
   const double dist = std::sqrt(cMo[0][3] * cMo[0][3] + cMo[1][3] * cMo[1][3] + cMo[2][3] * cMo[2][3]);
   if ((cMo[0][2] * cMo[0][3] + cMo[1][2] * cMo[1][3] + cMo[2][2] * cMo[2][3]) / dist < std::cos(deg2rad(70))) return false;
-  const double h = 0.5 * marker.tag_size_m * 10.0 / 8.0;  // the white border must be seen too
+  const double h = 0.5 * marker.tag_size_m * aprilTagPlateRatio(marker.tag_family);  // white border included
   for (int k = 0; k < 4; ++k) {
     vpColVector o(4);
     o[0] = (k & 1) ? h : -h, o[1] = (k & 2) ? h : -h, o[2] = 0, o[3] = 1;

@@ -57,6 +57,10 @@ struct AprilTagBitmap {
 /// @throws ConfigError for an unknown family or an id outside it.
 AprilTagBitmap aprilTagTexture(const std::string& family, int id, int pixels_per_module = 8);
 
+/// Side of the whole bitmap (white border included) over the black square's, for `family`
+/// (1.25 for 36h11). Cached. @throws ConfigError for an unknown family.
+double aprilTagPlateRatio(const std::string& family);
+
 /// Draws a planar texture: a square of side `size_m` centred on the o frame origin in its x-y plane,
 /// texel (0, 0) at o (-size/2, -size/2), seen from the side its o z points away from. Exact
 /// per-sample ray-plane intersection, supersampled like the sphere. (vpImageSimulator was measured

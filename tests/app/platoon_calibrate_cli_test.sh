@@ -37,20 +37,12 @@ check "platoon-track reads the yaml" test $? -eq 0
 "$track" -i "$data/sequences/apriltag/follower-1" --camera "$tmp/out/camera.xml" --camera-name camera --marker apriltag -q --no-plots -o "$tmp/t2" > /dev/null 2>&1
 check "platoon-track reads the xml" test $? -eq 0
 
-bad() {  # bad NAME EXPECTED ARGS...
-  local name=$1 expected=$2; shift 2
-  "$cal" "$@" -o "$tmp/bad-$name.xml" -q > /dev/null 2> "$tmp/$name.err"
-  local rc=$?
-  check "$name: exit 2" test $rc -eq 2
-  check "$name: message" grep -q -- "$expected" "$tmp/$name.err"
-  check "$name: nothing written" test ! -e "$tmp/bad-$name.xml"
-}
 mkdir -p "$tmp/empty"
-bad empty "directory holds no image files" -i "$tmp/empty" --square 0.03
-bad board "was found in none of 15 images" -i "$tmp/views" --board 7x7 --square 0.03
-bad square0 "--square: must be > 0" -i "$tmp/views" --square 0
-bad squareneg "--square: must be > 0" -i "$tmp/views" --square -0.03
-bad boardfmt "--board: expected WxH" -i "$tmp/views" --board nine --square 0.03
+expect_error empty "directory holds no image files" "$tmp/bad-empty.xml" "$cal" -i "$tmp/empty" --square 0.03
+expect_error board "was found in none of 15 images" "$tmp/bad-board.xml" "$cal" -i "$tmp/views" --board 7x7 --square 0.03
+expect_error square0 "--square: must be > 0" "$tmp/bad-square0.xml" "$cal" -i "$tmp/views" --square 0
+expect_error squareneg "--square: must be > 0" "$tmp/bad-squareneg.xml" "$cal" -i "$tmp/views" --square -0.03
+expect_error boardfmt "--board: expected WxH" "$tmp/bad-boardfmt.xml" "$cal" -i "$tmp/views" --board nine --square 0.03
 "$cal" -i "$tmp/views" --square 0.03 -o /proc/nope/camera.xml -q > /dev/null 2> "$tmp/unw.err"
 check "unwritable output: exit 2" test $? -eq 2
 check "unwritable output: message" grep -q "/proc/nope" "$tmp/unw.err"

@@ -34,21 +34,12 @@ check "directory input: 120 frames" grep -q '"frames": 120' "$tmp/dir/summary.js
 check "existing output: exit 2" test $? -eq 2
 check "existing output: says --force" grep -q -- "--force" "$tmp/again.err"
 
-bad() {  # bad NAME EXPECTED ARGS...
-  local name=$1 expected=$2; shift 2
-  "$track" "$@" -o "$tmp/out-$name" -q > /dev/null 2> "$tmp/$name.err"
-  local rc=$?
-  check "$name: exit 2" test $rc -eq 2
-  check "$name: message" grep -q -- "$expected" "$tmp/$name.err"
-  check "$name: one line" test "$(wc -l < "$tmp/$name.err")" -eq 1
-  check "$name: nothing written" test ! -e "$tmp/out-$name"
-}
-bad nomatch "$tmp/none-%04d.png: no file matches the pattern" -i "$tmp/none-%04d.png" --camera "$seq/camera.xml"
-bad nocam "$tmp/missing.xml: cannot open camera file" -i "$seq/follower-1" --camera "$tmp/missing.xml"
-bad camname "camera 'front': not found" -i "$seq/follower-1" --camera "$seq/camera.xml" --camera-name front
+expect_error nomatch "$tmp/none-%04d.png: no file matches the pattern" "$tmp/out-nomatch" "$track" -i "$tmp/none-%04d.png" --camera "$seq/camera.xml"
+expect_error nocam "$tmp/missing.xml: cannot open camera file" "$tmp/out-nocam" "$track" -i "$seq/follower-1" --camera "$tmp/missing.xml"
+expect_error camname "camera 'front': not found" "$tmp/out-camname" "$track" -i "$seq/follower-1" --camera "$seq/camera.xml" --camera-name front
 printf 'frame,t\n0,abc\n' > "$tmp/stamps.csv"
-bad stamps "$tmp/stamps.csv: line 2, t: not a number" -i "$seq/follower-1" --camera "$seq/camera.xml" --timestamps "$tmp/stamps.csv"
+expect_error stamps "$tmp/stamps.csv: line 2, t: not a number" "$tmp/out-stamps" "$track" -i "$seq/follower-1" --camera "$seq/camera.xml" --timestamps "$tmp/stamps.csv"
 printf '%%YAML:1.0\nimage_width: 640\n' > "$tmp/cam.yml"
-bad yaml "$tmp/cam.yml: image_height: missing" -i "$seq/follower-1" --camera "$tmp/cam.yml"
+expect_error yaml "$tmp/cam.yml: image_height: missing" "$tmp/out-yaml" "$track" -i "$seq/follower-1" --camera "$tmp/cam.yml"
 
 finish

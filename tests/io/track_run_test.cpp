@@ -59,29 +59,32 @@ std::vector<std::vector<std::string>> readRows(const fs::path& csv) {
 
 }  // namespace
 
-TEST(TrackRun, ShippedAprilTagSequenceMatchesGroundTruth) {
-  const fs::path out = tempDir("tag");
-  const TrackResult r = runTrack(shipped("apriltag", out));
+// Each shipped sequence against its ground truth, within the perception issue's targets.
+struct ShippedCase {
+  const char* marker;
+  std::size_t min_compared;
+  double range_median_pct, range_max_pct, bearing_median_deg, bearing_max_deg;
+};
+
+class ShippedSequence : public ::testing::TestWithParam<ShippedCase> {};
+
+TEST_P(ShippedSequence, MatchesGroundTruth) {
+  const ShippedCase& c = GetParam();
+  const fs::path out = tempDir(c.marker);
+  const TrackResult r = runTrack(shipped(c.marker, out));
   EXPECT_EQ(r.frames, 120u);
-  EXPECT_GE(r.compared, 100u);
-  EXPECT_LE(r.range_error_median_pct, 0.5);
-  EXPECT_LE(r.range_error_max_pct, 2.0);
-  EXPECT_LE(r.bearing_error_median_deg, 0.1);
-  EXPECT_LE(r.bearing_error_max_deg, 0.3);
+  EXPECT_GE(r.compared, c.min_compared);
+  EXPECT_LE(r.range_error_median_pct, c.range_median_pct);
+  EXPECT_LE(r.range_error_max_pct, c.range_max_pct);
+  EXPECT_LE(r.bearing_error_median_deg, c.bearing_median_deg);
+  EXPECT_LE(r.bearing_error_max_deg, c.bearing_max_deg);
   fs::remove_all(out);
 }
 
-TEST(TrackRun, ShippedSphereSequenceMatchesGroundTruth) {
-  const fs::path out = tempDir("sphere");
-  const TrackResult r = runTrack(shipped("sphere", out));
-  EXPECT_EQ(r.frames, 120u);
-  EXPECT_GE(r.compared, 95u);
-  EXPECT_LE(r.range_error_median_pct, 1.0);
-  EXPECT_LE(r.range_error_max_pct, 3.0);
-  EXPECT_LE(r.bearing_error_median_deg, 0.15);
-  EXPECT_LE(r.bearing_error_max_deg, 0.4);
-  fs::remove_all(out);
-}
+INSTANTIATE_TEST_SUITE_P(TrackRun, ShippedSequence,
+                         ::testing::Values(ShippedCase{"apriltag", 100, 0.5, 2.0, 0.1, 0.3},
+                                           ShippedCase{"sphere", 95, 1.0, 3.0, 0.15, 0.4}),
+                         [](const ::testing::TestParamInfo<ShippedCase>& p) { return std::string(p.param.marker); });
 
 TEST(TrackRun, InjectedFaultsAreLoggedAndEveryOtherFrameProcessed) {
   // 20 frames of the tag footage as PNG, then: frame 3 truncated, 5 empty, 8 of another size,

@@ -10,6 +10,7 @@ add_library(platoon
   src/sim/platoon_simulation.cpp
   src/sim/run_metrics.cpp
   src/sim/accuracy_grid.cpp
+  src/core/silenced_output.cpp
   src/camera/camera_model.cpp
   src/camera/mounting.cpp
   src/camera/camera_file.cpp

@@ -12,7 +12,8 @@ sensor_noise: {range_sigma_m: 0, bearing_sigma_deg: 0}   # ideal sensor only
 
 # Camera: D = 2 m, AoV = 90 deg (640 x 480, px = py = 320). Instead of aov_deg, a ViSP camera file:
 #   camera: {range_m: 2.0, file: ../../calib/camera-90deg.xml, name: camera-90deg, distortion: false}
-# (relative paths are relative to this file). forward_m / height_m: camera on the follower.
+# (relative paths are relative to this file; name is needed only when the file holds several
+# cameras). forward_m / height_m: camera on the follower.
 camera: {range_m: 2.0, aov_deg: 90, forward_m: 0, height_m: 0}
 
 # Marker on every vehicle (image sensor). sphere: radius on a mast height_m above the reference

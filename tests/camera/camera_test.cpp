@@ -6,6 +6,7 @@
 #include <random>
 #include <sstream>
 
+#include "platoon/camera/camera_file.hpp"
 #include "platoon/camera/camera_model.hpp"
 #include "platoon/camera/mounting.hpp"
 #include "platoon/core/config_error.hpp"
@@ -55,6 +56,56 @@ TEST(CameraModel, LoadErrorsNameFileAndCamera) {
   std::ofstream(bad) << "<root><camera><name>x</name>";
   EXPECT_NE(what(bad.string(), "x").find(bad.string() + ": camera 'x':"), std::string::npos);
   std::filesystem::remove(bad);
+}
+
+TEST(CameraModel, TheOnlyCameraInAFileIsUsedWhateverItsName) {
+  const auto path = (std::filesystem::temp_directory_path() / "platoon-one-camera.xml").string();
+  writeCameraXml(path, {{"Camera", 300.0}});  // ViSP's own default name
+  EXPECT_EQ(selectCameraInXml(path, ""), "Camera");
+  EXPECT_DOUBLE_EQ(loadCameraXml(path, "").cam.get_px(), 300.0);
+  const CameraFile f = loadCameraFile(path, "");
+  EXPECT_EQ(f.name, "Camera");
+  EXPECT_DOUBLE_EQ(f.pinhole.cam.get_px(), 300.0);
+  EXPECT_DOUBLE_EQ(loadCameraXml(path, "Camera").cam.get_px(), 300.0);
+  // A name given must be there; the error says what is.
+  try {
+    loadCameraXml(path, "front");
+    ADD_FAILURE() << "a wrong name was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": camera 'front': not found; the file holds 'Camera'");
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(CameraModel, SeveralCamerasNeedANameAndTheErrorListsThem) {
+  const auto path = (std::filesystem::temp_directory_path() / "platoon-two-cameras.xml").string();
+  writeCameraXml(path, {{"left", 300.0}, {"right", 400.0}});
+  EXPECT_DOUBLE_EQ(loadCameraXml(path, "left").cam.get_px(), 300.0);
+  EXPECT_DOUBLE_EQ(loadCameraFile(path, "right").pinhole.cam.get_px(), 400.0);
+  for (const std::string name : {"", "centre"}) {
+    try {
+      loadCameraFile(path, name);
+      ADD_FAILURE() << "camera '" << name << "' accepted";
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+      EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
+      EXPECT_NE(what.find(name.empty() ? "camera: 2 cameras in the file ('left', 'right')"
+                                       : "camera 'centre': not found; the file holds 'left', 'right'"),
+                std::string::npos)
+          << what;
+    }
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(CameraModel, ViSPParserChatterStaysOffStdout) {
+  // vpXmlParserCamera prints each camera it meets ("Found camera with name ...") on stdout.
+  testing::internal::CaptureStdout();
+  std::cout << "before ";
+  loadCameraFile(kCalib, "");
+  std::cout << "after";
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "before after");
 }
 
 TEST(CameraModel, SeesInsideViewAndRangeOnly) {

@@ -1,5 +1,6 @@
 #include "platoon/io/scenario.hpp"
 
+#include <filesystem>
 #include <fstream>
 
 #include "platoon/core/config_error.hpp"
@@ -129,6 +130,24 @@ TEST(Scenario, ErrorsNameTheFileAndTheKey) {
     EXPECT_NE(msg.find(c.expected), std::string::npos) << "override " << c.overrides[0] << " gave: '" << msg << "'";
     EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
   }
+}
+
+TEST(Scenario, CameraFileWithOneCameraNeedsNoName) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string one = (dir / "platoon-scenario-one-camera.xml").string();
+  const std::string two = (dir / "platoon-scenario-two-cameras.xml").string();
+  writeCameraXml(one, {{"Camera", 310.0}});  // wider than beta_con = 45 deg needs
+  writeCameraXml(two, {{"left", 310.0}, {"right", 250.0}});
+  const Scenario sc = parseScenario(std::string(kMinimal) + "camera: {file: " + one + "}\n", "test.yaml");
+  EXPECT_EQ(sc.camera_name, "Camera");
+  EXPECT_DOUBLE_EQ(sc.camera_model.cam.get_px(), 310.0);
+  const Scenario right = parseScenario(std::string(kMinimal) + "camera: {file: " + two + ", name: right}\n", "test.yaml");
+  EXPECT_DOUBLE_EQ(right.camera_model.cam.get_px(), 250.0);
+  const std::string msg = errorOf(std::string(kMinimal) + "camera: {file: " + two + "}\n");
+  EXPECT_NE(msg.find("test.yaml: camera.file: " + two + ": camera: 2 cameras in the file ('left', 'right')"), std::string::npos)
+      << msg;
+  std::filesystem::remove(one);
+  std::filesystem::remove(two);
 }
 
 TEST(Scenario, MalformedYamlAndMissingParts) {

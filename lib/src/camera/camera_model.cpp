@@ -3,12 +3,15 @@
 #include <visp3/core/vpMeterPixelConversion.h>
 #include <visp3/core/vpXmlParserCamera.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
-#include <iostream>
 #include <sstream>
+#include <vector>
 
 #include "platoon/core/config_error.hpp"
+#include "platoon/core/silenced_output.hpp"
 
 namespace platoon {
 
@@ -35,26 +38,69 @@ CameraModel defaultCamera() {
   return c;
 }
 
+namespace {
+
+// The <name> of each <camera> element, in file order ("" for a camera without one). A minimal
+// reading, enough to choose a camera; vpXmlParserCamera then reads the chosen one.
+std::vector<std::string> cameraNames(std::string text) {
+  for (auto c = text.find("<!--"); c != std::string::npos; c = text.find("<!--", c)) {
+    const auto end = text.find("-->", c);
+    text.erase(c, end == std::string::npos ? std::string::npos : end + 3 - c);
+  }
+  std::vector<std::string> names;
+  for (auto open = text.find("<camera"); open != std::string::npos; open = text.find("<camera", open + 1)) {
+    const char after = open + 7 < text.size() ? text[open + 7] : '\0';
+    if (after != '>' && !std::isspace(static_cast<unsigned char>(after))) continue;  // <camera_...>
+    const auto close = text.find("</camera>", open);
+    const std::string block = text.substr(open, close == std::string::npos ? std::string::npos : close - open);
+    std::string name;
+    const auto b = block.find("<name>"), e = block.find("</name>");
+    if (b != std::string::npos && e != std::string::npos && e > b) name = block.substr(b + 6, e - b - 6);
+    const auto first = name.find_first_not_of(" \t\r\n"), last = name.find_last_not_of(" \t\r\n");
+    names.push_back(first == std::string::npos ? std::string() : name.substr(first, last - first + 1));
+  }
+  return names;
+}
+
+std::string quotedList(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "'" : ", '") + n + "'";
+  return s;
+}
+
+}  // namespace
+
+std::string selectCameraInXml(const std::string& path, const std::string& name) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("", "cannot open camera file", path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::vector<std::string> names = cameraNames(text.str());
+  if (names.empty()) throw ConfigError("", "no <camera> element: not a ViSP camera file", path);
+  if (name.empty()) {
+    if (names.size() == 1) return names.front();
+    throw ConfigError("camera", std::to_string(names.size()) + " cameras in the file (" + quotedList(names) + "): name one",
+                      path);
+  }
+  if (std::find(names.begin(), names.end(), name) == names.end())
+    throw ConfigError("camera '" + name + "'", "not found; the file holds " + quotedList(names), path);
+  return name;
+}
+
 CameraModel loadCameraXml(const std::string& path, const std::string& name, bool with_distortion, double range_m) {
-  const std::string field = "camera '" + name + "'";
-  if (!std::ifstream(path)) throw ConfigError("", "cannot open camera file", path);
+  const std::string chosen = selectCameraInXml(path, name);
+  const std::string field = "camera '" + chosen + "'";
   vpXmlParserCamera parser;
   CameraModel c;
   c.range_m = range_m;
   const auto model = with_distortion ? vpCameraParameters::perspectiveProjWithDistortion
                                      : vpCameraParameters::perspectiveProjWithoutDistortion;
   int status = vpXmlParserCamera::SEQUENCE_ERROR;
-  {
-    // vpXmlParserCamera reports on std::cout; keep that out of our machine-readable output.
-    std::ostringstream chatter;
-    std::streambuf* saved = std::cout.rdbuf(chatter.rdbuf());
-    try {
-      status = parser.parse(c.cam, path, name, model);
-    } catch (...) {
-      std::cout.rdbuf(saved);
-      throw ConfigError(field, "not a readable ViSP camera file", path);
-    }
-    std::cout.rdbuf(saved);
+  try {
+    const SilencedOutput quiet(StdStream::out);  // vpXmlParserCamera reports on stdout
+    status = parser.parse(c.cam, path, chosen, model);
+  } catch (...) {
+    throw ConfigError(field, "not a readable ViSP camera file", path);
   }
   if (status != vpXmlParserCamera::SEQUENCE_OK)
     throw ConfigError(field, std::string("not found with model ") +

@@ -4,11 +4,11 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "platoon/core/config_error.hpp"
+#include "platoon/core/silenced_output.hpp"
 #include "platoon/io/output_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -19,12 +19,13 @@ void saveCameraXml(const std::string& path, const vpCameraParameters& plain, con
                    unsigned width, unsigned height, const std::string& name, const std::string& info) {
   std::error_code ec;
   fs::remove(path, ec);  // vpXmlParserCamera refuses to overwrite a model that is already there
-  std::ostringstream chatter;
-  std::streambuf* saved = std::cout.rdbuf(chatter.rdbuf());
   vpXmlParserCamera parser;
-  const int a = parser.save(plain, path, name, width, height, info);
-  const int b = parser.save(distorted, path, name, width, height);
-  std::cout.rdbuf(saved);
+  int a = vpXmlParserCamera::SEQUENCE_ERROR, b = a;
+  {
+    const SilencedOutput quiet(StdStream::out);  // vpXmlParserCamera reports on stdout
+    a = parser.save(plain, path, name, width, height, info);
+    b = parser.save(distorted, path, name, width, height);
+  }
   if (a != vpXmlParserCamera::SEQUENCE_OK || b != vpXmlParserCamera::SEQUENCE_OK)
     throw ConfigError("", "cannot write camera file", path);
 }

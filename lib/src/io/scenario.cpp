@@ -305,7 +305,7 @@ Scenario parseScenario(const std::string& text, const std::string& source,
     sc.camera.range_m = r.number("range_m", sc.camera.range_m);
     if (!(sc.camera.range_m > 0.0)) r.fail("camera.range_m", "must be > 0");
     sc.camera_file = r.text("file", "");
-    sc.camera_name = r.text("name", sc.camera_name);
+    const std::string camera_name = r.text("name", "");
     sc.camera_distortion = r.text("distortion", "false") == "true";
     sc.camera_mount.forward_m = r.number("forward_m", 0.0);
     sc.camera_mount.height_m = r.number("height_m", 0.0);
@@ -316,6 +316,7 @@ Scenario parseScenario(const std::string& text, const std::string& source,
       const auto slash = source.find_last_of('/');
       if (!path.empty() && path[0] != '/' && slash != std::string::npos) path = source.substr(0, slash + 1) + path;
       try {
+        sc.camera_name = selectCameraInXml(path, camera_name);
         sc.camera_model = loadCameraXml(path, sc.camera_name, sc.camera_distortion, sc.camera.range_m);
       } catch (const ConfigError& e) {
         r.fail("camera.file", e.what());

@@ -20,10 +20,12 @@ struct CameraFile {
   cv::Mat K, D;              ///< as read, for an OpenCV file (D empty for ViSP)
   bool distorted{false};     ///< frames need undistortion
   std::string format;        ///< "visp-xml" or "opencv-yaml"
+  std::string name;          ///< the camera's name in a ViSP file (empty for OpenCV)
 };
 
 /// Loads by extension (.xml: ViSP, .yml/.yaml: OpenCV). For a ViSP file `name` selects the camera
-/// (its distortion model when present). @throws ConfigError "file: field: reason".
+/// (empty: the file's only camera, see selectCameraInXml), with its distortion model when present.
+/// @throws ConfigError "file: field: reason".
 CameraFile loadCameraFile(const std::string& path, const std::string& name, double range_m = 2.0);
 
 class Undistorter {

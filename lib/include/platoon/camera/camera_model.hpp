@@ -27,9 +27,16 @@ struct CameraModel {
 /// (identical to calib/camera-90deg.xml).
 CameraModel defaultCamera();
 
-/// Loads camera `name` from a ViSP camera XML file (vpXmlParserCamera). ViSP's own console output
-/// is suppressed. @throws ConfigError "file: camera 'name': reason" if the file, the camera or the
-/// model is missing, or the image size is not given.
+/// The camera to read from a ViSP camera XML file: `name` when given (it must be in the file), else
+/// the file's only camera, whatever its name (ViSP's own default is "Camera").
+/// @throws ConfigError "file: ...: reason" listing the names found, if `name` is not in the file or
+/// is empty while the file holds several cameras; or if the file cannot be read or holds none.
+std::string selectCameraInXml(const std::string& path, const std::string& name);
+
+/// Loads camera `name` (chosen as selectCameraInXml does) from a ViSP camera XML file
+/// (vpXmlParserCamera). ViSP's own console output is suppressed. @throws ConfigError
+/// "file: camera 'name': reason" if the file, the camera or the model is missing, or the image size
+/// is not given.
 CameraModel loadCameraXml(const std::string& path, const std::string& name, bool with_distortion = false,
                           double range_m = 2.0);
 

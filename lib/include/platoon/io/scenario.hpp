@@ -33,7 +33,7 @@ struct Scenario {
   FieldOfView camera;              ///< range and AoV of camera_model (what the ideal sensor uses)
   CameraModel camera_model;        ///< intrinsics: calib file or 640 x 480 at camera.aov_deg
   std::string camera_file;         ///< ViSP camera XML, empty = built from camera.aov_deg
-  std::string camera_name{"camera-90deg"};
+  std::string camera_name{"camera-90deg"};  ///< camera.name, else camera_file's only camera; the recorder writes it
   bool camera_distortion{false};   ///< use the file's perspectiveProjWithDistortion model
   CameraMount camera_mount;
   MarkerSpec marker;

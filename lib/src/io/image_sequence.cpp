@@ -10,6 +10,7 @@
 #include <regex>
 
 #include "platoon/core/config_error.hpp"
+#include "platoon/core/silenced_output.hpp"
 
 namespace fs = std::filesystem;
 
@@ -105,7 +106,11 @@ bool ImageSequence::next(SequenceFrame& f) {
       f.reason = "no file for this index";
       return true;
     }
-    img = cv::imread(e.path, cv::IMREAD_GRAYSCALE);
+    {
+      // libpng and libjpeg report a damaged file on stderr; the status below says it instead.
+      const SilencedOutput quiet(StdStream::err);
+      img = cv::imread(e.path, cv::IMREAD_GRAYSCALE);
+    }
     if (img.empty()) {
       f.status = FrameStatus::unreadable;
       f.reason = "cannot decode " + f.file;

@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
   bool quiet = false, no_plots = false;
   app.add_option("-i,--input", o.input, "Image pattern (frames/image-%04d.png), directory or video file")->required();
   app.add_option("--camera", o.camera_file, "Camera file: ViSP .xml or OpenCV .yml/.yaml")->required();
-  app.add_option("--camera-name", o.camera_name, "Camera name in a ViSP file")->capture_default_str();
+  app.add_option("--camera-name", o.camera_name, "Camera name in a ViSP file (needed only if it holds several)");
+  app.add_option("--range", o.range_m, "Camera range gate [m]: a marker beyond it is out_of_range")->capture_default_str();
   app.add_option("--marker", marker, "apriltag or sphere")->check(CLI::IsMember({"apriltag", "sphere"}))->capture_default_str();
   app.add_option("--tag-family", o.marker.tag_family, "AprilTag family")->capture_default_str();
   app.add_option("--tag-id", o.tracker.tag_id, "AprilTag id of the predecessor")->capture_default_str()->check(CLI::NonNegativeNumber);
@@ -53,7 +54,8 @@ int main(int argc, char** argv) {
   try {
     const platoon::TrackResult r = platoon::runTrack(o);
     std::cout << "frames              " << r.frames << " (" << r.detected << " detected, " << r.not_detected
-              << " not detected, " << r.unreadable << " unreadable, " << r.missing << " missing, " << r.wrong_size
+              << " not detected" << (r.beyond_range ? " of which " + std::to_string(r.beyond_range) + " beyond range" : "")
+              << ", " << r.unreadable << " unreadable, " << r.missing << " missing, " << r.wrong_size
               << " of another size)\n"
               << "tracker             " << r.tracker_ms_median << " ms median, " << r.tracker_ms_p95 << " ms p95\n"
               << "throughput          " << r.frames_per_second << " frames/s\n";

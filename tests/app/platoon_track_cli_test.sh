@@ -37,6 +37,56 @@ check "existing output: says --force" grep -q -- "--force" "$tmp/again.err"
 expect_error nomatch "$tmp/none-%04d.png: no file matches the pattern" "$tmp/out-nomatch" "$track" -i "$tmp/none-%04d.png" --camera "$seq/camera.xml"
 expect_error nocam "$tmp/missing.xml: cannot open camera file" "$tmp/out-nocam" "$track" -i "$seq/follower-1" --camera "$tmp/missing.xml"
 expect_error camname "camera 'front': not found" "$tmp/out-camname" "$track" -i "$seq/follower-1" --camera "$seq/camera.xml" --camera-name front
+# A ViSP file with one camera is used whatever its name (here ViSP's default, Camera).
+sed 's|<name>camera-90deg</name>|<name>Camera</name>|' "$seq/camera.xml" > "$tmp/one.xml"
+"$track" -i "$seq/follower-1" --camera "$tmp/one.xml" --marker apriltag --no-plots -q -o "$tmp/one" > /dev/null 2>&1
+check "only camera, any name: exit 0" test $? -eq 0
+check "only camera, any name: used" grep -q '"camera_name": "Camera"' "$tmp/one/summary.json"
+expect_error onename "$tmp/one.xml: camera 'front': not found; the file holds 'Camera'" "$tmp/out-onename" \
+  "$track" -i "$seq/follower-1" --camera "$tmp/one.xml" --camera-name front
+# With several, a name is needed and the error lists them.
+sed -n '1,/<\/camera>/p' "$seq/camera.xml" | sed 's|<name>camera-90deg</name>|<name>left</name>|' > "$tmp/two.xml"
+sed -n '/<camera>/,/<\/camera>/p' "$seq/camera.xml" | sed 's|<name>camera-90deg</name>|<name>right</name>|' >> "$tmp/two.xml"
+echo '</root>' >> "$tmp/two.xml"
+expect_error twonames "$tmp/two.xml: camera: 2 cameras in the file ('left', 'right')" "$tmp/out-twonames" \
+  "$track" -i "$seq/follower-1" --camera "$tmp/two.xml"
+"$track" -i "$seq/follower-1" --camera "$tmp/two.xml" --camera-name right --marker apriltag --no-plots -q -o "$tmp/right" > /dev/null 2>&1
+check "two cameras, named: exit 0" test $? -eq 0
+
+# --range sets the gate: ViSP's benchmark frame (px = 700) has tag 1 (0.2 m black square) at 2.39 m.
+bench=/usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480
+mkdir -p "$tmp/bench"
+cp "$bench/tag36_11_640x480.png" "$tmp/bench/frame-0000.png"
+sed 's|<px>320</px>|<px>700</px>|; s|<py>320</py>|<py>700</py>|' "$tmp/one.xml" > "$tmp/bench.xml"
+for gate in 2 3; do
+  "$track" -i "$tmp/bench" --camera "$tmp/bench.xml" --marker apriltag --tag-id 1 --tag-size 0.2 --range "$gate" \
+    --no-plots -q -o "$tmp/gate$gate" > /dev/null 2>&1
+  check "range $gate: exit 0" test $? -eq 0
+done
+check "range 2: beyond the gate" test "$(tail -n 1 "$tmp/gate2/track.csv" | cut -d, -f4,5)" = "out_of_range,0"
+check "range 3: detected" test "$(tail -n 1 "$tmp/gate3/track.csv" | cut -d, -f4,5)" = "ok,1"
+check "range 3: about 2.39 m" awk -F, 'NR == 2 { exit !($6 > 2.37 && $6 < 2.41) }' "$tmp/gate3/track.csv"
+check "range 3: in summary" grep -q '"range_gate_m": 3' "$tmp/gate3/summary.json"
+expect_error range0 "--range: must be a finite number > 0" "$tmp/out-range0" "$track" -i "$seq/follower-1" --camera "$seq/camera.xml" --range 0
+expect_error rangeneg "--range: must be a finite number > 0" "$tmp/out-rangeneg" "$track" -i "$seq/follower-1" --camera "$seq/camera.xml" --range -1
+
+# Nothing detected (blank PGM frames) and one truncated PNG: all outputs, figures included, and
+# nothing on stderr but our own per-frame reasons (no gnuplot warning, no decoder chatter).
+mkdir -p "$tmp/blank"
+for k in 0 1 2 3; do
+  { printf 'P5\n640 480\n255\n'; head -c 307200 /dev/zero | tr '\0' '\200'; } > "$tmp/blank/frame-000$k.pgm"
+done
+head -c 3000 "$data/../calib/apriltag-36h11-id0-160mm.png" > "$tmp/blank/frame-0004.png"
+"$track" -i "$tmp/blank" --camera "$seq/camera.xml" --marker apriltag --controller "$data/scenarios/paper.yaml" \
+  -o "$tmp/blank-out" > /dev/null 2> "$tmp/blank.err"
+check "blank: exit 0" test $? -eq 0
+check "blank: figures" test -s "$tmp/blank-out/fig_range_bearing.png" -a -s "$tmp/blank-out/fig_funnels.png"
+check "blank: summary" grep -q '"detected": 0' "$tmp/blank-out/summary.json"
+check "blank: no warning" test -z "$(grep -i -e warning -e gnuplot "$tmp/blank.err")"
+check "truncated: unreadable" test "$(tail -n 1 "$tmp/blank-out/track.csv" | cut -d, -f4)" = "unreadable"
+check "truncated: no decoder chatter" test -z "$(grep -i -e libpng -e 'read error' "$tmp/blank.err")"
+check "stderr: our lines only" test -z "$(grep -v '^platoon-track: ' "$tmp/blank.err")"
+
 printf 'frame,t\n0,abc\n' > "$tmp/stamps.csv"
 expect_error stamps "$tmp/stamps.csv: line 2, t: not a number" "$tmp/out-stamps" "$track" -i "$seq/follower-1" --camera "$seq/camera.xml" --timestamps "$tmp/stamps.csv"
 printf '%%YAML:1.0\nimage_width: 640\n' > "$tmp/cam.yml"

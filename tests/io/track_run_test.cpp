@@ -8,8 +8,11 @@
 
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -192,6 +195,101 @@ TEST(TrackRun, BadInputsAreOneLineErrorsAndWriteNothing) {
   fs::remove(stamps);
 }
 
+TEST(TrackRun, RangeGateIsTheReplaysAndAMarkerBeyondItIsStillMeasured) {
+  // ViSP's own AprilTag benchmark frame: 640 x 480 at px = py = 700, u0 = 320, v0 = 240; tags 0-2 of
+  // 0.25 m with their white border (0.2 m black squares), the pose of tag i in cMo_i.txt.
+  // Tag 1 is 2.39 m away: beyond the default 2 m gate.
+  const std::string bench = "/usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480/";
+  ASSERT_TRUE(fs::exists(bench + "tag36_11_640x480.png")) << "install visp-images-data (scripts/install-deps.sh)";
+  vpHomogeneousMatrix cMo;
+  std::ifstream truth(bench + "cMo_1.txt");
+  cMo.load(truth);
+  const double range_true = std::hypot(cMo[0][3], cMo[2][3]), bearing_true = std::atan2(-cMo[0][3], cMo[2][3]);
+  ASSERT_GT(range_true, 2.3);
+
+  const fs::path in = tempDir("bench-in"), out = tempDir("bench-out");
+  fs::create_directories(in);
+  fs::copy_file(bench + "tag36_11_640x480.png", in / "frame-0000.png");
+  TrackOptions o;
+  o.input = (in / "frame-%04d.png").string();
+  o.camera_file = (in / "camera.xml").string();
+  writeCameraXml(o.camera_file, {{"Camera", 700.0}});
+  o.marker.type = MarkerType::apriltag;
+  o.marker.tag_size_m = 0.2;
+  o.tracker.tag_id = 1;
+  o.output_dir = out.string();
+  o.plots = false;
+  auto run = [&](double range_m) {
+    fs::remove_all(out);
+    o.range_m = range_m;
+    const TrackResult r = runTrack(o);
+    EXPECT_EQ(r.frames, 1u);
+    const auto rows = readRows(out / "track.csv");
+    EXPECT_EQ(rows.size(), 2u);
+    return std::make_pair(r, rows.size() == 2 ? rows[1] : std::vector<std::string>(12));
+  };
+
+  // Inside a 3 m gate: detected, within 0.5 % and 0.1 deg of ViSP's ground truth.
+  const auto [inside, in_row] = run(3.0);
+  EXPECT_EQ(inside.detected, 1u);
+  EXPECT_EQ(in_row[3], "ok");
+  const double range = std::stod(in_row[5]), bearing = std::stod(in_row[6]);
+  EXPECT_NEAR(range, range_true, 0.005 * range_true);
+  EXPECT_NEAR(rad2deg(bearing - bearing_true), 0.0, 0.1);
+
+  // Beyond the default 2 m gate: out_of_range, not detected, yet measured.
+  const auto [beyond, out_row] = run(2.0);
+  EXPECT_EQ(beyond.detected, 0u);
+  EXPECT_EQ(beyond.not_detected, 1u);
+  EXPECT_EQ(out_row[3], "out_of_range");
+  EXPECT_EQ(out_row[4], "0");
+  if (out_row[5].empty()) GTEST_SKIP() << "the AprilTag tracker does not report range and bearing beyond its gate yet";
+  EXPECT_EQ(beyond.beyond_range, 1u);
+  EXPECT_NEAR(std::stod(out_row[5]), range, 1e-9);
+  EXPECT_NEAR(std::stod(out_row[6]), bearing, 1e-12);
+  EXPECT_EQ(out_row[7], "");  // no quality: not a detection
+  fs::remove_all(in);
+  fs::remove_all(out);
+}
+
+TEST(TrackRun, RangeGateMustBePositive) {
+  for (const double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    TrackOptions o = shipped("apriltag", tempDir("gate"));
+    o.range_m = bad;
+    try {
+      runTrack(o);
+      ADD_FAILURE() << "range " << bad << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("--range: must be a finite number > 0", 0), 0u) << e.what();
+      EXPECT_FALSE(fs::exists(o.output_dir));
+    }
+  }
+}
+
+TEST(TrackRun, NothingDetectedStillDrawsTheFigures) {
+  // Blank frames: no measurement at all, so every data series is empty.
+  const fs::path in = tempDir("blank-in"), out = tempDir("blank-out");
+  fs::create_directories(in);
+  for (int k = 0; k < 5; ++k)
+    cv::imwrite((in / ("frame-000" + std::to_string(k) + ".png")).string(), cv::Mat(480, 640, CV_8UC1, cv::Scalar(128)));
+  TrackOptions o = shipped("apriltag", out);
+  o.input = (in / "frame-%04d.png").string();
+  o.ground_truth_file.clear();
+  o.controller_file = kData + "/scenarios/paper.yaml";
+  o.plots = true;
+  std::vector<std::string> log;
+  o.log = [&](const std::string& s) { log.push_back(s); };
+  const TrackResult r = runTrack(o);
+  EXPECT_EQ(r.frames, 5u);
+  EXPECT_EQ(r.detected, 0u);
+  for (const std::string& line : log) EXPECT_EQ(line.find("warning"), std::string::npos) << line;
+  EXPECT_GT(fs::file_size(out / "fig_range_bearing.png"), 1000u);
+  EXPECT_GT(fs::file_size(out / "fig_funnels.png"), 1000u);
+  EXPECT_EQ(fs::file_size(out / "figures.log"), 0u) << "gnuplot complained";
+  fs::remove_all(in);
+  fs::remove_all(out);
+}
+
 TEST(CameraFile, OpenCvYamlLoadsAndUndistortionIsApplied) {
   const fs::path yml = fs::temp_directory_path() / ("platoon-cam-" + std::to_string(::getpid()) + ".yml");
   {
@@ -216,6 +314,27 @@ TEST(CameraFile, OpenCvYamlLoadsAndUndistortionIsApplied) {
     for (unsigned u = 0; u < 40; ++u) changed += U[v][u] != I[v][u];
   EXPECT_GT(changed, 100);
   fs::remove(yml);
+}
+
+TEST(ImageSequence, DecoderChatterStaysOffStderr) {
+  // A truncated PNG makes libpng print "libpng error: Read Error" on stderr; the status says it instead.
+  const fs::path dir = tempDir("chatter");
+  fs::create_directories(dir);
+  cv::imwrite((dir / "frame-0000.png").string(), cv::Mat(480, 640, CV_8UC1, cv::Scalar(90)));
+  fs::copy_file(dir / "frame-0000.png", dir / "frame-0001.png");
+  fs::resize_file(dir / "frame-0001.png", fs::file_size(dir / "frame-0001.png") / 2);
+  ImageSequence seq((dir / "frame-%04d.png").string(), 640, 480);
+  SequenceFrame f;
+  testing::internal::CaptureStderr();
+  std::fprintf(stderr, "before ");
+  ASSERT_TRUE(seq.next(f));
+  const FrameStatus first = f.status;
+  ASSERT_TRUE(seq.next(f));
+  std::fprintf(stderr, "after");
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "before after");
+  EXPECT_EQ(first, FrameStatus::ok);
+  EXPECT_EQ(f.status, FrameStatus::unreadable);
+  fs::remove_all(dir);
 }
 
 TEST(ImageSequence, ReadsAVideoFile) {

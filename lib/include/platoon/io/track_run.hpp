@@ -4,9 +4,11 @@
 //   track.csv     frame,t,file,status,detected,range_m,bearing_rad,quality,e_d,e_beta,v,omega
 //                 (+ e_d_lower,e_d_upper,e_beta_lower,e_beta_upper with a controller;
 //                  + range_true_m,bearing_true_rad,range_err_m,bearing_err_rad with ground truth),
-//                 one row per input frame, flushed row by row so an interrupted run leaves a valid file
-//   summary.json  counts, range/bearing statistics, tracker ms (median, p95), frames per second,
-//                 ground-truth errors
+//                 one row per input frame, flushed row by row so an interrupted run leaves a valid file;
+//                 range_m and bearing_rad are also given for a marker measured beyond the range gate
+//                 (status out_of_range, detected 0)
+//   summary.json  counts, range/bearing statistics of the detections, tracker ms (median, p95),
+//                 frames per second, ground-truth errors
 //   overlay/      annotated frames (with overlay)
 //   figures.gp, fig_range_bearing.png (+ fig_funnels.png with a controller)
 // Time: from a timestamps CSV (frame,t), else frame / fps, else frame / 30 Hz.
@@ -22,7 +24,8 @@ namespace platoon {
 struct TrackOptions {
   std::string input;                  ///< printf pattern, directory or video
   std::string camera_file;            ///< ViSP .xml or OpenCV .yml/.yaml
-  std::string camera_name{"camera-90deg"};  ///< camera in a ViSP file
+  std::string camera_name;            ///< camera in a ViSP file (empty: the file's only camera)
+  double range_m{2.0};                ///< the camera's range gate D [m], > 0
   MarkerSpec marker;
   CameraMount mount;
   TrackerOptions tracker;             ///< tracker.tag_id: the predecessor's id
@@ -40,6 +43,7 @@ struct TrackOptions {
 
 struct TrackResult {
   std::size_t frames{0}, detected{0}, not_detected{0}, unreadable{0}, missing{0}, wrong_size{0};
+  std::size_t beyond_range{0};  ///< of not_detected: measured beyond the range gate (out_of_range)
   double frames_per_second{0.0};
   double tracker_ms_median{0.0}, tracker_ms_p95{0.0};
   double range_error_median_pct{0.0}, range_error_max_pct{0.0};
@@ -48,8 +52,8 @@ struct TrackResult {
   std::string summary_json, track_csv;
 };
 
-/// Runs it. @throws ConfigError (nothing written) on a bad input, camera, timestamps, ground truth
-/// or controller file, or an output directory that is not empty without force.
+/// Runs it. @throws ConfigError (nothing written) on a bad input, camera, range, timestamps, ground
+/// truth or controller file, or an output directory that is not empty without force.
 TrackResult runTrack(const TrackOptions& options);
 
 }  // namespace platoon

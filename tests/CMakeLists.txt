@@ -39,6 +39,15 @@ platoon_add_test(test_io
   io/experiment_test.cpp
   io/track_run_test.cpp)
 
+# Independent validation: POV-Ray renders (scripts/install-deps.sh installs it).
+find_program(PLATOON_POVRAY povray)
+if(NOT PLATOON_POVRAY)
+  message(FATAL_ERROR "povray not found (the validation tests render with it): run scripts/install-deps.sh")
+endif()
+platoon_add_test(test_validation
+  validation/camera_convention_test.cpp)
+target_compile_definitions(test_validation PRIVATE PLATOON_POVRAY="${PLATOON_POVRAY}")
+
 # The app as a user runs it: exit codes, messages, files.
 add_test(NAME app.platoon_sim_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_sim_cli_test.sh $<TARGET_FILE:platoon-sim> ${PROJECT_SOURCE_DIR}/data)

@@ -1,13 +1,68 @@
 // platoon-accuracy: tracker accuracy on rendered, noisy 640x480 frames over a grid of range,
 // bearing and marker yaw; prints a Markdown table per marker and the summary against the targets.
+// With --dataset DIR: the same figures on a labelled set of frames (sim/labelled_dataset.hpp), for
+// the project's trackers and, on AprilTag frames, vpDetectorAprilTag with its defaults.
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <fstream>
 #include <map>
 
 #include "platoon/core/config_error.hpp"
 #include "platoon/sim/accuracy_grid.hpp"
+#include "platoon/sim/labelled_dataset.hpp"
+
+namespace {
+
+void printDatasetRow(const char* who, const platoon::AccuracyStats& st) {
+  const double detected = st.in_view ? 100.0 * static_cast<double>(st.valid_in_view) / static_cast<double>(st.in_view) : 0.0;
+  std::printf("| %s | %zu | %zu | %.1f | %.2f / %.2f | %.3f / %.3f | %zu | %zu |\n", who, st.samples, st.in_view,
+              detected, st.range_err_median_pct, st.range_err_max_pct, st.bearing_err_median_deg, st.bearing_err_max_deg,
+              st.gross_errors_in_view, st.valid_not_in_view);
+}
+
+void writePerFrame(std::ofstream& out, const char* who, const platoon::LabelledDataset& set,
+                   const std::vector<platoon::AccuracySample>& samples) {
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const auto& s = samples[k];
+    out << who << ',' << set.frames[k].image_path << ',' << s.fully_in_view << ',' << s.range_m << ',' << s.bearing_rad
+        << ',' << platoon::toString(s.measured.status) << ',';
+    if (s.measured.valid()) out << s.measured.range << ',' << s.measured.bearing;
+    else out << ',';
+    out << '\n';
+  }
+}
+
+int runDataset(const std::string& dir, const std::string& camera_name, double noise, unsigned seed,
+               const platoon::TrackerOptions& tracker, const std::string& per_frame) {
+  const platoon::LabelledDataset set = platoon::loadLabelledDataset(dir, camera_name);
+  bool all_tags = !set.frames.empty();
+  for (const auto& f : set.frames) all_tags = all_tags && f.marker.type == platoon::MarkerType::apriltag;
+  std::printf("\n%s: %zu frames, noise sigma %.1f (seed %u), each frame tracked on its own\n\n", dir.c_str(),
+              set.frames.size(), noise, seed);
+  std::printf("| detector | frames | fully in view | detected [%%] | range err median / max [%%] | "
+              "bearing err median / max [deg] | wrong (> 10 %%) | valid while not in view |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::ofstream out;
+  if (!per_frame.empty()) {
+    out.open(per_frame);
+    if (!out) throw platoon::ConfigError("--per-frame", "cannot write", per_frame);
+    out << "detector,file,fully_in_view,range_m,bearing_rad,status,range_meas_m,bearing_meas_rad\n";
+  }
+  const auto ours = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, tracker, noise, seed);
+  printDatasetRow("platoon", platoon::summarize(ours));
+  if (out.is_open()) writePerFrame(out, "platoon", set, ours);
+  if (all_tags) {
+    const auto visp = platoon::runOnDataset(set, platoon::DatasetDetector::visp_tag_defaults, tracker, noise, seed);
+    printDatasetRow("vpDetectorAprilTag defaults", platoon::summarize(visp));
+    if (out.is_open()) writePerFrame(out, "visp_defaults", set, visp);
+  }
+  std::printf("\nOver the fully-in-view frames; wrong = valid with range off by more than 10 %%.\n");
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Tracker accuracy against ground truth on rendered frames"};
@@ -19,12 +74,23 @@ int main(int argc, char** argv) {
   app.add_option("--noise", noise, "Sensor noise sigma [grey levels]")->check(CLI::NonNegativeNumber);
   app.add_option("--frames", frames, "Noise draws per grid point")->check(CLI::Range(1, 100));
   app.add_option("--quad-decimate", decimate, "AprilTag quad_decimate")->check(CLI::Range(1.0, 8.0));
+  std::string dataset, camera_name = "povray", per_frame;
+  unsigned seed = 1;
+  app.add_option("--dataset", dataset, "Labelled frames: DIR with ground_truth.csv, camera.xml and the images");
+  app.add_option("--camera-name", camera_name, "Camera in DIR/camera.xml (--dataset)");
+  app.add_option("--seed", seed, "Noise seed (--dataset)");
+  app.add_option("--per-frame", per_frame, "Write one CSV row per frame and detector (--dataset)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
+    if (!dataset.empty()) {
+      platoon::TrackerOptions tracker;
+      tracker.quad_decimate = decimate;
+      return runDataset(dataset, camera_name, noise, seed, tracker, per_frame);
+    }
     const platoon::CameraModel camera = platoon::defaultCamera();
     platoon::RenderOptions render;
     render.noise_sigma = noise;

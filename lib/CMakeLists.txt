@@ -10,6 +10,7 @@ add_library(platoon
   src/sim/platoon_simulation.cpp
   src/sim/run_metrics.cpp
   src/sim/accuracy_grid.cpp
+  src/sim/labelled_dataset.cpp
   src/camera/camera_model.cpp
   src/camera/mounting.cpp
   src/camera/camera_file.cpp

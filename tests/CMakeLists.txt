@@ -45,8 +45,13 @@ if(NOT PLATOON_POVRAY)
   message(FATAL_ERROR "povray not found (the validation tests render with it): run scripts/install-deps.sh")
 endif()
 platoon_add_test(test_validation
-  validation/camera_convention_test.cpp)
+  validation/camera_convention_test.cpp
+  validation/povray_set_test.cpp
+  validation/real_negatives_test.cpp)
 target_compile_definitions(test_validation PRIVATE PLATOON_POVRAY="${PLATOON_POVRAY}")
+# The set's scene generator (tests/validation/render_povray_set.sh drives it around povray).
+add_executable(make_povray_set validation/make_povray_set.cpp)
+target_link_libraries(make_povray_set PRIVATE ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils platoon_warnings)
 
 # The app as a user runs it: exit codes, messages, files.
 add_test(NAME app.platoon_sim_cli

@@ -214,7 +214,7 @@ TEST(PovrayWorld, TagPlateImageMapIsExactAndUnmirrored) {
   const Vec3 ex = std::cos(yaw) * kPose.right() + std::sin(yaw) * kPose.forward();
   const Vec3 ez = -std::sin(yaw) * kPose.right() + std::cos(yaw) * kPose.forward();
   const Vec3 ey{0, 0, 1};
-  const std::string object = "object {\n" + povset::povTagPlate(png.string(), plate, 0.004, kEmissive) + "  " +
+  const std::string object = "object {\n" + povset::povTagPlate(png.string(), plate, 0.004, 0.0, 1.0, kEmissive) + "  " +
                              povset::povMatrix(ex, ey, ez, centre) + "\n}\n";
   const cv::Mat I = render("plate", object, false);
   int on_plate = 0, mismatched = 0;

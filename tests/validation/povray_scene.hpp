@@ -82,14 +82,18 @@ inline std::string povCameraStatement(const PovCamera& cam, const CameraPose& po
 
 /// An AprilTag plate in its local POV frame (x right and y up as its viewer sees it, z into the
 /// plate, centre at the origin): the tag bitmap `png` (whole bitmap, white border included) spans
-/// plate_m x plate_m on the face z = 0, one bitmap pixel per texel (no `interpolate`: nearest texel), not tiled.
-inline std::string povTagPlate(const std::string& png, double plate_m, double thickness_m, const std::string& finish) {
-  char buf[512];
+/// plate_m x plate_m on the face z = 0, one bitmap pixel per texel (no `interpolate`: nearest texel),
+/// not tiled. The bitmap's black and white become the albedos `black` and `white` (image_pattern
+/// reads the bitmap as a pattern, so no file gamma is involved).
+inline std::string povTagPlate(const std::string& png, double plate_m, double thickness_m, double black, double white,
+                               const std::string& finish) {
+  char buf[640];
   std::snprintf(buf, sizeof buf,
                 "box {\n  <-0.5, -0.5, 0>, <0.5, 0.5, %.17g>\n"
-                "  texture {\n    pigment { image_map { png \"%s\" once map_type 0 } translate <-0.5, -0.5, 0> }\n"
+                "  texture {\n    pigment {\n      image_pattern { png \"%s\" once map_type 0 }\n"
+                "      color_map { [0 rgb %.17g] [1 rgb %.17g] }\n      translate <-0.5, -0.5, 0>\n    }\n"
                 "    finish { %s }\n  }\n  scale %.17g\n}\n",
-                thickness_m / plate_m, png.c_str(), finish.c_str(), plate_m);
+                thickness_m / plate_m, png.c_str(), black, white, finish.c_str(), plate_m);
   return buf;
 }
 

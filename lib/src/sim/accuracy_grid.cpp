@@ -96,6 +96,7 @@ AccuracyStats summarize(const std::vector<AccuracySample>& samples) {
       continue;
     }
     ++st.valid_in_view;
+    if (rerr > 10.0) ++st.gross_errors_in_view;
     re.push_back(rerr), be.push_back(berr);
     st.range_err_max_pct = std::max(st.range_err_max_pct, rerr);
     st.bearing_err_max_deg = std::max(st.bearing_err_max_deg, berr);

@@ -27,6 +27,7 @@ struct AccuracySample {
 struct AccuracyStats {
   std::size_t samples{0}, in_view{0}, valid_in_view{0}, valid_not_in_view{0};
   std::size_t gross_errors{0};  ///< valid measurements (anywhere) with range off by > 10 %
+  std::size_t gross_errors_in_view{0};  ///< the same, over the fully-in-view samples
   double range_err_median_pct{0}, range_err_max_pct{0};     ///< over valid, fully-in-view samples
   double bearing_err_median_deg{0}, bearing_err_max_deg{0};
   double max_range_err_pct_any{0};                          ///< over every valid sample

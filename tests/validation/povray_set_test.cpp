@@ -1,0 +1,139 @@
+// The trackers on the POV-Ray validation set (data/validation/povray/, made by make_povray_set.cpp
+// and render_povray_set.sh), against issue 8's targets over the fully-in-view frames, with sensor
+// noise sigma = 2 added at load time. Also: the shipped frames are what the shipped scenes render to,
+// and the ground truth agrees with what vpDetectorAprilTag sees on the noise-free tag frames.
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <visp3/core/vpMeterPixelConversion.h>
+#include <visp3/detection/vpDetectorAprilTag.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+#include "platoon/core/stats.hpp"
+#include "platoon/sim/labelled_dataset.hpp"
+#include "povray_scene.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSet = std::string(PLATOON_DATA_DIR) + "/validation/povray/";
+
+platoon::AccuracyStats run(const std::string& marker, platoon::DatasetDetector detector) {
+  const auto set = platoon::loadLabelledDataset(kSet + marker, "povray");
+  return platoon::summarize(platoon::runOnDataset(set, detector, platoon::TrackerOptions{}, 2.0, 1));
+}
+
+double detectedPct(const platoon::AccuracyStats& st) {
+  return 100.0 * static_cast<double>(st.valid_in_view) / static_cast<double>(st.in_view);
+}
+
+TEST(PovraySet, HasEnoughFullyInViewFrames) {
+  const auto sphere = platoon::loadLabelledDataset(kSet + "sphere", "povray");
+  const auto tag = platoon::loadLabelledDataset(kSet + "apriltag", "povray");
+  auto in_view = [](const platoon::LabelledDataset& s) {
+    return std::count_if(s.frames.begin(), s.frames.end(), [](const auto& f) { return f.fully_in_view; });
+  };
+  EXPECT_GE(in_view(sphere), 40);
+  EXPECT_GE(in_view(tag), 90);
+  EXPECT_NEAR(tag.camera.cam.get_u0(), 319.5, 1e-12);
+  EXPECT_NEAR(tag.camera.cam.get_px(), 320.0, 1e-12);
+}
+
+TEST(PovraySet, SphereTrackerMeetsTheTargets) {
+  const auto st = run("sphere", platoon::DatasetDetector::platoon);
+  EXPECT_GE(detectedPct(st), 95.0);
+  EXPECT_LE(st.range_err_median_pct, 1.0);
+  EXPECT_LE(st.range_err_max_pct, 3.0);
+  EXPECT_LE(st.bearing_err_median_deg, 0.05);
+  EXPECT_LE(st.bearing_err_max_deg, 0.2);
+  EXPECT_EQ(st.gross_errors_in_view, 0u);
+}
+
+TEST(PovraySet, AprilTagTrackerMeetsTheTargets) {
+  const auto st = run("apriltag", platoon::DatasetDetector::platoon);
+  EXPECT_GE(detectedPct(st), 97.0);
+  EXPECT_LE(st.range_err_median_pct, 0.4);
+  EXPECT_LE(st.range_err_max_pct, 1.0);
+  EXPECT_LE(st.bearing_err_median_deg, 0.03);
+  EXPECT_LE(st.bearing_err_max_deg, 0.1);
+  EXPECT_EQ(st.gross_errors_in_view, 0u);
+}
+
+// The ground truth seen through ViSP: on each noise-free, fully-in-view tag frame, the corners
+// vpDetectorAprilTag finds (its +0.5 px convention undone) lie where the truth (d, beta, yaw and the
+// mounts, through our mounting code) projects the black square's corners. sRGB encoding shrinks the
+// black square by a few tenths of a pixel on every side, which leaves the mean of the four corners in
+// place; the detector misplaces a corner now and then (a textured painting right behind the plate).
+// A wrong truth would move them all.
+TEST(PovraySet, GroundTruthMatchesTheTagCornersViSPSees) {
+  const auto set = platoon::loadLabelledDataset(kSet + "apriltag", "povray");
+  std::vector<double> centre_errors, corner_errors;  // per frame: corners' mean, worst corner [px]
+  for (const auto& f : set.frames) {
+    if (!f.fully_in_view) continue;
+    const cv::Mat img = cv::imread(f.image_path, cv::IMREAD_GRAYSCALE);
+    ASSERT_FALSE(img.empty()) << f.image_path;
+    vpImage<unsigned char> I(static_cast<unsigned>(img.rows), static_cast<unsigned>(img.cols));
+    for (int r = 0; r < img.rows; ++r) std::copy_n(img.ptr<unsigned char>(r), img.cols, I[static_cast<unsigned>(r)]);
+    vpDetectorAprilTag detector;
+    detector.detect(I);
+    const platoon::Pose2 pred{f.range_m * std::cos(f.bearing_rad), f.range_m * std::sin(f.bearing_rad), f.yaw_rad};
+    const vpHomogeneousMatrix cMo = platoon::markerInCamera({}, pred, f.camera_mount, f.marker);
+    for (std::size_t k = 0; k < detector.getNbObjects(); ++k) {
+      if (detector.getMessage(k) != "36h11 id: 0") continue;
+      double worst = 0, du = 0, dv = 0;
+      for (const vpImagePoint& p : detector.getPolygon(k)) {
+        double best = 1e9, bu = 0, bv = 0;
+        for (int c = 0; c < 4; ++c) {
+          const double h = 0.5 * f.marker.tag_size_m;
+          const vpColVector q = cMo * vpColVector{(c & 1) ? h : -h, (c & 2) ? h : -h, 0.0, 1.0};
+          double u = 0, v = 0;
+          vpMeterPixelConversion::convertPoint(set.camera.cam, q[0] / q[2], q[1] / q[2], u, v);
+          const double eu = p.get_u() - 0.5 - u, ev = p.get_v() - 0.5 - v;
+          if (std::hypot(eu, ev) < best) best = std::hypot(eu, ev), bu = eu, bv = ev;
+        }
+        worst = std::max(worst, best), du += bu / 4, dv += bv / 4;
+      }
+      corner_errors.push_back(worst);
+      centre_errors.push_back(std::hypot(du, dv));
+    }
+  }
+  ASSERT_GE(centre_errors.size(), 85u);
+  std::sort(centre_errors.begin(), centre_errors.end());
+  std::sort(corner_errors.begin(), corner_errors.end());
+  const std::size_t n = centre_errors.size();
+  EXPECT_LT(centre_errors[n / 2], 0.1);
+  EXPECT_LT(centre_errors[n * 95 / 100], 0.3);
+  EXPECT_LT(corner_errors[n / 2], 0.6);
+  EXPECT_LT(corner_errors[n * 95 / 100], 1.0);
+}
+
+// The shipped PNG is what POV-Ray renders from the shipped scene (one frame, re-rendered at test time).
+TEST(PovraySet, AShippedFrameIsWhatItsSceneRenders) {
+  const fs::path dir = fs::temp_directory_path() / ("platoon_povray_rerender_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path src = fs::path(kSet) / "apriltag";
+  for (const char* f : {"frame_0001.pov", "room.inc", "tag36h11_00000.png", "tag36h11_00001.png", "tag36h11_00002.png"})
+    fs::copy_file(src / f, dir / f);
+  const std::string cmd = "cd " + dir.string() + " && " + PLATOON_POVRAY + " +Iframe_0001.pov +Oout.png " +
+                          povset::povRenderOptions(povset::PovCamera{}) + " +L. >render.log 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  cv::Mat fresh = cv::imread((dir / "out.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(fresh.type(), CV_16UC1);
+  fresh.convertTo(fresh, CV_8U, 255.0 / 65535.0);
+  const cv::Mat shipped = cv::imread((src / "frame_0001.png").string(), cv::IMREAD_GRAYSCALE);
+  ASSERT_EQ(shipped.size(), fresh.size());
+  cv::Mat diff;
+  cv::absdiff(fresh, shipped, diff);
+  double max_diff = 0;
+  cv::minMaxLoc(diff, nullptr, &max_diff);
+  EXPECT_LE(max_diff, 1.0);
+  EXPECT_LT(cv::mean(diff)[0], 0.01);
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -49,9 +49,18 @@ platoon_add_test(test_validation
   validation/povray_set_test.cpp
   validation/real_negatives_test.cpp)
 target_compile_definitions(test_validation PRIVATE PLATOON_POVRAY="${PLATOON_POVRAY}")
+# Issue 8's accuracy targets on that set, apart: they measure the trackers, not the set.
+platoon_add_test(test_validation_targets
+  validation/povray_targets_test.cpp)
 # The set's scene generator (tests/validation/render_povray_set.sh drives it around povray).
 add_executable(make_povray_set validation/make_povray_set.cpp)
 target_link_libraries(make_povray_set PRIVATE ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils platoon_warnings)
+# `cmake --build build --target povray-set` regenerates data/validation/povray/ (about 10 minutes on 2 cores).
+add_custom_target(povray-set
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/render_povray_set.sh $<TARGET_FILE:make_povray_set>
+          ${PROJECT_SOURCE_DIR}/data/validation/povray
+  DEPENDS make_povray_set
+  USES_TERMINAL)
 
 # The app as a user runs it: exit codes, messages, files.
 add_test(NAME app.platoon_sim_cli

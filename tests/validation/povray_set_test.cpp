@@ -1,7 +1,7 @@
-// The trackers on the POV-Ray validation set (data/validation/povray/, made by make_povray_set.cpp
-// and render_povray_set.sh), against issue 8's targets over the fully-in-view frames, with sensor
-// noise sigma = 2 added at load time. Also: the shipped frames are what the shipped scenes render to,
-// and the ground truth agrees with what vpDetectorAprilTag sees on the noise-free tag frames.
+// The POV-Ray validation set itself (data/validation/povray/, made by make_povray_set.cpp and
+// render_povray_set.sh): enough frames, the shipped frames are what the shipped scenes render to, and
+// the ground truth agrees with what vpDetectorAprilTag sees on the noise-free tag frames. The trackers'
+// targets on it are in povray_targets_test.cpp.
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -23,15 +23,6 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kSet = std::string(PLATOON_DATA_DIR) + "/validation/povray/";
 
-platoon::AccuracyStats run(const std::string& marker, platoon::DatasetDetector detector) {
-  const auto set = platoon::loadLabelledDataset(kSet + marker, "povray");
-  return platoon::summarize(platoon::runOnDataset(set, detector, platoon::TrackerOptions{}, 2.0, 1));
-}
-
-double detectedPct(const platoon::AccuracyStats& st) {
-  return 100.0 * static_cast<double>(st.valid_in_view) / static_cast<double>(st.in_view);
-}
-
 TEST(PovraySet, HasEnoughFullyInViewFrames) {
   const auto sphere = platoon::loadLabelledDataset(kSet + "sphere", "povray");
   const auto tag = platoon::loadLabelledDataset(kSet + "apriltag", "povray");
@@ -42,26 +33,6 @@ TEST(PovraySet, HasEnoughFullyInViewFrames) {
   EXPECT_GE(in_view(tag), 90);
   EXPECT_NEAR(tag.camera.cam.get_u0(), 319.5, 1e-12);
   EXPECT_NEAR(tag.camera.cam.get_px(), 320.0, 1e-12);
-}
-
-TEST(PovraySet, SphereTrackerMeetsTheTargets) {
-  const auto st = run("sphere", platoon::DatasetDetector::platoon);
-  EXPECT_GE(detectedPct(st), 95.0);
-  EXPECT_LE(st.range_err_median_pct, 1.0);
-  EXPECT_LE(st.range_err_max_pct, 3.0);
-  EXPECT_LE(st.bearing_err_median_deg, 0.05);
-  EXPECT_LE(st.bearing_err_max_deg, 0.2);
-  EXPECT_EQ(st.gross_errors_in_view, 0u);
-}
-
-TEST(PovraySet, AprilTagTrackerMeetsTheTargets) {
-  const auto st = run("apriltag", platoon::DatasetDetector::platoon);
-  EXPECT_GE(detectedPct(st), 97.0);
-  EXPECT_LE(st.range_err_median_pct, 0.4);
-  EXPECT_LE(st.range_err_max_pct, 1.0);
-  EXPECT_LE(st.bearing_err_median_deg, 0.03);
-  EXPECT_LE(st.bearing_err_max_deg, 0.1);
-  EXPECT_EQ(st.gross_errors_in_view, 0u);
 }
 
 // The ground truth seen through ViSP: on each noise-free, fully-in-view tag frame, the corners

@@ -8,6 +8,7 @@ gen=$(realpath "$1")
 out=$2
 jobs=${3:-2}
 povray=${POVRAY:-povray}
+rm -f "$out"/sphere/frame_* "$out"/apriltag/frame_*
 "$gen" scenes "$out"
 opts=$("$gen" options)
 start=$(date +%s)

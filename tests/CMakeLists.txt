@@ -24,7 +24,8 @@ platoon_add_test(test_sim
   sim/marker_loss_policy_test.cpp
   sim/platoon_simulation_test.cpp
   sim/funnel_property_test.cpp
-  sim/image_loop_test.cpp)
+  sim/image_loop_test.cpp
+  sim/labelled_dataset_test.cpp)
 platoon_add_test(test_camera
   camera/camera_test.cpp)
 platoon_add_test(test_render

@@ -68,6 +68,8 @@ add_test(NAME app.platoon_sim_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_sim_cli_test.sh $<TARGET_FILE:platoon-sim> ${PROJECT_SOURCE_DIR}/data)
 add_test(NAME app.platoon_track_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_track_cli_test.sh $<TARGET_FILE:platoon-track> ${PROJECT_SOURCE_DIR}/data)
+add_test(NAME app.platoon_accuracy_cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_accuracy_cli_test.sh $<TARGET_FILE:platoon-accuracy> ${PROJECT_SOURCE_DIR}/data)
 add_test(NAME app.platoon_calibrate_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_calibrate_cli_test.sh $<TARGET_FILE:platoon-calibrate>
           $<TARGET_FILE:platoon-track> ${PROJECT_SOURCE_DIR}/data)

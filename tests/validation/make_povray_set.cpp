@@ -10,7 +10,7 @@
 // tests/validation/render_povray_set.sh runs both around povray. Nothing here uses our renderer, our
 // mounting code or our trackers: the scene, the camera and the truth come from the geometry below.
 //
-// The scene: a 8 m x 6 m room (checkered floor, walls with paintings and white doors, a ceiling),
+// The scene: an 8 m x 6 m room (checkered floor, walls with paintings and white doors, a ceiling),
 // ambient light and two point lights with shadows. The follower's camera looks across the room from a
 // random place; in front of it the predecessor, a dark robot (box body, two wheels, a caster), carries
 // the marker: a white sphere on a mast above its reference point, or an AprilTag plate on its rear face.

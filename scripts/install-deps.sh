@@ -9,7 +9,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   gnuplot-nox
-  visp-images-data   # ViSP's own test images (AprilTag benchmark) used by the tests
+  povray             # an independent ray tracer: the validation set and its camera-convention test
+  visp-images-data   # ViSP's own test images (AprilTag benchmark, real marker-free footage) used by the tests
 )
 
 missing=()

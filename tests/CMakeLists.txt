@@ -24,7 +24,8 @@ platoon_add_test(test_sim
   sim/marker_loss_policy_test.cpp
   sim/platoon_simulation_test.cpp
   sim/funnel_property_test.cpp
-  sim/image_loop_test.cpp)
+  sim/image_loop_test.cpp
+  sim/labelled_dataset_test.cpp)
 platoon_add_test(test_camera
   camera/camera_test.cpp)
 platoon_add_test(test_render
@@ -39,11 +40,36 @@ platoon_add_test(test_io
   io/experiment_test.cpp
   io/track_run_test.cpp)
 
+# Independent validation: POV-Ray renders (scripts/install-deps.sh installs it).
+find_program(PLATOON_POVRAY povray)
+if(NOT PLATOON_POVRAY)
+  message(FATAL_ERROR "povray not found (the validation tests render with it): run scripts/install-deps.sh")
+endif()
+platoon_add_test(test_validation
+  validation/camera_convention_test.cpp
+  validation/povray_set_test.cpp
+  validation/real_negatives_test.cpp)
+target_compile_definitions(test_validation PRIVATE PLATOON_POVRAY="${PLATOON_POVRAY}")
+# Issue 8's accuracy targets on that set, apart: they measure the trackers, not the set.
+platoon_add_test(test_validation_targets
+  validation/povray_targets_test.cpp)
+# The set's scene generator (tests/validation/render_povray_set.sh drives it around povray).
+add_executable(make_povray_set validation/make_povray_set.cpp)
+target_link_libraries(make_povray_set PRIVATE ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils platoon_warnings)
+# `cmake --build build --target povray-set` regenerates data/validation/povray/ (about 10 minutes on 2 cores).
+add_custom_target(povray-set
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/render_povray_set.sh $<TARGET_FILE:make_povray_set>
+          ${PROJECT_SOURCE_DIR}/data/validation/povray
+  DEPENDS make_povray_set
+  USES_TERMINAL)
+
 # The app as a user runs it: exit codes, messages, files.
 add_test(NAME app.platoon_sim_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_sim_cli_test.sh $<TARGET_FILE:platoon-sim> ${PROJECT_SOURCE_DIR}/data)
 add_test(NAME app.platoon_track_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_track_cli_test.sh $<TARGET_FILE:platoon-track> ${PROJECT_SOURCE_DIR}/data)
+add_test(NAME app.platoon_accuracy_cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_accuracy_cli_test.sh $<TARGET_FILE:platoon-accuracy> ${PROJECT_SOURCE_DIR}/data)
 add_test(NAME app.platoon_calibrate_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_calibrate_cli_test.sh $<TARGET_FILE:platoon-calibrate>
           $<TARGET_FILE:platoon-track> ${PROJECT_SOURCE_DIR}/data)

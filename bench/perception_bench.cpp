@@ -1,5 +1,5 @@
-// Per-frame cost of rendering and tracking noisy (sigma = 2) 640x480 frames with the predecessor's
-// marker 1 m ahead, 10 deg to the side, against copying one frame (the in-process baseline), and
+// Per-frame cost of rendering (the grey void, and the room) and tracking noisy (sigma = 2) 640x480
+// frames with the predecessor's marker 1 m ahead, 10 deg to the side, against copying one frame (the in-process baseline), and
 // the real-time factor of the 7-follower paper scenario closed through images (one core).
 #include <benchmark/benchmark.h>
 
@@ -36,21 +36,42 @@ BENCHMARK(BM_Baseline_CopyFrame)->Unit(benchmark::kMicrosecond);
 
 void BM_RenderFrame(benchmark::State& state) {
   const MarkerSpec m = markerOf(static_cast<int>(state.range(0)));
-  SceneRenderer scene(defaultCamera(), RenderOptions{});
+  SceneRenderer scene(defaultCamera(), voidTestPattern());
   vpImage<unsigned char> I;
   for (auto _ : state) {
     scene.render(I, {predecessor(m)});
     benchmark::DoNotOptimize(I.bitmap);
   }
-  state.SetLabel(toString(m.type));
+  state.SetLabel(std::string(toString(m.type)) + ", void");
 }
 BENCHMARK(BM_RenderFrame)->Arg(0)->Arg(1)->ArgName("marker")->Unit(benchmark::kMicrosecond);
+
+// The room of paper.yaml seen by follower 2 of a straight platoon at d_des (its predecessor's body
+// and marker, the leader's behind it); range(1) = 1: everyone moving at 0.3 m/s, turning at
+// 0.1 rad/s, with the default 5 ms exposure (motion blur sub-frames).
+void BM_RenderRoomFrame(benchmark::State& state) {
+  const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
+                                   {std::string("marker.type=") + (state.range(0) == 0 ? "sphere" : "apriltag")});
+  const bool moving = state.range(1) != 0;
+  SceneRenderer scene(sc.camera_model, sc.render, sc.camera_mount, sc.marker);
+  const Command cmd = moving ? Command{0.3, 0.1} : Command{};
+  const VehicleState self{Pose2{0.0, 0.0, 0.0}, cmd, 2};
+  const std::vector<VehicleState> ahead{{Pose2{1.5, 0.05, 0.0}, cmd, 0}, {Pose2{0.75, 0.02, 0.05}, cmd, 1}};
+  vpImage<unsigned char> I;
+  for (auto _ : state) {
+    scene.render(I, self, ahead);
+    benchmark::DoNotOptimize(I.bitmap);
+  }
+  state.counters["subframes"] = scene.lastSubframes();
+  state.SetLabel(std::string(toString(sc.marker.type)) + ", room" + (moving ? ", moving" : ""));
+}
+BENCHMARK(BM_RenderRoomFrame)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"marker", "moving"})->Unit(benchmark::kMicrosecond);
 
 // range(1) = 0: each frame on its own (whole-image search); 1: tracking from frame to frame.
 void BM_TrackFrame(benchmark::State& state) {
   const MarkerSpec m = markerOf(static_cast<int>(state.range(0)));
   const bool tracking = state.range(1) != 0;
-  SceneRenderer scene(defaultCamera(), RenderOptions{});
+  SceneRenderer scene(defaultCamera(), voidTestPattern());
   std::vector<vpImage<unsigned char>> frames(16);
   for (auto& I : frames) scene.render(I, {predecessor(m)});  // independent noise draws
   auto tracker = makeTracker(defaultCamera(), CameraMount{}, m, TrackerOptions{});

@@ -14,6 +14,10 @@ add_library(platoon
   src/camera/mounting.cpp
   src/camera/camera_file.cpp
   src/render/renderer.cpp
+  src/render/scene.cpp
+  src/render/camera_response.cpp
+  src/render/textures.cpp
+  src/render/textured_plane.cpp
   src/perception/sphere_tracker.cpp
   src/perception/apriltag_tracker.cpp
   src/calib/calibration.cpp

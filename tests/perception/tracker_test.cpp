@@ -26,8 +26,8 @@ MarkerSpec marker(MarkerType type) {
 }
 
 vpImage<unsigned char> frame(const std::vector<MarkerInView>& markers, double noise = 2.0) {
-  RenderOptions opt;
-  opt.noise_sigma = noise;
+  RenderOptions opt = voidTestPattern();
+  opt.response.noise_sigma = noise;
   SceneRenderer scene(defaultCamera(), opt);
   vpImage<unsigned char> I;
   scene.render(I, markers);
@@ -41,7 +41,7 @@ MarkerInView at(const Pose2& carrier, const MarkerSpec& m, int id = 0) {
 }  // namespace
 
 TEST(AprilTagTracker, MeetsTheAccuracyTargets) {
-  const auto st = summarize(runAccuracyGrid(defaultCamera(), marker(MarkerType::apriltag), RenderOptions{},
+  const auto st = summarize(runAccuracyGrid(defaultCamera(), marker(MarkerType::apriltag), voidTestPattern(),
                                             TrackerOptions{}, subset()));
   ASSERT_GT(st.in_view, 40u);
   EXPECT_GE(st.valid_in_view, st.in_view * 95 / 100);  // nearly every fully visible tag is found
@@ -53,7 +53,7 @@ TEST(AprilTagTracker, MeetsTheAccuracyTargets) {
 }
 
 TEST(SphereTracker, MeetsTheAccuracyTargets) {
-  const auto st = summarize(runAccuracyGrid(defaultCamera(), marker(MarkerType::sphere), RenderOptions{},
+  const auto st = summarize(runAccuracyGrid(defaultCamera(), marker(MarkerType::sphere), voidTestPattern(),
                                             TrackerOptions{}, subset()));
   ASSERT_GT(st.in_view, 15u);
   EXPECT_EQ(st.valid_in_view, st.in_view);
@@ -137,8 +137,7 @@ TEST(AprilTagTracker, MountingIsUndone) {
   m.height_m = 0.3;
   const CameraMount mount{0.2, 0.3};
   const Pose2 pred{1.4, 0.2, deg2rad(10)};
-  RenderOptions opt;
-  SceneRenderer scene(defaultCamera(), opt);
+  SceneRenderer scene(defaultCamera(), voidTestPattern());
   vpImage<unsigned char> I;
   scene.render(I, {MarkerInView{markerInCamera(Pose2{}, pred, mount, m), m, 0}});
   AprilTagTracker t(defaultCamera(), mount, m, TrackerOptions{});

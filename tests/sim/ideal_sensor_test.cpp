@@ -8,7 +8,7 @@ using namespace platoon;
 namespace {
 Measurement see(const Pose2& pred, const Pose2& self = Pose2{}) {
   IdealSensor s(FieldOfView{2.0, deg2rad(90)});
-  return s.measure({pred, self}, 1, 0.0);
+  return s.measure({pred, self}, {Command{}, Command{}}, 1, 0.0);
 }
 }  // namespace
 
@@ -44,7 +44,7 @@ TEST(IdealSensor, SeededNoiseIsReproducibleAndHasTheRightSpread) {
   double sum2 = 0.0;
   const int n = 20000;
   for (int i = 0; i < n; ++i) {
-    const Measurement ma = a.measure(poses, 1, 0.0), mb = b.measure(poses, 1, 0.0);
+    const Measurement ma = a.measure(poses, {Command{}, Command{}}, 1, 0.0), mb = b.measure(poses, {Command{}, Command{}}, 1, 0.0);
     ASSERT_EQ(ma.range, mb.range);
     sum2 += (ma.range - 1.0) * (ma.range - 1.0);
   }

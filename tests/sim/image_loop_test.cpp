@@ -1,6 +1,6 @@
 // The closed loop through images: render -> track -> PPC -> move, with each marker type. A shorter
-// version of the paper scenario (3 followers, 20 s) must keep every guarantee; the full 7 x 60 s
-// runs are in the README.
+// version of the paper scenario (3 followers, 20 s) in the grey void must keep every guarantee, and
+// so must a 10 s run through the realistic room; the full 7 x 60 s runs are in the README.
 #include "platoon/io/scenario.hpp"
 #include "platoon/kinematics/unicycle.hpp"
 #include "platoon/sim/image_sensor.hpp"
@@ -11,7 +11,10 @@ using namespace platoon;
 
 namespace {
 
-Scenario paper(const std::vector<std::string>& overrides) {
+// The paper scenario in the grey void, linear and static (the test pattern these tests were made
+// for), plus `overrides`.
+Scenario paper(std::vector<std::string> overrides) {
+  overrides.insert(overrides.begin(), {"render.scene=void", "render.gamma=linear", "render.vignetting=0", "render.exposure_s=0"});
   return loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml", overrides);
 }
 
@@ -67,3 +70,25 @@ TEST_P(ImageLoop, MarkerOnTheLeftMeansPositiveBearingAndALeftTurn) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Markers, ImageLoop, ::testing::Values("sphere", "apriltag"));
+
+// Through the room of paper.yaml as shipped (sRGB, vignetting, motion blur, bodies, walls, door).
+// Disabled until the trackers are robust to that world (issue 8, section 2): with the trackers of
+// this branch the sphere is lost in most frames and the tag reads a biased range; see the README.
+class RoomLoop : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RoomLoop, DISABLED_ShortPaperScenarioKeepsEveryGuarantee) {
+  const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
+                                   {"followers=3", "duration_s=10", std::string("marker.type=") + GetParam()});
+  ASSERT_EQ(sc.render.scene.type, SceneType::room);
+  ImageSensor sensor = sensorFor(sc);
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
+  RunMetricsAccumulator acc(sim.controller(), sc.sim.followers, defaultSteadyStateStart(sim.controller()));
+  while (!sim.done()) acc.add(sim.step());
+  const RunMetrics& m = acc.metrics();
+  EXPECT_EQ(m.funnel_violations, 0u);
+  EXPECT_EQ(m.collisions, 0u);
+  EXPECT_EQ(m.connectivity_breaks, 0u);
+  EXPECT_EQ(m.nan_commands, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Markers, RoomLoop, ::testing::Values("sphere", "apriltag"));

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "platoon/render/renderer.hpp"
+#include "platoon/render/textures.hpp"
 
 namespace platoon {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "platoon/render/renderer.hpp"
+#include "platoon/render/textured_plane.hpp"
 
 namespace platoon {
 namespace {
@@ -43,11 +43,9 @@ cv::Mat renderChessboardView(const CalibrationTarget& t, const SyntheticCamera& 
           for (int x = 0; x < s; ++x) tex[static_cast<unsigned>(r * s + y)][static_cast<unsigned>(q * s + x)] = 0;
   vpCameraParameters cam;
   cam.initPersProjWithoutDistortion(c.px, c.py, c.u0, c.v0);
-  RenderOptions opt;
-  opt.noise_sigma = 0.0;
   const unsigned char bg = 110;
   vpImage<unsigned char> I(static_cast<unsigned>(c.size.height), static_cast<unsigned>(c.size.width), bg);
-  renderTexturedRect(I, cam, cMo, cols * t.square_m, rows * t.square_m, tex, opt);
+  renderTexturedRect(I, cam, cMo, cols * t.square_m, rows * t.square_m, tex);
   // Distorted pixel (u, v) shows the undistorted ray through it: invert the model by fixed point.
   cv::Mat mapx(c.size, CV_32F), mapy(c.size, CV_32F);
   for (int v = 0; v < c.size.height; ++v)

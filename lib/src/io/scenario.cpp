@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -176,6 +177,193 @@ LeaderSpec readLeader(MapReader& top, Pose2& start, int& substeps, const std::st
   return spec;
 }
 
+// A path relative to the scenario file, made absolute so that a resolved copy written elsewhere
+// still finds it.
+std::string resolvePath(const std::string& path, const std::string& source) {
+  if (path.empty()) return path;
+  std::filesystem::path p(path);
+  const auto slash = source.find_last_of('/');
+  if (p.is_relative() && slash != std::string::npos) p = source.substr(0, slash + 1) + path;
+  return std::filesystem::absolute(p).lexically_normal().string();
+}
+
+bool readFlag(MapReader& r, const std::string& key, const std::string& full_key, bool fallback) {
+  const std::string v = r.text(key, fallback ? "true" : "false");
+  if (v != "true" && v != "false") r.fail(full_key, "expected true or false");
+  return v == "true";
+}
+
+PanelSpec readPanel(YAML::Node node, const std::string& prefix, PanelSpec p, const std::string& source) {
+  MapReader r(node, prefix, source);
+  p.enabled = readFlag(r, "enabled", prefix + ".enabled", p.enabled);
+  p.width_m = r.number("width_m", p.width_m);
+  p.height_m = r.number("height_m", p.height_m);
+  p.bottom_m = r.number("bottom_m", p.bottom_m);
+  p.offset_m = r.number("offset_m", p.offset_m);
+  p.albedo = r.number("albedo", p.albedo);
+  p.texture = resolvePath(r.text("texture", p.texture), source);
+  r.rejectUnknownKeys();
+  return p;
+}
+
+void readRender(MapReader& top, RenderOptions& o, const std::string& source) {
+  MapReader r(top.child("render"), "render", source);
+  SceneSpec& s = o.scene;
+  const std::string scene = r.text("scene", toString(s.type));
+  if (scene == "room") s.type = SceneType::room;
+  else if (scene == "void") s.type = SceneType::grey_void;
+  else r.fail("render.scene", "expected room or void (got '" + scene + "')");
+  o.supersampling = static_cast<int>(r.integer("supersampling", o.supersampling));
+  s.background = r.number("background", s.background);
+  o.response.noise_sigma = r.number("noise_sigma", o.response.noise_sigma);
+  o.blur_sigma = r.number("blur_sigma", o.blur_sigma);
+  const std::string gamma = r.text("gamma", "srgb");
+  if (gamma == "srgb") {
+    o.response.srgb = true;
+  } else {
+    o.response.srgb = false;
+    o.response.gamma = 1.0;
+    if (gamma != "linear") {
+      std::size_t used = 0;
+      try {
+        o.response.gamma = std::stod(gamma, &used);
+      } catch (...) {
+        used = 0;
+      }
+      if (used != gamma.size() || !(o.response.gamma > 0.0) || !std::isfinite(o.response.gamma))
+        r.fail("render.gamma", "expected srgb, linear or a number > 0 (got '" + gamma + "')");
+    }
+  }
+  o.response.exposure = r.number("exposure", o.response.exposure);
+  o.response.vignetting = r.number("vignetting", o.response.vignetting);
+  o.exposure_s = r.number("exposure_s", o.exposure_s);
+  s.ambient = r.number("ambient", s.ambient);
+  s.sphere_albedo = r.number("sphere_albedo", s.sphere_albedo);
+  s.tag_black = r.number("tag_black", s.tag_black);
+  s.tag_white = r.number("tag_white", s.tag_white);
+  const YAML::Node lights = r.child("lights");
+  if (lights && !lights.IsNull()) {
+    if (!lights.IsSequence()) r.fail("render.lights", "expected a list of {x, y, z, intensity}");
+    s.lights.clear();
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      MapReader l(lights[i], "render.lights[" + std::to_string(i) + "]", source);
+      Light L;
+      L.x = l.number("x", 0.0), L.y = l.number("y", 0.0), L.z = l.number("z", 0.0);
+      L.intensity = l.number("intensity", L.intensity);
+      l.rejectUnknownKeys();
+      s.lights.push_back(L);
+    }
+  }
+  {
+    MapReader f(r.child("floor"), "render.floor", source);
+    const std::string pattern = f.text("pattern", toString(s.floor.pattern));
+    if (pattern == "uniform") s.floor.pattern = FloorPattern::uniform;
+    else if (pattern == "checker") s.floor.pattern = FloorPattern::checker;
+    else if (pattern == "image") s.floor.pattern = FloorPattern::image;
+    else f.fail("render.floor.pattern", "expected uniform, checker or image (got '" + pattern + "')");
+    s.floor.square_m = f.number("square_m", s.floor.square_m);
+    s.floor.albedo_a = f.number("albedo_a", s.floor.albedo_a);
+    s.floor.albedo_b = f.number("albedo_b", s.floor.albedo_b);
+    s.floor.texture = resolvePath(f.text("texture", s.floor.texture), source);
+    s.floor.tile_m = f.number("tile_m", s.floor.tile_m);
+    f.rejectUnknownKeys();
+  }
+  {
+    MapReader w(r.child("walls"), "render.walls", source);
+    s.walls.distance_m = w.number("distance_m", s.walls.distance_m);
+    s.walls.height_m = w.number("height_m", s.walls.height_m);
+    s.walls.albedo = w.number("albedo", s.walls.albedo);
+    s.walls.texture = resolvePath(w.text("texture", s.walls.texture), source);
+    s.walls.tile_m = w.number("tile_m", s.walls.tile_m);
+    w.rejectUnknownKeys();
+  }
+  s.door = readPanel(r.child("door"), "render.door", s.door, source);
+  s.painting = readPanel(r.child("painting"), "render.painting", s.painting, source);
+  {
+    MapReader b(r.child("bodies"), "render.bodies", source);
+    BodySpec& B = s.bodies;
+    B.enabled = readFlag(b, "enabled", "render.bodies.enabled", B.enabled);
+    B.length_m = b.number("length_m", B.length_m);
+    B.width_m = b.number("width_m", B.width_m);
+    B.height_m = b.number("height_m", B.height_m);
+    B.clearance_m = b.number("clearance_m", B.clearance_m);
+    B.albedo = b.number("albedo", B.albedo);
+    B.wheel_radius_m = b.number("wheel_radius_m", B.wheel_radius_m);
+    B.wheel_width_m = b.number("wheel_width_m", B.wheel_width_m);
+    B.wheel_albedo = b.number("wheel_albedo", B.wheel_albedo);
+    B.mast_radius_m = b.number("mast_radius_m", B.mast_radius_m);
+    B.mast_albedo = b.number("mast_albedo", B.mast_albedo);
+    b.rejectUnknownKeys();
+  }
+  r.rejectUnknownKeys();
+}
+
+template <typename Fail>
+void validateRender(const Scenario& sc, const Fail& fail) {
+  const RenderOptions& ro = sc.render;
+  const SceneSpec& s = ro.scene;
+  auto unit = [&](const std::string& key, double v) {
+    if (!(v >= 0.0 && v <= 1.0)) fail(key, "must be in [0, 1]");
+  };
+  auto positive = [&](const std::string& key, double v) {
+    if (!(v > 0.0)) fail(key, "must be > 0");
+  };
+  if (ro.supersampling < 1 || ro.supersampling > 16) fail("render.supersampling", "must be in 1..16");
+  if (!(s.background >= 0.0 && s.background <= 255.0)) fail("render.background", "must be in [0, 255]");
+  if (!(ro.response.noise_sigma >= 0.0)) fail("render.noise_sigma", "must be >= 0");
+  if (!(ro.blur_sigma >= 0.0)) fail("render.blur_sigma", "must be >= 0");
+  positive("render.exposure", ro.response.exposure);
+  if (!(ro.response.vignetting >= 0.0 && ro.response.vignetting < 1.0)) fail("render.vignetting", "must be in [0, 1)");
+  if (!(ro.exposure_s >= 0.0 && ro.exposure_s <= 1.0 / sc.sim.control_rate_hz))
+    fail("render.exposure_s", "must be in [0, 1 / control_rate_hz] (an exposure fits in a frame period)");
+  if (!(s.ambient >= 0.0)) fail("render.ambient", "must be >= 0");
+  if (!(s.sphere_albedo > 0.0 && s.sphere_albedo <= 1.0)) fail("render.sphere_albedo", "must be in (0, 1]");
+  unit("render.tag_black", s.tag_black);
+  unit("render.tag_white", s.tag_white);
+  if (!(s.tag_black < s.tag_white)) fail("render.tag_white", "must be > render.tag_black");
+  if (s.lights.size() > 4) fail("render.lights", "at most 4 lights");
+  for (std::size_t i = 0; i < s.lights.size(); ++i) {
+    const Light& L = s.lights[i];
+    const std::string k = "render.lights[" + std::to_string(i) + "]";
+    if (!(std::hypot(L.x, L.y, L.z) > 0.0)) fail(k, "direction (x, y, z) must not be zero");
+    if (!(L.intensity >= 0.0)) fail(k + ".intensity", "must be >= 0");
+  }
+  positive("render.floor.square_m", s.floor.square_m);
+  unit("render.floor.albedo_a", s.floor.albedo_a);
+  unit("render.floor.albedo_b", s.floor.albedo_b);
+  positive("render.floor.tile_m", s.floor.tile_m);
+  if (s.floor.pattern == FloorPattern::image && s.floor.texture.empty())
+    fail("render.floor.texture", "required for render.floor.pattern: image");
+  if (!(s.walls.distance_m >= sc.camera.range_m))
+    fail("render.walls.distance_m", "must be >= camera.range_m = " + formatNumber(sc.camera.range_m) +
+                                        " (the predecessor stays in the room)");
+  if (!(s.walls.height_m > sc.camera_mount.height_m)) fail("render.walls.height_m", "must be > camera.height_m");
+  unit("render.walls.albedo", s.walls.albedo);
+  positive("render.walls.tile_m", s.walls.tile_m);
+  for (const auto& [name, p] : {std::pair<const char*, const PanelSpec&>{"render.door", s.door}, {"render.painting", s.painting}}) {
+    positive(std::string(name) + ".width_m", p.width_m);
+    positive(std::string(name) + ".height_m", p.height_m);
+    unit(std::string(name) + ".albedo", p.albedo);
+  }
+  const BodySpec& B = s.bodies;
+  positive("render.bodies.length_m", B.length_m);
+  positive("render.bodies.width_m", B.width_m);
+  positive("render.bodies.height_m", B.height_m);
+  if (!(B.clearance_m >= 0.0)) fail("render.bodies.clearance_m", "must be >= 0");
+  unit("render.bodies.albedo", B.albedo);
+  if (!(B.wheel_radius_m > 0.0 && B.wheel_radius_m <= 0.5 * B.length_m))
+    fail("render.bodies.wheel_radius_m", "must be in (0, length_m / 2]");
+  positive("render.bodies.wheel_width_m", B.wheel_width_m);
+  unit("render.bodies.wheel_albedo", B.wheel_albedo);
+  positive("render.bodies.mast_radius_m", B.mast_radius_m);
+  unit("render.bodies.mast_albedo", B.mast_albedo);
+  try {
+    const SceneTextures textures(s);  // every texture file must be readable
+  } catch (const ConfigError& e) {
+    fail(e.field(), e.reason());
+  }
+}
+
 void validate(const Scenario& sc) {
   const std::string& src = sc.source;
   const SimulationConfig& c = sc.sim;
@@ -191,19 +379,10 @@ void validate(const Scenario& sc) {
   const MarkerSpec& mk = sc.marker;
   if (!(mk.sphere_radius_m > 0.0)) fail("marker.sphere_radius_m", "must be > 0");
   if (!(mk.tag_size_m > 0.0)) fail("marker.tag_size_m", "must be > 0");
-  if (mk.type == MarkerType::sphere && mk.forward_m != 0.0)
-    fail("marker.forward_m", "a sphere must sit straight above the reference point (0): its orientation is not seen");
   static const char* families[] = {"36h11", "25h9", "16h5", "standard41h12"};
   if (std::find(std::begin(families), std::end(families), mk.tag_family) == std::end(families))
     fail("marker.tag_family", "unknown AprilTag family '" + mk.tag_family + "' (36h11, 25h9, 16h5, standard41h12)");
-  const RenderOptions& ro = sc.render;
-  if (ro.supersampling < 1 || ro.supersampling > 16) fail("render.supersampling", "must be in 1..16");
-  if (!(ro.background >= 0.0 && ro.background <= 255.0)) fail("render.background", "must be in [0, 255]");
-  if (!(ro.noise_sigma >= 0.0)) fail("render.noise_sigma", "must be >= 0");
-  if (!(ro.blur_sigma >= 0.0)) fail("render.blur_sigma", "must be >= 0");
-  if (!(ro.ambient >= 0.0 && ro.ambient <= 1.0)) fail("render.ambient", "must be in [0, 1]");
-  if (!(ro.sphere_albedo > 0.0 && ro.sphere_albedo <= 1.0)) fail("render.sphere_albedo", "must be in (0, 1]");
-  if (!(std::hypot(ro.light_x, ro.light_y, ro.light_z) > 0.0)) fail("render.light", "must not be zero");
+  validateRender(sc, fail);
   if (!(sc.tracker.quad_decimate >= 1.0)) fail("tracker.quad_decimate", "must be >= 1");
   if (!(sc.tracker.quad_sigma >= 0.0)) fail("tracker.quad_sigma", "must be >= 0");
   const std::string& pm = sc.tracker.pose_method;
@@ -339,26 +518,15 @@ Scenario parseScenario(const std::string& text, const std::string& source,
     m.sphere_radius_m = r.number("sphere_radius_m", m.sphere_radius_m);
     m.tag_size_m = r.number("tag_size_m", m.tag_size_m);
     m.tag_family = r.text("tag_family", m.tag_family);
-    m.forward_m = r.number("forward_m", m.forward_m);
-    m.height_m = r.number("height_m", m.height_m);
+    // Each marker has its own mount, so --marker switches both the marker and where it sits.
+    sc.sphere_height_m = r.number("sphere_height_m", sc.sphere_height_m);
+    sc.tag_forward_m = r.number("tag_forward_m", sc.tag_forward_m);
+    sc.tag_height_m = r.number("tag_height_m", sc.tag_height_m);
+    m.forward_m = m.type == MarkerType::sphere ? 0.0 : sc.tag_forward_m;
+    m.height_m = m.type == MarkerType::sphere ? sc.sphere_height_m : sc.tag_height_m;
     r.rejectUnknownKeys();
   }
-  {
-    MapReader r(top.child("render"), "render", source);
-    RenderOptions& o = sc.render;
-    o.supersampling = static_cast<int>(r.integer("supersampling", o.supersampling));
-    o.background = r.number("background", o.background);
-    o.ground = r.text("ground", o.ground ? "true" : "false") == "true";
-    o.ground_square_m = r.number("ground_square_m", o.ground_square_m);
-    o.noise_sigma = r.number("noise_sigma", o.noise_sigma);
-    o.blur_sigma = r.number("blur_sigma", o.blur_sigma);
-    o.sphere_albedo = r.number("sphere_albedo", o.sphere_albedo);
-    o.ambient = r.number("ambient", o.ambient);
-    o.light_x = r.number("light_x", o.light_x);
-    o.light_y = r.number("light_y", o.light_y);
-    o.light_z = r.number("light_z", o.light_z);
-    r.rejectUnknownKeys();
-  }
+  readRender(top, sc.render, source);
   {
     MapReader r(top.child("tracker"), "tracker", source);
     TrackerOptions& o = sc.tracker;
@@ -392,7 +560,6 @@ Scenario parseScenario(const std::string& text, const std::string& source,
   sc.leader = readLeader(top, c.leader_start, c.leader_substeps, source);
   top.rejectUnknownKeys();
   sc.render.seed = sc.seed;
-  sc.render.camera_height_m = sc.camera_mount.height_m;
 
   validate(sc);
   return sc;
@@ -437,21 +604,66 @@ std::string toYaml(const Scenario& sc) {
       << YAML::Key << "sphere_radius_m" << YAML::Value << sc.marker.sphere_radius_m
       << YAML::Key << "tag_size_m" << YAML::Value << sc.marker.tag_size_m
       << YAML::Key << "tag_family" << YAML::Value << sc.marker.tag_family
-      << YAML::Key << "forward_m" << YAML::Value << sc.marker.forward_m
-      << YAML::Key << "height_m" << YAML::Value << sc.marker.height_m << YAML::EndMap;
+      << YAML::Key << "sphere_height_m" << YAML::Value << sc.sphere_height_m
+      << YAML::Key << "tag_forward_m" << YAML::Value << sc.tag_forward_m
+      << YAML::Key << "tag_height_m" << YAML::Value << sc.tag_height_m << YAML::EndMap;
   const RenderOptions& ro = sc.render;
-  out << YAML::Key << "render" << YAML::Value << YAML::Flow << YAML::BeginMap
+  const SceneSpec& rs = ro.scene;
+  out << YAML::Key << "render" << YAML::Value << YAML::BeginMap
+      << YAML::Key << "scene" << YAML::Value << toString(rs.type)
       << YAML::Key << "supersampling" << YAML::Value << ro.supersampling
-      << YAML::Key << "background" << YAML::Value << ro.background
-      << YAML::Key << "ground" << YAML::Value << ro.ground
-      << YAML::Key << "ground_square_m" << YAML::Value << ro.ground_square_m
-      << YAML::Key << "noise_sigma" << YAML::Value << ro.noise_sigma
+      << YAML::Key << "background" << YAML::Value << rs.background
+      << YAML::Key << "noise_sigma" << YAML::Value << ro.response.noise_sigma
       << YAML::Key << "blur_sigma" << YAML::Value << ro.blur_sigma
-      << YAML::Key << "sphere_albedo" << YAML::Value << ro.sphere_albedo
-      << YAML::Key << "ambient" << YAML::Value << ro.ambient
-      << YAML::Key << "light_x" << YAML::Value << ro.light_x
-      << YAML::Key << "light_y" << YAML::Value << ro.light_y
-      << YAML::Key << "light_z" << YAML::Value << ro.light_z << YAML::EndMap;
+      << YAML::Key << "gamma" << YAML::Value << (ro.response.srgb ? std::string("srgb") : formatNumber(ro.response.gamma))
+      << YAML::Key << "exposure" << YAML::Value << ro.response.exposure
+      << YAML::Key << "vignetting" << YAML::Value << ro.response.vignetting
+      << YAML::Key << "exposure_s" << YAML::Value << ro.exposure_s
+      << YAML::Key << "ambient" << YAML::Value << rs.ambient
+      << YAML::Key << "sphere_albedo" << YAML::Value << rs.sphere_albedo
+      << YAML::Key << "tag_black" << YAML::Value << rs.tag_black
+      << YAML::Key << "tag_white" << YAML::Value << rs.tag_white
+      << YAML::Key << "lights" << YAML::Value << YAML::BeginSeq;
+  for (const Light& L : rs.lights)
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "x" << YAML::Value << L.x << YAML::Key << "y" << YAML::Value << L.y
+        << YAML::Key << "z" << YAML::Value << L.z << YAML::Key << "intensity" << YAML::Value << L.intensity << YAML::EndMap;
+  out << YAML::EndSeq;
+  out << YAML::Key << "floor" << YAML::Value << YAML::Flow << YAML::BeginMap
+      << YAML::Key << "pattern" << YAML::Value << toString(rs.floor.pattern)
+      << YAML::Key << "square_m" << YAML::Value << rs.floor.square_m
+      << YAML::Key << "albedo_a" << YAML::Value << rs.floor.albedo_a
+      << YAML::Key << "albedo_b" << YAML::Value << rs.floor.albedo_b
+      << YAML::Key << "texture" << YAML::Value << rs.floor.texture
+      << YAML::Key << "tile_m" << YAML::Value << rs.floor.tile_m << YAML::EndMap;
+  out << YAML::Key << "walls" << YAML::Value << YAML::Flow << YAML::BeginMap
+      << YAML::Key << "distance_m" << YAML::Value << rs.walls.distance_m
+      << YAML::Key << "height_m" << YAML::Value << rs.walls.height_m
+      << YAML::Key << "albedo" << YAML::Value << rs.walls.albedo
+      << YAML::Key << "texture" << YAML::Value << rs.walls.texture
+      << YAML::Key << "tile_m" << YAML::Value << rs.walls.tile_m << YAML::EndMap;
+  for (const auto& [name, panel] : {std::pair<const char*, const PanelSpec&>{"door", rs.door}, {"painting", rs.painting}})
+    out << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginMap
+        << YAML::Key << "enabled" << YAML::Value << panel.enabled
+        << YAML::Key << "width_m" << YAML::Value << panel.width_m
+        << YAML::Key << "height_m" << YAML::Value << panel.height_m
+        << YAML::Key << "bottom_m" << YAML::Value << panel.bottom_m
+        << YAML::Key << "offset_m" << YAML::Value << panel.offset_m
+        << YAML::Key << "albedo" << YAML::Value << panel.albedo
+        << YAML::Key << "texture" << YAML::Value << panel.texture << YAML::EndMap;
+  const BodySpec& B = rs.bodies;
+  out << YAML::Key << "bodies" << YAML::Value << YAML::Flow << YAML::BeginMap
+      << YAML::Key << "enabled" << YAML::Value << B.enabled
+      << YAML::Key << "length_m" << YAML::Value << B.length_m
+      << YAML::Key << "width_m" << YAML::Value << B.width_m
+      << YAML::Key << "height_m" << YAML::Value << B.height_m
+      << YAML::Key << "clearance_m" << YAML::Value << B.clearance_m
+      << YAML::Key << "albedo" << YAML::Value << B.albedo
+      << YAML::Key << "wheel_radius_m" << YAML::Value << B.wheel_radius_m
+      << YAML::Key << "wheel_width_m" << YAML::Value << B.wheel_width_m
+      << YAML::Key << "wheel_albedo" << YAML::Value << B.wheel_albedo
+      << YAML::Key << "mast_radius_m" << YAML::Value << B.mast_radius_m
+      << YAML::Key << "mast_albedo" << YAML::Value << B.mast_albedo << YAML::EndMap;
+  out << YAML::EndMap;
   out << YAML::Key << "tracker" << YAML::Value << YAML::Flow << YAML::BeginMap
       << YAML::Key << "pose_method" << YAML::Value << sc.tracker.pose_method
       << YAML::Key << "quad_decimate" << YAML::Value << sc.tracker.quad_decimate

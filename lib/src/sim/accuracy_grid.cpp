@@ -55,11 +55,11 @@ std::vector<AccuracySample> runAccuracyGrid(const CameraModel& camera, const Mar
                                             const RenderOptions& render, const TrackerOptions& tracker_opt,
                                             const AccuracyGridSpec& grid) {
   std::vector<AccuracySample> out;
-  SceneRenderer scene(camera, render);
+  const CameraMount& mount = grid.camera_mount;
+  SceneRenderer scene(camera, render, mount, marker);
   const std::vector<double> yaws = marker.type == MarkerType::apriltag ? grid.yaws_deg : std::vector<double>{0.0};
   vpImage<unsigned char> I;
   const Pose2 follower{};
-  const CameraMount mount{};
   auto tracker = makeTracker(camera, mount, marker, tracker_opt);
   for (double r : grid.ranges_m)
     for (double b : grid.bearings_deg)
@@ -68,7 +68,7 @@ std::vector<AccuracySample> runAccuracyGrid(const CameraModel& camera, const Mar
           // Predecessor at (r, b) with heading such that the marker's yaw to the follower is y.
           const Pose2 pred{r * std::cos(deg2rad(b)), r * std::sin(deg2rad(b)), deg2rad(y)};
           const vpHomogeneousMatrix cMo = markerInCamera(follower, pred, mount, marker);
-          scene.render(I, {MarkerInView{cMo, marker, tracker_opt.tag_id}});
+          scene.render(I, VehicleState{follower, Command{}, tracker_opt.tag_id + 1}, {VehicleState{pred, Command{}, tracker_opt.tag_id}});
           tracker->reset();  // each frame on its own: no tracking window
           AccuracySample s;
           const RangeBearing truth = rangeBearing(follower, pred);

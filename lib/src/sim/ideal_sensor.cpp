@@ -7,7 +7,8 @@ namespace platoon {
 IdealSensor::IdealSensor(const FieldOfView& fov, const RangeBearingNoise& noise, unsigned long long seed)
     : fov_(fov), noise_(noise), rng_(seed) {}
 
-Measurement IdealSensor::measure(const std::vector<Pose2>& poses, std::size_t follower, double) {
+Measurement IdealSensor::measure(const std::vector<Pose2>& poses, const std::vector<Command>&, std::size_t follower,
+                                 double) {
   const RangeBearing truth = rangeBearing(poses[follower], poses[follower - 1]);
   if (!fov_.contains(truth)) return Measurement{};
   Measurement m{true, truth.range, truth.bearing};

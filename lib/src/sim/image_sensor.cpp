@@ -20,21 +20,19 @@ ImageSensor::ImageSensor(const ImageSensorConfig& config, std::size_t followers)
     TrackerOptions t = config.tracker;
     t.tag_id = static_cast<int>(i - 1);
     Camera c;
-    c.renderer = std::make_unique<SceneRenderer>(config.camera, r);
+    c.renderer = std::make_unique<SceneRenderer>(config.camera, r, config.mount, config.marker);
     c.tracker = makeTracker(config.camera, config.mount, config.marker, t);
     cameras_.push_back(std::move(c));
   }
 }
 
-Measurement ImageSensor::measure(const std::vector<Pose2>& poses, std::size_t follower, double t) {
+Measurement ImageSensor::measure(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
+                                 std::size_t follower, double t) {
   Camera& cam = cameras_[follower - 1];
-  std::vector<MarkerInView> markers;
-  for (std::size_t k = 0; k < follower; ++k) {
-    const vpHomogeneousMatrix cMo = markerInCamera(poses[follower], poses[k], config_.mount, config_.marker);
-    if (cMo[2][3] > 0.05) markers.push_back(MarkerInView{cMo, config_.marker, static_cast<int>(k)});
-  }
+  std::vector<VehicleState> ahead;
+  for (std::size_t k = 0; k < follower; ++k) ahead.push_back(VehicleState{poses[k], commands[k], static_cast<int>(k)});
   auto t0 = std::chrono::steady_clock::now();
-  cam.renderer->render(frame_, std::move(markers));
+  cam.renderer->render(frame_, VehicleState{poses[follower], commands[follower], static_cast<int>(follower)}, ahead);
   timing_.render_ms.push_back(msSince(t0));
   t0 = std::chrono::steady_clock::now();
   const MarkerMeasurement m = cam.tracker->track(frame_);

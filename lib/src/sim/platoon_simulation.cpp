@@ -38,6 +38,7 @@ PlatoonSimulation::PlatoonSimulation(const SimulationConfig& config, LeaderManeu
       controller_(config.spec, config.gains),
       loss_(config.followers, MarkerLossPolicy(config.marker_loss)),
       poses_(initialPoses(config.leader_start, config.initial)),
+      commands_(poses_.size()),
       period_(1.0 / config.control_rate_hz),
       steps_(static_cast<std::size_t>(std::llround(config.duration_s * config.control_rate_hz))) {
   current_.followers.resize(config.followers);
@@ -50,13 +51,15 @@ const PlatoonStep& PlatoonSimulation::step() {
   current_.leader = poses_[0];
   current_.leader_command = maneuver_.at(t);
 
-  // All followers sample at t_k before anyone moves.
+  // All followers sample at t_k before anyone moves, while each still applies its last command.
+  commands_[0] = current_.leader_command;
+  for (std::size_t i = 1; i < poses_.size(); ++i) commands_[i] = k_ == 0 ? Command{} : current_.followers[i - 1].command;
   for (std::size_t i = 1; i < poses_.size(); ++i) {
     FollowerStep& f = current_.followers[i - 1];
     f.follower = i;
     f.pose = poses_[i];
     f.truth = rangeBearing(poses_[i], poses_[i - 1]);
-    f.measured = sensor_.measure(poses_, i, t);
+    f.measured = sensor_.measure(poses_, commands_, i, t);
     f.ppc = f.measured.visible ? controller_.compute(f.measured.range, f.measured.bearing, t) : PpcOutput{};
     const bool seen = f.measured.visible && f.ppc.status != ControlStatus::invalid_measurement;
     f.command = loss_[i - 1].apply(seen, f.ppc.command, t);

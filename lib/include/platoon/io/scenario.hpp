@@ -36,7 +36,10 @@ struct Scenario {
   std::string camera_name{"camera-90deg"};
   bool camera_distortion{false};   ///< use the file's perspectiveProjWithDistortion model
   CameraMount camera_mount;
-  MarkerSpec marker;
+  MarkerSpec marker;               ///< the chosen marker, on its own mount (below)
+  double sphere_height_m{0.0};     ///< sphere centre above the carrier's reference point [m]
+  double tag_forward_m{0.0};       ///< tag plate centre along the carrier's body x [m] (< 0: behind)
+  double tag_height_m{0.0};        ///< tag plate centre above the carrier's reference point [m]
   RenderOptions render;            ///< image sensor only
   TrackerOptions tracker;          ///< image sensor only
   RangeBearingNoise sensor_noise;

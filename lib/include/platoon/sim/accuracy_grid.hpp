@@ -3,6 +3,8 @@
 // (range, bearing, marker yaw) of a grid in front of a follower at the origin, rendered with noise,
 // tracked, and the estimate compared with the true (d, beta). "Fully in view" means the marker's
 // whole image lies on the frame (its projected outline, with a 2 px margin) and within range.
+// The render options choose the world: the grey void (markers only), or the room, where the
+// predecessor's body stands on the floor in front of the walls.
 
 #include <vector>
 
@@ -16,6 +18,7 @@ struct AccuracyGridSpec {
   std::vector<double> bearings_deg{-40, -30, -20, -10, 0, 10, 20, 30, 40};
   std::vector<double> yaws_deg{-30, -15, 0, 15, 30};  ///< marker yaw relative to the follower (tags)
   int frames_per_point{2};                           ///< independent noise draws per grid point
+  CameraMount camera_mount{};                        ///< the follower's camera (the marker's mount is in its spec)
 };
 
 struct AccuracySample {

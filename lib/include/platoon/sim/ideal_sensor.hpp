@@ -17,7 +17,8 @@ class IdealSensor final : public Sensor {
  public:
   explicit IdealSensor(const FieldOfView& fov, const RangeBearingNoise& noise = {},
                        unsigned long long seed = 1);
-  Measurement measure(const std::vector<Pose2>& poses, std::size_t follower, double t) override;
+  Measurement measure(const std::vector<Pose2>& poses, const std::vector<Command>& commands, std::size_t follower,
+                      double t) override;
   std::string name() const override { return "ideal"; }
 
  private:

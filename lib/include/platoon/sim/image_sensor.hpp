@@ -35,7 +35,8 @@ class ImageSensor final : public Sensor {
   using FrameHook = std::function<void(const FrameInfo&, const vpImage<unsigned char>&)>;
 
   ImageSensor(const ImageSensorConfig& config, std::size_t followers);
-  Measurement measure(const std::vector<Pose2>& poses, std::size_t follower, double t) override;
+  Measurement measure(const std::vector<Pose2>& poses, const std::vector<Command>& commands, std::size_t follower,
+                      double t) override;
   std::string name() const override { return "image"; }
 
   void setFrameHook(FrameHook hook) { hook_ = std::move(hook); }

@@ -78,6 +78,7 @@ class PlatoonSimulation {
   PpcController controller_;  // same law for every follower; each keeps its own loss policy
   std::vector<MarkerLossPolicy> loss_;
   std::vector<Pose2> poses_;  // [0] leader, [i] follower i
+  std::vector<Command> commands_;  // what each applies at t_k (the followers: their last command)
   double period_;
   std::size_t steps_;
   std::size_t k_{0};

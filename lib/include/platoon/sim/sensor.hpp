@@ -17,8 +17,11 @@ class Sensor {
   /// Measurement of vehicle `follower - 1` by vehicle `follower` (1 <= follower < poses.size()).
   /// @param poses all vehicle poses at time t, poses[0] is the leader; vehicles further ahead may
   ///              matter to an image sensor (they can appear in the picture)
+  /// @param commands the (v, omega) each vehicle applies at time t, same indexing (an image sensor
+  ///              integrates its exposure along them)
   /// @param t     time [s]
-  virtual Measurement measure(const std::vector<Pose2>& poses, std::size_t follower, double t) = 0;
+  virtual Measurement measure(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
+                              std::size_t follower, double t) = 0;
   /// Short name for logs and summaries ("ideal", "image").
   virtual std::string name() const = 0;
 };

@@ -1,0 +1,46 @@
+#pragma once
+// How the sensor turns scene radiance into 8-bit grey, in the order a camera applies it:
+//   linear radiance -> exposure gain -> vignetting -> Gaussian noise -> saturation -> encoding -> 8 bit.
+// Radiance is in units where a white (albedo 1) surface under unit irradiance reads 255 at exposure 1.
+// The noise is added to the linear signal, so after an sRGB-like curve its spread is larger in the
+// shadows than in the highlights, by the curve's slope. Everything after the gain is a look-up table
+// on the linear signal quantized to 1/16 of a grey level.
+
+#include <visp3/core/vpImage.h>
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "platoon/camera/camera_model.hpp"
+
+namespace platoon {
+
+struct CameraResponseSpec {
+  double exposure{1.0};     ///< gain on the radiance, > 0
+  double vignetting{0.25};  ///< light lost at the image corners: falloff 1 - k (r / r_corner)^2, k in [0, 1)
+  double noise_sigma{2.0};  ///< Gaussian noise [grey levels of the linear signal, 0..255], 0 = none
+  bool srgb{true};          ///< sRGB curve (as real cameras); false: power law 1 / gamma
+  double gamma{1.0};        ///< exponent of the power law when !srgb, > 0 (1 = linear)
+};
+
+class CameraResponse {
+ public:
+  CameraResponse(const CameraResponseSpec& spec, const CameraModel& camera, unsigned long long seed);
+  /// `radiance`: width x height linear values, row-major. Draws fresh noise on every call.
+  void apply(const std::vector<float>& radiance, vpImage<unsigned char>& I);
+  /// The encoding curve on its own: linear level in [0, 1] -> encoded level in [0, 1].
+  double encode(double linear) const;
+  const CameraResponseSpec& spec() const { return spec_; }
+
+ private:
+  CameraResponseSpec spec_;
+  unsigned width_, height_;
+  std::vector<float> gain_;            // exposure x vignetting x 16 x 255, per pixel
+  std::vector<std::uint8_t> encode_;   // linear sixteenths of a grey level -> 8-bit output
+  std::shared_ptr<const std::vector<std::int16_t>> noise_;  // N(0, 16 sigma) samples, shared by all cameras
+  std::mt19937_64 rng_;
+};
+
+}  // namespace platoon

@@ -1,0 +1,180 @@
+#pragma once
+// The world a follower's camera looks at, and the nearest surface along a ray through it.
+//
+// Frames (ViSP names): w world (x, y on the floor, z up, floor at z = 0 = the height of every
+// vehicle's reference point), b a vehicle's body (x forward, y left, z up), c the camera (x right,
+// y down, z along the optical axis), o a marker. A ray through the camera centre has direction
+// (x, y, 1) in c (normalized image coordinates), so its parameter t is the depth z of what it hits.
+//
+// The room scene holds, nearest first along each ray:
+//   - the vehicles ahead of the camera: a dark box body on four wheels, the sphere on a mast above it
+//     or the AprilTag plate on its rear face;
+//   - a floor fixed to the world (uniform, checker, or a tiled image);
+//   - four walls and a ceiling: a backdrop at walls.distance_m from the camera along world x and y
+//     that travels with the camera (it does not turn with it), so a long run never leaves the room.
+//     Every wall carries a bright door panel and a textured "painting".
+// Every surface is Lambertian under an ambient term plus directional lights given in the world frame.
+// The void scene holds the markers only, in front of a uniform unlit background.
+
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "platoon/camera/camera_model.hpp"
+#include "platoon/camera/mounting.hpp"
+#include "platoon/render/textures.hpp"
+
+namespace platoon {
+
+enum class SceneType { room, grey_void };
+enum class FloorPattern { uniform, checker, image };
+const char* toString(SceneType type);
+const char* toString(FloorPattern pattern);
+
+/// A directional light: the direction towards the light (world frame, any length) and its
+/// irradiance on a surface facing it, relative to the ambient scale.
+struct Light {
+  double x{0.0}, y{0.0}, z{1.0};
+  double intensity{0.4};
+};
+
+struct FloorSpec {
+  FloorPattern pattern{FloorPattern::checker};
+  double square_m{0.25};  ///< checker square side [m]
+  double albedo_a{0.30};  ///< reflectance of the checker square at the world origin, or of the uniform floor [0, 1]
+  double albedo_b{0.55};  ///< reflectance of the other checker squares [0, 1]
+  std::string texture;    ///< image file for `image`: its grey times albedo_a
+  double tile_m{1.0};     ///< side of one texture tile on the floor [m]
+};
+
+struct WallSpec {
+  double distance_m{3.0};      ///< from the camera to each wall, along world x and y [m]
+  double height_m{2.5};        ///< ceiling height [m]
+  double albedo{0.75};         ///< reflectance, times the texture's grey [0, 1]
+  std::string texture;         ///< tiled image file, empty = uniform
+  double tile_m{1.0};          ///< side of one texture tile on the wall [m]
+};
+
+/// A rectangle on every wall (a door, a painting), in front of the wall's own texture.
+struct PanelSpec {
+  bool enabled{true};
+  double width_m{0.9}, height_m{2.0};
+  double bottom_m{0.0};        ///< height of its lower edge above the floor [m]
+  double offset_m{0.0};        ///< centre along the wall from the wall's centre [m] (world x or y)
+  double albedo{0.95};         ///< reflectance, times the texture's grey [0, 1]
+  std::string texture;         ///< image file stretched over the panel, empty = uniform
+};
+
+/// A small lab robot: a box body on four wheels, centred on the reference point.
+struct BodySpec {
+  bool enabled{true};
+  double length_m{0.30}, width_m{0.24}, height_m{0.22};  ///< body box [m]
+  double clearance_m{0.03};                               ///< floor to the body's underside [m]
+  double albedo{0.12};
+  double wheel_radius_m{0.045}, wheel_width_m{0.03};      ///< at x = +-(length / 2 - radius), outside the body
+  double wheel_albedo{0.04};
+  double mast_radius_m{0.006};                            ///< sphere mast, from the body top to the sphere
+  double mast_albedo{0.35};
+};
+
+struct SceneSpec {
+  SceneType type{SceneType::room};
+  double background{60.0};      ///< void: uniform background grey level (linear, 0..255 at exposure 1)
+  FloorSpec floor;
+  WallSpec walls;
+  PanelSpec door;
+  PanelSpec painting{true, 1.2, 0.8, 1.0, -1.4, 0.8, ""};
+  BodySpec bodies;
+  double ambient{0.5};          ///< irradiance every surface gets whatever its orientation
+  std::vector<Light> lights{{-0.3, 0.2, 1.0, 0.45}, {-1.0, -0.5, 0.5, 0.3}};
+  double sphere_albedo{0.95};
+  double tag_black{0.05}, tag_white{0.9};  ///< reflectance of the printed tag's black and white modules
+};
+
+/// A vehicle ahead of the camera, in the world.
+struct VehicleInWorld {
+  Pose2 pose;     ///< its reference point
+  int tag_id{0};  ///< id of its AprilTag (its vehicle index)
+};
+
+/// A marker given directly in the camera frame (no carrier, no body).
+struct MarkerInView {
+  vpHomogeneousMatrix cMo;  ///< marker pose in the camera frame
+  MarkerSpec spec;          ///< its type and size
+  int tag_id{0};            ///< AprilTag id (the carrier's vehicle index)
+};
+
+/// What a ray hits: which surface patch (two rays with the same id hit the same primitive and, for
+/// piecewise-constant textures, the same texel) and its radiance.
+struct RayHit {
+  std::uint32_t id{0};
+  float radiance{0.0f};
+};
+
+/// The textures a scene needs, loaded once per renderer.
+class SceneTextures {
+ public:
+  /// Loads every texture `spec` names. @throws ConfigError naming the key (render.floor.texture, ...).
+  explicit SceneTextures(const SceneSpec& spec);
+  std::shared_ptr<const GreyTexture> floor, walls, door, painting;  ///< null: uniform
+  /// The bitmap of tag `id` (one texel per module), made on first use.
+  const AprilTagBitmap& tag(const std::string& family, int id) const;
+
+ private:
+  mutable std::vector<std::pair<std::pair<std::string, int>, AprilTagBitmap>> tags_;
+};
+
+/// One instant of the world seen from one camera: the primitives in the camera frame, binned by
+/// their pixel boxes in tiles of kTile x kTile pixels.
+class Scene {
+ public:
+  static constexpr int kTile = 16;
+  struct Primitive;
+  using Tile = std::vector<std::uint16_t>;  // indices of the primitives that may cover it, nearest first
+
+  /// @param wMc      camera pose in the world
+  /// @param vehicles the vehicles ahead (their bodies and markers are drawn)
+  /// @param markers  extra markers in the camera frame
+  Scene(const SceneSpec& spec, const SceneTextures& textures, const CameraModel& camera, const MarkerSpec& marker,
+        const vpHomogeneousMatrix& wMc, const std::vector<VehicleInWorld>& vehicles,
+        const std::vector<MarkerInView>& markers);
+  ~Scene();
+
+  /// Adds `weight` x the box-filtered radiance of every pixel to `radiance` (row-major): a pixel
+  /// whose four corners hit the same surface patch gets the mean of its corners, any other pixel
+  /// (an edge, or a primitive too thin for the corner test) the mean of its `pattern` samples
+  /// (offsets from its centre [px]). A tile that only the room covers, with its four corners on the
+  /// same convex patch, holds no edge at all: it is filled (flat shading) or sampled at pixel
+  /// centres (smooth texture) without the corner test.
+  void cast(const std::vector<std::pair<double, double>>& pattern, float weight, float* radiance) const;
+  /// Nearest hit of the ray through pixel point (u, v) [px].
+  RayHit traceAt(double u, double v) const;
+
+ private:
+  const Tile& tileAt(int u, int v) const { return tiles_[(v / kTile) * tiles_u_ + u / kTile]; }
+  bool thinAt(int u, int v) const { return thin_[static_cast<std::size_t>(v) * width_ + u] != 0; }
+  RayHit trace(const Tile& tile, double x, double y) const;  // ray (x, y, 1)
+  RayHit traceRoom(double x, double y) const;
+  void bin();
+  void markPanelCorners();
+
+  const SceneSpec& spec_;
+  const SceneTextures& tex_;
+  const CameraModel& camera_;
+  bool distorted_{false};
+  std::vector<Primitive> prims_;
+  std::vector<Tile> tiles_;
+  std::vector<std::uint8_t> thin_;
+  int tiles_u_{0}, width_{0}, height_{0};
+  // Room, in the world frame: camera centre, camera axes, irradiance of each face.
+  double cw_[3]{}, wRc_[9]{};
+  float e_floor_{0}, e_wall_[4]{}, e_ceiling_{0}, background_{0};
+  double inv_square_{0}, inv_floor_tile_{0}, inv_wall_tile_{0};
+  double u0_{0}, v0_{0}, inv_px_{0}, inv_py_{0};
+  std::vector<std::uint8_t> panel_tiles_;
+};
+
+}  // namespace platoon

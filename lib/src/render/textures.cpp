@@ -1,0 +1,97 @@
+#include "platoon/render/textures.hpp"
+
+#include <apriltag.h>
+#include <common/image_u8.h>
+#include <tag16h5.h>
+#include <tag25h9.h>
+#include <tag36h11.h>
+#include <tagStandard41h12.h>
+#include <visp3/io/vpImageIo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "platoon/core/config_error.hpp"
+
+namespace platoon {
+namespace {
+
+apriltag_family_t* createFamily(const std::string& f) {
+  if (f == "36h11") return tag36h11_create();
+  if (f == "25h9") return tag25h9_create();
+  if (f == "16h5") return tag16h5_create();
+  if (f == "standard41h12") return tagStandard41h12_create();
+  return nullptr;
+}
+
+void destroyFamily(const std::string& f, apriltag_family_t* fam) {
+  if (f == "36h11") tag36h11_destroy(fam);
+  else if (f == "25h9") tag25h9_destroy(fam);
+  else if (f == "16h5") tag16h5_destroy(fam);
+  else if (f == "standard41h12") tagStandard41h12_destroy(fam);
+}
+
+}  // namespace
+
+AprilTagBitmap aprilTagTexture(const std::string& family, int id, int pixels_per_module) {
+  apriltag_family_t* fam = createFamily(family);
+  if (!fam) throw ConfigError("marker.tag_family", "unknown AprilTag family '" + family + "' (36h11, 25h9, 16h5, standard41h12)");
+  if (id < 0 || static_cast<uint32_t>(id) >= fam->ncodes) {
+    const uint32_t n = fam->ncodes;
+    destroyFamily(family, fam);
+    throw ConfigError("marker.tag_id", "id " + std::to_string(id) + " not in family " + family + " (0.." +
+                                           std::to_string(n - 1) + ")");
+  }
+  image_u8_t* bits = apriltag_to_image(fam, static_cast<uint32_t>(id));
+  const unsigned n = static_cast<unsigned>(bits->width);
+  const unsigned k = static_cast<unsigned>(std::max(1, pixels_per_module));
+  AprilTagBitmap out;
+  out.total_width = fam->total_width;
+  out.width_at_border = fam->width_at_border;
+  out.texture.resize(n * k, n * k);
+  for (unsigned r = 0; r < n * k; ++r)
+    for (unsigned c = 0; c < n * k; ++c) out.texture[r][c] = bits->buf[(r / k) * static_cast<unsigned>(bits->stride) + c / k];
+  image_u8_destroy(bits);
+  destroyFamily(family, fam);
+  return out;
+}
+
+double aprilTagPlateRatio(const std::string& family) {
+  static std::mutex mutex;
+  static std::map<std::string, double> ratios;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto it = ratios.find(family);
+  if (it == ratios.end()) it = ratios.emplace(family, aprilTagTexture(family, 0, 1).plateSize(1.0)).first;
+  return it->second;
+}
+
+std::shared_ptr<const GreyTexture> loadGreyTexture(const std::string& path, const std::string& key) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const GreyTexture>> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& t = cache[path];
+  if (t) return t;
+  vpImage<unsigned char> I;
+  try {
+    vpImageIo::read(I, path);
+  } catch (...) {
+    cache.erase(path);
+    throw ConfigError(key, "cannot read texture '" + path + "'");
+  }
+  if (I.getSize() == 0) {
+    cache.erase(path);
+    throw ConfigError(key, "texture '" + path + "' is empty");
+  }
+  auto g = std::make_shared<GreyTexture>();
+  g->width = static_cast<int>(I.getWidth());
+  g->height = static_cast<int>(I.getHeight());
+  g->inv_width = 1.0 / g->width, g->inv_height = 1.0 / g->height;
+  g->texels.resize(I.getSize());
+  for (unsigned i = 0; i < I.getSize(); ++i) g->texels[i] = I.bitmap[i] / 255.0f;
+  t = g;
+  return t;
+}
+
+}  // namespace platoon

@@ -81,6 +81,10 @@ check "record without image sensor: says why" grep -q -- "--record: needs the im
 "$sim" --sensor image --set marker.tag_family=99h1 -o "$tmp/badfam" > /dev/null 2> "$tmp/fam.err"
 check "bad tag family: exit 2" test $? -eq 2
 check "bad tag family: names key" grep -q "marker.tag_family: unknown AprilTag family" "$tmp/fam.err"
+expect_error missing_texture "paper.yaml: render.walls.texture: cannot read texture '.*/no-such-bricks.png'" "$tmp/notex" \
+  "$sim" --sensor image --set render.walls.texture=no-such-bricks.png
+expect_error negative_exposure "paper.yaml: render.exposure_s: must be in \[0, 1 / control_rate_hz\]" "$tmp/negexp" \
+  "$sim" --set render.exposure_s=-0.01
 
 # --strict: the paper's own gains break the guarantees -> exit 3 (and a gain warning)
 "$sim" "$data/scenarios/paper-gains.yaml" --duration 30 --no-plots -q --strict -o "$tmp/pg" > /dev/null 2> "$tmp/pg.err"

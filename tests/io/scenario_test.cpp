@@ -84,6 +84,54 @@ TEST(Scenario, ResolvedCopyParsesBackToTheSameValues) {
   }
 }
 
+TEST(Scenario, PaperFileRendersTheRoomWithTheLabRobot) {
+  const Scenario sc = loadScenario(kPaper);
+  const SceneSpec& s = sc.render.scene;
+  EXPECT_EQ(s.type, SceneType::room);
+  EXPECT_TRUE(sc.render.response.srgb);
+  EXPECT_EQ(s.lights.size(), 2u);
+  EXPECT_DOUBLE_EQ(sc.render.exposure_s, 0.005);
+  // Texture paths are relative to the scenario file, resolved to absolute ones that exist.
+  EXPECT_EQ(s.walls.texture, std::string(PLATOON_SOURCE_DIR) + "/data/textures/brick.png");
+  EXPECT_EQ(s.painting.texture, std::string(PLATOON_SOURCE_DIR) + "/data/textures/painting.png");
+  // Each marker on its own mount: the sphere above the reference point, the plate on the rear face.
+  EXPECT_DOUBLE_EQ(sc.marker.forward_m, 0.0);
+  EXPECT_DOUBLE_EQ(sc.marker.height_m, 0.40);
+  const Scenario tag = loadScenario(kPaper, {"marker.type=apriltag"});
+  EXPECT_DOUBLE_EQ(tag.marker.forward_m, -0.152);
+  EXPECT_LT(tag.marker.forward_m, -0.5 * s.bodies.length_m);  // just behind the rear face
+  EXPECT_DOUBLE_EQ(tag.marker.height_m, 0.14);
+  // Unset keys keep their documented defaults.
+  const Scenario minimal = parseScenario(kMinimal, "test.yaml");
+  EXPECT_EQ(minimal.render.scene.type, SceneType::room);
+  EXPECT_TRUE(minimal.render.scene.walls.texture.empty());
+  EXPECT_DOUBLE_EQ(minimal.render.response.vignetting, 0.25);
+  const Scenario linear = parseScenario(kMinimal, "test.yaml", {"render.gamma=linear", "render.scene=void"});
+  EXPECT_FALSE(linear.render.response.srgb);
+  EXPECT_DOUBLE_EQ(linear.render.response.gamma, 1.0);
+  EXPECT_EQ(linear.render.scene.type, SceneType::grey_void);
+}
+
+TEST(Scenario, RenderKeysSurviveTheResolvedCopy) {
+  const Scenario a = loadScenario(kPaper, {"render.gamma=2.2", "render.floor.pattern=image",
+                                           "render.floor.texture=../textures/painting.png", "marker.type=apriltag"});
+  const Scenario b = parseScenario(toYaml(a), "/tmp/elsewhere/copy.yaml");  // absolute paths: found from anywhere
+  const SceneSpec &x = a.render.scene, &y = b.render.scene;
+  EXPECT_EQ(y.type, x.type);
+  EXPECT_FALSE(b.render.response.srgb);
+  EXPECT_DOUBLE_EQ(b.render.response.gamma, 2.2);
+  EXPECT_EQ(y.floor.pattern, FloorPattern::image);
+  EXPECT_EQ(y.floor.texture, x.floor.texture);
+  EXPECT_EQ(y.walls.texture, x.walls.texture);
+  ASSERT_EQ(y.lights.size(), x.lights.size());
+  EXPECT_DOUBLE_EQ(y.lights[1].intensity, x.lights[1].intensity);
+  EXPECT_DOUBLE_EQ(y.painting.offset_m, x.painting.offset_m);
+  EXPECT_DOUBLE_EQ(y.bodies.wheel_radius_m, x.bodies.wheel_radius_m);
+  EXPECT_DOUBLE_EQ(b.marker.forward_m, a.marker.forward_m);
+  EXPECT_DOUBLE_EQ(b.sphere_height_m, a.sphere_height_m);
+  EXPECT_DOUBLE_EQ(b.render.exposure_s, a.render.exposure_s);
+}
+
 TEST(Scenario, OverridesReachNestedKeysAndListEntries) {
   const Scenario sc = loadScenario(kPaper, {"k_d=0.4", "leader.segments.1.v=0.2", "followers=3", "camera.range_m=2.5"});
   EXPECT_DOUBLE_EQ(sc.sim.gains.k_d, 0.4);
@@ -123,6 +171,29 @@ TEST(Scenario, ErrorsNameTheFileAndTheKey) {
       {{"bearing_step_limit=maybe"}, "test.yaml: bearing_step_limit: expected true or false"},
       {{"steady_state_from_s=100"}, "test.yaml: steady_state_from_s: must be < duration_s"},
       {{"no-equals-sign"}, "test.yaml: --set: expected key=value"},
+      {{"render.scene=forest"}, "test.yaml: render.scene: expected room or void (got 'forest')"},
+      {{"render.exposure_s=-0.001"}, "test.yaml: render.exposure_s: must be in [0, 1 / control_rate_hz]"},
+      {{"render.exposure_s=0.1"}, "test.yaml: render.exposure_s: must be in [0, 1 / control_rate_hz]"},
+      {{"render.gamma=0"}, "test.yaml: render.gamma: expected srgb, linear or a number > 0 (got '0')"},
+      {{"render.gamma=-2.2"}, "test.yaml: render.gamma: expected srgb, linear or a number > 0"},
+      {{"render.gamma=bright"}, "test.yaml: render.gamma: expected srgb, linear or a number > 0"},
+      {{"render.exposure=0"}, "test.yaml: render.exposure: must be > 0"},
+      {{"render.vignetting=1"}, "test.yaml: render.vignetting: must be in [0, 1)"},
+      {{"render.walls.texture=no-such.png"}, "test.yaml: render.walls.texture: cannot read texture"},
+      {{"render.painting.texture=no-such.png"}, "test.yaml: render.painting.texture: cannot read texture"},
+      {{"render.floor.pattern=image"}, "test.yaml: render.floor.texture: required for render.floor.pattern: image"},
+      {{"render.floor.pattern=stripes"}, "test.yaml: render.floor.pattern: expected uniform, checker or image"},
+      {{"render.floor.square_m=0"}, "test.yaml: render.floor.square_m: must be > 0"},
+      {{"render.floor.albedo_b=1.5"}, "test.yaml: render.floor.albedo_b: must be in [0, 1]"},
+      {{"render.walls.distance_m=1.5"}, "test.yaml: render.walls.distance_m: must be >= camera.range_m = 2"},
+      {{"render.lights=[{x: 0, y: 0, z: 0}]"}, "test.yaml: render.lights[0]: direction (x, y, z) must not be zero"},
+      {{"render.lights=[{x: 0, y: 0, z: 1, intensity: -1}]"}, "test.yaml: render.lights[0].intensity: must be >= 0"},
+      {{"render.lights=[{x: 0, y: 0, z: 1, colour: 3}]"}, "test.yaml: render.lights[0].colour: unknown key"},
+      {{"render.bodies.length_m=-0.3"}, "test.yaml: render.bodies.length_m: must be > 0"},
+      {{"render.bodies.enabled=maybe"}, "test.yaml: render.bodies.enabled: expected true or false"},
+      {{"render.door.albedo=2"}, "test.yaml: render.door.albedo: must be in [0, 1]"},
+      {{"render.ground=true"}, "test.yaml: render.ground: unknown key"},
+      {{"marker.forward_m=-0.1"}, "test.yaml: marker.forward_m: unknown key"},
   };
   for (const Case& c : cases) {
     const std::string msg = errorOf(kMinimal, c.overrides);

@@ -357,11 +357,6 @@ void validateRender(const Scenario& sc, const Fail& fail) {
   unit("render.bodies.wheel_albedo", B.wheel_albedo);
   positive("render.bodies.mast_radius_m", B.mast_radius_m);
   unit("render.bodies.mast_albedo", B.mast_albedo);
-  try {
-    const SceneTextures textures(s);  // every texture file must be readable
-  } catch (const ConfigError& e) {
-    fail(e.field(), e.reason());
-  }
 }
 
 void validate(const Scenario& sc) {
@@ -421,6 +416,12 @@ void validate(const Scenario& sc) {
   }
   try {
     makeLeaderManeuver(sc);
+  } catch (const ConfigError& e) {
+    fail(e.field(), e.reason());
+  }
+  // Last, so that a copy of a scenario without its textures still reports its other errors first.
+  try {
+    const SceneTextures textures(sc.render.scene);  // every texture file must be readable
   } catch (const ConfigError& e) {
     fail(e.field(), e.reason());
   }

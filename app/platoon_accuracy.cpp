@@ -1,5 +1,7 @@
 // platoon-accuracy: tracker accuracy on rendered, noisy 640x480 frames over a grid of range,
 // bearing and marker yaw; prints a Markdown table per marker and the summary against the targets.
+// --scene void: the markers alone on grey, linear response (the grid as it always was); --scene
+// room: the scenario's room, mounts and camera response, the predecessor's body under its marker.
 
 #include <CLI/CLI.hpp>
 
@@ -7,6 +9,7 @@
 #include <map>
 
 #include "platoon/core/config_error.hpp"
+#include "platoon/io/scenario.hpp"
 #include "platoon/sim/accuracy_grid.hpp"
 
 int main(int argc, char** argv) {
@@ -15,10 +18,15 @@ int main(int argc, char** argv) {
   double noise = 2.0;
   int frames = 2;
   double decimate = 2.0;
+  std::string scene = "void", scenario_file = std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml";
   app.add_option("--marker", marker_name, "sphere, apriltag or both")->check(CLI::IsMember({"sphere", "apriltag", "both"}));
   app.add_option("--noise", noise, "Sensor noise sigma [grey levels]")->check(CLI::NonNegativeNumber);
   app.add_option("--frames", frames, "Noise draws per grid point")->check(CLI::Range(1, 100));
   app.add_option("--quad-decimate", decimate, "AprilTag quad_decimate")->check(CLI::Range(1.0, 8.0));
+  app.add_option("--scene", scene, "void (markers on grey, linear) or room (the scenario's world and mounts)")
+      ->check(CLI::IsMember({"void", "room"}))->capture_default_str();
+  app.add_option("--scenario", scenario_file, "Scenario giving the room, the camera response and the mounts (--scene room)")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -26,21 +34,27 @@ int main(int argc, char** argv) {
   }
   try {
     const platoon::CameraModel camera = platoon::defaultCamera();
-    platoon::RenderOptions render;
-    render.noise_sigma = noise;
+    platoon::RenderOptions render = platoon::voidTestPattern();
     platoon::TrackerOptions tracker;
     tracker.quad_decimate = decimate;
     platoon::AccuracyGridSpec grid;
     grid.frames_per_point = frames;
+    if (scene == "room") {
+      const platoon::Scenario sc = platoon::loadScenario(scenario_file, {"render.scene=room"});
+      render = sc.render;
+      grid.camera_mount = sc.camera_mount;
+    }
+    render.response.noise_sigma = noise;
     for (const char* name : {"sphere", "apriltag"}) {
       if (marker_name != "both" && marker_name != name) continue;
       platoon::MarkerSpec marker;
       platoon::parseMarkerType(name, marker.type);
+      if (scene == "room") marker = platoon::loadScenario(scenario_file, {std::string("marker.type=") + name}).marker;
       const auto samples = platoon::runAccuracyGrid(camera, marker, render, tracker, grid);
       // Per range row: median / max |range error| [%] and |bearing error| [deg] over the in-view samples.
-      std::printf("\n%s (%s), noise sigma %.1f, %zu frames\n\n", name,
-                  marker.type == platoon::MarkerType::sphere ? "R = 0.05 m" : "36h11, 0.16 m black square", noise,
-                  samples.size());
+      std::printf("\n%s (%s), %s, noise sigma %.1f, %zu frames\n\n", name,
+                  marker.type == platoon::MarkerType::sphere ? "R = 0.05 m" : "36h11, 0.16 m black square", scene.c_str(),
+                  noise, samples.size());
       std::printf("| range [m] | in view | detected | range err median / max [%%] | bearing err median / max [deg] |\n");
       std::printf("|---:|---:|---:|---:|---:|\n");
       std::map<double, std::vector<platoon::AccuracySample>> rows;

@@ -72,13 +72,10 @@ TEST_P(ImageLoop, MarkerOnTheLeftMeansPositiveBearingAndALeftTurn) {
 INSTANTIATE_TEST_SUITE_P(Markers, ImageLoop, ::testing::Values("sphere", "apriltag"));
 
 // Through the room of paper.yaml as shipped (sRGB, vignetting, motion blur, bodies, walls, door).
-// Disabled until the trackers are robust to that world (issue 8, section 2): with the trackers of
-// this branch the sphere is lost in most frames and the tag reads a biased range; see the README.
-class RoomLoop : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(RoomLoop, DISABLED_ShortPaperScenarioKeepsEveryGuarantee) {
+namespace {
+void expectRoomLoopKeepsEveryGuarantee(const char* marker) {
   const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
-                                   {"followers=3", "duration_s=10", std::string("marker.type=") + GetParam()});
+                                   {"followers=3", "duration_s=10", std::string("marker.type=") + marker});
   ASSERT_EQ(sc.render.scene.type, SceneType::room);
   ImageSensor sensor = sensorFor(sc);
   PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
@@ -90,5 +87,11 @@ TEST_P(RoomLoop, DISABLED_ShortPaperScenarioKeepsEveryGuarantee) {
   EXPECT_EQ(m.connectivity_breaks, 0u);
   EXPECT_EQ(m.nan_commands, 0u);
 }
+}  // namespace
 
-INSTANTIATE_TEST_SUITE_P(Markers, RoomLoop, ::testing::Values("sphere", "apriltag"));
+TEST(RoomLoop, AprilTagKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("apriltag"); }
+
+// Disabled until the sphere tracker is robust to the room (issue 8, section 2): with this branch's
+// tracker the sphere is not found among the floor, the door and the bodies (592 funnel violations,
+// 154 connectivity breaks in this run). Enable once it is.
+TEST(RoomLoop, DISABLED_SphereKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("sphere"); }

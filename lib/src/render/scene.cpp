@@ -163,7 +163,6 @@ namespace {
 
 struct Builder {
   const SceneSpec& spec;
-  const vpHomogeneousMatrix& cMw;
   std::vector<std::array<double, 4>> lights_c;  // unit direction in c, intensity
 
   Scene::Primitive make(Scene::Primitive::Kind kind, const vpHomogeneousMatrix& cMl, double a, double b, double c,
@@ -212,7 +211,7 @@ Scene::Scene(const SceneSpec& spec, const SceneTextures& textures, const CameraM
       inv_px_(1.0 / camera.cam.get_px()),
       inv_py_(1.0 / camera.cam.get_py()) {
   const vpHomogeneousMatrix cMw = wMc.inverse();
-  Builder B{spec, cMw, {}};
+  Builder B{spec, {}};
   for (const Light& L : spec.lights) {
     const double n = std::sqrt(L.x * L.x + L.y * L.y + L.z * L.z);
     if (!(n > 0.0)) continue;

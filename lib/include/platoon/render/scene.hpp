@@ -128,7 +128,8 @@ class SceneTextures {
 };
 
 /// One instant of the world seen from one camera: the primitives in the camera frame, binned by
-/// their pixel boxes in tiles of kTile x kTile pixels.
+/// their pixel boxes in tiles of kTile x kTile pixels. It refers to the spec, textures and camera
+/// it is built from, which must outlive it.
 class Scene {
  public:
   static constexpr int kTile = 16;

@@ -48,7 +48,7 @@ BENCHMARK(BM_RenderFrame)->Arg(0)->Arg(1)->ArgName("marker")->Unit(benchmark::kM
 
 // The room of paper.yaml seen by follower 2 of a straight platoon at d_des (its predecessor's body
 // and marker, the leader's behind it); range(1) = 1: everyone moving at 0.3 m/s, turning at
-// 0.1 rad/s, with the default 5 ms exposure (motion blur sub-frames).
+// 0.1 rad/s, with the default 3 ms exposure (motion blur sub-frames).
 void BM_RenderRoomFrame(benchmark::State& state) {
   const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
                                    {std::string("marker.type=") + (state.range(0) == 0 ? "sphere" : "apriltag")});

@@ -44,7 +44,7 @@ render:
   noise_sigma: 2              # Gaussian sensor noise [grey levels of the linear signal], added before encoding (default 2)
   gamma: srgb                 # encoding: srgb | linear | a number g > 0 (x^(1/g)) (default srgb)
   blur_sigma: 0               # optical Gaussian blur [px], on the linear image (default 0)
-  exposure_s: 0.005           # integration time [s] (motion blur), 0 = none, <= 1 / control_rate_hz (default 0.005)
+  exposure_s: 0.003           # integration time [s] (motion blur), 0 = none, <= 1 / control_rate_hz (default 0.003)
   # Lighting: every surface is Lambertian, irradiance = ambient + sum of intensity * max(0, n . l)
   # over directional lights (l = direction towards the light, world frame, at most 4).
   ambient: 0.5                # (default 0.5)

@@ -90,7 +90,7 @@ TEST(Scenario, PaperFileRendersTheRoomWithTheLabRobot) {
   EXPECT_EQ(s.type, SceneType::room);
   EXPECT_TRUE(sc.render.response.srgb);
   EXPECT_EQ(s.lights.size(), 2u);
-  EXPECT_DOUBLE_EQ(sc.render.exposure_s, 0.005);
+  EXPECT_DOUBLE_EQ(sc.render.exposure_s, 0.003);
   // Texture paths are relative to the scenario file, resolved to absolute ones that exist.
   EXPECT_EQ(s.walls.texture, std::string(PLATOON_SOURCE_DIR) + "/data/textures/brick.png");
   EXPECT_EQ(s.painting.texture, std::string(PLATOON_SOURCE_DIR) + "/data/textures/painting.png");

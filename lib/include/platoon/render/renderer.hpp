@@ -32,7 +32,7 @@ struct RenderOptions {
   CameraResponseSpec response;   ///< exposure, vignetting, noise, encoding
   int supersampling{3};          ///< s: s^2 samples per edge pixel, >= 1 (3: edges to ~0.06 px)
   double blur_sigma{0.0};        ///< optical Gaussian blur [px] (on the linear image), 0 = none
-  double exposure_s{0.005};      ///< integration time [s], 0 = an instant (no motion blur)
+  double exposure_s{0.003};      ///< integration time [s], 0 = an instant (no motion blur)
   unsigned long long seed{1};    ///< noise seed
 };
 

@@ -359,7 +359,7 @@ void Scene::bin() {
     }
 }
 
-inline RayHit Scene::traceRoom(double x, double y) const {
+inline RayHit Scene::traceRoom(double x, double y, TexturedPatch* patch) const {
   if (spec_.type != SceneType::room) return {0, background_};
   const double d[3] = {wRc_[0] * x + wRc_[1] * y + wRc_[2], wRc_[3] * x + wRc_[4] * y + wRc_[5],
                        wRc_[6] * x + wRc_[7] * y + wRc_[8]};
@@ -383,7 +383,10 @@ inline RayHit Scene::traceRoom(double x, double y) const {
       }
       case FloorPattern::image: {
         const GreyTexture& tex = *tex_.floor;
-        return {kSmooth, static_cast<float>(f.albedo_a) * tex.tiled(X * inv_floor_tile_ * tex.width, Y * inv_floor_tile_ * tex.height) * e_floor_};
+        const TexturedPatch p{&tex, X * inv_floor_tile_ * tex.width, Y * inv_floor_tile_ * tex.height,
+                              static_cast<float>(f.albedo_a) * e_floor_};
+        if (patch) *patch = p;
+        return {kSmooth, p.radiance()};
       }
     }
   }
@@ -397,16 +400,25 @@ inline RayHit Scene::traceRoom(double x, double y) const {
   const std::uint32_t id = kWall | static_cast<std::uint32_t>(face << 4);
   auto panel = [&](const PanelSpec& p, const std::shared_ptr<const GreyTexture>& tex, std::uint32_t k, RayHit& hit) {
     if (!p.enabled || std::abs(s - p.offset_m) >= 0.5 * p.width_m || z < p.bottom_m || z >= p.bottom_m + p.height_m) return false;
-    float g = 1.0f;
-    if (tex) g = tex->tiled((s - p.offset_m + 0.5 * p.width_m) / p.width_m * tex->width, (p.bottom_m + p.height_m - z) / p.height_m * tex->height);
-    hit = {id | k | (tex ? kSmooth : 0u), static_cast<float>(p.albedo) * g * E};
+    const float scale = static_cast<float>(p.albedo) * E;
+    if (!tex) {
+      hit = {id | k, scale};
+      return true;
+    }
+    const TexturedPatch tp{tex.get(), (s - p.offset_m + 0.5 * p.width_m) / p.width_m * tex->width,
+                           (p.bottom_m + p.height_m - z) / p.height_m * tex->height, scale};
+    if (patch) *patch = tp;
+    hit = {id | k | kSmooth, tp.radiance()};
     return true;
   };
   RayHit hit;
   if (panel(spec_.door, tex_.door, 1, hit) || panel(spec_.painting, tex_.painting, 2, hit)) return hit;
-  float g = 1.0f;
-  if (tex_.walls) g = tex_.walls->tiled(s * inv_wall_tile_ * tex_.walls->width, (w.height_m - z) * inv_wall_tile_ * tex_.walls->height);
-  return {id | (tex_.walls ? kSmooth : 0u), static_cast<float>(w.albedo) * g * E};
+  const float scale = static_cast<float>(w.albedo) * E;
+  if (!tex_.walls) return {id, scale};
+  const TexturedPatch tp{tex_.walls.get(), s * inv_wall_tile_ * tex_.walls->width,
+                         (w.height_m - z) * inv_wall_tile_ * tex_.walls->height, scale};
+  if (patch) *patch = tp;
+  return {id | kSmooth, tp.radiance()};
 }
 
 RayHit Scene::trace(const Tile& tile, double x, double y) const {
@@ -496,10 +508,28 @@ void Scene::cast(const std::vector<std::pair<double, double>>& pattern, float we
             c0.id == hitAt(right - 0.5, bottom - 0.5).id) {
           for (int v = top; v < bottom; ++v) {
             float* row = radiance + static_cast<std::size_t>(v) * W;
-            if (!(c0.id & kSmooth)) {
+            if (!(c0.id & kSmooth))
               for (int u = left; u < right; ++u) row[u] += weight * c0.radiance;  // flat-shaded, untextured
-            } else {
-              for (int u = left; u < right; ++u) row[u] += weight * hitAt(u, v).radiance;  // smooth texture: its centre
+          }
+          if (c0.id & kSmooth) {
+            // A bilinear texture: its coordinates at the pixel centres, interpolated from the tile's
+            // corners (the projective map is affine to ~0.2 texel over a tile of a wall 3 m away).
+            TexturedPatch p[4];
+            for (int k = 0; k < 4; ++k) {
+              double x = 0, y = 0;
+              ray(k & 1 ? right - 0.5 : left - 0.5, k & 2 ? bottom - 0.5 : top - 0.5, x, y);
+              traceRoom(x, y, &p[k]);
+            }
+            const double iw = 1.0 / (right - left), ih = 1.0 / (bottom - top);
+            for (int v = top; v < bottom; ++v) {
+              float* row = radiance + static_cast<std::size_t>(v) * W;
+              const double b = (v - top + 0.5) * ih;
+              const double sl = (1 - b) * p[0].s + b * p[2].s, tl = (1 - b) * p[0].t + b * p[2].t;
+              const double sr = (1 - b) * p[1].s + b * p[3].s, tr = (1 - b) * p[1].t + b * p[3].t;
+              for (int u = left; u < right; ++u) {
+                const double a = (u - left + 0.5) * iw;
+                row[u] += weight * p[0].scale * p[0].texture->tiled((1 - a) * sl + a * sr, (1 - a) * tl + a * tr);
+              }
             }
           }
           continue;

@@ -158,7 +158,14 @@ class Scene {
   const Tile& tileAt(int u, int v) const { return tiles_[(v / kTile) * tiles_u_ + u / kTile]; }
   bool thinAt(int u, int v) const { return thin_[static_cast<std::size_t>(v) * width_ + u] != 0; }
   RayHit trace(const Tile& tile, double x, double y) const;  // ray (x, y, 1)
-  RayHit traceRoom(double x, double y) const;
+  /// Where a ray meets a textured surface: texel coordinates and the radiance per unit texture value.
+  struct TexturedPatch {
+    const GreyTexture* texture{nullptr};
+    double s{0}, t{0};
+    float scale{0};
+    float radiance() const { return scale * texture->tiled(s, t); }
+  };
+  RayHit traceRoom(double x, double y, TexturedPatch* patch = nullptr) const;
   void bin();
   void markPanelCorners();
 

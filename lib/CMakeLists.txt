@@ -13,6 +13,7 @@ add_library(platoon
   src/camera/camera_model.cpp
   src/camera/mounting.cpp
   src/camera/camera_file.cpp
+  src/camera/camera_response.cpp
   src/render/renderer.cpp
   src/perception/sphere_tracker.cpp
   src/perception/apriltag_tracker.cpp

@@ -30,7 +30,8 @@ platoon_add_test(test_camera
 platoon_add_test(test_render
   render/renderer_test.cpp)
 platoon_add_test(test_perception
-  perception/tracker_test.cpp)
+  perception/tracker_test.cpp
+  perception/robust_tracker_test.cpp)
 platoon_add_test(test_calib
   calib/calibration_test.cpp)
 platoon_add_test(test_io

@@ -34,6 +34,13 @@ vpImage<unsigned char> frame(const std::vector<MarkerInView>& markers, double no
   return I;
 }
 
+// Our void renderer writes linear intensities: the trackers are told so.
+TrackerOptions linearFrames() {
+  TrackerOptions o;
+  o.response = "linear";
+  return o;
+}
+
 MarkerInView at(const Pose2& carrier, const MarkerSpec& m, int id = 0) {
   return MarkerInView{markerInCamera(Pose2{}, carrier, CameraMount{}, m), m, id};
 }
@@ -42,7 +49,7 @@ MarkerInView at(const Pose2& carrier, const MarkerSpec& m, int id = 0) {
 
 TEST(AprilTagTracker, MeetsTheAccuracyTargets) {
   const auto st = summarize(runAccuracyGrid(defaultCamera(), marker(MarkerType::apriltag), RenderOptions{},
-                                            TrackerOptions{}, subset()));
+                                            linearFrames(), subset()));
   ASSERT_GT(st.in_view, 40u);
   EXPECT_GE(st.valid_in_view, st.in_view * 95 / 100);  // nearly every fully visible tag is found
   EXPECT_LE(st.range_err_median_pct, 0.5);
@@ -54,7 +61,7 @@ TEST(AprilTagTracker, MeetsTheAccuracyTargets) {
 
 TEST(SphereTracker, MeetsTheAccuracyTargets) {
   const auto st = summarize(runAccuracyGrid(defaultCamera(), marker(MarkerType::sphere), RenderOptions{},
-                                            TrackerOptions{}, subset()));
+                                            linearFrames(), subset()));
   ASSERT_GT(st.in_view, 15u);
   EXPECT_EQ(st.valid_in_view, st.in_view);
   EXPECT_LE(st.range_err_median_pct, 1.0);
@@ -70,7 +77,7 @@ TEST(Trackers, BearingSignThroughTheImage) {
     const MarkerSpec m = marker(type);
     const Pose2 pred{std::cos(deg2rad(20)), std::sin(deg2rad(20)), 0.0};
     const vpImage<unsigned char> I = frame({at(pred, m)});
-    auto tracker = makeTracker(defaultCamera(), CameraMount{}, m, TrackerOptions{});
+    auto tracker = makeTracker(defaultCamera(), CameraMount{}, m, linearFrames());
     const MarkerMeasurement r = tracker->track(I);
     ASSERT_TRUE(r.valid()) << toString(type) << ": " << toString(r.status);
     EXPECT_LT(r.u, 320.0) << toString(type);
@@ -83,7 +90,7 @@ TEST(Trackers, ReportNotVisibleRatherThanAWrongValue) {
   const CameraModel cam = defaultCamera();
   for (MarkerType type : {MarkerType::sphere, MarkerType::apriltag}) {
     const MarkerSpec m = marker(type);
-    auto tracker = makeTracker(cam, CameraMount{}, m, TrackerOptions{});
+    auto tracker = makeTracker(cam, CameraMount{}, m, linearFrames());
     // Nothing there.
     EXPECT_EQ(tracker->track(frame({})).status, TrackStatus::not_found) << toString(type);
     // Cut by the left border: bearing just under AoV/2 at 0.5 m.
@@ -102,7 +109,7 @@ TEST(SphereTracker, RejectsBlobsThatAreNotASphere) {
   vpImage<unsigned char> I = frame({}, 0.0);
   for (unsigned v = 200; v < 240; ++v)
     for (unsigned u = 300; u < 340; ++u) I[v][u] = 230;
-  SphereTracker t(defaultCamera(), CameraMount{}, marker(MarkerType::sphere), TrackerOptions{});
+  SphereTracker t(defaultCamera(), CameraMount{}, marker(MarkerType::sphere), linearFrames());
   EXPECT_EQ(t.track(I).status, TrackStatus::implausible_shape);
 }
 
@@ -110,7 +117,7 @@ TEST(SphereTracker, PicksThePredecessorAmongSeveralSpheres) {
   // The predecessor at 0.8 m and the vehicle ahead of it at 1.6 m, slightly to the side.
   const MarkerSpec m = marker(MarkerType::sphere);
   const vpImage<unsigned char> I = frame({at(Pose2{0.8, 0.05, 0}, m), at(Pose2{1.6, -0.25, 0}, m)});
-  SphereTracker t(defaultCamera(), CameraMount{}, m, TrackerOptions{});
+  SphereTracker t(defaultCamera(), CameraMount{}, m, linearFrames());
   const MarkerMeasurement r = t.track(I);
   ASSERT_TRUE(r.valid());
   EXPECT_NEAR(r.range, std::hypot(0.8, 0.05), 0.01);
@@ -119,7 +126,7 @@ TEST(SphereTracker, PicksThePredecessorAmongSeveralSpheres) {
 TEST(AprilTagTracker, PicksThePredecessorsIdAmongSeveralTags) {
   const MarkerSpec m = marker(MarkerType::apriltag);
   const vpImage<unsigned char> I = frame({at(Pose2{0.9, 0.15, 0}, m, 4), at(Pose2{1.5, -0.3, 0}, m, 3)});
-  TrackerOptions opt;
+  TrackerOptions opt = linearFrames();
   opt.tag_id = 3;
   AprilTagTracker t(defaultCamera(), CameraMount{}, m, opt);
   const MarkerMeasurement r = t.track(I);
@@ -141,7 +148,7 @@ TEST(AprilTagTracker, MountingIsUndone) {
   SceneRenderer scene(defaultCamera(), opt);
   vpImage<unsigned char> I;
   scene.render(I, {MarkerInView{markerInCamera(Pose2{}, pred, mount, m), m, 0}});
-  AprilTagTracker t(defaultCamera(), mount, m, TrackerOptions{});
+  AprilTagTracker t(defaultCamera(), mount, m, linearFrames());
   const MarkerMeasurement r = t.track(I);
   ASSERT_TRUE(r.valid()) << toString(r.status);
   const RangeBearing truth = rangeBearing(Pose2{}, pred);

@@ -1,10 +1,13 @@
 #include "platoon/perception/apriltag_tracker.hpp"
 
 #include <visp3/core/vpMeterPixelConversion.h>
+#include <visp3/core/vpPixelMeterConversion.h>
+#include <visp3/vision/vpPose.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "linear_image.hpp"
 #include "platoon/core/config_error.hpp"
 #include "platoon/perception/sphere_tracker.hpp"
 
@@ -41,6 +44,41 @@ vpCameraParameters shifted(const vpCameraParameters& c, double du, double dv) {
   return s;
 }
 
+// Modules across the black square of the classic families (its outer ring is black, with one
+// white module around it); 0 for layouts whose black square is not the outer ring.
+int borderModules(const std::string& f) {
+  if (f == "36h11") return 8;
+  if (f == "25h9") return 7;
+  if (f == "16h5") return 6;
+  return 0;
+}
+
+// A line n . p = c through points (total least squares), n a unit normal.
+struct Line {
+  double nx{0}, ny{0}, c{0};
+};
+bool fitLine(const std::vector<vpImagePoint>& pts, Line& l) {
+  if (pts.size() < 3) return false;
+  double mu = 0, mv = 0;
+  for (const vpImagePoint& p : pts) mu += p.get_u(), mv += p.get_v();
+  mu /= static_cast<double>(pts.size()), mv /= static_cast<double>(pts.size());
+  double suu = 0, suv = 0, svv = 0;
+  for (const vpImagePoint& p : pts) {
+    const double du = p.get_u() - mu, dv = p.get_v() - mv;
+    suu += du * du, suv += du * dv, svv += dv * dv;
+  }
+  // Normal = eigenvector of the smaller eigenvalue of the scatter matrix.
+  const double th = 0.5 * std::atan2(2.0 * suv, suu - svv);  // direction of the line
+  l.nx = -std::sin(th), l.ny = std::cos(th), l.c = l.nx * mu + l.ny * mv;
+  return true;
+}
+bool intersect(const Line& a, const Line& b, vpImagePoint& p) {
+  const double det = a.nx * b.ny - a.ny * b.nx;
+  if (std::abs(det) < 1e-6) return false;
+  p.set_uv((a.c * b.ny - a.ny * b.c) / det, (a.nx * b.c - a.c * b.nx) / det);
+  return true;
+}
+
 // |camera-frame y of the plate normal|: 0 for a vertical plate seen by a level camera.
 double tilt(const vpHomogeneousMatrix& cMo) { return std::abs(cMo[1][2]); }
 
@@ -60,7 +98,8 @@ const char* toString(TrackStatus s) {
 
 AprilTagTracker::AprilTagTracker(const CameraModel& camera, const CameraMount& mount, const MarkerSpec& marker,
                                  const TrackerOptions& options)
-    : camera_(camera), mount_(mount), marker_(marker), opt_(options),
+    : camera_(camera), response_(CameraResponse::parse(options.response)),
+      border_modules_(options.refine_corners ? borderModules(marker.tag_family) : 0), mount_(mount), marker_(marker), opt_(options),
       detector_(family(marker.tag_family), poseMethod(options.pose_method)) {
   if (!(options.quad_decimate >= 1.0)) throw ConfigError("tracker.quad_decimate", "must be >= 1");
   if (!(options.quad_sigma >= 0.0)) throw ConfigError("tracker.quad_sigma", "must be >= 0");
@@ -97,43 +136,173 @@ MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, int 
   const std::vector<int> ids = detector_.getTagsId();
   const auto corners = detector_.getTagsCorners();
   for (std::size_t i = 0; i < ids.size() && i < poses.size(); ++i) {
-    if (ids[i] != opt_.tag_id) continue;
-    double cu = 0, cv = 0;
-    bool cut = false;
+    if (ids[i] != opt_.tag_id || corners[i].size() != 4) continue;
+    std::array<vpImagePoint, 4> c;
+    for (std::size_t k = 0; k < 4; ++k)  // ViSP convention, full image
+      c[k].set_uv(corners[i][k].get_u() - 0.5 + left, corners[i][k].get_v() - 0.5 + top);
     const double m = opt_.border_margin_px;
-    double l = 1e9, t = 1e9, r = -1e9, b = -1e9;
-    for (const vpImagePoint& p : corners[i]) {
-      const double u = p.get_u() - 0.5 + left, v = p.get_v() - 0.5 + top;  // ViSP convention, full image
-      cu += 0.25 * u, cv += 0.25 * v;
-      l = std::min(l, u), t = std::min(t, v), r = std::max(r, u), b = std::max(b, v);
-      cut = cut || u < m || v < m || u > I.getWidth() - 1.0 - m || v > I.getHeight() - 1.0 - m;
-    }
-    out.u = cu, out.v = cv;
-    if (cut) {
+    auto cutOf = [&](const std::array<vpImagePoint, 4>& q) {
+      bool cut = false;
+      for (const vpImagePoint& p : q)
+        cut = cut || p.get_u() < m || p.get_v() < m || p.get_u() > I.getWidth() - 1.0 - m || p.get_v() > I.getHeight() - 1.0 - m;
+      return cut;
+    };
+    out.u = 0.25 * (c[0].get_u() + c[1].get_u() + c[2].get_u() + c[3].get_u());
+    out.v = 0.25 * (c[0].get_v() + c[1].get_v() + c[2].get_v() + c[3].get_v());
+    if (cutOf(c)) {
       out.status = TrackStatus::cut_by_border;
       return out;
     }
-    last_left_ = l, last_top_ = t, last_right_ = r, last_bottom_ = b;
-    vpHomogeneousMatrix cMo = toPlatoonFrame(poses[i]);
-    const double e1 = err[i], e2 = i < err2.size() ? err2[i] : INFINITY;
-    if (std::isfinite(e2) && i < poses2.size()) {
-      const vpHomogeneousMatrix alt = toPlatoonFrame(poses2[i]);
+    last_left_ = std::min({c[0].get_u(), c[1].get_u(), c[2].get_u(), c[3].get_u()});
+    last_right_ = std::max({c[0].get_u(), c[1].get_u(), c[2].get_u(), c[3].get_u()});
+    last_top_ = std::min({c[0].get_v(), c[1].get_v(), c[2].get_v(), c[3].get_v()});
+    last_bottom_ = std::max({c[0].get_v(), c[1].get_v(), c[2].get_v(), c[3].get_v()});
+    vpHomogeneousMatrix cMo_visp = poses[i], alt_visp;
+    double e1 = err[i], e2 = i < err2.size() ? err2[i] : INFINITY;
+    const bool have_alt = std::isfinite(e2) && i < poses2.size();
+    if (have_alt) alt_visp = poses2[i];
+    if (border_modules_ > 0 && refineCorners(I, c) && !cutOf(c)) {
+      // Which tag corner each image corner is: project the detector's pose (its camera has the
+      // +0.5 px principal point, as its corners).
+      vpPose pose;
+      const double h = 0.5 * marker_.tag_size_m;
+      for (const vpImagePoint& p : c) {
+        double best = INFINITY, bx = 0, by = 0;
+        for (int k = 0; k < 4; ++k) {
+          vpPoint P((k & 1) ? h : -h, (k & 2) ? h : -h, 0.0);
+          P.track(poses[i]);
+          double u = 0, v = 0;
+          vpMeterPixelConversion::convertPoint(cam, P.get_x(), P.get_y(), u, v);
+          const double d = std::hypot(u - 0.5 + left - p.get_u(), v - 0.5 + top - p.get_v());
+          if (d < best) best = d, bx = P.get_oX(), by = P.get_oY();
+        }
+        vpPoint P(bx, by, 0.0);
+        double x = 0, y = 0;
+        vpPixelMeterConversion::convertPoint(camera_.cam, p, x, y);
+        P.set_x(x), P.set_y(y);
+        pose.addPoint(P);
+      }
+      // Virtual visual servoing from each planar solution; the residuals decide as before.
+      pose.computePose(vpPose::VIRTUAL_VS, cMo_visp);
+      e1 = pose.computeResidual(cMo_visp);
+      if (have_alt) {
+        pose.computePose(vpPose::VIRTUAL_VS, alt_visp);
+        e2 = pose.computeResidual(alt_visp);
+      }
+    }
+    vpHomogeneousMatrix cMo = toPlatoonFrame(cMo_visp);
+    if (have_alt) {
+      const vpHomogeneousMatrix alt = toPlatoonFrame(alt_visp);
       // Close residuals: the plate stands vertical on its vehicle, take the more vertical one.
       if (e2 < 3.0 * e1 && tilt(alt) < tilt(cMo)) cMo = alt;
     }
     out.marker_x = cMo[0][3], out.marker_y = cMo[1][3], out.marker_z = cMo[2][3];
-    if (!(std::hypot(cMo[0][3], cMo[2][3]) < camera_.range_m)) {
-      out.status = TrackStatus::out_of_range;
-      return out;
-    }
     const RangeBearing rb = predecessorFromMarker(cMo, mount_, marker_);
-    out.status = TrackStatus::ok;
     out.range = rb.range;
     out.bearing = rb.bearing;
-    out.quality = 1.0 / (1.0 + 1e5 * e1);  // e1: ViSP's residual, ~1e-7 for a clean detection
+    out.quality = 1.0 / (1.0 + 1e5 * e1);  // e1: the pose residual, ~1e-7 for a clean detection
+    // Beyond the gate: measured, but not a measurement.
+    out.status = std::hypot(cMo[0][3], cMo[2][3]) < camera_.range_m ? TrackStatus::ok : TrackStatus::out_of_range;
     return out;
   }
   return out;  // not_found
+}
+
+bool AprilTagTracker::refineCorners(const vpImage<unsigned char>& I, std::array<vpImagePoint, 4>& c) const {
+  const LinearImage L{I, response_.table()};
+  const double cu = 0.25 * (c[0].get_u() + c[1].get_u() + c[2].get_u() + c[3].get_u());
+  const double cv = 0.25 * (c[0].get_v() + c[1].get_v() + c[2].get_v() + c[3].get_v());
+  struct Edge {
+    double au, av, tu, tv, nu, nv;  // start, unit direction, outward unit normal
+    double len, half_module;        // [px]; half a module across this edge
+  };
+  std::array<Edge, 4> edges;
+  double module = INFINITY;  // [px]
+  for (std::size_t k = 0; k < 4; ++k) {
+    const vpImagePoint& a = c[k];
+    const vpImagePoint& b = c[(k + 1) % 4];
+    Edge& e = edges[k];
+    e.len = vpImagePoint::distance(a, b);
+    if (!(e.len > 8.0)) return false;
+    module = std::min(module, e.len / border_modules_);
+    e.au = a.get_u(), e.av = a.get_v();
+    e.tu = (b.get_u() - a.get_u()) / e.len, e.tv = (b.get_v() - a.get_v()) / e.len;
+    e.nu = -e.tv, e.nv = e.tu;
+    if (e.nu * (a.get_u() - cu) + e.nv * (a.get_v() - cv) < 0.0) e.nu = -e.nu, e.nv = -e.nv;
+    // A module across this edge: the neighbouring edges' length sets it.
+    e.half_module = 0.5 * std::min(vpImagePoint::distance(c[(k + 3) % 4], a), vpImagePoint::distance(b, c[(k + 2) % 4])) /
+                    border_modules_;
+  }
+  // Profiles across an edge, clear of the corners where the neighbouring edge enters them.
+  auto samples = [](const Edge& e) { return std::clamp(static_cast<int>(e.len / 1.5), 6, 40); };
+  auto base = [](const Edge& e, int j, int n, double& bu, double& bv) {
+    const double s = e.len * (0.15 + 0.7 * (j + 0.5) / n);
+    bu = e.au + s * e.tu, bv = e.av + s * e.tv;
+  };
+  auto mean3 = [&](const Edge& e, double bu, double bv, double r) {
+    return (L(bu + (r - 0.25) * e.nu, bv + (r - 0.25) * e.nv) + L(bu + r * e.nu, bv + r * e.nv) +
+            L(bu + (r + 0.25) * e.nu, bv + (r + 0.25) * e.nv)) / 3.0;
+  };
+  // Black and white levels of the tag, in the middles of its black ring and of the white ring
+  // around it: as far from the edge as from the data bits and from what lies beyond the plate, so
+  // a symmetric blur moves both alike, which cancels. Taken on the edges with room for it (a
+  // plate seen obliquely has narrow modules across two of its edges).
+  std::vector<double> blacks, whites;
+  for (int pass = 0; pass < 2 && blacks.empty(); ++pass)
+    for (const Edge& e : edges) {
+      if (pass == 0 && e.half_module < 1.5) continue;
+      const double w = std::min(e.half_module, 4.0);
+      for (int j = 0, n = samples(e); j < n; ++j) {
+        double bu = 0, bv = 0;
+        base(e, j, n, bu, bv);
+        if (!L.inside(bu - (w + 0.25) * e.nu, bv - (w + 0.25) * e.nv) || !L.inside(bu + (w + 0.25) * e.nu, bv + (w + 0.25) * e.nv))
+          continue;
+        blacks.push_back(mean3(e, bu, bv, -w));
+        whites.push_back(mean3(e, bu, bv, w));
+      }
+    }
+  if (blacks.size() < 6) return false;
+  const auto mid = static_cast<long>(blacks.size() / 2);
+  std::nth_element(blacks.begin(), blacks.begin() + mid, blacks.end());
+  std::nth_element(whites.begin(), whites.begin() + mid, whites.end());
+  const double black = blacks[static_cast<std::size_t>(mid)], white = whites[static_cast<std::size_t>(mid)];
+  if (!(white - black > 8.0)) return false;
+
+  std::array<Line, 4> lines;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const Edge& E = edges[k];
+    const double w = std::clamp(E.half_module, 1.2, 4.0), step = 0.25;
+    const int n = samples(E);
+    std::vector<vpImagePoint> pts;
+    for (int j = 0; j < n; ++j) {
+      double bu = 0, bv = 0;
+      base(E, j, n, bu, bv);
+      auto prof = [&](double r) { return L(bu + r * E.nu, bv + r * E.nv); };
+      // Edge = start + the length covered by black: integral of 1 - (I - black) / (white - black),
+      // over a window centred on the detector's edge, then once more on the edge found.
+      double e = 0.0;
+      bool ok = true;
+      for (int pass = 0; pass < 2 && ok; ++pass) {
+        const double lo = e - w, hi = e + w;
+        ok = L.inside(bu + lo * E.nu, bv + lo * E.nv) && L.inside(bu + hi * E.nu, bv + hi * E.nv);
+        double dark = 0.0;
+        for (double r = lo + 0.5 * step; r < hi && ok; r += step)
+          dark += step * (1.0 - std::clamp((prof(r) - black) / (white - black), 0.0, 1.0));
+        e = std::clamp(lo + dark, -w, w);
+      }
+      if (ok) pts.emplace_back(bv + e * E.nv, bu + e * E.nu);  // vpImagePoint(i = v, j = u)
+    }
+    if (static_cast<int>(pts.size()) < n / 2 || !fitLine(pts, lines[k])) return false;
+  }
+  std::array<vpImagePoint, 4> refined;
+  for (std::size_t k = 0; k < 4; ++k) {
+    // Corner k lies on edges k - 1 and k.
+    if (!intersect(lines[(k + 3) % 4], lines[k], refined[k])) return false;
+    // A corner the edge model moves by most of a module is not the same corner.
+    if (vpImagePoint::distance(refined[k], c[k]) > std::max(1.5, 0.75 * module)) return false;
+  }
+  c = refined;
+  return true;
 }
 
 std::unique_ptr<MarkerTracker> makeTracker(const CameraModel& camera, const CameraMount& mount,

@@ -1,6 +1,5 @@
 #include "platoon/perception/sphere_tracker.hpp"
 
-
 #include <visp3/core/vpMeterPixelConversion.h>
 #include <visp3/core/vpPixelMeterConversion.h>
 #include <visp3/core/vpSphere.h>
@@ -9,25 +8,15 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <random>
-#include <vector>
+
+#include "platoon/core/config_error.hpp"
+#include "linear_image.hpp"
 
 namespace platoon {
 namespace {
 
-double sample(const vpImage<unsigned char>& I, double u, double v) {
-  const double uc = std::clamp(u, 0.0, I.getWidth() - 1.001), vc = std::clamp(v, 0.0, I.getHeight() - 1.001);
-  const int u0 = static_cast<int>(uc), v0 = static_cast<int>(vc);
-  const double a = uc - u0, b = vc - v0;
-  const unsigned char* r0 = I[v0] + u0;
-  const unsigned char* r1 = I[v0 + 1] + u0;
-  return (1 - b) * ((1 - a) * r0[0] + a * r0[1]) + b * ((1 - a) * r1[0] + a * r1[1]);
-}
-
-struct Blob {
-  double u{0}, v{0}, radius{0};
-  double reach{0};  // from the centroid to the farthest bounding-box corner [px]
-  bool touches_border{false};
-};
+constexpr int kDecimation = 4;         // candidate search on 4x4 blocks
+constexpr double kSurroundFloor = 4.0;  // added to the surround's deviation: noise and fine texture [grey levels]
 
 struct EllipseFit {
   bool ok{false};
@@ -35,7 +24,7 @@ struct EllipseFit {
   double a{0}, b{0};    // semi-axes [px], a >= b
   double ca{1}, sa{0};  // major-axis direction
   double rms{0};        // over `scored`
-  std::vector<double> residuals;  // radial distance of each scored point to the ellipse [px]
+  std::vector<double> residuals;  // signed radial distance of each scored point to the ellipse [px], > 0 outside
 };
 
 // Fits `points` (cv::fitEllipseDirect) and scores `scored` (default: the same points).
@@ -55,7 +44,7 @@ EllipseFit fitEllipse(const std::vector<cv::Point2f>& points, const std::vector<
     const double y = -(p.x - f.box.center.x) * f.sa + (p.y - f.box.center.y) * f.ca;
     const double rho = std::hypot(x, y);
     const double r_el = rho > 0.0 ? 1.0 / std::sqrt(std::pow(x / rho / f.a, 2) + std::pow(y / rho / f.b, 2)) : f.a;
-    f.residuals.push_back(std::abs(rho - r_el));
+    f.residuals.push_back(rho - r_el);
     ss += (rho - r_el) * (rho - r_el);
   }
   f.rms = std::sqrt(ss / static_cast<double>(pts.size()));
@@ -63,157 +52,323 @@ EllipseFit fitEllipse(const std::vector<cv::Point2f>& points, const std::vector<
   return f;
 }
 
+// The dominant ellipse of an outline that a merged sphere or the mast bends in places: RANSAC over
+// 5-point fits, then the fit redone on the consensus. Leaves `edge` as is if no consensus of half.
+EllipseFit robustFit(std::vector<cv::Point2f>& edge) {
+  EllipseFit fit = fitEllipse(edge);
+  // A clean outline in sigma = 2 noise fits to about 0.1-0.2 px; a bump shows as a larger residual
+  // long before the fit is rejected, and would bias it.
+  if (fit.ok && fit.rms < 0.3) return fit;
+  std::mt19937 rng(12345);  // deterministic: the same frame gives the same answer
+  std::uniform_int_distribution<std::size_t> pick(0, edge.size() - 1);
+  std::vector<cv::Point2f> consensus;
+  // Adaptive RANSAC: stop once a clean 5-point sample was drawn with probability 0.999 given the
+  // best inlier ratio w so far, N = log(0.001) / log(1 - w^5), and at 60 draws at most.
+  double needed = 60.0;
+  for (int it = 0; it < 60 && it < needed; ++it) {
+    std::vector<cv::Point2f> five;
+    for (int k = 0; k < 5; ++k) five.push_back(edge[pick(rng)]);
+    const EllipseFit trial = fitEllipse(five, &edge);
+    if (!trial.ok) continue;
+    std::vector<cv::Point2f> inliers;
+    for (std::size_t k = 0; k < edge.size(); ++k)
+      if (std::abs(trial.residuals[k]) < 0.35) inliers.push_back(edge[k]);
+    if (inliers.size() > consensus.size()) {
+      consensus.swap(inliers);
+      const double w5 = std::pow(static_cast<double>(consensus.size()) / static_cast<double>(edge.size()), 5.0);
+      needed = w5 >= 1.0 ? 0.0 : std::log(0.001) / std::log(1.0 - w5);
+    }
+  }
+  if (consensus.size() < edge.size() / 2) return fit;
+  edge.swap(consensus);
+  return fitEllipse(edge);
+}
+
+struct Outline {
+  std::vector<cv::Point2f> edge;
+  std::vector<double> background;  // linear background just outside each edge point
+  int rays{0}, border_rays{0};     // rays cast; rays that reached the border before an edge
+};
+
+// Step 2: the sphere's outline along rays from (u, v), searched between r_in and r_out [px].
+Outline castRays(const LinearImage& L, double u, double v, double radius, double r_in, double r_out) {
+  Outline o;
+  o.rays = std::clamp(static_cast<int>(2.0 * kPi * radius), 32, 120);
+  const double coarse = std::clamp(radius / 20.0, 0.5, 1.0), step = 0.2;
+  std::vector<double> p;
+  for (int k = 0; k < o.rays; ++k) {
+    const double th = 2.0 * kPi * k / o.rays, du = std::cos(th), dv = std::sin(th);
+    auto prof = [&](double r) { return L(u + r * du, v + r * dv); };
+    // Coarse profile up to the border; the first strong edge (at least half the ray's strongest)
+    // is this sphere's: a door or a sphere further ahead lies beyond it. Either sign: the shaded
+    // limb may be darker than a white wall behind it.
+    p.clear();
+    double reach = r_out + 3.5;
+    for (double r = r_in; r <= r_out + 3.5; r += coarse) {
+      if (!L.inside(u + r * du, v + r * dv)) {
+        reach = r;
+        break;
+      }
+      p.push_back(prof(r));
+    }
+    double step_max = 0.0;
+    for (std::size_t i = 1; i + 1 < p.size(); ++i) step_max = std::max(step_max, std::abs(p[i - 1] - p[i + 1]));
+    double e = -1.0;
+    for (std::size_t i = 1; i + 1 < p.size() && step_max > 4.0; ++i) {
+      const double here = std::abs(p[i - 1] - p[i + 1]);
+      const double prev = i >= 2 ? std::abs(p[i - 2] - p[i]) : 0.0, next = i + 2 < p.size() ? std::abs(p[i] - p[i + 2]) : 0.0;
+      if (here >= 0.5 * step_max && here >= prev && here >= next) {
+        e = r_in + coarse * static_cast<double>(i);
+        break;
+      }
+    }
+    if (e < 0.0 || e > r_out || e + 3.5 > reach) {
+      if (reach < r_out + 3.5 && (e < 0.0 || e + 3.5 > reach)) ++o.border_rays;
+      continue;
+    }
+    const double bg = (prof(e + 2.5) + prof(e + 3.0) + prof(e + 3.5)) / 3.0;
+    // Limb brightness: the inside profile extrapolated linearly to the edge from 1.5 and 2.5 px in
+    // (clear of the edge pixel's own blur, which reaches about 1 px in). A shaded sphere darkens
+    // towards its limb; taking the inside level as is would put the edge too far in.
+    const double i1 = prof(std::max(0.0, e - 1.5)), i2 = prof(std::max(0.0, e - 2.5));
+    const double darker = i1 - 1.5 * std::max(0.0, i2 - i1);
+    const double limb = i1 > bg ? std::clamp(darker, bg + 0.3 * (i1 - bg), i1) : std::max(0.0, darker);
+    if (!(std::abs(limb - bg) > 4.0)) continue;
+    // Edge = where the covered fraction integrates to: r_a + integral of min(1, (I - bg)/(limb - bg)).
+    const double ra = std::max(0.0, e - 2.0), rb = e + 2.5;
+    double covered = 0.0;
+    for (double r = ra + 0.5 * step; r < rb; r += step)
+      covered += step * std::clamp((prof(r) - bg) / (limb - bg), 0.0, 1.0);
+    const double edge = ra + covered;
+    o.edge.emplace_back(static_cast<float>(u + edge * du), static_cast<float>(v + edge * dv));
+    o.background.push_back(bg);
+  }
+  return o;
+}
+
+// Image radius of a sphere of radius R at distance D seen on the optical axis [px].
+double imageRadius(double px, double R, double D) { return px * std::tan(std::asin(std::min(0.99, R / D))); }
+
 }  // namespace
 
 SphereTracker::SphereTracker(const CameraModel& camera, const CameraMount& mount, const MarkerSpec& marker,
                              const TrackerOptions& options)
-    : camera_(camera), mount_(mount), marker_(marker), opt_(options) {}
+    : camera_(camera), mount_(mount), marker_(marker), opt_(options), response_(CameraResponse::parse(options.response)) {
+  if (!(options.min_range_m > marker.sphere_radius_m && options.min_range_m < camera.range_m))
+    throw ConfigError("tracker.min_range_m", "must be greater than the sphere radius and less than the camera range");
+  if (options.max_candidates < 1) throw ConfigError("tracker.max_candidates", "must be >= 1");
+  // Off the optical axis the image grows (about 1 / cos^2 of the angle): 1.5x at 35 deg.
+  min_radius_px_ = 0.8 * imageRadius(camera.cam.get_px(), marker.sphere_radius_m, 1.5 * camera.range_m);
+  max_radius_px_ = 1.5 * imageRadius(camera.cam.get_px(), marker.sphere_radius_m, options.min_range_m);
+}
 
 MarkerMeasurement SphereTracker::track(const vpImage<unsigned char>& I) {
-  const int W = static_cast<int>(I.getWidth()), H = static_cast<int>(I.getHeight());
+  auto measured = [](const MarkerMeasurement& m) {
+    return m.status == TrackStatus::ok || m.status == TrackStatus::out_of_range;
+  };
+  double major = 0.0;
   MarkerMeasurement m;
-  if (have_last_) {
-    const double half = 2.0 * last_radius_ + 30.0;
-    m = trackIn(I, std::max(0, static_cast<int>(last_u_ - half)), std::max(0, static_cast<int>(last_v_ - half)),
-                std::min(W - 1, static_cast<int>(last_u_ + half)), std::min(H - 1, static_cast<int>(last_v_ + half)));
+  if (have_last_) m = verify(I, last_, major);
+  if (!measured(m)) {
+    // Whole frame: the largest verified sphere is the nearest, the predecessor.
+    m = MarkerMeasurement{};
+    double best = 0.0;
+    bool outline_seen = false;
+    for (const Candidate& c : candidates(I)) {
+      const MarkerMeasurement r = verify(I, c, major);
+      const bool verified = measured(r) || r.status == TrackStatus::cut_by_border;
+      if (verified && major > best) best = major, m = r;
+      if (!verified && best == 0.0 && r.status == TrackStatus::implausible_shape && !outline_seen)
+        outline_seen = true, m = r;
+    }
   }
-  if (!m.valid()) m = trackIn(I, 0, 0, W - 1, H - 1);  // (re-)acquire on the whole image
-  have_last_ = m.valid();
+  have_last_ = measured(m);
+  if (have_last_) last_ = Candidate{m.u, m.v, major, 0.0};
   return m;
 }
 
-MarkerMeasurement SphereTracker::trackIn(const vpImage<unsigned char>& I, int left, int top, int right, int bottom) {
-  MarkerMeasurement out;
-  const int W = static_cast<int>(I.getWidth()), H = static_cast<int>(I.getHeight());
-  const cv::Mat full(H, W, CV_8UC1, const_cast<unsigned char*>(I.bitmap));
-  const cv::Rect rect(left, top, right - left + 1, bottom - top + 1);
-  const cv::Mat roi = full(rect);
-
-  // 1. Bright blobs.
-  cv::Mat bin, labels, stats, centroids;
-  cv::threshold(roi, bin, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
-  // Otsu always splits something: on a frame of noise alone the two classes barely differ.
-  if (cv::mean(roi, bin)[0] - cv::mean(roi, ~bin)[0] < opt_.min_contrast) return out;  // not_found
-  const int n = cv::connectedComponentsWithStats(bin, labels, stats, centroids, 8, CV_32S);
-  Blob best;
-  double best_area = 0.0;
-  for (int k = 1; k < n; ++k) {
-    const double area = stats.at<int>(k, cv::CC_STAT_AREA);
-    const int bw = stats.at<int>(k, cv::CC_STAT_WIDTH), bh = stats.at<int>(k, cv::CC_STAT_HEIGHT);
-    if (area < opt_.min_area_px || area <= best_area) continue;
-    const double fill = area / (static_cast<double>(bw) * bh);
-    // Loose: spheres further ahead may merge into the blob; the outline fit judges the shape.
-    if (fill < 0.3 || std::max(bw, bh) > 4 * std::min(bw, bh)) continue;
-    const int bx = left + stats.at<int>(k, cv::CC_STAT_LEFT), by = top + stats.at<int>(k, cv::CC_STAT_TOP);
-    best_area = area;
-    best.u = left + centroids.at<double>(k, 0);
-    best.v = top + centroids.at<double>(k, 1);
-    best.radius = std::sqrt(area / kPi);
-    best.reach = std::max(std::hypot(best.u - bx, best.v - by), std::hypot(bx + bw - best.u, by + bh - best.v)) + 1.0;
-    const int mgn = opt_.border_margin_px;
-    best.touches_border = bx <= mgn || by <= mgn || bx + bw - 1 >= W - 1 - mgn || by + bh - 1 >= H - 1 - mgn;
+std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<unsigned char>& I) {
+  const int W = static_cast<int>(I.getWidth()) / kDecimation, H = static_cast<int>(I.getHeight()) / kDecimation;
+  std::vector<Candidate> out;
+  if (W < 3 || H < 3) return out;
+  decimated_.assign(static_cast<std::size_t>(W * H), 0);
+  for (int y = 0; y < H * kDecimation; ++y) {
+    const unsigned char* row = I[y];
+    int* d = &decimated_[static_cast<std::size_t>((y / kDecimation) * W)];
+    for (int x = 0; x < W; ++x, row += kDecimation) d[x] += row[0] + row[1] + row[2] + row[3];
   }
-  if (best_area == 0.0) return out;  // not_found
-  out.u = best.u, out.v = best.v;
-  if (best.touches_border) {
+  // Integral images of the block means and of their squares.
+  const int W1 = W + 1;
+  integral_.assign(static_cast<std::size_t>(W1 * (H + 1)), 0.0);
+  integral_sq_.assign(static_cast<std::size_t>(W1 * (H + 1)), 0.0);
+  for (int y = 0; y < H; ++y) {
+    double acc = 0.0, acc_sq = 0.0;
+    for (int x = 0; x < W; ++x) {
+      const double g = decimated_[static_cast<std::size_t>(y * W + x)] / double(kDecimation * kDecimation);
+      acc += g, acc_sq += g * g;
+      const std::size_t at = static_cast<std::size_t>((y + 1) * W1 + x + 1), up = static_cast<std::size_t>(y * W1 + x + 1);
+      integral_[at] = integral_[up] + acc;
+      integral_sq_[at] = integral_sq_[up] + acc_sq;
+    }
+  }
+  // Sum, sum of squares and count of the blocks in [x - h, x + h] x [y - h, y + h], clipped.
+  auto box = [&](int x, int y, int h, double& sum, double& sq, double& n) {
+    const int x0 = std::max(0, x - h), y0 = std::max(0, y - h), x1 = std::min(W, x + h + 1), y1 = std::min(H, y + h + 1);
+    const std::size_t a = static_cast<std::size_t>(y1 * W1 + x1), b = static_cast<std::size_t>(y0 * W1 + x1),
+                      c = static_cast<std::size_t>(y1 * W1 + x0), d = static_cast<std::size_t>(y0 * W1 + x0);
+    sum = integral_[a] - integral_[b] - integral_[c] + integral_[d];
+    sq = integral_sq_[a] - integral_sq_[b] - integral_sq_[c] + integral_sq_[d];
+    n = static_cast<double>((x1 - x0) * (y1 - y0));
+  };
+  // Scales: box half-sizes h (decimated px) whose box has about the area of the sphere's disc.
+  std::vector<int> halves;
+  for (double r = min_radius_px_; r < max_radius_px_ * 1.2; r *= 1.35) {
+    const int h = std::max(1, static_cast<int>(std::lround(0.89 * r / kDecimation)));
+    if (halves.empty() || h > halves.back()) halves.push_back(h);
+  }
+  // Per scale on a grid of pitch h / 2 (a blob of half-size h needs no finer centre to start its
+  // outline search), local maxima on that grid; the same blob at other scales is merged below.
+  const std::size_t N = static_cast<std::size_t>(W * H);
+  response_map_.resize(N);
+  for (const int h : halves) {
+    const int pitch = std::max(1, h / 2);
+    for (int y = 0; y < H; y += pitch)
+      for (int x = 0; x < W; x += pitch) {
+        float& score = response_map_[static_cast<std::size_t>(y * W + x)];
+        score = 0.0f;
+        double si = 0, qi = 0, ni = 0, so = 0, qo = 0, no = 0;
+        box(x, y, h, si, qi, ni);
+        box(x, y, 2 * h, so, qo, no);
+        if (no - ni < 1.0) continue;
+        const double ring = (so - si) / (no - ni), contrast = si / ni - ring;
+        if (!(contrast >= opt_.min_contrast)) continue;
+        // Contrast over the surround's own variation: a blob on a quiet surround stands out, a
+        // door's corner or a floor tile among its neighbours does not.
+        const double ring_sd = std::sqrt(std::max(0.0, (qo - qi) / (no - ni) - ring * ring));
+        score = static_cast<float>(contrast / (ring_sd + kSurroundFloor));
+      }
+    for (int y = 0; y < H; y += pitch)
+      for (int x = 0; x < W; x += pitch) {
+        const float r = response_map_[static_cast<std::size_t>(y * W + x)];
+        if (!(r > 0.0f)) continue;
+        bool peak = true;
+        for (int dy = -pitch; dy <= pitch && peak; dy += pitch)
+          for (int dx = -pitch; dx <= pitch && peak; dx += pitch) {
+            const int xx = x + dx, yy = y + dy;
+            if ((dx == 0 && dy == 0) || xx < 0 || yy < 0 || xx >= W || yy >= H) continue;
+            const float o = response_map_[static_cast<std::size_t>(yy * W + xx)];
+            peak = o < r || (o == r && (dy > 0 || (dy == 0 && dx > 0)));  // a plateau: its first point
+          }
+        if (peak)
+          out.push_back(Candidate{kDecimation * x + 0.5 * (kDecimation - 1), kDecimation * y + 0.5 * (kDecimation - 1),
+                                  h * kDecimation / 0.89, r});
+      }
+  }
+  std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  // The same blob at several scales or positions: keep the strongest.
+  std::vector<Candidate> kept;
+  for (const Candidate& c : out) {
+    bool dup = false;
+    for (const Candidate& k : kept)
+      dup = dup || std::hypot(c.u - k.u, c.v - k.v) < 0.5 * std::max(c.radius, k.radius);
+    if (!dup) kept.push_back(c);
+    if (static_cast<int>(kept.size()) >= opt_.max_candidates) break;
+  }
+  return kept;
+}
+
+MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const Candidate& c, double& major_px) const {
+  MarkerMeasurement out;
+  out.u = c.u, out.v = c.v;
+  major_px = 0.0;
+  const LinearImage L{I, response_.table()};
+  const int W = static_cast<int>(I.getWidth()), H = static_cast<int>(I.getHeight());
+
+  // Steps 2 and 3, up to three times: the candidate centre is coarse; the next pass starts at the
+  // fitted one.
+  double cu = c.u, cv_ = c.v, radius = c.radius, r_in = 0.25 * c.radius, r_out = 2.2 * c.radius + 6.0;
+  Outline o;
+  std::vector<cv::Point2f> found;  // every outline point of the last pass, before RANSAC
+  EllipseFit fit;
+  std::size_t all_points = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    o = castRays(L, cu, cv_, radius, r_in, r_out);
+    const int in_image = o.rays - o.border_rays;
+    all_points = o.edge.size();
+    found = o.edge;
+    // Not a closed outline: nothing sphere-like here.
+    // (Looser on the first pass, from the coarse candidate centre.)
+    if (in_image < o.rays / 3 || static_cast<int>(all_points) < in_image * (pass == 0 ? 2 : 3) / 4) return out;  // not_found
+    fit = robustFit(o.edge);
+    if (!fit.ok || fit.a > 2.0 * max_radius_px_) return out;
+    if (!(fit.rms < 3.0 * opt_.max_fit_rms_px)) {  // far from an ellipse: no second pass
+      out.status = TrackStatus::implausible_shape;
+      return out;
+    }
+    const double moved = std::hypot(fit.box.center.x - cu, fit.box.center.y - cv_);
+    cu = fit.box.center.x, cv_ = fit.box.center.y, radius = fit.a;
+    r_in = 0.5 * fit.b, r_out = 1.25 * fit.a + 3.0;
+    if (moved < 0.3 && all_points == o.edge.size()) break;
+  }
+  out.u = cu, out.v = cv_;
+  out.status = TrackStatus::implausible_shape;
+  if (!(fit.rms < opt_.max_fit_rms_px) || o.edge.size() < all_points / 2) return out;
+  // Outline points well inside the ellipse: a half-disc or a D shape, not a sphere partly hidden
+  // behind by what is further away.
+  std::size_t inside = 0;
+  for (double r : fitEllipse(o.edge, &found).residuals) inside += r < -1.0 ? 1 : 0;
+  const cv::RotatedRect& el = fit.box;
+  const double a = fit.a, bmin = fit.b, ca = fit.ca, sa = fit.sa;
+
+  // Shading, on interior samples in normalized ellipse coordinates: a lit sphere varies smoothly
+  // (centre against the ring, or one side of the ring against the other); a lamp, a tile or a
+  // panel is flat, a ring is dark inside.
+  std::vector<double> bgs = o.background;
+  std::nth_element(bgs.begin(), bgs.begin() + static_cast<long>(bgs.size() / 2), bgs.end());
+  const double bg = bgs[bgs.size() / 2];
+  auto interior = [&](double rho, double th) {
+    const double x = rho * a * std::cos(th), y = rho * bmin * std::sin(th);
+    return L(el.center.x + x * ca - y * sa, el.center.y + x * sa + y * ca);
+  };
+  double centre = interior(0.0, 0.0);
+  for (int k = 0; k < 6; ++k) centre += interior(0.3, kPi * k / 3.0);
+  centre /= 7.0;
+  double sectors[8] = {};
+  for (int k = 0; k < 8; ++k) {
+    for (double rho : {0.5, 0.6, 0.7})
+      for (int j = 0; j < 2; ++j) sectors[k] += interior(rho, 2.0 * kPi * (k + 0.25 + 0.5 * j) / 8.0) / 6.0;
+  }
+  const double smax = *std::max_element(sectors, sectors + 8), smin = *std::min_element(sectors, sectors + 8);
+  double smean = 0.0;
+  for (double s : sectors) smean += s / 8.0;
+  const double level = std::max(centre, smax);
+  const double shading = std::max(std::abs(centre - smean), smax - smin);
+  if (!(level > bg + 5.0) || centre < 0.3 * smax || shading < 0.08 * level) {
+    return out;
+  }
+  if (inside > all_points / 5) return out;
+
+  // A verified outline that touches the border is a cut sphere.
+  const double mgn = opt_.border_margin_px;
+  const double ext_u = std::sqrt(a * a * ca * ca + bmin * bmin * sa * sa), ext_v = std::sqrt(a * a * sa * sa + bmin * bmin * ca * ca);
+  major_px = a;
+  if (o.border_rays > 0 || el.center.x - ext_u < mgn || el.center.y - ext_v < mgn || el.center.x + ext_u > W - 1 - mgn ||
+      el.center.y + ext_v > H - 1 - mgn) {
     out.status = TrackStatus::cut_by_border;
     return out;
   }
 
-  // 2. Sub-pixel outline along rays.
-  const int rays = std::clamp(static_cast<int>(2.0 * kPi * best.radius), 32, 180);
-  std::vector<cv::Point2f> edge;
-  const double step = 0.2;
-  for (int k = 0; k < rays; ++k) {
-    const double th = 2.0 * kPi * k / rays, du = std::cos(th), dv = std::sin(th);
-    auto prof = [&](double r) { return sample(I, best.u + r * du, best.v + r * dv); };
-    // The blob may be only the lit part of the sphere (Otsu can fall inside its shaded side), so
-    // look well beyond it: background past r_out, edge = outermost crossing of a low level.
-    const double r_out = best.reach + 4.0;
-    double bg = 0.0;
-    for (double r = r_out; r <= r_out + 1.0 + 1e-9; r += 0.5) bg += prof(r) / 3.0;
-    double peak = bg;
-    for (double r = 0.0; r < r_out; r += 1.0) peak = std::max(peak, prof(r));
-    const double low = bg + 0.25 * (peak - bg);
-    double e = -1.0;
-    for (double r = r_out; r > step; r -= step)
-      if (prof(r - step) >= low && prof(r) < low) {
-        e = r - step * (low - prof(r)) / (prof(r - step) - prof(r));
-        break;
-      }
-    if (e < 0.0 || !(peak - bg > 10.0)) continue;
-    // Limb brightness: the inside profile extrapolated linearly to the edge from 1.5 and 2.5 px in
-    // (clear of the edge pixel's own blur, which reaches about 1 px in). A shaded sphere darkens
-    // towards its limb; taking the inside level as is would put the edge too far in.
-    const double i1 = prof(e - 1.5), i2 = prof(std::max(0.0, e - 2.5));
-    const double limb = std::clamp(i1 - 1.5 * std::max(0.0, i2 - i1), bg + 0.3 * (i1 - bg), i1);
-    if (!(limb - bg > 5.0)) continue;
-    // Edge = where the covered fraction integrates to: r_a + integral of min(1, (I - bg)/(limb - bg)).
-    // Exact for a box-filtered edge, unlike a level crossing on interpolated pixels.
-    const double ra = e - 2.0, rb = e + 2.5;
-    double covered = 0.0;
-    for (double r = ra + 0.5 * step; r < rb; r += step)
-      covered += step * std::clamp((prof(r) - bg) / (limb - bg), 0.0, 1.0);
-    e = ra + covered;
-    edge.emplace_back(static_cast<float>(best.u + e * du), static_cast<float>(best.v + e * dv));
-  }
-  if (static_cast<int>(edge.size()) < rays * 3 / 4) {
-    out.status = TrackStatus::implausible_shape;
-    return out;
-  }
-
-  // 3. Ellipse fit. A sphere further ahead that peeks out behind the predecessor's merges into the
-  //    same blob and bends part of the outline; then a RANSAC over 5-point fits finds the dominant
-  //    ellipse and the fit is redone on its inliers.
-  const std::size_t all_points = edge.size();
-  EllipseFit fit = fitEllipse(edge);
-  // A clean outline in sigma = 2 noise fits to about 0.1-0.2 px; a bump from a merged sphere shows
-  // as a larger residual long before it is rejected, and would bias the fit: look for consensus.
-  if (!(fit.rms < 0.3)) {
-    std::mt19937 rng(12345);  // deterministic: the same frame gives the same answer
-    std::uniform_int_distribution<std::size_t> pick(0, edge.size() - 1);
-    std::vector<cv::Point2f> consensus;
-    // Adaptive RANSAC: stop once a clean 5-point sample was drawn with probability 0.999 given the
-    // best inlier ratio w so far, N = log(0.001) / log(1 - w^5), and at 60 draws at most.
-    double needed = 60.0;
-    for (int it = 0; it < 60 && it < needed; ++it) {
-      std::vector<cv::Point2f> five;
-      for (int k = 0; k < 5; ++k) five.push_back(edge[pick(rng)]);
-      const EllipseFit trial = fitEllipse(five, &edge);
-      if (!trial.ok) continue;
-      std::vector<cv::Point2f> inliers;
-      for (std::size_t k = 0; k < edge.size(); ++k)
-        if (trial.residuals[k] < 0.35) inliers.push_back(edge[k]);
-      if (inliers.size() > consensus.size()) {
-        consensus.swap(inliers);
-        const double w5 = std::pow(static_cast<double>(consensus.size()) / static_cast<double>(edge.size()), 5.0);
-        needed = w5 >= 1.0 ? 0.0 : std::log(0.001) / std::log(1.0 - w5);
-      }
-    }
-    if (consensus.size() >= all_points / 2) {
-      edge.swap(consensus);
-      fit = fitEllipse(edge);
-    }
-  }
-  if (!fit.ok || !(fit.rms < opt_.max_fit_rms_px) || edge.size() < all_points / 2) {
-    out.status = TrackStatus::implausible_shape;
-    return out;
-  }
-  const cv::RotatedRect& el = fit.box;
-  const double a = fit.a, bmin = fit.b, ca = fit.ca, sa = fit.sa, rms = fit.rms;
-
-  // 4. The cone through the major-axis ends.
+  // Step 4. The cone through the major-axis ends.
   double x1 = 0, y1 = 0, x2 = 0, y2 = 0;
   vpPixelMeterConversion::convertPoint(camera_.cam, el.center.x + a * ca, el.center.y + a * sa, x1, y1);
   vpPixelMeterConversion::convertPoint(camera_.cam, el.center.x - a * ca, el.center.y - a * sa, x2, y2);
   const double n1 = std::sqrt(x1 * x1 + y1 * y1 + 1.0), n2 = std::sqrt(x2 * x2 + y2 * y2 + 1.0);
   const double cos2a = std::clamp((x1 * x2 + y1 * y2 + 1.0) / (n1 * n2), -1.0, 1.0);
   const double half_angle = 0.5 * std::acos(cos2a);
-  if (!(half_angle > 0.0)) {
-    out.status = TrackStatus::implausible_shape;
-    return out;
-  }
+  major_px = 0.0;
+  if (!(half_angle > 0.0)) return out;
   const double D = marker_.sphere_radius_m / std::sin(half_angle);
+  if (!(D > 0.8 * opt_.min_range_m)) return out;
   double ax = x1 / n1 + x2 / n2, ay = y1 / n1 + y2 / n2, az = 1.0 / n1 + 1.0 / n2;
   const double an = std::sqrt(ax * ax + ay * ay + az * az);
   ax *= D / an, ay *= D / an, az *= D / an;
@@ -226,23 +381,16 @@ MarkerMeasurement SphereTracker::trackIn(const vpImage<unsigned char>& I, int le
   vpMeterPixelConversion::convertEllipse(camera_.cam, predicted, pc, n20, n11, n02);
   const double tr = n20 + n02, det = n20 * n02 - n11 * n11;
   const double minor_pred = 2.0 * std::sqrt(std::max(0.0, 0.5 * tr - std::sqrt(std::max(0.0, 0.25 * tr * tr - det))));
-  if (std::abs(bmin - minor_pred) > std::max(0.5, opt_.max_minor_axis_error * minor_pred)) {
-    out.status = TrackStatus::implausible_shape;
-    return out;
-  }
+  if (std::abs(bmin - minor_pred) > std::max(0.5, opt_.max_minor_axis_error * minor_pred)) return out;
 
+  major_px = a;
   out.marker_x = ax, out.marker_y = ay, out.marker_z = az;
   out.u = pc.get_u(), out.v = pc.get_v();
-  if (!(std::hypot(ax, az) < camera_.range_m)) {
-    out.status = TrackStatus::out_of_range;
-    return out;
-  }
   const RangeBearing rb = predecessorFromMarkerCentre(ax, ay, az, mount_, marker_);
-  out.status = TrackStatus::ok;
   out.range = rb.range;
   out.bearing = rb.bearing;
-  out.quality = std::clamp(1.0 - rms / opt_.max_fit_rms_px, 0.0, 1.0) * static_cast<double>(edge.size()) / rays;
-  last_u_ = el.center.x, last_v_ = el.center.y, last_radius_ = a;
+  out.quality = std::clamp(1.0 - fit.rms / opt_.max_fit_rms_px, 0.0, 1.0) * static_cast<double>(o.edge.size()) / o.rays;
+  out.status = std::hypot(ax, az) < camera_.range_m ? TrackStatus::ok : TrackStatus::out_of_range;
   return out;
 }
 

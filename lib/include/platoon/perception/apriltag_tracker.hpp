@@ -6,12 +6,22 @@
 //     plate, so cMo = cMo_visp Rx(pi).
 // Speed: after a detection, the next frame is searched in a window around the last corners (the
 // whole frame again if the tag is not there).
+// Corners: gamma encoding, blur and uneven light move the detector's corners (on encoded values a
+// blurred edge shifts towards its dark side: the black square shrinks, the tag reads too far). So
+// each of the 4 black-square edges is located again: profiles across it, in linear intensity (the
+// camera response inverted), each put where the black coverage integrates to between the local
+// black and white levels (exact for a blurred step); a line through each edge's points; corners
+// where the lines meet. The pose is then refined from those corners by virtual visual servoing
+// (vpPose), from both of the detector's planar solutions.
 // Planar pose flips: the detector also returns the second planar solution and both residuals. When
 // the two are close (ratio < 3), the solution whose plate is nearer to vertical wins: the marker
 // stands on a vehicle on the ground, so its normal is horizontal.
 
 #include <visp3/detection/vpDetectorAprilTag.h>
 
+#include <array>
+
+#include "platoon/camera/camera_response.hpp"
 #include "platoon/perception/marker_tracker.hpp"
 
 namespace platoon {
@@ -28,7 +38,12 @@ class AprilTagTracker final : public MarkerTracker {
   /// Detects in the window [left, right) x [top, bottom) of I; corners in full-image coordinates.
   MarkerMeasurement trackIn(const vpImage<unsigned char>& I, int left, int top, int right, int bottom);
 
+  /// Refines `corners` (ViSP convention, full image) in place; false if an edge cannot be located.
+  bool refineCorners(const vpImage<unsigned char>& I, std::array<vpImagePoint, 4>& corners) const;
+
   CameraModel camera_;
+  CameraResponse response_;
+  int border_modules_{0};              // modules across the black square (0: no corner refinement)
   vpCameraParameters detector_cam_;  // principal point + 0.5 px
   CameraMount mount_;
   MarkerSpec marker_;

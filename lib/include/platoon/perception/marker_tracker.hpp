@@ -19,16 +19,18 @@ enum class TrackStatus : std::uint8_t {
   ok,                 ///< measurement valid
   not_found,          ///< no candidate in the image
   cut_by_border,      ///< the marker touches the image border
-  out_of_range,       ///< found, but beyond the camera range
+  out_of_range,       ///< found and measured (range, bearing, quality filled), but beyond the camera range
   implausible_shape,  ///< a blob whose outline does not fit a sphere's image
   pose_ambiguous,     ///< tag pose flip could not be resolved
 };
 const char* toString(TrackStatus status);
 
+/// A measurement is one only when valid() (status ok). With out_of_range, range, bearing and quality
+/// are filled too (a replay shows where the marker was), but no controller may act on them.
 struct MarkerMeasurement {
   TrackStatus status{TrackStatus::not_found};
-  double range{0.0};    ///< d [m], predecessor reference point, follower body frame
-  double bearing{0.0};  ///< beta [rad], > 0 to the left
+  double range{0.0};    ///< d [m], predecessor reference point, follower body frame (ok, out_of_range)
+  double bearing{0.0};  ///< beta [rad], > 0 to the left (ok, out_of_range)
   double quality{0.0};  ///< [0, 1], 1 = clean fit
   double u{0.0}, v{0.0};///< image location of the marker centre [px]
   double marker_x{0.0}, marker_y{0.0}, marker_z{0.0};  ///< marker centre, camera frame [m]
@@ -45,14 +47,19 @@ class MarkerTracker {
 };
 
 struct TrackerOptions {
+  /// Camera response of the frames: "srgb" (real cameras, ray tracers), "linear", or a gamma number
+  /// ("2.2"). Both trackers invert it before locating edges (camera/camera_response.hpp).
+  std::string response{"srgb"};
   // AprilTag
   int tag_id{0};                    ///< the predecessor's id (other ids are ignored)
   std::string pose_method{"vvs"};   ///< homography | vvs | ortho_iteration
   double quad_decimate{2.0};        ///< >= 1; 2 keeps noisy 640x480 frames near 2 ms
   double quad_sigma{0.8};           ///< Gaussian blur before quad detection [px]
+  bool refine_corners{true};        ///< re-locate the tag's 4 edges with a linear-intensity edge model
   // Sphere
-  double min_area_px{12.0};         ///< smallest blob considered [px^2]
-  double min_contrast{20.0};        ///< bright class minus dark class, below which nothing is there [grey levels]
+  double min_range_m{0.2};          ///< nearest sphere looked for [m]; with the range gate, bounds its image size
+  double min_contrast{20.0};        ///< local contrast of a candidate blob below which it is ignored [grey levels]
+  int max_candidates{8};            ///< blobs verified per whole-frame search, strongest first
   double max_fit_rms_px{0.6};       ///< outline fit residual above which the blob is rejected [px]
   double max_minor_axis_error{0.1}; ///< relative misfit of the minor axis against a sphere's image
   int border_margin_px{2};          ///< a marker closer than this to the border is "cut"

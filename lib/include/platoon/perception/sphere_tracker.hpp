@@ -1,40 +1,67 @@
 #pragma once
 // Sphere tracker. A sphere of radius R at distance D subtends a cone of half-angle a, sin(a) = R / D;
 // its image is an ellipse whose major axis is radial, and the rays through the two major-axis ends
-// enclose 2a. So:
-//   1. find the bright blob (Otsu threshold, connected components; the largest plausible one, in a
-//      window around the last detection when there is one, else the whole image);
-//   2. locate its outline to sub-pixel accuracy along rays from the blob centre: the edge is where
-//      the covered fraction (I - background) / (limb - background), integrated across the edge,
-//      puts it (exact for a box-filtered edge, unlike a level crossing); the limb brightness is
-//      extrapolated from the inside profile, since a shaded sphere darkens towards its limb;
-//   3. fit an ellipse (cv::fitEllipseDirect); when the residual is high (another sphere further ahead
-//      merged into the blob), a RANSAC over 5-point fits finds the dominant outline; reject poor fits
-//      and outlines whose minor axis does not match the sphere predicted from the major axis;
+// enclose 2a. The frame also holds floors, walls, doors, lamps, the predecessor's mast and body and
+// the spheres of vehicles further ahead, so no global threshold is used:
+//   1. candidates: local maxima of a multi-scale centre-minus-surround box response, over the
+//      surround's own deviation, on a 4x decimated frame, at the image sizes a sphere can have between tracker.min_range_m and 1.5x
+//      the range gate (a sphere just beyond the gate is still measured, as out_of_range). When
+//      tracking, the last detection is the only candidate (the whole frame if it fails);
+//   2. outline: along rays from the candidate centre, on linearized intensities (the camera
+//      response inverted), the first strong falling edge; located to sub-pixel accuracy where the
+//      covered fraction (I - background) / (limb - background), integrated across the edge, puts
+//      it (exact for a box-filtered edge), with the local background just outside this ray's edge
+//      and the limb brightness extrapolated from the inside profile (a shaded sphere darkens
+//      towards its limb). Twice: the second time from the fitted centre;
+//   3. verification: ellipse fit (cv::fitEllipseDirect; a RANSAC over 5-point fits when the mast or
+//      a sphere further ahead bends part of the outline), fit residual, few outline points inside
+//      the ellipse (a half-disc or a D shape), the minor axis predicted by the camera model from
+//      the major axis, a plausible range, and shading: a lit sphere's interior varies smoothly
+//      (centre against limb, or one side against the other), a lamp or a tile is flat;
 //   4. D = R / sin(a) from the rays through the major-axis ends (not from the blob's area, which
 //      under-reads the radius), centre direction = the bisector of the two rays.
+// Among verified spheres the largest (nearest) is the predecessor. Statuses: cut_by_border only
+// for a verified outline touching the border; implausible_shape for a closed outline that is not a
+// sphere's; not_found otherwise.
 
+#include <vector>
+
+#include "platoon/camera/camera_response.hpp"
 #include "platoon/perception/marker_tracker.hpp"
 
 namespace platoon {
 
 class SphereTracker final : public MarkerTracker {
  public:
+  /// @throws ConfigError for a bad tracker.response or tracker.min_range_m.
   SphereTracker(const CameraModel& camera, const CameraMount& mount, const MarkerSpec& marker,
                 const TrackerOptions& options);
   MarkerMeasurement track(const vpImage<unsigned char>& I) override;
   void reset() override { have_last_ = false; }
   std::string name() const override { return "sphere"; }
 
- private:
-  MarkerMeasurement trackIn(const vpImage<unsigned char>& I, int left, int top, int right, int bottom);
+  /// A blob worth verifying: centre and radius estimate [px], contrast to its surround over the
+  /// surround's deviation (+ 4 grey levels).
+  struct Candidate {
+    double u{0}, v{0}, radius{0}, score{0};
+  };
+  /// Step 1 on the whole frame, strongest first (at most tracker.max_candidates).
+  std::vector<Candidate> candidates(const vpImage<unsigned char>& I);
+  /// Steps 2-4 for one candidate; `major_px` receives the fitted semi-major axis [px] (0 if none).
+  MarkerMeasurement verify(const vpImage<unsigned char>& I, const Candidate& c, double& major_px) const;
 
+ private:
   CameraModel camera_;
   CameraMount mount_;
   MarkerSpec marker_;
   TrackerOptions opt_;
+  CameraResponse response_;
+  double min_radius_px_{0}, max_radius_px_{0};  // image radii a candidate may have [px]
+  std::vector<int> decimated_;                  // 4x4 block sums of the frame
+  std::vector<double> integral_, integral_sq_;  // integral images of the block means and their squares
+  std::vector<float> response_map_;             // per scale, centre minus surround over the surround's deviation
   bool have_last_{false};
-  double last_u_{0}, last_v_{0}, last_radius_{0};
+  Candidate last_;
 };
 
 }  // namespace platoon

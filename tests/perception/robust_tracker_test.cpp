@@ -1,0 +1,201 @@
+// Trackers on frames that look like a camera's: sRGB-encoded, with distractors as bright as the
+// marker (doors, floor tiles, lamps, rings), the mast under the sphere, the image border. Scenes
+// are drawn in linear intensity (OpenCV shapes, our sphere and tag renderers), then encoded with
+// the sRGB curve and given sensor noise, as a camera would.
+#include <opencv2/imgproc.hpp>
+#include <iostream>
+#include <random>
+
+#include "platoon/camera/camera_response.hpp"
+#include "platoon/core/config_error.hpp"
+#include "platoon/core/stats.hpp"
+#include "platoon/kinematics/unicycle.hpp"
+#include "platoon/perception/apriltag_tracker.hpp"
+#include "platoon/perception/sphere_tracker.hpp"
+#include "platoon/render/renderer.hpp"
+#include "test_helpers.hpp"
+
+using namespace platoon;
+
+namespace {
+
+MarkerSpec sphereSpec() {
+  MarkerSpec m;
+  m.type = MarkerType::sphere;
+  return m;
+}
+
+// A linear 640x480 scene: grey 60 background, then `draw` (OpenCV on the same pixels).
+struct Scene {
+  vpImage<unsigned char> I{480, 640, 60};
+  cv::Mat view() { return cv::Mat(480, 640, CV_8UC1, I.bitmap); }
+  void sphere(const Pose2& carrier) {
+    const MarkerSpec m = sphereSpec();
+    const vpHomogeneousMatrix cMo = markerInCamera(Pose2{}, carrier, CameraMount{}, m);
+    renderSphere(I, defaultCamera().cam, cMo[0][3], cMo[1][3], cMo[2][3], m.sphere_radius_m, RenderOptions{});
+  }
+  // sRGB encoding and sensor noise (sigma 2 grey levels), as a camera writes the frame.
+  vpImage<unsigned char> encoded(unsigned seed = 1) const {
+    const CameraResponse srgb = CameraResponse::srgb();
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> noise(0.0, 2.0);
+    vpImage<unsigned char> out(I.getHeight(), I.getWidth());
+    for (unsigned k = 0; k < I.getSize(); ++k)
+      out.bitmap[k] = static_cast<unsigned char>(std::clamp(std::lround(srgb.encode(I.bitmap[k]) + noise(rng)), 0L, 255L));
+    return out;
+  }
+};
+
+MarkerMeasurement trackSphere(const vpImage<unsigned char>& I) {
+  SphereTracker t(defaultCamera(), CameraMount{}, sphereSpec(), TrackerOptions{});
+  return t.track(I);
+}
+
+// The sphere at 1 m, 8 deg to the left: on the image near (275, 240), radius about 16 px.
+const Pose2 kSphere{std::cos(deg2rad(8)), std::sin(deg2rad(8)), 0.0};
+
+}  // namespace
+
+TEST(CameraResponse, RoundTripAndKnownValues) {
+  for (const char* spec : {"srgb", "linear", "2.2"}) {
+    const CameraResponse r = CameraResponse::parse(spec);
+    for (int e = 0; e < 256; ++e) {
+      EXPECT_NEAR(r.encode(r.toLinear(static_cast<unsigned char>(e))), e, 1e-3) << spec << " " << e;
+      if (e > 0) {
+        EXPECT_GT(r.toLinear(static_cast<unsigned char>(e)), r.toLinear(static_cast<unsigned char>(e - 1))) << spec;
+      }
+    }
+    EXPECT_DOUBLE_EQ(r.toLinear(0), 0.0);
+    EXPECT_NEAR(r.toLinear(255), 255.0, 1e-3);
+  }
+  // sRGB: 128 encodes 21.6 % of full scale (IEC 61966-2-1), below 0.04045 the curve is linear / 12.92.
+  EXPECT_NEAR(CameraResponse::srgb().toLinear(128), 255.0 * std::pow((128 / 255.0 + 0.055) / 1.055, 2.4), 1e-3);
+  EXPECT_NEAR(CameraResponse::srgb().toLinear(10), 10.0 / 12.92, 1e-4);
+  EXPECT_NEAR(CameraResponse::parse("2.2").toLinear(128), 255.0 * std::pow(128 / 255.0, 2.2), 1e-3);
+  for (const char* bad : {"", "abc", "0", "-1", "2.2x", "sRGB"}) {
+    try {
+      CameraResponse::parse(bad);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.field(), "tracker.response");
+    }
+  }
+}
+
+TEST(SphereTracker, IgnoresAWhitePanelAsBrightAsTheSphere) {
+  Scene s;
+  cv::rectangle(s.view(), cv::Rect(250, 120, 90, 200), cv::Scalar(240), cv::FILLED);
+  EXPECT_EQ(trackSphere(s.encoded()).status, TrackStatus::implausible_shape);
+}
+
+TEST(SphereTracker, IgnoresABrightCheckerFloor) {
+  Scene s;
+  for (int y = 260; y < 480; y += 40)
+    for (int x = (y / 40) % 2 * 40; x < 640; x += 80) cv::rectangle(s.view(), cv::Rect(x, y, 40, 40), cv::Scalar(230), cv::FILLED);
+  const MarkerMeasurement r = trackSphere(s.encoded());
+  EXPECT_EQ(r.status, TrackStatus::implausible_shape);
+}
+
+TEST(SphereTracker, IgnoresARingAndALamp) {
+  // A ring (dark inside) and a flat saturated disc, both the size of a sphere at 1 m.
+  Scene ring;
+  cv::circle(ring.view(), cv::Point(320, 240), 16, cv::Scalar(235), cv::FILLED, cv::LINE_AA);
+  cv::circle(ring.view(), cv::Point(320, 240), 9, cv::Scalar(60), cv::FILLED, cv::LINE_AA);
+  EXPECT_EQ(trackSphere(ring.encoded()).status, TrackStatus::implausible_shape);
+  Scene lamp;
+  cv::circle(lamp.view(), cv::Point(320, 240), 16, cv::Scalar(255), cv::FILLED, cv::LINE_AA);
+  EXPECT_EQ(trackSphere(lamp.encoded()).status, TrackStatus::implausible_shape);
+}
+
+TEST(SphereTracker, AHalfDiscAtTheBorderIsNoMeasurement) {
+  Scene flat;  // a flat half-disc on the left border: not a sphere
+  cv::circle(flat.view(), cv::Point(0, 240), 20, cv::Scalar(235), cv::FILLED, cv::LINE_AA);
+  EXPECT_EQ(trackSphere(flat.encoded()).status, TrackStatus::implausible_shape);
+  Scene cut;  // a real sphere cut by the left border: a verified outline touching it
+  cut.sphere(Pose2{0.5 * std::cos(deg2rad(44)), 0.5 * std::sin(deg2rad(44)), 0.0});
+  EXPECT_EQ(trackSphere(cut.encoded()).status, TrackStatus::cut_by_border);
+}
+
+TEST(SphereTracker, FindsTheSphereNextToADoor) {
+  Scene s;
+  cv::rectangle(s.view(), cv::Rect(150, 60, 100, 330), cv::Scalar(240), cv::FILLED);  // ends 9 px left of the sphere
+  s.sphere(kSphere);
+  const MarkerMeasurement r = trackSphere(s.encoded());
+  ASSERT_EQ(r.status, TrackStatus::ok);
+  EXPECT_NEAR(r.range, 1.0, 0.01);
+  EXPECT_NEAR(r.bearing, deg2rad(8), deg2rad(0.1));
+}
+
+TEST(SphereTracker, FindsTheSphereOnItsMastAboveTheBody) {
+  Scene s;
+  cv::rectangle(s.view(), cv::Rect(200, 300, 150, 110), cv::Scalar(25), cv::FILLED);  // dark body
+  cv::rectangle(s.view(), cv::Rect(272, 240, 6, 60), cv::Scalar(120), cv::FILLED);    // mast, into the sphere
+  cv::rectangle(s.view(), cv::Rect(0, 400, 640, 80), cv::Scalar(150), cv::FILLED);    // floor
+  s.sphere(kSphere);
+  const MarkerMeasurement r = trackSphere(s.encoded());
+  ASSERT_EQ(r.status, TrackStatus::ok);
+  EXPECT_NEAR(r.range, 1.0, 0.01);
+  EXPECT_NEAR(r.bearing, deg2rad(8), deg2rad(0.1));
+}
+
+TEST(Trackers, BeyondTheRangeGateIsMeasuredButNotValid) {
+  for (MarkerType type : {MarkerType::sphere, MarkerType::apriltag}) {
+    MarkerSpec m;
+    m.type = type;
+    RenderOptions ro;
+    SceneRenderer scene(defaultCamera(), ro);
+    vpImage<unsigned char> I;
+    const Pose2 far{2.3 * std::cos(deg2rad(5)), 2.3 * std::sin(deg2rad(5)), 0.0};
+    scene.render(I, {MarkerInView{markerInCamera(Pose2{}, far, CameraMount{}, m), m, 0}});
+    TrackerOptions opt;
+    opt.response = "linear";  // our void renderer's frames
+    auto tracker = makeTracker(defaultCamera(), CameraMount{}, m, opt);
+    const MarkerMeasurement r = tracker->track(I);
+    EXPECT_EQ(r.status, TrackStatus::out_of_range) << toString(type);
+    EXPECT_FALSE(r.valid());
+    EXPECT_NEAR(r.range, 2.3, 0.05) << toString(type);
+    EXPECT_NEAR(r.bearing, deg2rad(5), deg2rad(0.3)) << toString(type);
+    EXPECT_GT(r.quality, 0.0) << toString(type);
+  }
+}
+
+// The tag's range bias on camera-like frames: rendered linear, blurred (sigma 0.5 px), encoded
+// with the sRGB curve, noise sigma 2. Without the edge model the black square shrinks and the tag
+// reads too far; with it the bias stays under 0.3 % median and 0.8 % max up to 2 m.
+TEST(AprilTagTracker, NoRangeBiasOnSrgbBlurredFrames) {
+  MarkerSpec m;
+  m.type = MarkerType::apriltag;
+  RenderOptions ro;
+  ro.noise_sigma = 0.0;
+  ro.blur_sigma = 0.5;
+  ro.supersampling = 8;  // ground truth edges to ~0.02 px
+  SceneRenderer scene(defaultCamera(), ro);
+  auto bias = [&](bool refine, std::size_t& found) {
+    TrackerOptions opt;
+    opt.refine_corners = refine;
+    std::vector<double> errs;
+    unsigned seed = 1;
+    found = 0;
+    for (double r : {0.5, 1.0, 1.5, 1.95})
+      for (double b : {-25.0, 0.0, 20.0})
+        for (double y : {-20.0, 0.0, 30.0}) {
+          const Pose2 pred{r * std::cos(deg2rad(b)), r * std::sin(deg2rad(b)), deg2rad(y)};
+          Scene s;
+          scene.render(s.I, {MarkerInView{markerInCamera(Pose2{}, pred, CameraMount{}, m), m, 0}});
+          AprilTagTracker t(defaultCamera(), CameraMount{}, m, opt);
+          const MarkerMeasurement z = t.track(s.encoded(seed++));
+          if (!z.valid()) continue;
+          ++found;
+          errs.push_back(100.0 * std::abs(z.range - r) / r);
+        }
+    return errs;
+  };
+  std::size_t found = 0, found_raw = 0;
+  const std::vector<double> refined = bias(true, found), raw = bias(false, found_raw);
+  ASSERT_GE(found, 30u);  // of 36: the detector itself misses a few plates yawed away at 1.95 m
+  std::cout << "refined: median " << median(refined) << " %, max " << *std::max_element(refined.begin(), refined.end())
+            << " %; detector corners: median " << median(raw) << " %\n";
+  EXPECT_LT(median(refined), 0.3);
+  EXPECT_LT(*std::max_element(refined.begin(), refined.end()), 0.8);
+  EXPECT_GT(median(raw), 0.5);  // the bias the edge model removes
+}

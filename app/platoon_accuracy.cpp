@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
     render.noise_sigma = noise;
     platoon::TrackerOptions tracker;
     tracker.quad_decimate = decimate;
+    tracker.response = "linear";  // the void renderer's frames
     platoon::AccuracyGridSpec grid;
     grid.frames_per_point = frames;
     for (const char* name : {"sphere", "apriltag"}) {

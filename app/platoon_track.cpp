@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   app.add_option("--marker", marker, "apriltag or sphere")->check(CLI::IsMember({"apriltag", "sphere"}))->capture_default_str();
   app.add_option("--tag-family", o.marker.tag_family, "AprilTag family")->capture_default_str();
   app.add_option("--tag-id", o.tracker.tag_id, "AprilTag id of the predecessor")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--response", o.tracker.response, "Camera response of the frames: srgb, linear or a gamma (2.2)")->capture_default_str();
   app.add_option("--tag-size", o.marker.tag_size_m, "AprilTag black-square edge [m]")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--sphere-radius", o.marker.sphere_radius_m, "Sphere radius [m]")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--camera-forward", o.mount.forward_m, "Camera forward of the follower's reference point [m]")->capture_default_str();

@@ -53,7 +53,9 @@ void BM_TrackFrame(benchmark::State& state) {
   SceneRenderer scene(defaultCamera(), RenderOptions{});
   std::vector<vpImage<unsigned char>> frames(16);
   for (auto& I : frames) scene.render(I, {predecessor(m)});  // independent noise draws
-  auto tracker = makeTracker(defaultCamera(), CameraMount{}, m, TrackerOptions{});
+  TrackerOptions opt;
+  opt.response = "linear";  // SceneRenderer's frames
+  auto tracker = makeTracker(defaultCamera(), CameraMount{}, m, opt);
   std::size_t k = 0, lost = 0;
   for (auto _ : state) {
     if (!tracking) tracker->reset();

@@ -25,9 +25,14 @@ marker: {type: sphere, sphere_radius_m: 0.05, tag_size_m: 0.16, tag_family: 36h1
 render: {supersampling: 3, background: 60, ground: false, ground_square_m: 0.5, noise_sigma: 2,
          blur_sigma: 0, sphere_albedo: 0.95, ambient: 0.5, light_x: -0.3, light_y: -0.6, light_z: -1}
 
-# Trackers: AprilTag pose method (homography | vvs | ortho_iteration), quad_decimate/quad_sigma;
-# sphere outline fit residual above which a blob is rejected [px].
-tracker: {pose_method: vvs, quad_decimate: 2, quad_sigma: 0.8, max_fit_rms_px: 0.6}
+# Trackers: camera response of the frames, inverted before locating edges (srgb | linear | a gamma
+# number such as 2.2); AprilTag pose method (homography | vvs | ortho_iteration), quad_decimate/
+# quad_sigma, refine_corners (re-locate the 4 black-square edges with an edge model: true | false);
+# sphere: outline fit residual above which a candidate is rejected [px], nearest sphere looked for
+# min_range_m [m], local contrast below which a blob is ignored min_contrast [grey levels], and
+# max_candidates blobs verified per whole-frame search.
+tracker: {response: srgb, pose_method: vvs, quad_decimate: 2, quad_sigma: 0.8, refine_corners: true,
+          max_fit_rms_px: 0.6, min_range_m: 0.2, min_contrast: 20, max_candidates: 8}
 
 # Constraints and prescribed performance (paper values)
 d_des: 0.75                 # [m]

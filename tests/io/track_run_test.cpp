@@ -41,6 +41,7 @@ TrackOptions shipped(const std::string& marker, const fs::path& out) {
   o.ground_truth_file = seq + "/follower-1/ground_truth.csv";
   o.output_dir = out.string();
   o.plots = false;
+  o.tracker.response = "linear";  // the shipped sequences come from our void renderer
   return o;
 }
 

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "platoon/camera/camera_response.hpp"
 #include "platoon/core/config_error.hpp"
 
 namespace platoon {
@@ -204,6 +205,15 @@ void validate(const Scenario& sc) {
   if (!(ro.ambient >= 0.0 && ro.ambient <= 1.0)) fail("render.ambient", "must be in [0, 1]");
   if (!(ro.sphere_albedo > 0.0 && ro.sphere_albedo <= 1.0)) fail("render.sphere_albedo", "must be in (0, 1]");
   if (!(std::hypot(ro.light_x, ro.light_y, ro.light_z) > 0.0)) fail("render.light", "must not be zero");
+  try {
+    CameraResponse::parse(sc.tracker.response, "tracker.response");
+  } catch (const ConfigError& e) {
+    fail(e.field(), e.reason());
+  }
+  if (!(sc.tracker.min_range_m > mk.sphere_radius_m && sc.tracker.min_range_m < sc.camera.range_m))
+    fail("tracker.min_range_m", "must be > marker.sphere_radius_m and < camera.range_m");
+  if (!(sc.tracker.min_contrast > 0.0)) fail("tracker.min_contrast", "must be > 0");
+  if (sc.tracker.max_candidates < 1) fail("tracker.max_candidates", "must be >= 1");
   if (!(sc.tracker.quad_decimate >= 1.0)) fail("tracker.quad_decimate", "must be >= 1");
   if (!(sc.tracker.quad_sigma >= 0.0)) fail("tracker.quad_sigma", "must be >= 0");
   const std::string& pm = sc.tracker.pose_method;
@@ -366,6 +376,13 @@ Scenario parseScenario(const std::string& text, const std::string& source,
     o.quad_decimate = r.number("quad_decimate", o.quad_decimate);
     o.quad_sigma = r.number("quad_sigma", o.quad_sigma);
     o.max_fit_rms_px = r.number("max_fit_rms_px", o.max_fit_rms_px);
+    o.response = r.text("response", o.response);
+    const std::string refine = r.text("refine_corners", o.refine_corners ? "true" : "false");
+    if (refine != "true" && refine != "false") r.fail("tracker.refine_corners", "expected true or false");
+    o.refine_corners = refine == "true";
+    o.min_range_m = r.number("min_range_m", o.min_range_m);
+    o.min_contrast = r.number("min_contrast", o.min_contrast);
+    o.max_candidates = static_cast<int>(r.integer("max_candidates", o.max_candidates));
     r.rejectUnknownKeys();
   }
   {
@@ -456,7 +473,12 @@ std::string toYaml(const Scenario& sc) {
       << YAML::Key << "pose_method" << YAML::Value << sc.tracker.pose_method
       << YAML::Key << "quad_decimate" << YAML::Value << sc.tracker.quad_decimate
       << YAML::Key << "quad_sigma" << YAML::Value << sc.tracker.quad_sigma
-      << YAML::Key << "max_fit_rms_px" << YAML::Value << sc.tracker.max_fit_rms_px << YAML::EndMap;
+      << YAML::Key << "max_fit_rms_px" << YAML::Value << sc.tracker.max_fit_rms_px
+      << YAML::Key << "response" << YAML::Value << sc.tracker.response
+      << YAML::Key << "refine_corners" << YAML::Value << sc.tracker.refine_corners
+      << YAML::Key << "min_range_m" << YAML::Value << sc.tracker.min_range_m
+      << YAML::Key << "min_contrast" << YAML::Value << sc.tracker.min_contrast
+      << YAML::Key << "max_candidates" << YAML::Value << sc.tracker.max_candidates << YAML::EndMap;
   if (sc.steady_state_from_s >= 0.0)
     out << YAML::Key << "steady_state_from_s" << YAML::Value << sc.steady_state_from_s;
   out << YAML::Key << "d_des" << YAML::Value << p.d_des;

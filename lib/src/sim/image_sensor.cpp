@@ -19,6 +19,7 @@ ImageSensor::ImageSensor(const ImageSensorConfig& config, std::size_t followers)
     r.seed = config.render.seed + 7919 * i;  // independent noise per camera
     TrackerOptions t = config.tracker;
     t.tag_id = static_cast<int>(i - 1);
+    t.response = "linear";  // the simulated camera's response is known: SceneRenderer writes linear intensities
     Camera c;
     c.renderer = std::make_unique<SceneRenderer>(config.camera, r);
     c.tracker = makeTracker(config.camera, config.mount, config.marker, t);

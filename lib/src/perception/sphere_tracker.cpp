@@ -240,10 +240,14 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
         box(x, y, h, si, qi, ni);
         box(x, y, 2 * h, so, qo, no);
         if (no - ni < 1.0) continue;
-        const double ring = (so - si) / (no - ni), contrast = si / ni - ring;
+        // A sphere differs from its surround in brightness (lit against a dark wall) or in its
+        // own variation (shaded from above against a wall of its mean brightness), or both.
+        const double inner = si / ni, ring = (so - si) / (no - ni);
+        const double inner_sd = std::sqrt(std::max(0.0, qi / ni - inner * inner));
+        const double contrast = std::abs(inner - ring) + inner_sd;
         if (!(contrast >= opt_.min_contrast)) continue;
-        // Contrast over the surround's own variation: a blob on a quiet surround stands out, a
-        // door's corner or a floor tile among its neighbours does not.
+        // Over the surround's own variation: a blob on a quiet surround stands out, a door's
+        // corner or a floor tile among its neighbours does not.
         const double ring_sd = std::sqrt(std::max(0.0, (qo - qi) / (no - ni) - ring * ring));
         score = static_cast<float>(contrast / (ring_sd + kSurroundFloor));
       }
@@ -297,11 +301,15 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
     all_points = o.edge.size();
     found = o.edge;
     // Not a closed outline: nothing sphere-like here.
-    // (Looser on the first pass, from the coarse candidate centre.)
-    if (in_image < o.rays / 3 || static_cast<int>(all_points) < in_image * (pass == 0 ? 2 : 3) / 4) return out;  // not_found
+    // (Looser on the first pass, from the coarse candidate centre; a closed outline that opens up
+    // from the fitted centre is not a sphere's.)
+    if (in_image < o.rays / 3 || static_cast<int>(all_points) < in_image * (pass == 0 ? 2 : 3) / 4) {
+      if (pass > 0) out.status = TrackStatus::implausible_shape;
+      return out;
+    }
     fit = robustFit(o.edge);
     if (!fit.ok || fit.a > 2.0 * max_radius_px_) return out;
-    if (!(fit.rms < 3.0 * opt_.max_fit_rms_px)) {  // far from an ellipse: no second pass
+    if (pass > 0 && !(fit.rms < 3.0 * opt_.max_fit_rms_px)) {  // far from an ellipse: no further pass
       out.status = TrackStatus::implausible_shape;
       return out;
     }
@@ -348,16 +356,6 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
   }
   if (inside > all_points / 5) return out;
 
-  // A verified outline that touches the border is a cut sphere.
-  const double mgn = opt_.border_margin_px;
-  const double ext_u = std::sqrt(a * a * ca * ca + bmin * bmin * sa * sa), ext_v = std::sqrt(a * a * sa * sa + bmin * bmin * ca * ca);
-  major_px = a;
-  if (o.border_rays > 0 || el.center.x - ext_u < mgn || el.center.y - ext_v < mgn || el.center.x + ext_u > W - 1 - mgn ||
-      el.center.y + ext_v > H - 1 - mgn) {
-    out.status = TrackStatus::cut_by_border;
-    return out;
-  }
-
   // Step 4. The cone through the major-axis ends.
   double x1 = 0, y1 = 0, x2 = 0, y2 = 0;
   vpPixelMeterConversion::convertPoint(camera_.cam, el.center.x + a * ca, el.center.y + a * sa, x1, y1);
@@ -365,7 +363,6 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
   const double n1 = std::sqrt(x1 * x1 + y1 * y1 + 1.0), n2 = std::sqrt(x2 * x2 + y2 * y2 + 1.0);
   const double cos2a = std::clamp((x1 * x2 + y1 * y2 + 1.0) / (n1 * n2), -1.0, 1.0);
   const double half_angle = 0.5 * std::acos(cos2a);
-  major_px = 0.0;
   if (!(half_angle > 0.0)) return out;
   const double D = marker_.sphere_radius_m / std::sin(half_angle);
   if (!(D > 0.8 * opt_.min_range_m)) return out;
@@ -382,6 +379,16 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
   const double tr = n20 + n02, det = n20 * n02 - n11 * n11;
   const double minor_pred = 2.0 * std::sqrt(std::max(0.0, 0.5 * tr - std::sqrt(std::max(0.0, 0.25 * tr * tr - det))));
   if (std::abs(bmin - minor_pred) > std::max(0.5, opt_.max_minor_axis_error * minor_pred)) return out;
+
+  // A verified outline that touches the border is a cut sphere.
+  const double mgn = opt_.border_margin_px;
+  const double ext_u = std::sqrt(a * a * ca * ca + bmin * bmin * sa * sa), ext_v = std::sqrt(a * a * sa * sa + bmin * bmin * ca * ca);
+  if (el.center.x - ext_u < mgn || el.center.y - ext_v < mgn || el.center.x + ext_u > W - 1 - mgn ||
+      el.center.y + ext_v > H - 1 - mgn) {
+    major_px = a;
+    out.status = TrackStatus::cut_by_border;
+    return out;
+  }
 
   major_px = a;
   out.marker_x = ax, out.marker_y = ay, out.marker_z = az;

@@ -58,7 +58,7 @@ struct TrackerOptions {
   bool refine_corners{true};        ///< re-locate the tag's 4 edges with a linear-intensity edge model
   // Sphere
   double min_range_m{0.2};          ///< nearest sphere looked for [m]; with the range gate, bounds its image size
-  double min_contrast{20.0};        ///< local contrast of a candidate blob below which it is ignored [grey levels]
+  double min_contrast{8.0};         ///< local contrast of a candidate blob below which it is ignored [grey levels]
   int max_candidates{8};            ///< blobs verified per whole-frame search, strongest first
   double max_fit_rms_px{0.6};       ///< outline fit residual above which the blob is rejected [px]
   double max_minor_axis_error{0.1}; ///< relative misfit of the minor axis against a sphere's image

@@ -172,14 +172,23 @@ MarkerMeasurement SphereTracker::track(const vpImage<unsigned char>& I) {
   if (!measured(m)) {
     // Whole frame: the largest verified sphere is the nearest, the predecessor.
     m = MarkerMeasurement{};
-    double best = 0.0;
+    major = 0.0;
     bool outline_seen = false;
+    std::vector<Candidate> verified;
     for (const Candidate& c : candidates(I)) {
-      const MarkerMeasurement r = verify(I, c, major);
-      const bool verified = measured(r) || r.status == TrackStatus::cut_by_border;
-      if (verified && major > best) best = major, m = r;
-      if (!verified && best == 0.0 && r.status == TrackStatus::implausible_shape && !outline_seen)
+      // The same sphere again, at another scale or position, or a blob around it; or one too
+      // small to be nearer than the largest sphere verified so far.
+      bool seen = c.radius < 0.6 * major;
+      for (const Candidate& v : verified) seen = seen || std::hypot(c.u - v.u, c.v - v.v) < std::max(v.radius, c.radius);
+      if (seen) continue;
+      double a = 0.0;
+      const MarkerMeasurement r = verify(I, c, a);
+      if (measured(r) || r.status == TrackStatus::cut_by_border) {
+        verified.push_back(Candidate{r.u, r.v, a, c.score});
+        if (a > major) major = a, m = r;
+      } else if (major == 0.0 && r.status == TrackStatus::implausible_shape && !outline_seen) {
         outline_seen = true, m = r;
+      }
     }
   }
   have_last_ = measured(m);
@@ -226,12 +235,12 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
     const int h = std::max(1, static_cast<int>(std::lround(0.89 * r / kDecimation)));
     if (halves.empty() || h > halves.back()) halves.push_back(h);
   }
-  // Per scale on a grid of pitch h / 2 (a blob of half-size h needs no finer centre to start its
+  // Per scale on a grid of pitch about h / 2 (a blob of half-size h needs no finer centre to start its
   // outline search), local maxima on that grid; the same blob at other scales is merged below.
   const std::size_t N = static_cast<std::size_t>(W * H);
   response_map_.resize(N);
   for (const int h : halves) {
-    const int pitch = std::max(1, h / 2);
+    const int pitch = std::max(1, (h + 2) / 2);
     for (int y = 0; y < H; y += pitch)
       for (int x = 0; x < W; x += pitch) {
         float& score = response_map_[static_cast<std::size_t>(y * W + x)];
@@ -243,9 +252,9 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
         // A sphere differs from its surround in brightness (lit against a dark wall) or in its
         // own variation (shaded from above against a wall of its mean brightness), or both.
         const double inner = si / ni, ring = (so - si) / (no - ni);
-        const double inner_sd = std::sqrt(std::max(0.0, qi / ni - inner * inner));
-        const double contrast = std::abs(inner - ring) + inner_sd;
-        if (!(contrast >= opt_.min_contrast)) continue;
+        const double inner_var = std::max(0.0, qi / ni - inner * inner), step = std::abs(inner - ring);
+        if (step < opt_.min_contrast && inner_var < (opt_.min_contrast - step) * (opt_.min_contrast - step)) continue;
+        const double contrast = step + std::sqrt(inner_var);
         // Over the surround's own variation: a blob on a quiet surround stands out, a door's
         // corner or a floor tile among its neighbours does not.
         const double ring_sd = std::sqrt(std::max(0.0, (qo - qi) / (no - ni) - ring * ring));
@@ -316,7 +325,8 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
     const double moved = std::hypot(fit.box.center.x - cu, fit.box.center.y - cv_);
     cu = fit.box.center.x, cv_ = fit.box.center.y, radius = fit.a;
     r_in = 0.5 * fit.b, r_out = 1.25 * fit.a + 3.0;
-    if (moved < 0.3 && all_points == o.edge.size()) break;
+    // The coverage integral does not need the rays to start exactly at the centre.
+    if (moved < 1.0 && all_points == o.edge.size()) break;
   }
   out.u = cu, out.v = cv_;
   out.status = TrackStatus::implausible_shape;
@@ -365,7 +375,8 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
   const double half_angle = 0.5 * std::acos(cos2a);
   if (!(half_angle > 0.0)) return out;
   const double D = marker_.sphere_radius_m / std::sin(half_angle);
-  if (!(D > 0.8 * opt_.min_range_m)) return out;
+  // Within the sizes searched for: between min_range_m and 1.5x the range gate.
+  if (!(D > 0.8 * opt_.min_range_m && D < 1.5 * camera_.range_m)) return out;
   double ax = x1 / n1 + x2 / n2, ay = y1 / n1 + y2 / n2, az = 1.0 / n1 + 1.0 / n2;
   const double an = std::sqrt(ax * ax + ay * ay + az * az);
   ax *= D / an, ay *= D / an, az *= D / an;

@@ -144,3 +144,31 @@ TEST(Scenario, MalformedYamlAndMissingParts) {
     EXPECT_STREQ(e.what(), "/nonexistent/dir/s.yaml: cannot open scenario file");
   }
 }
+
+TEST(Scenario, TrackerKeysParseValidateAndRoundTrip) {
+  const Scenario a = parseScenario(std::string(kMinimal) +
+                                       "tracker: {response: 2.2, refine_corners: false, min_range_m: 0.3, "
+                                       "min_contrast: 12, max_candidates: 4}\n",
+                                   "test.yaml");
+  EXPECT_EQ(a.tracker.response, "2.2");
+  EXPECT_FALSE(a.tracker.refine_corners);
+  EXPECT_DOUBLE_EQ(a.tracker.min_range_m, 0.3);
+  EXPECT_DOUBLE_EQ(a.tracker.min_contrast, 12.0);
+  EXPECT_EQ(a.tracker.max_candidates, 4);
+  const Scenario b = parseScenario(toYaml(a), "copy.yaml");
+  EXPECT_EQ(b.tracker.response, "2.2");
+  EXPECT_FALSE(b.tracker.refine_corners);
+  EXPECT_DOUBLE_EQ(b.tracker.min_range_m, 0.3);
+  EXPECT_DOUBLE_EQ(b.tracker.min_contrast, 12.0);
+  EXPECT_EQ(b.tracker.max_candidates, 4);
+  EXPECT_EQ(loadScenario(kPaper).tracker.response, "srgb");
+  for (const auto& [yaml, key] : std::vector<std::pair<std::string, std::string>>{
+           {"tracker: {response: 0}", "tracker.response"},
+           {"tracker: {response: gamma}", "tracker.response"},
+           {"tracker: {refine_corners: maybe}", "tracker.refine_corners"},
+           {"tracker: {min_range_m: 0.01}", "tracker.min_range_m"},
+           {"tracker: {min_contrast: 0}", "tracker.min_contrast"},
+           {"tracker: {max_candidates: 0}", "tracker.max_candidates"}}) {
+    EXPECT_NE(errorOf(std::string(kMinimal) + yaml + "\n").find("test.yaml: " + key + ":"), std::string::npos) << yaml;
+  }
+}

@@ -2,8 +2,12 @@
 // marker (doors, floor tiles, lamps, rings), the mast under the sphere, the image border. Scenes
 // are drawn in linear intensity (OpenCV shapes, our sphere and tag renderers), then encoded with
 // the sRGB curve and given sensor noise, as a camera would.
-#include <opencv2/imgproc.hpp>
+#include <visp3/io/vpImageIo.h>
+
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "platoon/camera/camera_response.hpp"
@@ -16,6 +20,7 @@
 #include "test_helpers.hpp"
 
 using namespace platoon;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -198,4 +203,36 @@ TEST(AprilTagTracker, NoRangeBiasOnSrgbBlurredFrames) {
   EXPECT_LT(median(refined), 0.3);
   EXPECT_LT(*std::max_element(refined.begin(), refined.end()), 0.8);
   EXPECT_GT(median(raw), 0.5);  // the bias the edge model removes
+}
+
+// Real camera footage without any marker (ViSP's visp-images-data: a cube on a cluttered desk,
+// paintings): neither tracker may report a measurement, nor a marker beyond the range gate.
+TEST(Trackers, ReportNothingOnRealFootageWithoutMarkers) {
+  const std::string root = "/usr/share/visp-images-data/ViSP-images";
+  std::vector<std::string> files;
+  for (int k = 0; k <= 200; k += 8) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/mbt/cube/image%04d.pgm", k);
+    files.push_back(root + name);
+  }
+  files.push_back(root + "/Klimt/Klimt.pgm");
+  std::size_t read = 0;
+  for (const std::string& f : files) {
+    if (!fs::exists(f)) continue;
+    vpImage<unsigned char> I;
+    vpImageIo::read(I, f);
+    ++read;
+    for (MarkerType type : {MarkerType::sphere, MarkerType::apriltag}) {
+      CameraModel cam = defaultCamera();  // a 90 deg camera of the image's size
+      cam.width = I.getWidth(), cam.height = I.getHeight();
+      cam.cam.initPersProjWithoutDistortion(0.5 * I.getWidth(), 0.5 * I.getWidth(), 0.5 * I.getWidth() - 0.5, 0.5 * I.getHeight() - 0.5);
+      MarkerSpec m;
+      m.type = type;
+      auto tracker = makeTracker(cam, CameraMount{}, m, TrackerOptions{});
+      const MarkerMeasurement r = tracker->track(I);
+      EXPECT_FALSE(r.valid() || r.status == TrackStatus::out_of_range) << f << " " << toString(type) << ": " << toString(r.status);
+    }
+  }
+  if (read == 0) GTEST_SKIP() << "visp-images-data is not installed";
+  EXPECT_GE(read, 20u);
 }

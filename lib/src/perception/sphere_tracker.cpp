@@ -86,12 +86,14 @@ EllipseFit robustFit(std::vector<cv::Point2f>& edge) {
 
 struct Outline {
   std::vector<cv::Point2f> edge;
-  std::vector<double> background;  // linear background just outside each edge point
   int rays{0}, border_rays{0};     // rays cast; rays that reached the border before an edge
 };
 
-// Step 2: the sphere's outline along rays from (u, v), searched between r_in and r_out [px].
-Outline castRays(const LinearImage& L, double u, double v, double radius, double r_in, double r_out) {
+// Step 2: the sphere's outline along rays from (u, v), searched between r_in and r_out [px]: the
+// first strong edge; with a `prior` ellipse centred at (u, v), the strongest edge near it instead
+// (the terminator of a sphere lit from the side, or its highlight, lies further in).
+Outline castRays(const LinearImage& L, double u, double v, double radius, double r_in, double r_out,
+                 const EllipseFit* prior) {
   Outline o;
   o.rays = std::clamp(static_cast<int>(2.0 * kPi * radius), 32, 120);
   const double coarse = std::clamp(radius / 20.0, 0.5, 1.0), step = 0.2;
@@ -114,12 +116,23 @@ Outline castRays(const LinearImage& L, double u, double v, double radius, double
     double step_max = 0.0;
     for (std::size_t i = 1; i + 1 < p.size(); ++i) step_max = std::max(step_max, std::abs(p[i - 1] - p[i + 1]));
     double e = -1.0;
-    for (std::size_t i = 1; i + 1 < p.size() && step_max > 4.0; ++i) {
-      const double here = std::abs(p[i - 1] - p[i + 1]);
-      const double prev = i >= 2 ? std::abs(p[i - 2] - p[i]) : 0.0, next = i + 2 < p.size() ? std::abs(p[i] - p[i + 2]) : 0.0;
-      if (here >= 0.5 * step_max && here >= prev && here >= next) {
-        e = r_in + coarse * static_cast<double>(i);
-        break;
+    if (prior) {
+      const double c = std::cos(th) * prior->ca + std::sin(th) * prior->sa, sn = -std::cos(th) * prior->sa + std::sin(th) * prior->ca;
+      const double expected = 1.0 / std::sqrt(std::pow(c / prior->a, 2) + std::pow(sn / prior->b, 2));
+      const double window = 0.2 * prior->a + 2.0;
+      double best = 4.0;
+      for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+        const double r = r_in + coarse * static_cast<double>(i), here = std::abs(p[i - 1] - p[i + 1]);
+        if (std::abs(r - expected) <= window && here > best) best = here, e = r;
+      }
+    } else {
+      for (std::size_t i = 1; i + 1 < p.size() && step_max > 4.0; ++i) {
+        const double here = std::abs(p[i - 1] - p[i + 1]);
+        const double prev = i >= 2 ? std::abs(p[i - 2] - p[i]) : 0.0, next = i + 2 < p.size() ? std::abs(p[i] - p[i + 2]) : 0.0;
+        if (here >= 0.5 * step_max && here >= prev && here >= next) {
+          e = r_in + coarse * static_cast<double>(i);
+          break;
+        }
       }
     }
     if (e < 0.0 || e > r_out || e + 3.5 > reach) {
@@ -141,7 +154,6 @@ Outline castRays(const LinearImage& L, double u, double v, double radius, double
       covered += step * std::clamp((prof(r) - bg) / (limb - bg), 0.0, 1.0);
     const double edge = ra + covered;
     o.edge.emplace_back(static_cast<float>(u + edge * du), static_cast<float>(v + edge * dv));
-    o.background.push_back(bg);
   }
   return o;
 }
@@ -278,12 +290,14 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
       }
   }
   std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
-  // The same blob at several scales or positions: keep the strongest.
+  // The same blob at neighbouring scales or positions: keep the strongest. (Not across distant
+  // scales: a door or a body around a sphere is another blob.)
   std::vector<Candidate> kept;
   for (const Candidate& c : out) {
     bool dup = false;
     for (const Candidate& k : kept)
-      dup = dup || std::hypot(c.u - k.u, c.v - k.v) < 0.5 * std::max(c.radius, k.radius);
+      dup = dup || (std::hypot(c.u - k.u, c.v - k.v) < 0.5 * std::max(c.radius, k.radius) &&
+                    std::max(c.radius, k.radius) < 1.6 * std::min(c.radius, k.radius));
     if (!dup) kept.push_back(c);
     if (static_cast<int>(kept.size()) >= opt_.max_candidates) break;
   }
@@ -305,7 +319,7 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
   EllipseFit fit;
   std::size_t all_points = 0;
   for (int pass = 0; pass < 3; ++pass) {
-    o = castRays(L, cu, cv_, radius, r_in, r_out);
+    o = castRays(L, cu, cv_, radius, r_in, r_out, pass > 0 ? &fit : nullptr);
     const int in_image = o.rays - o.border_rays;
     all_points = o.edge.size();
     found = o.edge;
@@ -341,9 +355,6 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
   // Shading, on interior samples in normalized ellipse coordinates: a lit sphere varies smoothly
   // (centre against the ring, or one side of the ring against the other); a lamp, a tile or a
   // panel is flat, a ring is dark inside.
-  std::vector<double> bgs = o.background;
-  std::nth_element(bgs.begin(), bgs.begin() + static_cast<long>(bgs.size() / 2), bgs.end());
-  const double bg = bgs[bgs.size() / 2];
   auto interior = [&](double rho, double th) {
     const double x = rho * a * std::cos(th), y = rho * bmin * std::sin(th);
     return L(el.center.x + x * ca - y * sa, el.center.y + x * sa + y * ca);
@@ -361,9 +372,7 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
   for (double s : sectors) smean += s / 8.0;
   const double level = std::max(centre, smax);
   const double shading = std::max(std::abs(centre - smean), smax - smin);
-  if (!(level > bg + 5.0) || centre < 0.3 * smax || shading < 0.08 * level) {
-    return out;
-  }
+  if (centre < 0.3 * smax || shading < 0.08 * level) return out;
   if (inside > all_points / 5) return out;
 
   // Step 4. The cone through the major-axis ends.

@@ -3,16 +3,19 @@
 // its image is an ellipse whose major axis is radial, and the rays through the two major-axis ends
 // enclose 2a. The frame also holds floors, walls, doors, lamps, the predecessor's mast and body and
 // the spheres of vehicles further ahead, so no global threshold is used:
-//   1. candidates: local maxima of a multi-scale centre-minus-surround box response, over the
-//      surround's own deviation, on a 4x decimated frame, at the image sizes a sphere can have between tracker.min_range_m and 1.5x
-//      the range gate (a sphere just beyond the gate is still measured, as out_of_range). When
-//      tracking, the last detection is the only candidate (the whole frame if it fails);
+//   1. candidates: local maxima of a multi-scale centre-minus-surround box response (brightness
+//      step plus the centre's own shading), over the surround's own deviation, on a 4x decimated
+//      frame, at the image sizes a sphere can have between tracker.min_range_m and 1.5x the range
+//      gate (a sphere just beyond the gate is still measured, as out_of_range). When tracking, the
+//      last detection is the only candidate (the whole frame if it fails);
 //   2. outline: along rays from the candidate centre, on linearized intensities (the camera
-//      response inverted), the first strong falling edge; located to sub-pixel accuracy where the
+//      response inverted), the first strong edge of either sign (a shaded limb may be darker than
+//      a white wall behind it), later the strongest one near the ellipse fitted so far (not the
+//      terminator or the highlight inside); located to sub-pixel accuracy where the
 //      covered fraction (I - background) / (limb - background), integrated across the edge, puts
 //      it (exact for a box-filtered edge), with the local background just outside this ray's edge
 //      and the limb brightness extrapolated from the inside profile (a shaded sphere darkens
-//      towards its limb). Twice: the second time from the fitted centre;
+//      towards its limb). Up to three passes, each from the centre fitted by the one before;
 //   3. verification: ellipse fit (cv::fitEllipseDirect; a RANSAC over 5-point fits when the mast or
 //      a sphere further ahead bends part of the outline), fit residual, few outline points inside
 //      the ellipse (a half-disc or a D shape), the minor axis predicted by the camera model from

@@ -182,10 +182,11 @@ MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, int 
         P.set_x(x), P.set_y(y);
         pose.addPoint(P);
       }
-      // Virtual visual servoing from each planar solution; the residuals decide as before.
+      // Virtual visual servoing from each planar solution; the residuals decide as before. The
+      // second one only when the detector found the two close (a clear winner stays one).
       pose.computePose(vpPose::VIRTUAL_VS, cMo_visp);
       e1 = pose.computeResidual(cMo_visp);
-      if (have_alt) {
+      if (have_alt && e2 < 3.0 * err[i]) {
         pose.computePose(vpPose::VIRTUAL_VS, alt_visp);
         e2 = pose.computeResidual(alt_visp);
       }
@@ -271,7 +272,7 @@ bool AprilTagTracker::refineCorners(const vpImage<unsigned char>& I, std::array<
   std::array<Line, 4> lines;
   for (std::size_t k = 0; k < 4; ++k) {
     const Edge& E = edges[k];
-    const double w = std::clamp(E.half_module, 1.2, 4.0), step = 0.25;
+    const double w = std::clamp(E.half_module, 1.2, 4.0), step = 0.5;
     const int n = samples(E);
     std::vector<vpImagePoint> pts;
     for (int j = 0; j < n; ++j) {

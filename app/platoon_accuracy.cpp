@@ -103,6 +103,7 @@ int main(int argc, char** argv) {
     platoon::RenderOptions render = platoon::voidTestPattern();
     platoon::TrackerOptions tracker;
     tracker.quad_decimate = decimate;
+    tracker.response = "linear";  // the void renderer's frames
     platoon::AccuracyGridSpec grid;
     grid.frames_per_point = frames;
     if (scene == "room") {

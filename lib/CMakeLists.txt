@@ -15,6 +15,7 @@ add_library(platoon
   src/camera/camera_model.cpp
   src/camera/mounting.cpp
   src/camera/camera_file.cpp
+  src/camera/camera_response.cpp
   src/render/renderer.cpp
   src/render/scene.cpp
   src/render/camera_response.cpp

@@ -103,7 +103,6 @@ int main(int argc, char** argv) {
     platoon::RenderOptions render = platoon::voidTestPattern();
     platoon::TrackerOptions tracker;
     tracker.quad_decimate = decimate;
-    tracker.response = "linear";  // the void renderer's frames
     platoon::AccuracyGridSpec grid;
     grid.frames_per_point = frames;
     if (scene == "room") {
@@ -112,6 +111,7 @@ int main(int argc, char** argv) {
       grid.camera_mount = sc.camera_mount;
     }
     render.response.noise_sigma = noise;
+    tracker.response = render.response.curve.spec();  // the renderer's own camera response
     for (const char* name : {"sphere", "apriltag"}) {
       if (marker_name != "both" && marker_name != name) continue;
       platoon::MarkerSpec marker;

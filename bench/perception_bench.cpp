@@ -75,7 +75,7 @@ void BM_TrackFrame(benchmark::State& state) {
   std::vector<vpImage<unsigned char>> frames(16);
   for (auto& I : frames) scene.render(I, {predecessor(m)});  // independent noise draws
   TrackerOptions opt;
-  opt.response = "linear";  // SceneRenderer's frames
+  opt.response = voidTestPattern().response.curve.spec();
   auto tracker = makeTracker(defaultCamera(), CameraMount{}, m, opt);
   std::size_t k = 0, lost = 0;
   for (auto _ : state) {

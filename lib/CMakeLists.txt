@@ -18,7 +18,7 @@ add_library(platoon
   src/camera/camera_response.cpp
   src/render/renderer.cpp
   src/render/scene.cpp
-  src/render/camera_response.cpp
+  src/render/sensor_response.cpp
   src/render/textures.cpp
   src/render/textured_plane.cpp
   src/perception/sphere_tracker.cpp

@@ -89,7 +89,7 @@ TEST(Scenario, PaperFileRendersTheRoomWithTheLabRobot) {
   const Scenario sc = loadScenario(kPaper);
   const SceneSpec& s = sc.render.scene;
   EXPECT_EQ(s.type, SceneType::room);
-  EXPECT_TRUE(sc.render.response.srgb);
+  EXPECT_EQ(sc.render.response.curve.spec(), "srgb");
   EXPECT_EQ(s.lights.size(), 2u);
   EXPECT_DOUBLE_EQ(sc.render.exposure_s, 0.003);
   // Texture paths are relative to the scenario file, resolved to absolute ones that exist.
@@ -108,8 +108,7 @@ TEST(Scenario, PaperFileRendersTheRoomWithTheLabRobot) {
   EXPECT_TRUE(minimal.render.scene.walls.texture.empty());
   EXPECT_DOUBLE_EQ(minimal.render.response.vignetting, 0.25);
   const Scenario linear = parseScenario(kMinimal, "test.yaml", {"render.gamma=linear", "render.scene=void"});
-  EXPECT_FALSE(linear.render.response.srgb);
-  EXPECT_DOUBLE_EQ(linear.render.response.gamma, 1.0);
+  EXPECT_TRUE(linear.render.response.curve.isLinear());
   EXPECT_EQ(linear.render.scene.type, SceneType::grey_void);
 }
 
@@ -119,8 +118,7 @@ TEST(Scenario, RenderKeysSurviveTheResolvedCopy) {
   const Scenario b = parseScenario(toYaml(a), "/tmp/elsewhere/copy.yaml");  // absolute paths: found from anywhere
   const SceneSpec &x = a.render.scene, &y = b.render.scene;
   EXPECT_EQ(y.type, x.type);
-  EXPECT_FALSE(b.render.response.srgb);
-  EXPECT_DOUBLE_EQ(b.render.response.gamma, 2.2);
+  EXPECT_EQ(b.render.response.curve.spec(), "2.2");
   EXPECT_EQ(y.floor.pattern, FloorPattern::image);
   EXPECT_EQ(y.floor.texture, x.floor.texture);
   EXPECT_EQ(y.walls.texture, x.walls.texture);
@@ -175,9 +173,9 @@ TEST(Scenario, ErrorsNameTheFileAndTheKey) {
       {{"render.scene=forest"}, "test.yaml: render.scene: expected room or void (got 'forest')"},
       {{"render.exposure_s=-0.001"}, "test.yaml: render.exposure_s: must be in [0, 1 / control_rate_hz]"},
       {{"render.exposure_s=0.1"}, "test.yaml: render.exposure_s: must be in [0, 1 / control_rate_hz]"},
-      {{"render.gamma=0"}, "test.yaml: render.gamma: expected srgb, linear or a number > 0 (got '0')"},
-      {{"render.gamma=-2.2"}, "test.yaml: render.gamma: expected srgb, linear or a number > 0"},
-      {{"render.gamma=bright"}, "test.yaml: render.gamma: expected srgb, linear or a number > 0"},
+      {{"render.gamma=0"}, "test.yaml: render.gamma: '0' is not a camera response (srgb, linear, or a gamma in (0, 10))"},
+      {{"render.gamma=-2.2"}, "test.yaml: render.gamma: '-2.2' is not a camera response"},
+      {{"render.gamma=bright"}, "test.yaml: render.gamma: '-2.2' is not a camera response"},
       {{"render.exposure=0"}, "test.yaml: render.exposure: must be > 0"},
       {{"render.vignetting=1"}, "test.yaml: render.vignetting: must be in [0, 1)"},
       {{"render.walls.texture=no-such.png"}, "test.yaml: render.walls.texture: cannot read texture"},

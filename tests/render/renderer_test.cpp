@@ -218,23 +218,23 @@ TEST(Bodies, ANearerBodyHidesTheMarkerBehindIt) {
                                   // differ from the nearer plate's, which is there otherwise)
 }
 
-TEST(CameraResponse, EncodesLinearValuesWithTheSrgbCurve) {
-  CameraResponseSpec spec;
+TEST(SensorResponse, EncodesLinearValuesWithTheSrgbCurve) {
+  SensorResponseSpec spec;
   spec.noise_sigma = 0.0, spec.vignetting = 0.0;
   CameraModel camera = defaultCamera();
   camera.width = 4, camera.height = 3;
-  const CameraResponse srgb(spec, camera, 1);
+  const SensorResponse srgb(spec, camera, 1);
   EXPECT_DOUBLE_EQ(srgb.encode(0.0), 0.0);
   EXPECT_NEAR(srgb.encode(0.0031308), 0.04045, 1e-5);  // where the linear toe meets the power law
   EXPECT_NEAR(srgb.encode(0.2140), 0.5, 1e-3);
   EXPECT_NEAR(srgb.encode(1.0), 1.0, 1e-12);
-  spec.srgb = false, spec.gamma = 2.2;
-  EXPECT_NEAR(CameraResponse(spec, camera, 1).encode(0.5), std::pow(0.5, 1 / 2.2), 1e-12);
+  spec.curve = CameraResponse::parse("2.2");
+  EXPECT_NEAR(SensorResponse(spec, camera, 1).encode(0.5), std::pow(0.5, 1 / 2.2), 1e-12);
   // Through the whole pipeline, 8 bit: linear 0.5 -> 188 (sRGB), 186 (gamma 2.2), 128 (linear);
   // twice the saturation level stays at 255.
-  for (auto [srgb_on, gamma, expected] : {std::tuple{true, 1.0, 188}, {false, 2.2, 186}, {false, 1.0, 128}}) {
-    spec.srgb = srgb_on, spec.gamma = gamma;
-    CameraResponse r(spec, camera, 1);
+  for (auto [curve, expected] : {std::tuple{"srgb", 188}, {"2.2", 186}, {"linear", 128}}) {
+    spec.curve = CameraResponse::parse(curve);
+    SensorResponse r(spec, camera, 1);
     vpImage<unsigned char> I;
     r.apply(std::vector<float>(12, 0.5f), I);
     EXPECT_EQ(I[1][2], expected);
@@ -243,12 +243,12 @@ TEST(CameraResponse, EncodesLinearValuesWithTheSrgbCurve) {
   }
 }
 
-TEST(CameraResponse, NoiseIsAddedBeforeEncoding) {
+TEST(SensorResponse, NoiseIsAddedBeforeEncoding) {
   // Sigma 2 on the linear signal: after the sRGB curve the spread is sigma times the curve's slope,
   // about 2.5 at linear 0.05 and 0.5 at 0.8.
-  CameraResponseSpec spec;
+  SensorResponseSpec spec;
   spec.noise_sigma = 2.0, spec.vignetting = 0.0;
-  CameraResponse r(spec, defaultCamera(), 3);
+  SensorResponse r(spec, defaultCamera(), 3);
   for (double x : {0.05, 0.8}) {
     vpImage<unsigned char> I;
     r.apply(std::vector<float>(640 * 480, static_cast<float>(x)), I);
@@ -262,10 +262,10 @@ TEST(CameraResponse, NoiseIsAddedBeforeEncoding) {
   }
 }
 
-TEST(CameraResponse, VignettingDarkensTheCorners) {
-  CameraResponseSpec spec;
-  spec.noise_sigma = 0.0, spec.srgb = false, spec.vignetting = 0.3;
-  CameraResponse r(spec, defaultCamera(), 1);
+TEST(SensorResponse, VignettingDarkensTheCorners) {
+  SensorResponseSpec spec;
+  spec.noise_sigma = 0.0, spec.curve = CameraResponse::linear(), spec.vignetting = 0.3;
+  SensorResponse r(spec, defaultCamera(), 1);
   vpImage<unsigned char> I;
   r.apply(std::vector<float>(640 * 480, 0.8f), I);
   EXPECT_EQ(I[240][320], 204);                       // the principal point: 0.8 x 255

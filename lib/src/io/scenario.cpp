@@ -218,22 +218,10 @@ void readRender(MapReader& top, RenderOptions& o, const std::string& source) {
   s.background = r.number("background", s.background);
   o.response.noise_sigma = r.number("noise_sigma", o.response.noise_sigma);
   o.blur_sigma = r.number("blur_sigma", o.blur_sigma);
-  const std::string gamma = r.text("gamma", "srgb");
-  if (gamma == "srgb") {
-    o.response.srgb = true;
-  } else {
-    o.response.srgb = false;
-    o.response.gamma = 1.0;
-    if (gamma != "linear") {
-      std::size_t used = 0;
-      try {
-        o.response.gamma = std::stod(gamma, &used);
-      } catch (...) {
-        used = 0;
-      }
-      if (used != gamma.size() || !(o.response.gamma > 0.0) || !std::isfinite(o.response.gamma))
-        r.fail("render.gamma", "expected srgb, linear or a number > 0 (got '" + gamma + "')");
-    }
+  try {
+    o.response.curve = CameraResponse::parse(r.text("gamma", o.response.curve.spec()), "render.gamma");
+  } catch (const ConfigError& e) {
+    r.fail(e.field(), e.reason());
   }
   o.response.exposure = r.number("exposure", o.response.exposure);
   o.response.vignetting = r.number("vignetting", o.response.vignetting);
@@ -634,7 +622,7 @@ std::string toYaml(const Scenario& sc) {
       << YAML::Key << "background" << YAML::Value << rs.background
       << YAML::Key << "noise_sigma" << YAML::Value << ro.response.noise_sigma
       << YAML::Key << "blur_sigma" << YAML::Value << ro.blur_sigma
-      << YAML::Key << "gamma" << YAML::Value << (ro.response.srgb ? std::string("srgb") : formatNumber(ro.response.gamma))
+      << YAML::Key << "gamma" << YAML::Value << ro.response.curve.spec()
       << YAML::Key << "exposure" << YAML::Value << ro.response.exposure
       << YAML::Key << "vignetting" << YAML::Value << ro.response.vignetting
       << YAML::Key << "exposure_s" << YAML::Value << ro.exposure_s

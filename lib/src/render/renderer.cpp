@@ -14,8 +14,7 @@ namespace platoon {
 RenderOptions voidTestPattern() {
   RenderOptions o;
   o.scene.type = SceneType::grey_void;
-  o.response.srgb = false;
-  o.response.gamma = 1.0;
+  o.response.curve = CameraResponse::linear();
   o.response.vignetting = 0.0;
   return o;
 }

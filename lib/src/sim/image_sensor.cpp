@@ -19,7 +19,7 @@ ImageSensor::ImageSensor(const ImageSensorConfig& config, std::size_t followers)
     r.seed = config.render.seed + 7919 * i;  // independent noise per camera
     TrackerOptions t = config.tracker;
     t.tag_id = static_cast<int>(i - 1);
-    t.response = "linear";  // the simulated camera's response is known: SceneRenderer writes linear intensities
+    t.response = r.response.curve.spec();  // the simulated camera's response is known
     Camera c;
     c.renderer = std::make_unique<SceneRenderer>(config.camera, r, config.mount, config.marker);
     c.tracker = makeTracker(config.camera, config.mount, config.marker, t);

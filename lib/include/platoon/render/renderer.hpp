@@ -19,7 +19,7 @@
 #include "platoon/camera/camera_model.hpp"
 #include "platoon/camera/mounting.hpp"
 #include "platoon/core/types.hpp"
-#include "platoon/render/camera_response.hpp"
+#include "platoon/render/sensor_response.hpp"
 #include "platoon/render/scene.hpp"
 #include "platoon/render/textured_plane.hpp"
 #include "platoon/render/textures.hpp"
@@ -29,7 +29,7 @@ namespace platoon {
 /// Look of the scene and the sensor.
 struct RenderOptions {
   SceneSpec scene;               ///< what is in the world
-  CameraResponseSpec response;   ///< exposure, vignetting, noise, encoding
+  SensorResponseSpec response;   ///< exposure, vignetting, noise, encoding
   int supersampling{3};          ///< s: s^2 samples per edge pixel, >= 1 (3: edges to ~0.06 px)
   double blur_sigma{0.0};        ///< optical Gaussian blur [px] (on the linear image), 0 = none
   double exposure_s{0.003};      ///< integration time [s], 0 = an instant (no motion blur)
@@ -61,7 +61,7 @@ class SceneRenderer {
   void render(vpImage<unsigned char>& I, const std::vector<MarkerInView>& markers);
 
   const RenderOptions& options() const { return opt_; }
-  const CameraResponse& response() const { return response_; }
+  const SensorResponse& response() const { return response_; }
   int lastSubframes() const { return last_subframes_; }  ///< sub-frames the last render integrated
 
  private:
@@ -73,7 +73,7 @@ class SceneRenderer {
   CameraMount mount_;
   MarkerSpec marker_;
   SceneTextures textures_;
-  CameraResponse response_;
+  SensorResponse response_;
   std::vector<std::pair<double, double>> pattern_;
   std::vector<float> radiance_;
   int last_subframes_{1};

@@ -1,4 +1,4 @@
-#include "platoon/render/camera_response.hpp"
+#include "platoon/render/sensor_response.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -30,7 +30,7 @@ std::shared_ptr<const std::vector<std::int16_t>> noiseTable(double sigma) {
 
 }  // namespace
 
-CameraResponse::CameraResponse(const CameraResponseSpec& spec, const CameraModel& camera, unsigned long long seed)
+SensorResponse::SensorResponse(const SensorResponseSpec& spec, const CameraModel& camera, unsigned long long seed)
     : spec_(spec), width_(camera.width), height_(camera.height), rng_(seed) {
   const double u0 = camera.cam.get_u0(), v0 = camera.cam.get_v0();
   double rc2 = 0.0;  // squared distance from the principal point to the farthest image corner
@@ -48,13 +48,11 @@ CameraResponse::CameraResponse(const CameraResponseSpec& spec, const CameraModel
   if (spec.noise_sigma > 0.0) noise_ = noiseTable(spec.noise_sigma);
 }
 
-double CameraResponse::encode(double x) const {
-  x = std::clamp(x, 0.0, 1.0);
-  if (!spec_.srgb) return std::pow(x, 1.0 / spec_.gamma);
-  return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055;
+double SensorResponse::encode(double x) const {
+  return spec_.curve.encode(255.0 * x) / 255.0;
 }
 
-void CameraResponse::apply(const std::vector<float>& radiance, vpImage<unsigned char>& I) {
+void SensorResponse::apply(const std::vector<float>& radiance, vpImage<unsigned char>& I) {
   I.resize(height_, width_);
   const std::size_t n = gain_.size();
   unsigned char* out = I.bitmap;

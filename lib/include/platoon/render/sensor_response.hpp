@@ -14,28 +14,28 @@
 #include <vector>
 
 #include "platoon/camera/camera_model.hpp"
+#include "platoon/camera/camera_response.hpp"
 
 namespace platoon {
 
-struct CameraResponseSpec {
+struct SensorResponseSpec {
   double exposure{1.0};     ///< gain on the radiance, > 0
   double vignetting{0.25};  ///< light lost at the image corners: falloff 1 - k (r / r_corner)^2, k in [0, 1)
   double noise_sigma{2.0};  ///< Gaussian noise [grey levels of the linear signal, 0..255], 0 = none
-  bool srgb{true};          ///< sRGB curve (as real cameras); false: power law 1 / gamma
-  double gamma{1.0};        ///< exponent of the power law when !srgb, > 0 (1 = linear)
+  CameraResponse curve{CameraResponse::srgb()};  ///< encoding curve (sRGB, as real cameras; or a gamma, or linear)
 };
 
-class CameraResponse {
+class SensorResponse {
  public:
-  CameraResponse(const CameraResponseSpec& spec, const CameraModel& camera, unsigned long long seed);
+  SensorResponse(const SensorResponseSpec& spec, const CameraModel& camera, unsigned long long seed);
   /// `radiance`: width x height linear values, row-major. Draws fresh noise on every call.
   void apply(const std::vector<float>& radiance, vpImage<unsigned char>& I);
   /// The encoding curve on its own: linear level in [0, 1] -> encoded level in [0, 1].
   double encode(double linear) const;
-  const CameraResponseSpec& spec() const { return spec_; }
+  const SensorResponseSpec& spec() const { return spec_; }
 
  private:
-  CameraResponseSpec spec_;
+  SensorResponseSpec spec_;
   unsigned width_, height_;
   std::vector<float> gain_;            // exposure x vignetting x 16 x 255, per pixel
   std::vector<std::uint8_t> encode_;   // linear sixteenths of a grey level -> 8-bit output

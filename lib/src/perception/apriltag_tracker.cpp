@@ -79,6 +79,10 @@ bool intersect(const Line& a, const Line& b, vpImagePoint& p) {
   return true;
 }
 
+// Pose residual (vpPose::computeResidual: sum over the 4 corners of squared normalized image
+// errors) above which the corners are not a square's image.
+constexpr double kMaxPoseResidual = 1e-4;
+
 // |camera-frame y of the plate normal|: 0 for a vertical plate seen by a level camera.
 double tilt(const vpHomogeneousMatrix& cMo) { return std::abs(cMo[1][2]); }
 
@@ -202,6 +206,12 @@ MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, int 
     out.range = rb.range;
     out.bearing = rb.bearing;
     out.quality = 1.0 / (1.0 + 1e5 * e1);  // e1: the pose residual, ~1e-7 for a clean detection
+    // Corners that no square's image fits (about 1.5 px rms at f = 320 px): the pose is not to
+    // be trusted, whichever solution it is.
+    if (!(e1 < kMaxPoseResidual)) {
+      out.status = TrackStatus::pose_ambiguous;
+      return out;
+    }
     // Beyond the gate: measured, but not a measurement.
     out.status = std::hypot(cMo[0][3], cMo[2][3]) < camera_.range_m ? TrackStatus::ok : TrackStatus::out_of_range;
     return out;

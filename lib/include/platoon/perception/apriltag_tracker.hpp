@@ -15,7 +15,8 @@
 // (vpPose), from both of the detector's planar solutions.
 // Planar pose flips: the detector also returns the second planar solution and both residuals. When
 // the two are close (ratio < 3), the solution whose plate is nearer to vertical wins: the marker
-// stands on a vehicle on the ground, so its normal is horizontal.
+// stands on a vehicle on the ground, so its normal is horizontal. Corners that no square's image
+// fits (pose residual above about 1.5 px rms) give pose_ambiguous, not a value.
 
 #include <visp3/detection/vpDetectorAprilTag.h>
 

@@ -21,7 +21,7 @@ enum class TrackStatus : std::uint8_t {
   cut_by_border,      ///< the marker touches the image border
   out_of_range,       ///< found and measured (range, bearing, quality filled), but beyond the camera range
   implausible_shape,  ///< a blob whose outline does not fit a sphere's image
-  pose_ambiguous,     ///< tag pose flip could not be resolved
+  pose_ambiguous,     ///< tag pose flip could not be resolved, or its corners fit no square's image
 };
 const char* toString(TrackStatus status);
 

@@ -16,6 +16,7 @@ namespace platoon {
 namespace {
 
 constexpr int kDecimation = 4;         // candidate search on 4x4 blocks
+constexpr int kPreselect = 6;           // blobs looked at cheaply per candidate verified
 constexpr double kSurroundFloor = 4.0;  // added to the surround's deviation: noise and fine texture [grey levels]
 
 struct EllipseFit {
@@ -93,9 +94,9 @@ struct Outline {
 // first strong edge; with a `prior` ellipse centred at (u, v), the strongest edge near it instead
 // (the terminator of a sphere lit from the side, or its highlight, lies further in).
 Outline castRays(const LinearImage& L, double u, double v, double radius, double r_in, double r_out,
-                 const EllipseFit* prior) {
+                 const EllipseFit* prior, int rays = 0) {
   Outline o;
-  o.rays = std::clamp(static_cast<int>(2.0 * kPi * radius), 32, 120);
+  o.rays = rays > 0 ? rays : std::clamp(static_cast<int>(2.0 * kPi * radius), 32, 120);
   const double coarse = std::clamp(radius / 20.0, 0.5, 1.0), step = 0.2;
   std::vector<double> p;
   for (int k = 0; k < o.rays; ++k) {
@@ -299,9 +300,32 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
       dup = dup || (std::hypot(c.u - k.u, c.v - k.v) < 0.5 * std::max(c.radius, k.radius) &&
                     std::max(c.radius, k.radius) < 1.6 * std::min(c.radius, k.radius));
     if (!dup) kept.push_back(c);
-    if (static_cast<int>(kept.size()) >= opt_.max_candidates) break;
+    if (static_cast<int>(kept.size()) >= kPreselect * opt_.max_candidates) break;
   }
-  return kept;
+  // A cheap look at the outline of each (16 rays, one ellipse fit): round blobs first. A floor tile
+  // or a door corner may stand out more than a sphere in front of the predecessor's body, but its
+  // outline is not an ellipse.
+  const LinearImage L{I, response_.table()};
+  std::vector<std::pair<double, Candidate>> round;
+  for (const Candidate& c : kept) {
+    Outline o = castRays(L, c.u, c.v, c.radius, 0.25 * c.radius, 2.2 * c.radius + 6.0, nullptr, 16);
+    if (o.edge.size() < 8) continue;
+    const EllipseFit f = fitEllipse(o.edge);
+    if (!f.ok) continue;
+    // Residual relative to the size, over the better 3/4 of the points (the mast, a merged sphere).
+    std::vector<double> r;
+    for (double x : f.residuals) r.push_back(std::abs(x));
+    std::sort(r.begin(), r.end());
+    const double spread = r[r.size() * 3 / 4] / f.a;
+    if (spread < 0.25) round.emplace_back(spread, c);
+  }
+  std::stable_sort(round.begin(), round.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Candidate> chosen;
+  for (const auto& rc : round) {
+    if (static_cast<int>(chosen.size()) >= opt_.max_candidates) break;
+    chosen.push_back(rc.second);
+  }
+  return chosen;
 }
 
 MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const Candidate& c, double& major_px) const {

@@ -6,8 +6,9 @@
 //   1. candidates: local maxima of a multi-scale centre-minus-surround box response (brightness
 //      step plus the centre's own shading), over the surround's own deviation, on a 4x decimated
 //      frame, at the image sizes a sphere can have between tracker.min_range_m and 1.5x the range
-//      gate (a sphere just beyond the gate is still measured, as out_of_range). When tracking, the
-//      last detection is the only candidate (the whole frame if it fails);
+//      gate (a sphere just beyond the gate is still measured, as out_of_range); the strongest
+//      6 x tracker.max_candidates get a cheap 16-ray outline, and the roundest max_candidates go on.
+//      When tracking, the last detection is the only candidate (the whole frame if it fails);
 //   2. outline: along rays from the candidate centre, on linearized intensities (the camera
 //      response inverted), the first strong edge of either sign (a shaded limb may be darker than
 //      a white wall behind it), later the strongest one near the ellipse fitted so far (not the
@@ -48,7 +49,7 @@ class SphereTracker final : public MarkerTracker {
   struct Candidate {
     double u{0}, v{0}, radius{0}, score{0};
   };
-  /// Step 1 on the whole frame, strongest first (at most tracker.max_candidates).
+  /// Step 1 on the whole frame: the strongest blobs, roundest first (at most tracker.max_candidates).
   std::vector<Candidate> candidates(const vpImage<unsigned char>& I);
   /// Steps 2-4 for one candidate; `major_px` receives the fitted semi-major axis [px] (0 if none).
   MarkerMeasurement verify(const vpImage<unsigned char>& I, const Candidate& c, double& major_px) const;

@@ -32,7 +32,7 @@ render: {supersampling: 3, background: 60, ground: false, ground_square_m: 0.5, 
 # min_range_m [m], local contrast below which a blob is ignored min_contrast [grey levels], and
 # max_candidates blobs verified per whole-frame search.
 tracker: {response: srgb, pose_method: vvs, quad_decimate: 2, quad_sigma: 0.8, refine_corners: true,
-          max_fit_rms_px: 0.6, min_range_m: 0.2, min_contrast: 20, max_candidates: 8}
+          max_fit_rms_px: 0.6, min_range_m: 0.2, min_contrast: 8, max_candidates: 8}
 
 # Constraints and prescribed performance (paper values)
 d_des: 0.75                 # [m]

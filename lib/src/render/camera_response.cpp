@@ -22,7 +22,8 @@ std::shared_ptr<const std::vector<std::int16_t>> noiseTable(double sigma) {
     std::mt19937_64 rng(0x5eed);
     std::normal_distribution<double> n(0.0, sigma * kSteps);
     auto v = std::make_shared<std::vector<std::int16_t>>(1u << 20);
-    for (std::int16_t& x : *v) x = static_cast<std::int16_t>(std::clamp(std::lround(n(rng)), -static_cast<long>(kFull), static_cast<long>(kFull)));
+    const long full = kFull;
+    for (std::int16_t& x : *v) x = static_cast<std::int16_t>(std::clamp(std::lround(n(rng)), -full, full));
     t = v;
   }
   return t;

@@ -26,10 +26,10 @@ SceneTextures::SceneTextures(const SceneSpec& spec) {
 }
 
 const AprilTagBitmap& SceneTextures::tag(const std::string& family, int id) const {
-  for (const auto& t : tags_)
-    if (t.first.first == family && t.first.second == id) return t.second;
-  tags_.emplace_back(std::make_pair(family, id), aprilTagTexture(family, id, 1));
-  return tags_.back().second;
+  const auto key = std::make_pair(family, id);
+  auto it = tags_.find(key);
+  if (it == tags_.end()) it = tags_.emplace(key, aprilTagTexture(family, id, 1)).first;
+  return it->second;
 }
 
 namespace {
@@ -447,13 +447,6 @@ RayHit Scene::trace(const Tile& tile, double x, double y) const {
     if (t_room < best) return traceRoom(x, y);
   }
   return hit->shade(best_d, best);
-}
-
-RayHit Scene::traceAt(double u, double v) const {
-  double x = 0, y = 0;
-  vpPixelMeterConversion::convertPoint(camera_.cam, u, v, x, y);
-  const int pu = std::clamp(static_cast<int>(std::lround(u)), 0, width_ - 1), pv = std::clamp(static_cast<int>(std::lround(v)), 0, height_ - 1);
-  return trace(tileAt(pu, pv), x, y);
 }
 
 void Scene::markPanelCorners() {

@@ -19,6 +19,7 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -124,7 +125,7 @@ class SceneTextures {
   const AprilTagBitmap& tag(const std::string& family, int id) const;
 
  private:
-  mutable std::vector<std::pair<std::pair<std::string, int>, AprilTagBitmap>> tags_;
+  mutable std::map<std::pair<std::string, int>, AprilTagBitmap> tags_;  // a node map: references stay valid
 };
 
 /// One instant of the world seen from one camera: the primitives in the camera frame, binned by
@@ -151,8 +152,6 @@ class Scene {
   /// same convex patch, holds no edge at all: it is filled (flat shading) or sampled at pixel
   /// centres (smooth texture) without the corner test.
   void cast(const std::vector<std::pair<double, double>>& pattern, float weight, float* radiance) const;
-  /// Nearest hit of the ray through pixel point (u, v) [px].
-  RayHit traceAt(double u, double v) const;
 
  private:
   const Tile& tileAt(int u, int v) const { return tiles_[(v / kTile) * tiles_u_ + u / kTile]; }

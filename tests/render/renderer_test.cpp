@@ -109,7 +109,9 @@ TEST_P(SphereOutline, MatchesVpSphereEllipse) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, SphereOutline, ::testing::Values(SceneType::grey_void, SceneType::room));
+std::string sceneName(const ::testing::TestParamInfo<SceneType>& info) { return toString(info.param); }
+
+INSTANTIATE_TEST_SUITE_P(Scenes, SphereOutline, ::testing::Values(SceneType::grey_void, SceneType::room), sceneName);
 
 TEST(SphereShading, FollowsTheLight) {
   RenderOptions opt = flat();
@@ -159,7 +161,7 @@ TEST_P(PlateEdges, LandOnTheirProjection) {
   EXPECT_GT(rows, 20);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, PlateEdges, ::testing::Values(SceneType::grey_void, SceneType::room));
+INSTANTIATE_TEST_SUITE_P(Scenes, PlateEdges, ::testing::Values(SceneType::grey_void, SceneType::room), sceneName);
 
 TEST(Floor, CheckerEdgesLieOnTheGroundPlane) {
   // Camera 0.2 m up at the world origin, level, facing world x. The checker edge at world x = X

@@ -31,13 +31,20 @@ MarkerSpec sphereSpec() {
 }
 
 // A linear 640x480 scene: grey 60 background, then `draw` (OpenCV on the same pixels).
-struct Scene {
+struct DrawnScene {
   vpImage<unsigned char> I{480, 640, 60};
   cv::Mat view() { return cv::Mat(480, 640, CV_8UC1, I.bitmap); }
   void sphere(const Pose2& carrier) {
     const MarkerSpec m = sphereSpec();
     const vpHomogeneousMatrix cMo = markerInCamera(Pose2{}, carrier, CameraMount{}, m);
-    renderSphere(I, defaultCamera().cam, cMo[0][3], cMo[1][3], cMo[2][3], m.sphere_radius_m, RenderOptions{});
+    // Our renderer draws the sphere in the void (linear, no noise), then it replaces the grey of I.
+    RenderOptions ro = voidTestPattern();
+    ro.response.noise_sigma = 0.0;
+    vpImage<unsigned char> S;
+    SceneRenderer(defaultCamera(), ro).render(S, {MarkerInView{cMo, m, 0}});
+    const unsigned char grey = S[0][0];
+    for (unsigned k = 0; k < I.getSize(); ++k)
+      if (S.bitmap[k] != grey) I.bitmap[k] = S.bitmap[k];
   }
   // sRGB encoding and sensor noise (sigma 2 grey levels), as a camera writes the frame.
   vpImage<unsigned char> encoded(unsigned seed = 1) const {
@@ -88,13 +95,13 @@ TEST(CameraResponse, RoundTripAndKnownValues) {
 }
 
 TEST(SphereTracker, IgnoresAWhitePanelAsBrightAsTheSphere) {
-  Scene s;
+  DrawnScene s;
   cv::rectangle(s.view(), cv::Rect(250, 120, 90, 200), cv::Scalar(240), cv::FILLED);
   EXPECT_EQ(trackSphere(s.encoded()).status, TrackStatus::implausible_shape);
 }
 
 TEST(SphereTracker, IgnoresABrightCheckerFloor) {
-  Scene s;
+  DrawnScene s;
   for (int y = 260; y < 480; y += 40)
     for (int x = (y / 40) % 2 * 40; x < 640; x += 80) cv::rectangle(s.view(), cv::Rect(x, y, 40, 40), cv::Scalar(230), cv::FILLED);
   const MarkerMeasurement r = trackSphere(s.encoded());
@@ -103,26 +110,26 @@ TEST(SphereTracker, IgnoresABrightCheckerFloor) {
 
 TEST(SphereTracker, IgnoresARingAndALamp) {
   // A ring (dark inside) and a flat saturated disc, both the size of a sphere at 1 m.
-  Scene ring;
+  DrawnScene ring;
   cv::circle(ring.view(), cv::Point(320, 240), 16, cv::Scalar(235), cv::FILLED, cv::LINE_AA);
   cv::circle(ring.view(), cv::Point(320, 240), 9, cv::Scalar(60), cv::FILLED, cv::LINE_AA);
   EXPECT_EQ(trackSphere(ring.encoded()).status, TrackStatus::implausible_shape);
-  Scene lamp;
+  DrawnScene lamp;
   cv::circle(lamp.view(), cv::Point(320, 240), 16, cv::Scalar(255), cv::FILLED, cv::LINE_AA);
   EXPECT_EQ(trackSphere(lamp.encoded()).status, TrackStatus::implausible_shape);
 }
 
 TEST(SphereTracker, AHalfDiscAtTheBorderIsNoMeasurement) {
-  Scene flat;  // a flat half-disc on the left border: not a sphere
+  DrawnScene flat;  // a flat half-disc on the left border: not a sphere
   cv::circle(flat.view(), cv::Point(0, 240), 20, cv::Scalar(235), cv::FILLED, cv::LINE_AA);
   EXPECT_EQ(trackSphere(flat.encoded()).status, TrackStatus::implausible_shape);
-  Scene cut;  // a real sphere cut by the left border: a verified outline touching it
+  DrawnScene cut;  // a real sphere cut by the left border: a verified outline touching it
   cut.sphere(Pose2{0.5 * std::cos(deg2rad(44)), 0.5 * std::sin(deg2rad(44)), 0.0});
   EXPECT_EQ(trackSphere(cut.encoded()).status, TrackStatus::cut_by_border);
 }
 
 TEST(SphereTracker, FindsTheSphereNextToADoor) {
-  Scene s;
+  DrawnScene s;
   cv::rectangle(s.view(), cv::Rect(150, 60, 100, 330), cv::Scalar(240), cv::FILLED);  // ends 9 px left of the sphere
   s.sphere(kSphere);
   const MarkerMeasurement r = trackSphere(s.encoded());
@@ -132,7 +139,7 @@ TEST(SphereTracker, FindsTheSphereNextToADoor) {
 }
 
 TEST(SphereTracker, FindsTheSphereOnItsMastAboveTheBody) {
-  Scene s;
+  DrawnScene s;
   cv::rectangle(s.view(), cv::Rect(200, 300, 150, 110), cv::Scalar(25), cv::FILLED);  // dark body
   cv::rectangle(s.view(), cv::Rect(272, 240, 6, 60), cv::Scalar(120), cv::FILLED);    // mast, into the sphere
   cv::rectangle(s.view(), cv::Rect(0, 400, 640, 80), cv::Scalar(150), cv::FILLED);    // floor
@@ -147,8 +154,7 @@ TEST(Trackers, BeyondTheRangeGateIsMeasuredButNotValid) {
   for (MarkerType type : {MarkerType::sphere, MarkerType::apriltag}) {
     MarkerSpec m;
     m.type = type;
-    RenderOptions ro;
-    SceneRenderer scene(defaultCamera(), ro);
+    SceneRenderer scene(defaultCamera(), voidTestPattern());
     vpImage<unsigned char> I;
     const Pose2 far{2.3 * std::cos(deg2rad(5)), 2.3 * std::sin(deg2rad(5)), 0.0};
     scene.render(I, {MarkerInView{markerInCamera(Pose2{}, far, CameraMount{}, m), m, 0}});
@@ -170,8 +176,8 @@ TEST(Trackers, BeyondTheRangeGateIsMeasuredButNotValid) {
 TEST(AprilTagTracker, NoRangeBiasOnSrgbBlurredFrames) {
   MarkerSpec m;
   m.type = MarkerType::apriltag;
-  RenderOptions ro;
-  ro.noise_sigma = 0.0;
+  RenderOptions ro = voidTestPattern();
+  ro.response.noise_sigma = 0.0;
   ro.blur_sigma = 0.5;
   ro.supersampling = 8;  // ground truth edges to ~0.02 px
   SceneRenderer scene(defaultCamera(), ro);
@@ -185,7 +191,7 @@ TEST(AprilTagTracker, NoRangeBiasOnSrgbBlurredFrames) {
       for (double b : {-25.0, 0.0, 20.0})
         for (double y : {-20.0, 0.0, 30.0}) {
           const Pose2 pred{r * std::cos(deg2rad(b)), r * std::sin(deg2rad(b)), deg2rad(y)};
-          Scene s;
+          DrawnScene s;
           scene.render(s.I, {MarkerInView{markerInCamera(Pose2{}, pred, CameraMount{}, m), m, 0}});
           AprilTagTracker t(defaultCamera(), CameraMount{}, m, opt);
           const MarkerMeasurement z = t.track(s.encoded(seed++));

@@ -24,12 +24,15 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -53,8 +56,10 @@ const double kTagSize = 0.16, kPlateSize = 0.20, kPlateThickness = 0.004;
 const double kPlateForward = kBodyRear - 0.012, kPlateHeight = 0.26;  // the plate's face, behind the rear face
 // Room (world frame, origin at its centre).
 const double kRoomHalfX = 4.0, kRoomHalfY = 3.0, kRoomHeight = 2.6;
-// What "fully in view" means (the same definition as platoon-accuracy's grid).
-const double kRange = 2.0, kMarginPx = 2.0, kMaxFacingDeg = 70.0;
+// What "fully in view" means (the same definition as platoon-accuracy's grid). The range margin keeps
+// frames away from the trackers' range gate: a marker at 1.997 m measured a few mm long by an accurate
+// tracker is out_of_range, which is right and must not count as a miss.
+const double kRange = 2.0, kInRangeFraction = 0.98, kMarginPx = 2.0, kMaxFacingDeg = 70.0;
 
 const povset::PovCamera kCam{};
 
@@ -106,7 +111,7 @@ bool fullyInView(Marker type, const Pose& follower, const Pose& carrier) {
   const povset::CameraPose cam = cameraOf(follower);
   if (type == Marker::sphere) {
     const Vec3 centre = cam.toCamera(carrier.at(0, 0, kSphereHeight));
-    if (!(std::hypot(centre.x, centre.z) < kRange) || !(centre.z > 2 * kSphereRadius)) return false;
+    if (!(std::hypot(centre.x, centre.z) < kInRangeFraction * kRange) || !(centre.z > 2 * kSphereRadius)) return false;
     // The outline: the cone of half-angle a = asin(R / D) around the centre's direction.
     const double D = povset::norm(centre), a = std::asin(kSphereRadius / D);
     const Vec3 w = (1.0 / D) * centre;
@@ -123,7 +128,7 @@ bool fullyInView(Marker type, const Pose& follower, const Pose& carrier) {
   }
   const Vec3 face = carrier.at(kPlateForward, 0, kPlateHeight);
   const Vec3 centre = cam.toCamera(face);
-  if (!(std::hypot(centre.x, centre.z) < kRange)) return false;
+  if (!(std::hypot(centre.x, centre.z) < kInRangeFraction * kRange)) return false;
   const Vec3 to_camera = cam.position - face;
   if (povset::dot(-1.0 * carrier.ahead(), to_camera) / povset::norm(to_camera) < std::cos(deg(kMaxFacingDeg))) return false;
   const double h = 0.5 * kPlateSize;
@@ -253,13 +258,27 @@ Frame sampleFrame(Marker type, std::mt19937& g, int index) {
   return f;
 }
 
-void writeCameraXml(const fs::path& path) {
+/// A file to write, or a one-line error naming it.
+std::ofstream openForWriting(const fs::path& path) {
   std::ofstream out(path);
+  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+  return out;
+}
+
+/// Closes `out` and checks that everything reached the file.
+void finish(std::ofstream& out, const fs::path& path) {
+  out.close();
+  if (!out) throw std::runtime_error(path.string() + ": write error");
+}
+
+void writeCameraXml(const fs::path& path) {
+  std::ofstream out = openForWriting(path);
   out << "<?xml version=\"1.0\"?>\n<root>\n  <camera>\n    <name>povray</name>\n    <image_width>" << kCam.width
       << "</image_width>\n    <image_height>" << kCam.height << "</image_height>\n    <model>\n"
       << "      <type>perspectiveProjWithoutDistortion</type>\n      <px>" << kCam.px() << "</px>\n      <py>"
       << kCam.py() << "</py>\n      <u0>" << kCam.u0() << "</u0>\n      <v0>" << kCam.v0() << "</v0>\n"
       << "    </model>\n  </camera>\n</root>\n";
+  finish(out, path);
 }
 
 const char* kReadme = R"(POV-Ray validation set (independent of platoon's renderer)
@@ -267,7 +286,8 @@ const char* kReadme = R"(POV-Ray validation set (independent of platoon's render
 Made by tests/validation/make_povray_set.cpp and tests/validation/render_povray_set.sh.
 frame_NNNN.png  8-bit grey, 640x480, sRGB-encoded, anti-aliased, noise-free (add sensor noise at
                 load time: platoon-accuracy --dataset adds sigma = 2 grey levels, seeded)
-frame_NNNN.pov  the scene (includes room.inc); re-render with the options in render_povray_set.sh
+frame_NNNN.pov  the scene (includes room.inc); re-render with the povray options that
+                `make_povray_set options` prints (povRenderOptions in tests/validation/povray_scene.hpp)
 camera.xml      ViSP camera file, camera "povray": px = py = 320, u0 = 319.5, v0 = 239.5 (ViSP's
                 pixel convention, measured by tests/validation/camera_convention_test.cpp)
 ground_truth.csv one row per frame, SI units, angles in rad:
@@ -282,7 +302,8 @@ ground_truth.csv one row per frame, SI units, angles in rad:
   marker_yaw_rad       predecessor heading minus follower heading
   marker_distance_m    horizontal distance camera -> marker centre
   fully_in_view        1 when the marker's whole outline (sphere) or plate is on the image with a
-                       2 px margin, within 2 m of the camera, and a plate faces it within 70 deg
+                       2 px margin, within 0.98 * 2 m of the camera (clear of the trackers'
+                       range gate), and a plate faces it within 70 deg
   other_vehicles       robots further ahead in the frame (with markers; some partly hidden)
 )";
 
@@ -290,12 +311,15 @@ int makeScenes(const fs::path& root, unsigned seed) {
   for (Marker type : {Marker::sphere, Marker::apriltag}) {
     const bool sphere = type == Marker::sphere;
     const fs::path dir = root / (sphere ? "sphere" : "apriltag");
-    fs::create_directories(dir);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw std::runtime_error(dir.string() + ": cannot create: " + ec.message());
     std::mt19937 g(seed + (sphere ? 0u : 1u));
     const int n = sphere ? 50 : 104;  // >= 40 and >= 90 fully in view, <= 5 MB of PNG
     {
-      std::ofstream inc(dir / "room.inc");
+      std::ofstream inc = openForWriting(dir / "room.inc");
       inc << roomInclude(type);
+      finish(inc, dir / "room.inc");
     }
     if (!sphere) {
       apriltag_family_t* tf = tag36h11_create();
@@ -304,14 +328,18 @@ int makeScenes(const fs::path& root, unsigned seed) {
         cv::Mat m(im->height, im->width, CV_8UC1);
         for (int r = 0; r < im->height; ++r)
           for (int c = 0; c < im->width; ++c) m.at<unsigned char>(r, c) = im->buf[r * im->stride + c];
-        cv::imwrite((dir / tagFile(id)).string(), m);
+        if (!cv::imwrite((dir / tagFile(id)).string(), m)) throw std::runtime_error((dir / tagFile(id)).string() + ": cannot write");
         image_u8_destroy(im);
       }
       tag36h11_destroy(tf);
     }
     writeCameraXml(dir / "camera.xml");
-    std::ofstream(dir / "README.txt") << kReadme;
-    std::ofstream csv(dir / "ground_truth.csv");
+    {
+      std::ofstream readme = openForWriting(dir / "README.txt");
+      readme << kReadme;
+      finish(readme, dir / "README.txt");
+    }
+    std::ofstream csv = openForWriting(dir / "ground_truth.csv");
     csv << "file,marker,range_m,bearing_rad,camera_forward_m,camera_height_m,marker_forward_m,marker_height_m,"
            "sphere_radius_m,tag_family,tag_size_m,tag_id,marker_yaw_rad,marker_distance_m,fully_in_view,other_vehicles\n";
     int in_view = 0;
@@ -319,10 +347,12 @@ int makeScenes(const fs::path& root, unsigned seed) {
       const Frame f = sampleFrame(type, g, i);
       const Pose& p = f.predecessor.pose;
       {
-        std::ofstream pov(dir / (f.file.substr(0, f.file.size() - 4) + ".pov"));
+        const fs::path pov_path = dir / (f.file.substr(0, f.file.size() - 4) + ".pov");
+        std::ofstream pov = openForWriting(pov_path);
         pov << "#include \"room.inc\"\n" << povset::povCameraStatement(kCam, cameraOf(f.follower))
             << vehicleStatement(type, f.predecessor);
         for (const Vehicle& o : f.others) pov << vehicleStatement(type, o);
+        finish(pov, pov_path);
       }
       // Truth: the predecessor's reference point in the follower's body frame.
       const double dx = p.x - f.follower.x, dy = p.y - f.follower.y;
@@ -339,6 +369,7 @@ int makeScenes(const fs::path& root, unsigned seed) {
                     std::hypot(marker_c.x, marker_c.z), full ? 1 : 0, f.others.size());
       csv << row;
     }
+    finish(csv, dir / "ground_truth.csv");
     std::printf("%s: %d frames, %d fully in view\n", dir.string().c_str(), n, in_view);
   }
   return 0;
@@ -355,12 +386,34 @@ int grey8(const std::string& in, const std::string& out) {
   return cv::imwrite(out, g, {cv::IMWRITE_PNG_COMPRESSION, 9}) ? 0 : 1;
 }
 
+/// A seed: a decimal integer in [0, 2^32).
+bool parseSeed(const char* text, unsigned& seed) {
+  if (!*text || *text == '-' || *text == '+') return false;
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(text, &end, 10);
+  if (*end != '\0' || errno == ERANGE || v > std::numeric_limits<unsigned>::max()) return false;
+  seed = static_cast<unsigned>(v);
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string cmd = argc > 1 ? argv[1] : "";
-  if (cmd == "scenes" && (argc == 3 || argc == 4))
-    return makeScenes(argv[2], argc == 4 ? static_cast<unsigned>(std::strtoul(argv[3], nullptr, 10)) : 8u);
+  if (cmd == "scenes" && (argc == 3 || argc == 4)) {
+    unsigned seed = 8;
+    if (argc == 4 && !parseSeed(argv[3], seed)) {
+      std::fprintf(stderr, "make_povray_set: error: SEED '%s' is not an integer in [0, 4294967295]\n", argv[3]);
+      return 2;
+    }
+    try {
+      return makeScenes(argv[2], seed);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "make_povray_set: error: %s\n", e.what());
+      return 1;
+    }
+  }
   if (cmd == "grey8" && argc == 4) return grey8(argv[2], argv[3]);
   if (cmd == "options" && argc == 2) return std::printf("%s\n", povset::povRenderOptions(kCam).c_str()) > 0 ? 0 : 1;
   std::fprintf(stderr, "usage: make_povray_set scenes OUTDIR [SEED] | grey8 IN.png OUT.png | options\n");

@@ -1,34 +1,58 @@
 // platoon-accuracy: tracker accuracy on rendered, noisy 640x480 frames over a grid of range,
 // bearing and marker yaw; prints a Markdown table per marker and the summary against the targets.
 // With --dataset DIR: the same figures on a labelled set of frames (sim/labelled_dataset.hpp), for
-// the project's trackers and, on AprilTag frames, vpDetectorAprilTag with its defaults.
+// the project's trackers and, on the set's AprilTag frames, vpDetectorAprilTag with its defaults.
+// Everything is computed before anything is printed: an error is one line on stderr, exit code 2.
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
+#include <string>
 
 #include "platoon/core/config_error.hpp"
+#include "platoon/io/output_dir.hpp"
 #include "platoon/sim/accuracy_grid.hpp"
 #include "platoon/sim/labelled_dataset.hpp"
 
 namespace {
 
-void printDatasetRow(const char* who, const platoon::AccuracyStats& st) {
-  const double detected = st.in_view ? 100.0 * static_cast<double>(st.valid_in_view) / static_cast<double>(st.in_view) : 0.0;
-  std::printf("| %s | %zu | %zu | %.1f | %.2f / %.2f | %.3f / %.3f | %zu | %zu |\n", who, st.samples, st.in_view,
-              detected, st.range_err_median_pct, st.range_err_max_pct, st.bearing_err_median_deg, st.bearing_err_max_deg,
-              st.gross_errors_in_view, st.valid_not_in_view);
+/// "median / max" with `digits` decimals, or "-" when nothing was detected (no error to state).
+std::string medianMax(const platoon::AccuracyStats& st, double median, double max, int digits) {
+  if (st.valid_in_view == 0) return "-";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f / %.*f", digits, median, digits, max);
+  return b;
 }
 
-void writePerFrame(std::ofstream& out, const char* who, const platoon::LabelledDataset& set,
-                   const std::vector<platoon::AccuracySample>& samples) {
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    const auto& s = samples[k];
-    out << who << ',' << set.frames[k].image_path << ',' << s.fully_in_view << ',' << s.range_m << ',' << s.bearing_rad
-        << ',' << platoon::toString(s.measured.status) << ',';
-    if (s.measured.valid()) out << s.measured.range << ',' << s.measured.bearing;
+std::string rangeErr(const platoon::AccuracyStats& st) {
+  return medianMax(st, st.range_err_median_pct, st.range_err_max_pct, 2);
+}
+std::string bearingErr(const platoon::AccuracyStats& st) {
+  return medianMax(st, st.bearing_err_median_deg, st.bearing_err_max_deg, 3);
+}
+
+void printDatasetRow(const char* who, const platoon::AccuracyStats& st) {
+  char pct[32] = "-";
+  if (st.in_view) std::snprintf(pct, sizeof pct, "%.1f", 100.0 * static_cast<double>(st.valid_in_view) / static_cast<double>(st.in_view));
+  std::printf("| %s | %zu | %zu | %s | %s | %s | %zu | %zu |\n", who, st.samples, st.in_view, pct, rangeErr(st).c_str(),
+              bearingErr(st).c_str(), st.gross_errors_in_view, st.valid_not_in_view);
+}
+
+std::string exact(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+void writePerFrame(std::ostream& out, const char* who, const platoon::LabelledDataset& set,
+                   const platoon::DatasetRun& run) {
+  for (std::size_t i = 0; i < run.samples.size(); ++i) {
+    const auto& s = run.samples[i];
+    out << who << ',' << set.frames[run.frame[i]].image_path << ',' << s.fully_in_view << ',' << exact(s.range_m) << ','
+        << exact(s.bearing_rad) << ',' << platoon::toString(s.measured.status) << ',';
+    if (s.measured.valid()) out << exact(s.measured.range) << ',' << exact(s.measured.bearing);
     else out << ',';
     out << '\n';
   }
@@ -37,28 +61,27 @@ void writePerFrame(std::ofstream& out, const char* who, const platoon::LabelledD
 int runDataset(const std::string& dir, const std::string& camera_name, double noise, unsigned seed,
                const platoon::TrackerOptions& tracker, const std::string& per_frame) {
   const platoon::LabelledDataset set = platoon::loadLabelledDataset(dir, camera_name);
-  bool all_tags = !set.frames.empty();
-  for (const auto& f : set.frames) all_tags = all_tags && f.marker.type == platoon::MarkerType::apriltag;
+  bool any_tag = false;
+  for (const auto& f : set.frames) any_tag = any_tag || f.marker.type == platoon::MarkerType::apriltag;
+  const auto ours = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, tracker, noise, seed);
+  platoon::DatasetRun visp;
+  if (any_tag) visp = platoon::runOnDataset(set, platoon::DatasetDetector::visp_tag_defaults, tracker, noise, seed);
+  if (!per_frame.empty()) {
+    platoon::AtomicFile out(per_frame);
+    out.stream() << "detector,file,fully_in_view,range_m,bearing_rad,status,range_meas_m,bearing_meas_rad\n";
+    writePerFrame(out.stream(), "platoon", set, ours);
+    if (any_tag) writePerFrame(out.stream(), "visp_defaults", set, visp);
+    out.commit();
+  }
   std::printf("\n%s: %zu frames, noise sigma %.1f (seed %u), each frame tracked on its own\n\n", dir.c_str(),
               set.frames.size(), noise, seed);
   std::printf("| detector | frames | fully in view | detected [%%] | range err median / max [%%] | "
               "bearing err median / max [deg] | wrong (> 10 %%) | valid while not in view |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
-  std::ofstream out;
-  if (!per_frame.empty()) {
-    out.open(per_frame);
-    if (!out) throw platoon::ConfigError("--per-frame", "cannot write", per_frame);
-    out << "detector,file,fully_in_view,range_m,bearing_rad,status,range_meas_m,bearing_meas_rad\n";
-  }
-  const auto ours = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, tracker, noise, seed);
-  printDatasetRow("platoon", platoon::summarize(ours));
-  if (out.is_open()) writePerFrame(out, "platoon", set, ours);
-  if (all_tags) {
-    const auto visp = platoon::runOnDataset(set, platoon::DatasetDetector::visp_tag_defaults, tracker, noise, seed);
-    printDatasetRow("vpDetectorAprilTag defaults", platoon::summarize(visp));
-    if (out.is_open()) writePerFrame(out, "visp_defaults", set, visp);
-  }
-  std::printf("\nOver the fully-in-view frames; wrong = valid with range off by more than 10 %%.\n");
+  printDatasetRow("platoon", platoon::summarize(ours.samples));
+  if (any_tag) printDatasetRow("vpDetectorAprilTag defaults (AprilTag frames)", platoon::summarize(visp.samples));
+  std::printf("\nOver the fully-in-view frames; wrong = valid with range off by more than 10 %%; "
+              "- = nothing detected.\n");
   return 0;
 }
 
@@ -70,16 +93,20 @@ int main(int argc, char** argv) {
   double noise = 2.0;
   int frames = 2;
   double decimate = 2.0;
-  app.add_option("--marker", marker_name, "sphere, apriltag or both")->check(CLI::IsMember({"sphere", "apriltag", "both"}));
-  app.add_option("--noise", noise, "Sensor noise sigma [grey levels]")->check(CLI::NonNegativeNumber);
-  app.add_option("--frames", frames, "Noise draws per grid point")->check(CLI::Range(1, 100));
-  app.add_option("--quad-decimate", decimate, "AprilTag quad_decimate")->check(CLI::Range(1.0, 8.0));
-  std::string dataset, camera_name = "povray", per_frame;
+  std::string dataset, camera_name, per_frame;
   unsigned seed = 1;
-  app.add_option("--dataset", dataset, "Labelled frames: DIR with ground_truth.csv, camera.xml and the images");
-  app.add_option("--camera-name", camera_name, "Camera in DIR/camera.xml (--dataset)");
-  app.add_option("--seed", seed, "Noise seed (--dataset)");
-  app.add_option("--per-frame", per_frame, "Write one CSV row per frame and detector (--dataset)");
+  auto* dataset_opt =
+      app.add_option("--dataset", dataset, "Labelled frames: DIR with ground_truth.csv, camera.xml and the images");
+  app.add_option("--marker", marker_name, "sphere, apriltag or both (grid)")
+      ->check(CLI::IsMember({"sphere", "apriltag", "both"}))
+      ->excludes(dataset_opt);
+  app.add_option("--noise", noise, "Sensor noise sigma [grey levels]")->check(CLI::NonNegativeNumber);
+  app.add_option("--frames", frames, "Noise draws per grid point (grid)")->check(CLI::Range(1, 100))->excludes(dataset_opt);
+  app.add_option("--quad-decimate", decimate, "AprilTag quad_decimate")->check(CLI::Range(1.0, 8.0));
+  app.add_option("--camera-name", camera_name, "Camera in DIR/camera.xml; default: the file's only camera")
+      ->needs(dataset_opt);
+  app.add_option("--seed", seed, "Noise seed (--dataset)")->needs(dataset_opt);
+  app.add_option("--per-frame", per_frame, "Write one CSV row per frame and detector (--dataset)")->needs(dataset_opt);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -113,12 +140,12 @@ int main(int argc, char** argv) {
       for (const auto& s : samples) rows[std::round(s.range_m * 100) / 100].push_back(s);
       for (const auto& [r, v] : rows) {
         const auto st = platoon::summarize(v);
-        std::printf("| %.2f | %zu | %zu | %.2f / %.2f | %.3f / %.3f |\n", r, st.in_view, st.valid_in_view,
-                    st.range_err_median_pct, st.range_err_max_pct, st.bearing_err_median_deg, st.bearing_err_max_deg);
+        std::printf("| %.2f | %zu | %zu | %s | %s |\n", r, st.in_view, st.valid_in_view, rangeErr(st).c_str(),
+                    bearingErr(st).c_str());
       }
       const auto st = platoon::summarize(samples);
-      std::printf("| **all** | %zu | %zu | **%.2f / %.2f** | **%.3f / %.3f** |\n\n", st.in_view, st.valid_in_view,
-                  st.range_err_median_pct, st.range_err_max_pct, st.bearing_err_median_deg, st.bearing_err_max_deg);
+      std::printf("| **all** | %zu | %zu | **%s** | **%s** |\n\n", st.in_view, st.valid_in_view, rangeErr(st).c_str(),
+                  bearingErr(st).c_str());
       std::printf("valid while not fully in view: %zu; valid anywhere off by > 10 %%: %zu (worst %.1f %%)\n",
                   st.valid_not_in_view, st.gross_errors, st.max_range_err_pct_any);
     }

@@ -30,6 +30,8 @@ add_library(platoon
   src/io/frame_recorder.cpp
   src/io/image_sequence.cpp
   src/io/track_run.cpp
+  src/io/csv_table.cpp
+  src/io/grey_image.cpp
   src/io/calibration_run.cpp
 )
 add_library(platoon::platoon ALIAS platoon)

@@ -11,6 +11,8 @@ function(platoon_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+platoon_add_test(test_core
+  core/silenced_output_test.cpp)
 platoon_add_test(test_control
   control/performance_function_test.cpp
   control/ppc_controller_test.cpp
@@ -38,7 +40,8 @@ platoon_add_test(test_io
   io/scenario_test.cpp
   io/output_dir_test.cpp
   io/experiment_test.cpp
-  io/track_run_test.cpp)
+  io/track_run_test.cpp
+  io/csv_table_test.cpp)
 
 # Independent validation: POV-Ray renders (scripts/install-deps.sh installs it).
 find_program(PLATOON_POVRAY povray)

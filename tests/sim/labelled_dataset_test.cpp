@@ -62,22 +62,52 @@ TEST_F(LabelledDatasetFiles, ReadsEveryColumnByName) {
 }
 
 TEST_F(LabelledDatasetFiles, BadInputIsOneLineNamingFileLineAndColumn) {
-  writeCsv(std::string(kHeader) + "a.png,sphere,1.0,abc,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n");
-  EXPECT_NE(error().find("ground_truth.csv: line 2: bearing_rad: not a number: 'abc'"), std::string::npos) << error();
-  writeCsv(std::string(kHeader) + "a.png,cube,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n");
-  EXPECT_NE(error().find("line 2: marker: unknown marker 'cube'"), std::string::npos) << error();
+  const std::string csv = (dir_ / "ground_truth.csv").string();
+  // One good row, then the row under test (line 3).
+  const std::string good = "a.png,sphere,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n";
+  auto expect = [&](const std::string& row, const std::string& message) {
+    writeCsv(std::string(kHeader) + good + row);
+    EXPECT_EQ(error(), csv + ": " + message) << row;
+  };
+  expect("a.png,sphere,1.0,abc,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n", "line 3, bearing_rad: not a number: 'abc'");
+  expect("a.png,cube,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n", "line 3, marker: unknown marker 'cube' (sphere, apriltag)");
+  expect("a.png,sphere,0,0,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n", "line 3, range_m: must be > 0 (got 0)");
+  expect("a.png,sphere,-1.5,0,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n", "line 3, range_m: must be > 0 (got -1.5)");
+  expect("a.png,sphere,1.0,0,0,0.3,0,0.45,-0.05,36h11,0.16,0,0,1\n", "line 3, sphere_radius_m: must be > 0 (got -0.05)");
+  expect("a.png,apriltag,1.0,0,0,0.3,0,0.45,0.05,36h11,0,0,0,1\n", "line 3, tag_size_m: must be > 0 (got 0)");
+  expect("a.png,apriltag,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,-1,0,1\n", "line 3, tag_id: not a non-negative integer: '-1'");
+  expect("a.png,apriltag,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,1.5,0,1\n", "line 3, tag_id: not a non-negative integer: '1.5'");
+  expect("a.png,apriltag,1.0,0,0,0.3\n", "line 3, marker_yaw_rad: missing value");
   writeCsv("file,marker\na.png,sphere\n");
-  EXPECT_NE(error().find("line 2: range_m: missing column"), std::string::npos) << error();
+  EXPECT_EQ(error(), csv + ": range_m: column missing from the header");
   fs::remove(dir_ / "ground_truth.csv");
-  EXPECT_NE(error().find("cannot open the ground truth"), std::string::npos) << error();
-  EXPECT_EQ(error().find('\n'), std::string::npos);
+  EXPECT_EQ(error(), csv + ": cannot open");
+}
+
+TEST_F(LabelledDatasetFiles, TheFilesOnlyCameraIsUsedWhateverItsName) {
+  writeCsv(std::string(kHeader) + "a.png,sphere,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n");
+  EXPECT_DOUBLE_EQ(platoon::loadLabelledDataset(dir_.string(), "").camera.cam.get_px(), 320.0);
+  EXPECT_THROW(platoon::loadLabelledDataset(dir_.string(), "Camera"), platoon::ConfigError);
 }
 
 TEST_F(LabelledDatasetFiles, AnUnreadableImageIsAConfigError) {
-  writeCsv(std::string(kHeader) + "missing.png,sphere,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n");
+  writeCsv(std::string(kHeader) + "missing.png,apriltag,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n");
   const auto set = platoon::loadLabelledDataset(dir_.string(), "povray");
   EXPECT_THROW(platoon::runOnDataset(set, platoon::DatasetDetector::platoon, {}, 2.0, 1), platoon::ConfigError);
   EXPECT_THROW(platoon::runOnDataset(set, platoon::DatasetDetector::visp_tag_defaults, {}, 2.0, 1), platoon::ConfigError);
+}
+
+// The vpDetectorAprilTag baseline runs on the AprilTag frames and skips the others (their images
+// are not even read), keeping the index of each frame it ran on.
+TEST_F(LabelledDatasetFiles, TheViSPBaselineSkipsSphereFrames) {
+  fs::copy_file(fs::path(PLATOON_DATA_DIR) / "validation/povray/apriltag/frame_0001.png", dir_ / "tag.png");
+  writeCsv(std::string(kHeader) + "nowhere.png,sphere,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n" +
+           "tag.png,apriltag,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n");
+  const auto set = platoon::loadLabelledDataset(dir_.string(), "povray");
+  const auto run = platoon::runOnDataset(set, platoon::DatasetDetector::visp_tag_defaults, {}, 0.0, 1);
+  ASSERT_EQ(run.frame.size(), 1u);
+  EXPECT_EQ(run.frame[0], 1u);
+  EXPECT_EQ(run.samples.size(), 1u);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ const std::string kSet = std::string(PLATOON_DATA_DIR) + "/validation/povray/";
 
 platoon::AccuracyStats run(const std::string& marker) {
   const auto set = platoon::loadLabelledDataset(kSet + marker, "povray");
-  return platoon::summarize(platoon::runOnDataset(set, platoon::DatasetDetector::platoon, platoon::TrackerOptions{}, 2.0, 1));
+  return platoon::summarize(platoon::runOnDataset(set, platoon::DatasetDetector::platoon, platoon::TrackerOptions{}, 2.0, 1).samples);
 }
 
 double detectedPct(const platoon::AccuracyStats& st) {

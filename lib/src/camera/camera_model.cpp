@@ -87,8 +87,10 @@ std::string selectCameraInXml(const std::string& path, const std::string& name) 
   return name;
 }
 
-CameraModel loadCameraXml(const std::string& path, const std::string& name, bool with_distortion, double range_m) {
+CameraModel loadCameraXml(const std::string& path, const std::string& name, bool with_distortion, double range_m,
+                          std::string* chosen_name) {
   const std::string chosen = selectCameraInXml(path, name);
+  if (chosen_name) *chosen_name = chosen;
   const std::string field = "camera '" + chosen + "'";
   vpXmlParserCamera parser;
   CameraModel c;

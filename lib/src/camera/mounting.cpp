@@ -60,4 +60,8 @@ RangeBearing predecessorFromMarkerCentre(double X, double Y, double Z, const Cam
   return predecessorFromMarker(cMo, camera, marker);
 }
 
+vpHomogeneousMatrix tagPoseFromVisp(const vpHomogeneousMatrix& cMo_visp) {
+  return cMo_visp * vpHomogeneousMatrix(0, 0, 0, kPi, 0, 0);
+}
+
 }  // namespace platoon

@@ -5,12 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <regex>
 
 #include "platoon/core/config_error.hpp"
-#include "platoon/core/silenced_output.hpp"
+#include "platoon/io/grey_image.hpp"
 
 namespace fs = std::filesystem;
 
@@ -106,11 +105,7 @@ bool ImageSequence::next(SequenceFrame& f) {
       f.reason = "no file for this index";
       return true;
     }
-    {
-      // libpng and libjpeg report a damaged file on stderr; the status below says it instead.
-      const SilencedOutput quiet(StdStream::err);
-      img = cv::imread(e.path, cv::IMREAD_GRAYSCALE);
-    }
+    img = readGreyImage(e.path);  // a damaged file: the status below says it
     if (img.empty()) {
       f.status = FrameStatus::unreadable;
       f.reason = "cannot decode " + f.file;
@@ -124,8 +119,7 @@ bool ImageSequence::next(SequenceFrame& f) {
     return true;
   }
   f.status = FrameStatus::ok;
-  f.image.resize(static_cast<unsigned>(img.rows), static_cast<unsigned>(img.cols));
-  for (int r = 0; r < img.rows; ++r) std::copy(img.ptr<unsigned char>(r), img.ptr<unsigned char>(r) + img.cols, f.image[r]);
+  toVispImage(img, f.image);
   return true;
 }
 

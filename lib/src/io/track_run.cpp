@@ -14,6 +14,7 @@
 #include "platoon/camera/camera_file.hpp"
 #include "platoon/core/config_error.hpp"
 #include "platoon/core/stats.hpp"
+#include "platoon/io/csv_table.hpp"
 #include "platoon/io/image_sequence.hpp"
 #include "platoon/io/output_dir.hpp"
 #include "platoon/io/plots.hpp"
@@ -24,43 +25,6 @@ namespace fs = std::filesystem;
 
 namespace platoon {
 namespace {
-
-// A small CSV reader for our side files: a header naming the columns, then numbers.
-std::vector<std::map<std::string, double>> readCsv(const std::string& path, const std::vector<std::string>& required) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError("", "cannot open", path);
-  std::string line;
-  if (!std::getline(in, line)) throw ConfigError("", "empty file", path);
-  std::vector<std::string> cols;
-  {
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) {
-      while (!c.empty() && (c.back() == '\r' || c.back() == ' ')) c.pop_back();
-      cols.push_back(c);
-    }
-  }
-  for (const std::string& r : required)
-    if (std::find(cols.begin(), cols.end(), r) == cols.end()) throw ConfigError(r, "column missing from the header", path);
-  std::vector<std::map<std::string, double>> rows;
-  for (std::size_t n = 2; std::getline(in, line); ++n) {
-    if (line.empty() || line == "\r") continue;
-    std::stringstream ss(line);
-    std::map<std::string, double> row;
-    std::size_t k = 0;
-    for (std::string cell; std::getline(ss, cell, ','); ++k) {
-      if (k >= cols.size()) break;
-      char* end = nullptr;
-      const double v = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str() || !std::isfinite(v))
-        throw ConfigError("line " + std::to_string(n) + ", " + cols[k], "not a number: '" + cell + "'", path);
-      row[cols[k]] = v;
-    }
-    for (const std::string& r : required)
-      if (!row.count(r)) throw ConfigError("line " + std::to_string(n) + ", " + r, "missing value", path);
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 struct Truth {
   double range, bearing;
@@ -180,13 +144,17 @@ TrackResult runTrack(const TrackOptions& o) {
   const CameraFile camera = loadCameraFile(o.camera_file, o.camera_name, o.range_m);
   ImageSequence seq(o.input, camera.pinhole.width, camera.pinhole.height);
   std::map<std::size_t, double> stamps;
-  if (!o.timestamps_file.empty())
-    for (const auto& r : readCsv(o.timestamps_file, {"frame", "t"})) stamps[static_cast<std::size_t>(r.at("frame"))] = r.at("t");
+  if (!o.timestamps_file.empty()) {
+    const CsvTable table(o.timestamps_file, {"frame", "t"});
+    for (const auto& r : table.rows()) stamps[r.integer("frame")] = r.number("t");
+  }
   std::map<std::size_t, Truth> truth;
-  if (!o.ground_truth_file.empty())
-    for (const auto& r : readCsv(o.ground_truth_file, {"frame", "range_m", "bearing_rad"}))
-      truth[static_cast<std::size_t>(r.at("frame"))] =
-          Truth{r.at("range_m"), r.at("bearing_rad"), !r.count("visible") || r.at("visible") != 0.0};
+  if (!o.ground_truth_file.empty()) {
+    const CsvTable table(o.ground_truth_file, {"frame", "range_m", "bearing_rad"});
+    for (const auto& r : table.rows())
+      truth[r.integer("frame")] =
+          Truth{r.number("range_m"), r.number("bearing_rad"), !r.has("visible") || r.number("visible") != 0.0};
+  }
   std::optional<Scenario> scenario;
   std::optional<PpcController> ppc;
   std::optional<MarkerLossPolicy> loss;

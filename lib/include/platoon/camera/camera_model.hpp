@@ -36,8 +36,9 @@ std::string selectCameraInXml(const std::string& path, const std::string& name);
 /// Loads camera `name` (chosen as selectCameraInXml does) from a ViSP camera XML file
 /// (vpXmlParserCamera). ViSP's own console output is suppressed. @throws ConfigError
 /// "file: camera 'name': reason" if the file, the camera or the model is missing, or the image size
-/// is not given.
+/// is not given. `chosen_name`, when given, receives the selected camera's name as soon as it is
+/// known (before the model is parsed), so a caller need not select it again.
 CameraModel loadCameraXml(const std::string& path, const std::string& name, bool with_distortion = false,
-                          double range_m = 2.0);
+                          double range_m = 2.0, std::string* chosen_name = nullptr);
 
 }  // namespace platoon

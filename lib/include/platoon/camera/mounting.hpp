@@ -45,6 +45,10 @@ vpHomogeneousMatrix bMo(const MarkerSpec& marker);       ///< marker frame on it
 vpHomogeneousMatrix markerInCamera(const Pose2& follower, const Pose2& carrier, const CameraMount& camera,
                                    const MarkerSpec& marker);
 
+/// An AprilTag pose as ViSP reports it (tag frame y up, z towards the viewer) in our marker frame
+/// (y down, z into the plate): a half turn about the tag's x axis.
+vpHomogeneousMatrix tagPoseFromVisp(const vpHomogeneousMatrix& cMo_visp);
+
 /// Range and bearing of the predecessor's reference point in the follower's body frame, from the
 /// marker pose cMo with both mounts undone. For a sphere only the translation of cMo is known; its
 /// marker must then sit straight above the reference point (forward_m = 0).

@@ -4,10 +4,9 @@
 // machine-readable output. While a SilencedOutput lives, whatever is written to that stream is
 // discarded, at both levels it can take: the C++ stream objects (std::cout, or std::cerr and
 // std::clog), whichever buffer they write to, and the file descriptor, which C stdio and write(2)
-// reach. Redirecting a descriptor acts process-wide: wrap one call, on the thread that makes it.
-
-#include <ostream>
-#include <streambuf>
+// reach. Redirecting a descriptor acts process-wide, so instances nest: the first one alive on a
+// stream redirects it, the last one to end restores it (a lock guards that count, so instances on
+// several threads nest the same way; the stream stays silent until the last ends).
 
 namespace platoon {
 
@@ -16,19 +15,12 @@ enum class StdStream { out, err };
 class SilencedOutput {
  public:
   explicit SilencedOutput(StdStream stream);
-  ~SilencedOutput();  ///< restores the stream
+  ~SilencedOutput();  ///< restores the stream when this is the last instance on it
   SilencedOutput(const SilencedOutput&) = delete;
   SilencedOutput& operator=(const SilencedOutput&) = delete;
 
  private:
-  struct Discard : std::streambuf {
-    int_type overflow(int_type c) override { return traits_type::not_eof(c); }
-  };
-  Discard discard_;
-  std::ostream* streams_[2]{nullptr, nullptr};      // the C++ streams on that descriptor
-  std::streambuf* buffers_[2]{nullptr, nullptr};    // their own buffers, put back at the end
-  int fd_;          // STDOUT_FILENO or STDERR_FILENO
-  int saved_{-1};   // the original descriptor, -1 if the redirection could not be made
+  StdStream stream_;
 };
 
 }  // namespace platoon

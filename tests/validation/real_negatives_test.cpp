@@ -206,8 +206,10 @@ TEST(RealNegatives, PositiveControlFindsATagPastedIntoTheSameFrames) {
     opt.tag_id = f.tag_id;
     const auto m = platoon::makeTracker(set.camera, f.camera_mount, f.marker, opt)->track(I);
     EXPECT_TRUE(m.valid()) << what << ": " << platoon::toString(m.status);
-    if (m.valid()) EXPECT_NEAR(m.range, f.range_m, 0.03 * f.range_m) << what;
-    if (m.valid()) EXPECT_NEAR(m.bearing, f.bearing_rad, 0.01) << what;
+    if (m.valid()) {
+      EXPECT_NEAR(m.range, f.range_m, 0.03 * f.range_m) << what;
+      EXPECT_NEAR(m.bearing, f.bearing_rad, 0.01) << what;
+    }
     // The raw detector's check above can fail too: it decodes the pasted tag (at least undecimated).
     const auto tags = decodedTags(I);
     EXPECT_GE(std::count(tags.begin(), tags.end(), "36h11 id: 0"), 1) << what;

@@ -20,6 +20,7 @@
 #include "platoon/io/scenario.hpp"
 #include "platoon/sim/marker_loss_policy.hpp"
 #include "test_helpers.hpp"
+#include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace platoon;
@@ -207,8 +208,9 @@ TEST(TrackRun, RangeGateIsTheReplaysAndAMarkerBeyondItIsStillMeasured) {
   const double range_true = std::hypot(cMo[0][3], cMo[2][3]), bearing_true = std::atan2(-cMo[0][3], cMo[2][3]);
   ASSERT_GT(range_true, 2.3);
 
-  const fs::path in = tempDir("bench-in"), out = tempDir("bench-out");
-  fs::create_directories(in);
+  // Removed however the test ends (it may stop at the GTEST_SKIP below).
+  const platoon::test::TempDir in_dir("track-bench-in"), out_dir("track-bench-out");
+  const fs::path in = in_dir.path(), out = out_dir / "out";
   fs::copy_file(bench + "tag36_11_640x480.png", in / "frame-0000.png");
   TrackOptions o;
   o.input = (in / "frame-%04d.png").string();
@@ -248,8 +250,6 @@ TEST(TrackRun, RangeGateIsTheReplaysAndAMarkerBeyondItIsStillMeasured) {
   EXPECT_NEAR(std::stod(out_row[5]), range, 1e-9);
   EXPECT_NEAR(std::stod(out_row[6]), bearing, 1e-12);
   EXPECT_EQ(out_row[7], "");  // no quality: not a detection
-  fs::remove_all(in);
-  fs::remove_all(out);
 }
 
 TEST(TrackRun, RangeGateMustBePositive) {

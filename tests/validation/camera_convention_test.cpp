@@ -11,7 +11,6 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -22,6 +21,7 @@
 
 #include "platoon/camera/mounting.hpp"
 #include "povray_scene.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -33,11 +33,12 @@ const povset::PovCamera kCam{};
 const povset::CameraPose kPose{{0.7, -0.4, 0.3}, 0.6};
 const char* kEmissive = "ambient 0 diffuse 0 emission 1";
 
-fs::path workDir() {
-  const fs::path dir = fs::temp_directory_path() / ("platoon_povray_convention_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+/// The renders' directory for the whole test program, removed when it ends (kept if a test failed).
+platoon::test::TempDir& workTempDir() {
+  static platoon::test::TempDir dir("povray-convention");
   return dir;
 }
+fs::path workDir() { return workTempDir().path(); }
 
 /// Renders `objects` seen from kPose; returns the linear intensity in [0, 1], row-major.
 cv::Mat render(const std::string& name, const std::string& objects, bool antialias) {
@@ -109,7 +110,7 @@ class PovrayCamera : public ::testing::Test {
   static void TearDownTestSuite() {
     delete aliased_;
     delete antialiased_;
-    if (!::testing::Test::HasFailure()) fs::remove_all(workDir());
+    if (::testing::Test::HasFailure()) workTempDir().keep();
   }
   static cv::Mat* aliased_;
   static cv::Mat* antialiased_;

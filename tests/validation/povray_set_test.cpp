@@ -6,17 +6,18 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 #include <visp3/core/vpMeterPixelConversion.h>
+#include <visp3/core/vpPoint.h>
 #include <visp3/detection/vpDetectorAprilTag.h>
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
 #include "platoon/core/stats.hpp"
+#include "platoon/io/grey_image.hpp"
 #include "platoon/sim/labelled_dataset.hpp"
 #include "povray_scene.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -46,28 +47,32 @@ TEST(PovraySet, GroundTruthMatchesTheTagCornersViSPSees) {
   std::vector<double> centre_errors, corner_errors;  // per frame: corners' mean, worst corner [px]
   for (const auto& f : set.frames) {
     if (!f.fully_in_view) continue;
-    const cv::Mat img = cv::imread(f.image_path, cv::IMREAD_GRAYSCALE);
+    const cv::Mat img = platoon::readGreyImage(f.image_path);
     ASSERT_FALSE(img.empty()) << f.image_path;
-    vpImage<unsigned char> I(static_cast<unsigned>(img.rows), static_cast<unsigned>(img.cols));
-    for (int r = 0; r < img.rows; ++r) std::copy_n(img.ptr<unsigned char>(r), img.cols, I[static_cast<unsigned>(r)]);
+    vpImage<unsigned char> I;
+    platoon::toVispImage(img, I);
     vpDetectorAprilTag detector;
     detector.detect(I);
     const platoon::Pose2 pred{f.range_m * std::cos(f.bearing_rad), f.range_m * std::sin(f.bearing_rad), f.yaw_rad};
-    const vpHomogeneousMatrix cMo = platoon::markerInCamera({}, pred, f.camera_mount, f.marker);
+    // The truth's tag pose in ViSP's tag frame: tagPoseFromVisp is a half turn, its own inverse.
+    const vpHomogeneousMatrix cMo_visp =
+        platoon::tagPoseFromVisp(platoon::markerInCamera({}, pred, f.camera_mount, f.marker));
+    const std::vector<int> ids = detector.getTagsId();
+    // Corner k of getPolygon() is point k of getTagsPoints3D(), ViSP's own pairing.
+    const auto corners3d = detector.getTagsPoints3D(ids, {{-1, f.marker.tag_size_m}});
     for (std::size_t k = 0; k < detector.getNbObjects(); ++k) {
       if (detector.getMessage(k) != "36h11 id: 0") continue;
+      const std::vector<vpImagePoint> polygon = detector.getPolygon(k);
+      ASSERT_EQ(polygon.size(), 4u);
+      ASSERT_EQ(corners3d[k].size(), 4u);
       double worst = 0, du = 0, dv = 0;
-      for (const vpImagePoint& p : detector.getPolygon(k)) {
-        double best = 1e9, bu = 0, bv = 0;
-        for (int c = 0; c < 4; ++c) {
-          const double h = 0.5 * f.marker.tag_size_m;
-          const vpColVector q = cMo * vpColVector{(c & 1) ? h : -h, (c & 2) ? h : -h, 0.0, 1.0};
-          double u = 0, v = 0;
-          vpMeterPixelConversion::convertPoint(set.camera.cam, q[0] / q[2], q[1] / q[2], u, v);
-          const double eu = p.get_u() - 0.5 - u, ev = p.get_v() - 0.5 - v;
-          if (std::hypot(eu, ev) < best) best = std::hypot(eu, ev), bu = eu, bv = ev;
-        }
-        worst = std::max(worst, best), du += bu / 4, dv += bv / 4;
+      for (std::size_t c = 0; c < 4; ++c) {
+        const vpPoint& o = corners3d[k][c];
+        const vpColVector q = cMo_visp * vpColVector{o.get_oX(), o.get_oY(), o.get_oZ(), 1.0};
+        double u = 0, v = 0;
+        vpMeterPixelConversion::convertPoint(set.camera.cam, q[0] / q[2], q[1] / q[2], u, v);
+        const double eu = polygon[c].get_u() - 0.5 - u, ev = polygon[c].get_v() - 0.5 - v;
+        worst = std::max(worst, std::hypot(eu, ev)), du += eu / 4, dv += ev / 4;
       }
       corner_errors.push_back(worst);
       centre_errors.push_back(std::hypot(du, dv));
@@ -83,10 +88,27 @@ TEST(PovraySet, GroundTruthMatchesTheTagCornersViSPSees) {
   EXPECT_LT(corner_errors[n * 95 / 100], 1.0);
 }
 
+// The vpDetectorAprilTag baseline of platoon-accuracy --dataset is ViSP's detector, wired right
+// (tag size, camera, frame flip, mounts): on a noise-free set frame it reads the truth within 1 %.
+TEST(PovraySet, TheViSPBaselineReadsANoiseFreeTagFrame) {
+  auto set = platoon::loadLabelledDataset(kSet + "apriltag", "povray");
+  const auto frame = std::find_if(set.frames.begin(), set.frames.end(),
+                                  [](const auto& f) { return fs::path(f.image_path).filename() == "frame_0001.png"; });
+  ASSERT_NE(frame, set.frames.end());
+  ASSERT_TRUE(frame->fully_in_view);
+  set.frames = {*frame};
+  const auto run = platoon::runOnDataset(set, platoon::DatasetDetector::visp_tag_defaults, {}, 0.0, 1);
+  ASSERT_EQ(run.samples.size(), 1u);
+  const auto& m = run.samples[0].measured;
+  ASSERT_TRUE(m.valid()) << platoon::toString(m.status);
+  EXPECT_NEAR(m.range, frame->range_m, 0.01 * frame->range_m);
+  EXPECT_NEAR(m.bearing, frame->bearing_rad, 0.005);
+}
+
 // The shipped PNG is what POV-Ray renders from the shipped scene (one frame, re-rendered at test time).
 TEST(PovraySet, AShippedFrameIsWhatItsSceneRenders) {
-  const fs::path dir = fs::temp_directory_path() / ("platoon_povray_rerender_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const platoon::test::TempDir tmp("povray-rerender");
+  const fs::path& dir = tmp.path();
   const fs::path src = fs::path(kSet) / "apriltag";
   for (const char* f : {"frame_0001.pov", "room.inc", "tag36h11_00000.png", "tag36h11_00001.png", "tag36h11_00002.png"})
     fs::copy_file(src / f, dir / f);
@@ -104,7 +126,6 @@ TEST(PovraySet, AShippedFrameIsWhatItsSceneRenders) {
   cv::minMaxLoc(diff, nullptr, &max_diff);
   EXPECT_LE(max_diff, 1.0);
   EXPECT_LT(cv::mean(diff)[0], 0.01);
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -54,13 +54,14 @@ expect_error twonames "$tmp/two.xml: camera: 2 cameras in the file ('left', 'rig
 check "two cameras, named: exit 0" test $? -eq 0
 
 # --range sets the gate: ViSP's benchmark frame (px = 700) has tag 1 (0.2 m black square) at 2.39 m.
+# The frame is rendered with a linear response (taken as sRGB the tag reads 2 % short).
 bench=/usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480
 mkdir -p "$tmp/bench"
 cp "$bench/tag36_11_640x480.png" "$tmp/bench/frame-0000.png"
 sed 's|<px>320</px>|<px>700</px>|; s|<py>320</py>|<py>700</py>|' "$tmp/one.xml" > "$tmp/bench.xml"
 for gate in 2 3; do
   "$track" -i "$tmp/bench" --camera "$tmp/bench.xml" --marker apriltag --tag-id 1 --tag-size 0.2 --range "$gate" \
-    --no-plots -q -o "$tmp/gate$gate" > /dev/null 2>&1
+    --response linear --no-plots -q -o "$tmp/gate$gate" > /dev/null 2>&1
   check "range $gate: exit 0" test $? -eq 0
 done
 check "range 2: beyond the gate" test "$(tail -n 1 "$tmp/gate2/track.csv" | cut -d, -f4,5)" = "out_of_range,0"

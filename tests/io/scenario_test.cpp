@@ -175,7 +175,7 @@ TEST(Scenario, ErrorsNameTheFileAndTheKey) {
       {{"render.exposure_s=0.1"}, "test.yaml: render.exposure_s: must be in [0, 1 / control_rate_hz]"},
       {{"render.gamma=0"}, "test.yaml: render.gamma: '0' is not a camera response (srgb, linear, or a gamma in (0, 10))"},
       {{"render.gamma=-2.2"}, "test.yaml: render.gamma: '-2.2' is not a camera response"},
-      {{"render.gamma=bright"}, "test.yaml: render.gamma: '-2.2' is not a camera response"},
+      {{"render.gamma=bright"}, "test.yaml: render.gamma: 'bright' is not a camera response"},
       {{"render.exposure=0"}, "test.yaml: render.exposure: must be > 0"},
       {{"render.vignetting=1"}, "test.yaml: render.vignetting: must be in [0, 1)"},
       {{"render.walls.texture=no-such.png"}, "test.yaml: render.walls.texture: cannot read texture"},

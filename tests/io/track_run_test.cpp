@@ -220,6 +220,7 @@ TEST(TrackRun, RangeGateIsTheReplaysAndAMarkerBeyondItIsStillMeasured) {
   o.marker.type = MarkerType::apriltag;
   o.marker.tag_size_m = 0.2;
   o.tracker.tag_id = 1;
+  o.tracker.response = "linear";  // a synthetic frame, rendered linear (taken as sRGB it reads 2 % short)
   o.output_dir = out.string();
   o.plots = false;
   auto run = [&](double range_m) {

@@ -13,12 +13,14 @@
 #include <visp3/detection/vpDetectorAprilTag.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
 
+#include "platoon/camera/camera_response.hpp"
 #include "platoon/io/grey_image.hpp"
 #include "platoon/perception/marker_tracker.hpp"
 #include "platoon/render/renderer.hpp"
@@ -148,20 +150,33 @@ TEST(RealNegatives, NoMeasurementFromOneTrackerOverTheWholeSequence) {
 // Real frames the positive control draws into.
 const char* const kControlFrames[] = {"mbt/cube/image0000.pgm", "mbt/cube/image0100.pgm", "mbt/cube/image0200.pgm"};
 
-// Positive control, sphere: our renderer draws the sphere over the real frame (blending its edge
-// with the scene), at a place and distance the tracker is specified for; the same tracker as
-// above must measure it.
+// Positive control, sphere: our renderer draws the sphere in the void twice, on black and on white,
+// which gives its linear radiance S0 and its coverage alpha per pixel; it is composited over the
+// real frame in linear intensity (the frame taken as sRGB, as the trackers assume by default), at a
+// place and distance the tracker is specified for. The same tracker as above must measure it.
 TEST(RealNegatives, PositiveControlFindsASphereDrawnIntoTheSameFrames) {
   struct Place { double X, Y, Z; };  // sphere centre in the camera frame [m]
   const Place places[] = {{0.15, 0.05, 1.0}, {-0.35, -0.08, 1.4}, {0.30, 0.10, 0.8}};
-  platoon::RenderOptions opt;
-  opt.noise_sigma = 0;  // the real frame brings its own
+  platoon::RenderOptions opt = platoon::voidTestPattern();
+  opt.response.noise_sigma = 0;  // the real frame brings its own
+  const platoon::CameraResponse srgb = platoon::CameraResponse::srgb();
   for (std::size_t k = 0; k < std::size(kControlFrames); ++k) {
     vpImage<unsigned char> I = readFrame(kImages + kControlFrames[k]);
     ASSERT_EQ(I.getWidth(), 640u);
     const platoon::CameraModel cam = cameraFor(I);
     const Place& p = places[k];
-    platoon::renderSphere(I, cam.cam, p.X, p.Y, p.Z, sphereSpec().sphere_radius_m, opt);
+    vpHomogeneousMatrix cMo;
+    cMo[0][3] = p.X, cMo[1][3] = p.Y, cMo[2][3] = p.Z;
+    vpImage<unsigned char> on_black, on_white;
+    opt.scene.background = 0.0;
+    platoon::SceneRenderer(cam, opt).render(on_black, {platoon::MarkerInView{cMo, sphereSpec(), 0}});
+    opt.scene.background = 255.0;
+    platoon::SceneRenderer(cam, opt).render(on_white, {platoon::MarkerInView{cMo, sphereSpec(), 0}});
+    for (unsigned i = 0; i < I.getSize(); ++i) {
+      const double uncovered = (on_white.bitmap[i] - on_black.bitmap[i]) / 255.0;
+      const double lin = on_black.bitmap[i] + uncovered * srgb.toLinear(I.bitmap[i]);
+      I.bitmap[i] = static_cast<unsigned char>(std::lround(srgb.encode(lin)));
+    }
     const auto m = platoon::makeTracker(cam, {}, sphereSpec(), kOptions)->track(I);
     EXPECT_TRUE(m.valid()) << kControlFrames[k] << ": " << platoon::toString(m.status);
     if (!m.valid()) continue;

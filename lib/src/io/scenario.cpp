@@ -494,8 +494,7 @@ Scenario parseScenario(const std::string& text, const std::string& source,
       const auto slash = source.find_last_of('/');
       if (!path.empty() && path[0] != '/' && slash != std::string::npos) path = source.substr(0, slash + 1) + path;
       try {
-        sc.camera_name = selectCameraInXml(path, camera_name);
-        sc.camera_model = loadCameraXml(path, sc.camera_name, sc.camera_distortion, sc.camera.range_m);
+        sc.camera_model = loadCameraXml(path, camera_name, sc.camera_distortion, sc.camera.range_m, &sc.camera_name);
       } catch (const ConfigError& e) {
         r.fail("camera.file", e.what());
       }

@@ -29,11 +29,6 @@ vpDetectorAprilTag::vpPoseEstimationMethod poseMethod(const std::string& m) {
   throw ConfigError("tracker.pose_method", "unknown pose method '" + m + "' (homography, vvs, ortho_iteration)");
 }
 
-// ViSP's tag frame (y up, z towards the viewer) to ours (y down, z into the plate).
-vpHomogeneousMatrix toPlatoonFrame(const vpHomogeneousMatrix& cMo_visp) {
-  return cMo_visp * vpHomogeneousMatrix(0, 0, 0, kPi, 0, 0);
-}
-
 // The same camera with its principal point moved by (du, dv) pixels.
 vpCameraParameters shifted(const vpCameraParameters& c, double du, double dv) {
   vpCameraParameters s;
@@ -195,9 +190,9 @@ MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, int 
         e2 = pose.computeResidual(alt_visp);
       }
     }
-    vpHomogeneousMatrix cMo = toPlatoonFrame(cMo_visp);
+    vpHomogeneousMatrix cMo = tagPoseFromVisp(cMo_visp);
     if (have_alt) {
-      const vpHomogeneousMatrix alt = toPlatoonFrame(alt_visp);
+      const vpHomogeneousMatrix alt = tagPoseFromVisp(alt_visp);
       // Close residuals: the plate stands vertical on its vehicle, take the more vertical one.
       if (e2 < 3.0 * e1 && tilt(alt) < tilt(cMo)) cMo = alt;
     }

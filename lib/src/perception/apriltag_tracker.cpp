@@ -117,6 +117,13 @@ MarkerMeasurement AprilTagTracker::track(const vpImage<unsigned char>& I) {
                 std::min(W, static_cast<int>(last_right_ + grow) + 1), std::min(H, static_cast<int>(last_bottom_ + grow) + 1));
   }
   if (!m.valid()) m = trackIn(I, 0, 0, W, H);
+  if (m.status == TrackStatus::not_found && opt_.quad_decimate > 1.0) {
+    // A far or steeply yawed tag can be too small for the decimated quad search: look once more at
+    // full resolution (slower, so only when nothing was found).
+    detector_.setAprilTagQuadDecimate(1.0f);
+    m = trackIn(I, 0, 0, W, H);
+    detector_.setAprilTagQuadDecimate(static_cast<float>(opt_.quad_decimate));
+  }
   have_last_ = m.valid();
   return m;
 }

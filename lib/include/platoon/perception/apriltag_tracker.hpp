@@ -5,7 +5,8 @@
 //   - its tag frame has y up and z towards the viewer; ours (mounting.hpp) has y down and z into the
 //     plate, so cMo = cMo_visp Rx(pi).
 // Speed: after a detection, the next frame is searched in a window around the last corners (the
-// whole frame again if the tag is not there).
+// whole frame again if the tag is not there, and at full resolution if the decimated search of the
+// whole frame found nothing).
 // Corners: gamma encoding, blur and uneven light move the detector's corners (on encoded values a
 // blurred edge shifts towards its dark side: the black square shrinks, the tag reads too far). So
 // each of the 4 black-square edges is located again: profiles across it, in linear intensity (the

@@ -76,7 +76,7 @@ render:
            wheel_radius_m: 0.045, wheel_width_m: 0.03, wheel_albedo: 0.04, mast_radius_m: 0.006, mast_albedo: 0.35}
 
 # Trackers: camera response of the frames, inverted before locating edges (srgb | linear | a gamma
-# number such as 2.2); AprilTag pose method (homography | vvs | ortho_iteration), quad_decimate/
+# number such as 2.2; the image sensor uses render.gamma instead, the simulated camera's own); AprilTag pose method (homography | vvs | ortho_iteration), quad_decimate/
 # quad_sigma, refine_corners (re-locate the 4 black-square edges with an edge model: true | false);
 # sphere: outline fit residual above which a candidate is rejected [px], nearest sphere looked for
 # min_range_m [m], local contrast below which a blob is ignored min_contrast [grey levels], and

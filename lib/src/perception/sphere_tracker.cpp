@@ -16,8 +16,11 @@ namespace platoon {
 namespace {
 
 constexpr int kDecimation = 4;         // candidate search on 4x4 blocks
-constexpr int kPreselect = 6;           // blobs looked at cheaply per candidate verified
+constexpr int kPreselect = 20;          // blobs looked at cheaply per tracker.max_candidates
+constexpr int kVerified = 4;            // round blobs verified per tracker.max_candidates
 constexpr double kSurroundFloor = 4.0;  // added to the surround's deviation: noise and fine texture [grey levels]
+constexpr double kMaxRoughness = 0.06;  // interior residual to smooth shading, relative to its brightness
+constexpr double kRowSlackPx = 16.0;    // image rows a candidate may lie off the sphere's expected row [px]
 
 struct EllipseFit {
   bool ok{false};
@@ -285,9 +288,9 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
             const float o = response_map_[static_cast<std::size_t>(yy * W + xx)];
             peak = o < r || (o == r && (dy > 0 || (dy == 0 && dx > 0)));  // a plateau: its first point
           }
-        if (peak)
-          out.push_back(Candidate{kDecimation * x + 0.5 * (kDecimation - 1), kDecimation * y + 0.5 * (kDecimation - 1),
-                                  h * kDecimation / 0.89, r});
+        const double cu = kDecimation * x + 0.5 * (kDecimation - 1), cv_ = kDecimation * y + 0.5 * (kDecimation - 1);
+        const double radius = h * kDecimation / 0.89;
+        if (peak && onMarkerRow(cv_, radius)) out.push_back(Candidate{cu, cv_, radius, r});
       }
   }
   std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
@@ -322,10 +325,20 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
   std::stable_sort(round.begin(), round.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Candidate> chosen;
   for (const auto& rc : round) {
-    if (static_cast<int>(chosen.size()) >= opt_.max_candidates) break;
+    if (static_cast<int>(chosen.size()) >= kVerified * opt_.max_candidates) break;
     chosen.push_back(rc.second);
   }
   return chosen;
+}
+
+bool SphereTracker::onMarkerRow(double v, double radius) const {
+  // The camera is level and the sphere's centre sits at a known height, so the centre of a sphere
+  // of image radius r lies about py (h_camera - h_marker) r / (px R) below the principal point (an
+  // estimate: r is coarse and grows off axis, hence the slack proportional to the offset and to r;
+  // the constant covers a camera pitched by a few degrees).
+  const double offset = camera_.cam.get_py() * (mount_.height_m - marker_.height_m) * radius /
+                        (camera_.cam.get_px() * marker_.sphere_radius_m);
+  return std::abs(v - camera_.cam.get_v0() - offset) <= 0.5 * std::abs(offset) + radius + kRowSlackPx;
 }
 
 MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const Candidate& c, double& major_px) const {
@@ -396,8 +409,26 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
   for (double s : sectors) smean += s / 8.0;
   const double level = std::max(centre, smax);
   const double shading = std::max(std::abs(centre - smean), smax - smin);
-  if (centre < 0.3 * smax || shading < 0.08 * level) return out;
+  // A ring or a hole is darker inside than all around; a lit sphere's centre is not (it lies
+  // between its lit and its shaded side, or is the brightest).
+  if (centre < 0.3 * smax || centre < 0.8 * smin || shading < 0.08 * level) return out;
   if (inside > all_points / 5) return out;
+  // A lit sphere's interior is smooth shading: a quadratic in the ellipse coordinates fits it to
+  // about the noise; a face, a print or a textured blob leaves features behind.
+  {
+    cv::Mat A(0, 6, CV_64F), b(0, 1, CV_64F);
+    for (double rho = 0.0; rho <= 0.71; rho += 0.1)
+      for (int k = 0, n = rho > 0.0 ? std::max(6, static_cast<int>(rho * 40)) : 1; k < n; ++k) {
+        const double th = 2.0 * kPi * k / n, x = rho * std::cos(th), y = rho * std::sin(th);
+        const double row[6] = {1.0, x, y, x * x, x * y, y * y};
+        A.push_back(cv::Mat(1, 6, CV_64F, const_cast<double*>(row)));
+        b.push_back(interior(rho, th));
+      }
+    cv::Mat coef;
+    cv::solve(A, b, coef, cv::DECOMP_SVD);
+    const double rough = cv::norm(A * coef - b) / std::sqrt(static_cast<double>(A.rows));
+    if (rough > kMaxRoughness * level + 2.0) return out;
+  }
 
   // Step 4. The cone through the major-axis ends.
   double x1 = 0, y1 = 0, x2 = 0, y2 = 0;

@@ -55,6 +55,9 @@ class SphereTracker final : public MarkerTracker {
   MarkerMeasurement verify(const vpImage<unsigned char>& I, const Candidate& c, double& major_px) const;
 
  private:
+  /// Whether a blob centred on image row v [px] with radius [px] can be a sphere on its mast.
+  bool onMarkerRow(double v, double radius) const;
+
   CameraModel camera_;
   CameraMount mount_;
   MarkerSpec marker_;

@@ -17,9 +17,11 @@ namespace {
 
 constexpr int kDecimation = 4;         // candidate search on 4x4 blocks
 constexpr int kPreselect = 20;          // blobs looked at cheaply per tracker.max_candidates
-constexpr int kVerified = 4;            // round blobs verified per tracker.max_candidates
+constexpr int kVerified = 20;            // round blobs verified per tracker.max_candidates
 constexpr double kSurroundFloor = 4.0;  // added to the surround's deviation: noise and fine texture [grey levels]
 constexpr double kMaxRoughness = 0.06;  // interior residual to smooth shading, relative to its brightness
+constexpr double kMinRadialGradient = 24.0;  // Sobel response of an outline point [grey levels x 8 / px]
+constexpr int kCircleCandidates = 4;    // gradient circles looked at per tracker.max_candidates
 constexpr double kRowSlackPx = 16.0;    // image rows a candidate may lie off the sphere's expected row [px]
 
 struct EllipseFit {
@@ -199,8 +201,9 @@ MarkerMeasurement SphereTracker::track(const vpImage<unsigned char>& I) {
       if (seen) continue;
       double a = 0.0;
       const MarkerMeasurement r = verify(I, c, a);
+      if (c.within_gate && r.status == TrackStatus::out_of_range) continue;
       if (measured(r) || r.status == TrackStatus::cut_by_border) {
-        verified.push_back(Candidate{r.u, r.v, a, c.score});
+        verified.push_back(Candidate{r.u, r.v, a, c.score, false});
         if (a > major) major = a, m = r;
       } else if (major == 0.0 && r.status == TrackStatus::implausible_shape && !outline_seen) {
         outline_seen = true, m = r;
@@ -208,7 +211,7 @@ MarkerMeasurement SphereTracker::track(const vpImage<unsigned char>& I) {
     }
   }
   have_last_ = measured(m);
-  if (have_last_) last_ = Candidate{m.u, m.v, major, 0.0};
+  if (have_last_) last_ = Candidate{m.u, m.v, major, 0.0, false};
   return m;
 }
 
@@ -305,6 +308,15 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
     if (!dup) kept.push_back(c);
     if (static_cast<int>(kept.size()) >= kPreselect * opt_.max_candidates) break;
   }
+  // Circles of strong radial gradient on the expected rows: a sphere in front of a door or a wall
+  // as bright as it has no brightness step for the box response, but it has an outline.
+  for (const Candidate& c : circleCandidates(I)) {
+    bool dup = false;
+    for (const Candidate& k : kept)
+      dup = dup || (std::hypot(c.u - k.u, c.v - k.v) < 0.3 * std::max(c.radius, k.radius) &&
+                    std::max(c.radius, k.radius) < 1.3 * std::min(c.radius, k.radius));
+    if (!dup) kept.push_back(c);
+  }
   // A cheap look at the outline of each (16 rays, one ellipse fit): round blobs first. A floor tile
   // or a door corner may stand out more than a sphere in front of the predecessor's body, but its
   // outline is not an ellipse.
@@ -329,6 +341,54 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
     chosen.push_back(rc.second);
   }
   return chosen;
+}
+
+std::vector<SphereTracker::Candidate> SphereTracker::circleCandidates(const vpImage<unsigned char>& I) {
+  const cv::Mat view(static_cast<int>(I.getHeight()), static_cast<int>(I.getWidth()), CV_8UC1,
+                     const_cast<unsigned char*>(I.bitmap));
+  cv::GaussianBlur(view, smoothed_, cv::Size(5, 5), 1.5);
+  cv::Sobel(smoothed_, gx_, CV_16S, 1, 0);
+  cv::Sobel(smoothed_, gy_, CV_16S, 0, 1);
+  const int W = view.cols, H = view.rows;
+  constexpr int kAngles = 24, kMinRadial = 10;  // samples on a circle; radial ones a candidate needs
+  double cs[kAngles], sn[kAngles];
+  for (int k = 0; k < kAngles; ++k) cs[k] = std::cos(2.0 * kPi * k / kAngles), sn[k] = std::sin(2.0 * kPi * k / kAngles);
+  std::vector<Candidate> all;
+  // Spheres within the range gate only: the vote fires on small arcs (knuckles, cable loops) too,
+  // and a sphere beyond the gate is small enough for the box response.
+  const double smallest = 0.9 * imageRadius(camera_.cam.get_px(), marker_.sphere_radius_m, camera_.range_m);
+  for (double r = std::max(3.0, smallest); r <= max_radius_px_; r *= 1.1) {
+    const double pitch = std::max(1.5, r / 5.0);
+    const double offset = camera_.cam.get_py() * (mount_.height_m - marker_.height_m) * r /
+                          (camera_.cam.get_px() * marker_.sphere_radius_m);
+    const double row = camera_.cam.get_v0() + offset, slack = 0.5 * std::abs(offset) + r + kRowSlackPx;
+    for (double v = std::max(r, row - slack); v <= std::min(H - 1 - r, row + slack); v += pitch)
+      for (double u = r; u <= W - 1 - r; u += pitch) {
+        // Samples on the circle where the gradient is strong and points along the radius (either
+        // way: the limb may be darker than a white door behind it); a straight edge crosses a
+        // circle at few such points.
+        int radial = 0, k = 0;
+        double strength = 0.0;
+        for (; k < kAngles && radial + kAngles - k >= kMinRadial; ++k) {
+          const int x = static_cast<int>(u + r * cs[k] + 0.5), y = static_cast<int>(v + r * sn[k] + 0.5);
+          const double gx = gx_.at<short>(y, x), gy = gy_.at<short>(y, x);
+          const double gr = std::abs(gx * cs[k] + gy * sn[k]), gt = std::abs(-gx * sn[k] + gy * cs[k]);
+          if (gr > kMinRadialGradient && gr > 2.0 * gt) ++radial, strength += gr;
+        }
+        if (k == kAngles && radial >= kMinRadial) all.push_back(Candidate{u, v, r, radial + strength / (radial * 1e4), true});
+      }
+  }
+  std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  std::vector<Candidate> kept;
+  for (const Candidate& c : all) {
+    if (static_cast<int>(kept.size()) >= kCircleCandidates * opt_.max_candidates) break;
+    bool dup = false;
+    for (const Candidate& k : kept)
+      dup = dup || (std::hypot(c.u - k.u, c.v - k.v) < 0.5 * std::max(c.radius, k.radius) &&
+                    std::max(c.radius, k.radius) < 1.5 * std::min(c.radius, k.radius));
+    if (!dup) kept.push_back(c);
+  }
+  return kept;
 }
 
 bool SphereTracker::onMarkerRow(double v, double radius) const {

@@ -28,6 +28,7 @@
 // for a verified outline touching the border; implausible_shape for a closed outline that is not a
 // sphere's; not_found otherwise.
 
+#include <opencv2/core.hpp>
 #include <vector>
 
 #include "platoon/camera/camera_response.hpp"
@@ -48,6 +49,7 @@ class SphereTracker final : public MarkerTracker {
   /// surround's deviation (+ 4 grey levels).
   struct Candidate {
     double u{0}, v{0}, radius{0}, score{0};
+    bool within_gate{false};  ///< from the circle vote, which looks for spheres within the range gate only
   };
   /// Step 1 on the whole frame: the strongest blobs, roundest first (at most tracker.max_candidates).
   std::vector<Candidate> candidates(const vpImage<unsigned char>& I);
@@ -55,6 +57,8 @@ class SphereTracker final : public MarkerTracker {
   MarkerMeasurement verify(const vpImage<unsigned char>& I, const Candidate& c, double& major_px) const;
 
  private:
+  /// Circles of radial gradient on the rows a sphere can lie on, most complete first.
+  std::vector<Candidate> circleCandidates(const vpImage<unsigned char>& I);
   /// Whether a blob centred on image row v [px] with radius [px] can be a sphere on its mast.
   bool onMarkerRow(double v, double radius) const;
 
@@ -67,6 +71,7 @@ class SphereTracker final : public MarkerTracker {
   std::vector<int> decimated_;                  // 4x4 block sums of the frame
   std::vector<double> integral_, integral_sq_;  // integral images of the block means and their squares
   std::vector<float> response_map_;             // per scale, centre minus surround over the surround's deviation
+  cv::Mat smoothed_, gx_, gy_;                  // the frame smoothed, and its Sobel gradients
   bool have_last_{false};
   Candidate last_;
 };

@@ -91,7 +91,4 @@ void expectRoomLoopKeepsEveryGuarantee(const char* marker) {
 
 TEST(RoomLoop, AprilTagKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("apriltag"); }
 
-// Disabled until the sphere tracker is robust to the room (issue 8, section 2): with this branch's
-// tracker the sphere is not found among the floor, the door and the bodies (592 funnel violations,
-// 154 connectivity breaks in this run). Enable once it is.
-TEST(RoomLoop, DISABLED_SphereKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("sphere"); }
+TEST(RoomLoop, SphereKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("sphere"); }

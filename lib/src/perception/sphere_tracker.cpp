@@ -17,7 +17,7 @@ namespace {
 
 constexpr int kDecimation = 4;         // candidate search on 4x4 blocks
 constexpr int kPreselect = 20;          // blobs looked at cheaply per tracker.max_candidates
-constexpr int kVerified = 20;            // round blobs verified per tracker.max_candidates
+constexpr int kVerified = 20;           // round blobs verified per tracker.max_candidates
 constexpr double kSurroundFloor = 4.0;  // added to the surround's deviation: noise and fine texture [grey levels]
 constexpr double kMaxRoughness = 0.06;  // interior residual to smooth shading, relative to its brightness
 constexpr double kMinRadialGradient = 24.0;  // Sobel response of an outline point [grey levels x 8 / px]
@@ -293,7 +293,8 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
           }
         const double cu = kDecimation * x + 0.5 * (kDecimation - 1), cv_ = kDecimation * y + 0.5 * (kDecimation - 1);
         const double radius = h * kDecimation / 0.89;
-        if (peak && onMarkerRow(cv_, radius)) out.push_back(Candidate{cu, cv_, radius, r});
+        double slack = 0.0;
+        if (peak && std::abs(cv_ - markerRow(radius, slack)) <= slack) out.push_back(Candidate{cu, cv_, radius, r});
       }
   }
   std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
@@ -359,9 +360,8 @@ std::vector<SphereTracker::Candidate> SphereTracker::circleCandidates(const vpIm
   const double smallest = 0.9 * imageRadius(camera_.cam.get_px(), marker_.sphere_radius_m, camera_.range_m);
   for (double r = std::max(3.0, smallest); r <= max_radius_px_; r *= 1.1) {
     const double pitch = std::max(1.5, r / 5.0);
-    const double offset = camera_.cam.get_py() * (mount_.height_m - marker_.height_m) * r /
-                          (camera_.cam.get_px() * marker_.sphere_radius_m);
-    const double row = camera_.cam.get_v0() + offset, slack = 0.5 * std::abs(offset) + r + kRowSlackPx;
+    double slack = 0.0;
+    const double row = markerRow(r, slack);
     for (double v = std::max(r, row - slack); v <= std::min(H - 1 - r, row + slack); v += pitch)
       for (double u = r; u <= W - 1 - r; u += pitch) {
         // Samples on the circle where the gradient is strong and points along the radius (either
@@ -391,14 +391,15 @@ std::vector<SphereTracker::Candidate> SphereTracker::circleCandidates(const vpIm
   return kept;
 }
 
-bool SphereTracker::onMarkerRow(double v, double radius) const {
+double SphereTracker::markerRow(double radius, double& slack) const {
   // The camera is level and the sphere's centre sits at a known height, so the centre of a sphere
   // of image radius r lies about py (h_camera - h_marker) r / (px R) below the principal point (an
   // estimate: r is coarse and grows off axis, hence the slack proportional to the offset and to r;
   // the constant covers a camera pitched by a few degrees).
   const double offset = camera_.cam.get_py() * (mount_.height_m - marker_.height_m) * radius /
                         (camera_.cam.get_px() * marker_.sphere_radius_m);
-  return std::abs(v - camera_.cam.get_v0() - offset) <= 0.5 * std::abs(offset) + radius + kRowSlackPx;
+  slack = 0.5 * std::abs(offset) + radius + kRowSlackPx;
+  return camera_.cam.get_v0() + offset;
 }
 
 MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const Candidate& c, double& major_px) const {

@@ -3,11 +3,15 @@
 // its image is an ellipse whose major axis is radial, and the rays through the two major-axis ends
 // enclose 2a. The frame also holds floors, walls, doors, lamps, the predecessor's mast and body and
 // the spheres of vehicles further ahead, so no global threshold is used:
-//   1. candidates: local maxima of a multi-scale centre-minus-surround box response (brightness
-//      step plus the centre's own shading), over the surround's own deviation, on a 4x decimated
-//      frame, at the image sizes a sphere can have between tracker.min_range_m and 1.5x the range
-//      gate (a sphere just beyond the gate is still measured, as out_of_range); the strongest
-//      6 x tracker.max_candidates get a cheap 16-ray outline, and the roundest max_candidates go on.
+//   1. candidates, only on the image rows where a sphere of that image size can be (the camera is
+//      level and the sphere sits at a known height above the floor): local maxima of a multi-scale
+//      centre-minus-surround box response (brightness step plus the centre's own shading), over
+//      the surround's own deviation, on a 4x decimated frame, at the image sizes a sphere can have
+//      between tracker.min_range_m and 1.5x the range gate (a sphere just beyond the gate is still
+//      measured, as out_of_range), the strongest 20 x tracker.max_candidates; plus circles of radial
+//      Sobel gradient (either sign) within the range gate, 4 x max_candidates (a sphere in front of
+//      a door or a wall as bright as it has an outline but no brightness step). All get a cheap
+//      16-ray outline, and the roundest 20 x max_candidates are verified.
 //      When tracking, the last detection is the only candidate (the whole frame if it fails);
 //   2. outline: along rays from the candidate centre, on linearized intensities (the camera
 //      response inverted), the first strong edge of either sign (a shaded limb may be darker than
@@ -21,7 +25,8 @@
 //      a sphere further ahead bends part of the outline), fit residual, few outline points inside
 //      the ellipse (a half-disc or a D shape), the minor axis predicted by the camera model from
 //      the major axis, a plausible range, and shading: a lit sphere's interior varies smoothly
-//      (centre against limb, or one side against the other), a lamp or a tile is flat;
+//      (centre against limb, or one side against the other), a lamp or a tile is flat, a ring is
+//      darker inside than all around, a face or a print is not smooth (residual to a quadratic);
 //   4. D = R / sin(a) from the rays through the major-axis ends (not from the blob's area, which
 //      under-reads the radius), centre direction = the bisector of the two rays.
 // Among verified spheres the largest (nearest) is the predecessor. Statuses: cut_by_border only
@@ -45,13 +50,14 @@ class SphereTracker final : public MarkerTracker {
   void reset() override { have_last_ = false; }
   std::string name() const override { return "sphere"; }
 
-  /// A blob worth verifying: centre and radius estimate [px], contrast to its surround over the
-  /// surround's deviation (+ 4 grey levels).
+  /// A blob worth verifying: centre and radius estimate [px]; score: for a box-response blob its
+  /// contrast to its surround over the surround's deviation (+ 4 grey levels), for a circle of the
+  /// gradient vote the number of its 24 samples with a radial gradient.
   struct Candidate {
     double u{0}, v{0}, radius{0}, score{0};
     bool within_gate{false};  ///< from the circle vote, which looks for spheres within the range gate only
   };
-  /// Step 1 on the whole frame: the strongest blobs, roundest first (at most tracker.max_candidates).
+  /// Step 1 on the whole frame: the strongest blobs, roundest first (at most 20 x tracker.max_candidates).
   std::vector<Candidate> candidates(const vpImage<unsigned char>& I);
   /// Steps 2-4 for one candidate; `major_px` receives the fitted semi-major axis [px] (0 if none).
   MarkerMeasurement verify(const vpImage<unsigned char>& I, const Candidate& c, double& major_px) const;
@@ -59,8 +65,9 @@ class SphereTracker final : public MarkerTracker {
  private:
   /// Circles of radial gradient on the rows a sphere can lie on, most complete first.
   std::vector<Candidate> circleCandidates(const vpImage<unsigned char>& I);
-  /// Whether a blob centred on image row v [px] with radius [px] can be a sphere on its mast.
-  bool onMarkerRow(double v, double radius) const;
+  /// Image row [px] of the centre of a sphere on its mast with image radius `radius` [px], and the
+  /// `slack` [px] a candidate may lie off it.
+  double markerRow(double radius, double& slack) const;
 
   CameraModel camera_;
   CameraMount mount_;

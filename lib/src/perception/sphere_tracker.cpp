@@ -16,8 +16,13 @@ namespace platoon {
 namespace {
 
 constexpr int kDecimation = 4;         // candidate search on 4x4 blocks
-constexpr int kPreselect = 6;           // blobs looked at cheaply per candidate verified
+constexpr int kPreselect = 20;          // blobs looked at cheaply per tracker.max_candidates
+constexpr int kVerified = 20;           // round blobs verified per tracker.max_candidates
 constexpr double kSurroundFloor = 4.0;  // added to the surround's deviation: noise and fine texture [grey levels]
+constexpr double kMaxRoughness = 0.06;  // interior residual to smooth shading, relative to its brightness
+constexpr double kMinRadialGradient = 24.0;  // Sobel response of an outline point [grey levels x 8 / px]
+constexpr int kCircleCandidates = 4;    // gradient circles looked at per tracker.max_candidates
+constexpr double kRowSlackPx = 16.0;    // image rows a candidate may lie off the sphere's expected row [px]
 
 struct EllipseFit {
   bool ok{false};
@@ -196,8 +201,9 @@ MarkerMeasurement SphereTracker::track(const vpImage<unsigned char>& I) {
       if (seen) continue;
       double a = 0.0;
       const MarkerMeasurement r = verify(I, c, a);
+      if (c.within_gate && r.status == TrackStatus::out_of_range) continue;
       if (measured(r) || r.status == TrackStatus::cut_by_border) {
-        verified.push_back(Candidate{r.u, r.v, a, c.score});
+        verified.push_back(Candidate{r.u, r.v, a, c.score, false});
         if (a > major) major = a, m = r;
       } else if (major == 0.0 && r.status == TrackStatus::implausible_shape && !outline_seen) {
         outline_seen = true, m = r;
@@ -205,7 +211,7 @@ MarkerMeasurement SphereTracker::track(const vpImage<unsigned char>& I) {
     }
   }
   have_last_ = measured(m);
-  if (have_last_) last_ = Candidate{m.u, m.v, major, 0.0};
+  if (have_last_) last_ = Candidate{m.u, m.v, major, 0.0, false};
   return m;
 }
 
@@ -285,9 +291,10 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
             const float o = response_map_[static_cast<std::size_t>(yy * W + xx)];
             peak = o < r || (o == r && (dy > 0 || (dy == 0 && dx > 0)));  // a plateau: its first point
           }
-        if (peak)
-          out.push_back(Candidate{kDecimation * x + 0.5 * (kDecimation - 1), kDecimation * y + 0.5 * (kDecimation - 1),
-                                  h * kDecimation / 0.89, r});
+        const double cu = kDecimation * x + 0.5 * (kDecimation - 1), cv_ = kDecimation * y + 0.5 * (kDecimation - 1);
+        const double radius = h * kDecimation / 0.89;
+        double slack = 0.0;
+        if (peak && std::abs(cv_ - markerRow(radius, slack)) <= slack) out.push_back(Candidate{cu, cv_, radius, r});
       }
   }
   std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
@@ -301,6 +308,15 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
                     std::max(c.radius, k.radius) < 1.6 * std::min(c.radius, k.radius));
     if (!dup) kept.push_back(c);
     if (static_cast<int>(kept.size()) >= kPreselect * opt_.max_candidates) break;
+  }
+  // Circles of strong radial gradient on the expected rows: a sphere in front of a door or a wall
+  // as bright as it has no brightness step for the box response, but it has an outline.
+  for (const Candidate& c : circleCandidates(I)) {
+    bool dup = false;
+    for (const Candidate& k : kept)
+      dup = dup || (std::hypot(c.u - k.u, c.v - k.v) < 0.3 * std::max(c.radius, k.radius) &&
+                    std::max(c.radius, k.radius) < 1.3 * std::min(c.radius, k.radius));
+    if (!dup) kept.push_back(c);
   }
   // A cheap look at the outline of each (16 rays, one ellipse fit): round blobs first. A floor tile
   // or a door corner may stand out more than a sphere in front of the predecessor's body, but its
@@ -322,10 +338,68 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
   std::stable_sort(round.begin(), round.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Candidate> chosen;
   for (const auto& rc : round) {
-    if (static_cast<int>(chosen.size()) >= opt_.max_candidates) break;
+    if (static_cast<int>(chosen.size()) >= kVerified * opt_.max_candidates) break;
     chosen.push_back(rc.second);
   }
   return chosen;
+}
+
+std::vector<SphereTracker::Candidate> SphereTracker::circleCandidates(const vpImage<unsigned char>& I) {
+  const cv::Mat view(static_cast<int>(I.getHeight()), static_cast<int>(I.getWidth()), CV_8UC1,
+                     const_cast<unsigned char*>(I.bitmap));
+  cv::GaussianBlur(view, smoothed_, cv::Size(5, 5), 1.5);
+  cv::Sobel(smoothed_, gx_, CV_16S, 1, 0);
+  cv::Sobel(smoothed_, gy_, CV_16S, 0, 1);
+  const int W = view.cols, H = view.rows;
+  constexpr int kAngles = 24, kMinRadial = 10;  // samples on a circle; radial ones a candidate needs
+  double cs[kAngles], sn[kAngles];
+  for (int k = 0; k < kAngles; ++k) cs[k] = std::cos(2.0 * kPi * k / kAngles), sn[k] = std::sin(2.0 * kPi * k / kAngles);
+  std::vector<Candidate> all;
+  // Spheres within the range gate only: the vote fires on small arcs (knuckles, cable loops) too,
+  // and a sphere beyond the gate is small enough for the box response.
+  const double smallest = 0.9 * imageRadius(camera_.cam.get_px(), marker_.sphere_radius_m, camera_.range_m);
+  for (double r = std::max(3.0, smallest); r <= max_radius_px_; r *= 1.1) {
+    const double pitch = std::max(1.5, r / 5.0);
+    double slack = 0.0;
+    const double row = markerRow(r, slack);
+    for (double v = std::max(r, row - slack); v <= std::min(H - 1 - r, row + slack); v += pitch)
+      for (double u = r; u <= W - 1 - r; u += pitch) {
+        // Samples on the circle where the gradient is strong and points along the radius (either
+        // way: the limb may be darker than a white door behind it); a straight edge crosses a
+        // circle at few such points.
+        int radial = 0, k = 0;
+        double strength = 0.0;
+        for (; k < kAngles && radial + kAngles - k >= kMinRadial; ++k) {
+          const int x = static_cast<int>(u + r * cs[k] + 0.5), y = static_cast<int>(v + r * sn[k] + 0.5);
+          const double gx = gx_.at<short>(y, x), gy = gy_.at<short>(y, x);
+          const double gr = std::abs(gx * cs[k] + gy * sn[k]), gt = std::abs(-gx * sn[k] + gy * cs[k]);
+          if (gr > kMinRadialGradient && gr > 2.0 * gt) ++radial, strength += gr;
+        }
+        if (k == kAngles && radial >= kMinRadial) all.push_back(Candidate{u, v, r, radial + strength / (radial * 1e4), true});
+      }
+  }
+  std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  std::vector<Candidate> kept;
+  for (const Candidate& c : all) {
+    if (static_cast<int>(kept.size()) >= kCircleCandidates * opt_.max_candidates) break;
+    bool dup = false;
+    for (const Candidate& k : kept)
+      dup = dup || (std::hypot(c.u - k.u, c.v - k.v) < 0.5 * std::max(c.radius, k.radius) &&
+                    std::max(c.radius, k.radius) < 1.5 * std::min(c.radius, k.radius));
+    if (!dup) kept.push_back(c);
+  }
+  return kept;
+}
+
+double SphereTracker::markerRow(double radius, double& slack) const {
+  // The camera is level and the sphere's centre sits at a known height, so the centre of a sphere
+  // of image radius r lies about py (h_camera - h_marker) r / (px R) below the principal point (an
+  // estimate: r is coarse and grows off axis, hence the slack proportional to the offset and to r;
+  // the constant covers a camera pitched by a few degrees).
+  const double offset = camera_.cam.get_py() * (mount_.height_m - marker_.height_m) * radius /
+                        (camera_.cam.get_px() * marker_.sphere_radius_m);
+  slack = 0.5 * std::abs(offset) + radius + kRowSlackPx;
+  return camera_.cam.get_v0() + offset;
 }
 
 MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const Candidate& c, double& major_px) const {
@@ -396,8 +470,26 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
   for (double s : sectors) smean += s / 8.0;
   const double level = std::max(centre, smax);
   const double shading = std::max(std::abs(centre - smean), smax - smin);
-  if (centre < 0.3 * smax || shading < 0.08 * level) return out;
+  // A ring or a hole is darker inside than all around; a lit sphere's centre is not (it lies
+  // between its lit and its shaded side, or is the brightest).
+  if (centre < 0.3 * smax || centre < 0.8 * smin || shading < 0.08 * level) return out;
   if (inside > all_points / 5) return out;
+  // A lit sphere's interior is smooth shading: a quadratic in the ellipse coordinates fits it to
+  // about the noise; a face, a print or a textured blob leaves features behind.
+  {
+    cv::Mat A(0, 6, CV_64F), b(0, 1, CV_64F);
+    for (double rho = 0.0; rho <= 0.71; rho += 0.1)
+      for (int k = 0, n = rho > 0.0 ? std::max(6, static_cast<int>(rho * 40)) : 1; k < n; ++k) {
+        const double th = 2.0 * kPi * k / n, x = rho * std::cos(th), y = rho * std::sin(th);
+        const double row[6] = {1.0, x, y, x * x, x * y, y * y};
+        A.push_back(cv::Mat(1, 6, CV_64F, const_cast<double*>(row)));
+        b.push_back(interior(rho, th));
+      }
+    cv::Mat coef;
+    cv::solve(A, b, coef, cv::DECOMP_SVD);
+    const double rough = cv::norm(A * coef - b) / std::sqrt(static_cast<double>(A.rows));
+    if (rough > kMaxRoughness * level + 2.0) return out;
+  }
 
   // Step 4. The cone through the major-axis ends.
   double x1 = 0, y1 = 0, x2 = 0, y2 = 0;

@@ -80,7 +80,7 @@ render:
 # quad_sigma, refine_corners (re-locate the 4 black-square edges with an edge model: true | false);
 # sphere: outline fit residual above which a candidate is rejected [px], nearest sphere looked for
 # min_range_m [m], local contrast below which a blob is ignored min_contrast [grey levels], and
-# max_candidates blobs verified per whole-frame search.
+# max_candidates the breadth of a whole-frame sphere search (20 x that many blobs, 4 x circles).
 tracker: {response: srgb, pose_method: vvs, quad_decimate: 2, quad_sigma: 0.8, refine_corners: true,
           max_fit_rms_px: 0.6, min_range_m: 0.2, min_contrast: 8, max_candidates: 8}
 

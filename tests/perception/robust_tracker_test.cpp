@@ -161,6 +161,15 @@ TEST(Trackers, BeyondTheRangeGateIsMeasuredButNotValid) {
     TrackerOptions opt;
     opt.response = "linear";  // our void renderer's frames
     auto tracker = makeTracker(defaultCamera(), CameraMount{}, m, opt);
+    if (type == MarkerType::sphere) {
+      // A sphere is measured beyond the gate when it was tracked there from inside (at 1.8 m);
+      // found fresh out there, it is not reported (clutter imitates small far spheres).
+      EXPECT_EQ(tracker->track(I).status, TrackStatus::not_found);
+      vpImage<unsigned char> near;
+      const Pose2 inside{1.8 * std::cos(deg2rad(5)), 1.8 * std::sin(deg2rad(5)), 0.0};
+      scene.render(near, {MarkerInView{markerInCamera(Pose2{}, inside, CameraMount{}, m), m, 0}});
+      ASSERT_TRUE(tracker->track(near).valid());
+    }
     const MarkerMeasurement r = tracker->track(I);
     EXPECT_EQ(r.status, TrackStatus::out_of_range) << toString(type);
     EXPECT_FALSE(r.valid());

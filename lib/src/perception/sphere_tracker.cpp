@@ -201,9 +201,11 @@ MarkerMeasurement SphereTracker::track(const vpImage<unsigned char>& I) {
       if (seen) continue;
       double a = 0.0;
       const MarkerMeasurement r = verify(I, c, a);
-      if (c.within_gate && r.status == TrackStatus::out_of_range) continue;
+      // Beyond the gate a sphere is small and clutter imitates it (knuckles, far specks in real
+      // footage): a sphere is reported out_of_range only when it was tracked there from inside.
+      if (r.status == TrackStatus::out_of_range) continue;
       if (measured(r) || r.status == TrackStatus::cut_by_border) {
-        verified.push_back(Candidate{r.u, r.v, a, c.score, false});
+        verified.push_back(Candidate{r.u, r.v, a, c.score});
         if (a > major) major = a, m = r;
       } else if (major == 0.0 && r.status == TrackStatus::implausible_shape && !outline_seen) {
         outline_seen = true, m = r;
@@ -211,7 +213,7 @@ MarkerMeasurement SphereTracker::track(const vpImage<unsigned char>& I) {
     }
   }
   have_last_ = measured(m);
-  if (have_last_) last_ = Candidate{m.u, m.v, major, 0.0, false};
+  if (have_last_) last_ = Candidate{m.u, m.v, major, 0.0};
   return m;
 }
 
@@ -375,7 +377,7 @@ std::vector<SphereTracker::Candidate> SphereTracker::circleCandidates(const vpIm
           const double gr = std::abs(gx * cs[k] + gy * sn[k]), gt = std::abs(-gx * sn[k] + gy * cs[k]);
           if (gr > kMinRadialGradient && gr > 2.0 * gt) ++radial, strength += gr;
         }
-        if (k == kAngles && radial >= kMinRadial) all.push_back(Candidate{u, v, r, radial + strength / (radial * 1e4), true});
+        if (k == kAngles && radial >= kMinRadial) all.push_back(Candidate{u, v, r, radial + strength / (radial * 1e4)});
       }
   }
   std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });

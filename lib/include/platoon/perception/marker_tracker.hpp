@@ -59,7 +59,7 @@ struct TrackerOptions {
   // Sphere
   double min_range_m{0.2};          ///< nearest sphere looked for [m]; with the range gate, bounds its image size
   double min_contrast{8.0};         ///< local contrast of a candidate blob below which it is ignored [grey levels]
-  int max_candidates{8};            ///< blobs verified per whole-frame search, strongest first
+  int max_candidates{8};            ///< sphere search breadth: 20x blobs and 4x gradient circles per whole-frame search
   double max_fit_rms_px{0.6};       ///< outline fit residual above which the blob is rejected [px]
   double max_minor_axis_error{0.1}; ///< relative misfit of the minor axis against a sphere's image
   int border_margin_px{2};          ///< a marker closer than this to the border is "cut"

@@ -7,8 +7,8 @@
 //      level and the sphere sits at a known height above the floor): local maxima of a multi-scale
 //      centre-minus-surround box response (brightness step plus the centre's own shading), over
 //      the surround's own deviation, on a 4x decimated frame, at the image sizes a sphere can have
-//      between tracker.min_range_m and 1.5x the range gate (a sphere just beyond the gate is still
-//      measured, as out_of_range), the strongest 20 x tracker.max_candidates; plus circles of radial
+//      between tracker.min_range_m and 1.5x the range gate (the sizes tracking may follow a sphere
+//      to), the strongest 20 x tracker.max_candidates; plus circles of radial
 //      Sobel gradient (either sign) within the range gate, 4 x max_candidates (a sphere in front of
 //      a door or a wall as bright as it has an outline but no brightness step). All get a cheap
 //      16-ray outline, and the roundest 20 x max_candidates are verified.
@@ -29,7 +29,9 @@
 //      darker inside than all around, a face or a print is not smooth (residual to a quadratic);
 //   4. D = R / sin(a) from the rays through the major-axis ends (not from the blob's area, which
 //      under-reads the radius), centre direction = the bisector of the two rays.
-// Among verified spheres the largest (nearest) is the predecessor. Statuses: cut_by_border only
+// Among verified spheres the largest (nearest) is the predecessor. The whole-frame search reports
+// spheres within the range gate only; one tracked from inside keeps being measured beyond it
+// (out_of_range). Statuses: cut_by_border only
 // for a verified outline touching the border; implausible_shape for a closed outline that is not a
 // sphere's; not_found otherwise.
 
@@ -55,7 +57,6 @@ class SphereTracker final : public MarkerTracker {
   /// gradient vote the number of its 24 samples with a radial gradient.
   struct Candidate {
     double u{0}, v{0}, radius{0}, score{0};
-    bool within_gate{false};  ///< from the circle vote, which looks for spheres within the range gate only
   };
   /// Step 1 on the whole frame: the strongest blobs, roundest first (at most 20 x tracker.max_candidates).
   std::vector<Candidate> candidates(const vpImage<unsigned char>& I);

@@ -22,4 +22,15 @@ TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) {
   EXPECT_EQ(st.gross_errors_in_view, 0u);
 }
 
+// README: 84.1 % detected, range 0.42 / 5.43 %, bearing 0.007 / 0.170 deg, 0 wrong.
+TEST(PovrayGuard, SphereTrackerKeepsItsLevel) {
+  const auto st = povrayStats("sphere");
+  EXPECT_GE(detectedPct(st), 80.0);
+  EXPECT_LE(st.range_err_median_pct, 0.6);
+  EXPECT_LE(st.range_err_max_pct, 6.0);
+  EXPECT_LE(st.bearing_err_median_deg, 0.02);
+  EXPECT_LE(st.bearing_err_max_deg, 0.25);
+  EXPECT_EQ(st.gross_errors_in_view, 0u);
+}
+
 }  // namespace

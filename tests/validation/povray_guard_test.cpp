@@ -8,29 +8,13 @@
 
 namespace {
 
-using platoon::test::detectedPct;
+using platoon::test::expectWithin;
 using platoon::test::povrayStats;
 
 // README: 88.2 % detected, range 0.11 / 1.34 %, bearing 0.037 / 1.19 deg, 0 wrong.
-TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) {
-  const auto st = povrayStats("apriltag");
-  EXPECT_GE(detectedPct(st), 85.0);
-  EXPECT_LE(st.range_err_median_pct, 0.2);
-  EXPECT_LE(st.range_err_max_pct, 1.6);
-  EXPECT_LE(st.bearing_err_median_deg, 0.05);
-  EXPECT_LE(st.bearing_err_max_deg, 1.5);
-  EXPECT_EQ(st.gross_errors_in_view, 0u);
-}
+TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) { expectWithin(povrayStats("apriltag"), {85.0, 0.2, 1.6, 0.05, 1.5}); }
 
 // README: 84.1 % detected, range 0.42 / 5.43 %, bearing 0.007 / 0.170 deg, 0 wrong.
-TEST(PovrayGuard, SphereTrackerKeepsItsLevel) {
-  const auto st = povrayStats("sphere");
-  EXPECT_GE(detectedPct(st), 80.0);
-  EXPECT_LE(st.range_err_median_pct, 0.6);
-  EXPECT_LE(st.range_err_max_pct, 6.0);
-  EXPECT_LE(st.bearing_err_median_deg, 0.02);
-  EXPECT_LE(st.bearing_err_max_deg, 0.25);
-  EXPECT_EQ(st.gross_errors_in_view, 0u);
-}
+TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {80.0, 0.6, 6.0, 0.02, 0.25}); }
 
 }  // namespace

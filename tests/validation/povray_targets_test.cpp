@@ -7,27 +7,13 @@
 
 namespace {
 
-using platoon::test::detectedPct;
+using platoon::test::expectWithin;
 using platoon::test::povrayStats;
 
-TEST(PovrayTargets, SphereTrackerMeetsTheTargets) {
-  const auto st = povrayStats("sphere");
-  EXPECT_GE(detectedPct(st), 95.0);
-  EXPECT_LE(st.range_err_median_pct, 1.0);
-  EXPECT_LE(st.range_err_max_pct, 3.0);
-  EXPECT_LE(st.bearing_err_median_deg, 0.05);
-  EXPECT_LE(st.bearing_err_max_deg, 0.2);
-  EXPECT_EQ(st.gross_errors_in_view, 0u);
-}
+// detected >= 95 %, range error median / max <= 1 % / 3 %, bearing <= 0.05 / 0.2 deg, 0 wrong.
+TEST(PovrayTargets, SphereTrackerMeetsTheTargets) { expectWithin(povrayStats("sphere"), {95.0, 1.0, 3.0, 0.05, 0.2}); }
 
-TEST(PovrayTargets, AprilTagTrackerMeetsTheTargets) {
-  const auto st = povrayStats("apriltag");
-  EXPECT_GE(detectedPct(st), 97.0);
-  EXPECT_LE(st.range_err_median_pct, 0.4);
-  EXPECT_LE(st.range_err_max_pct, 1.0);
-  EXPECT_LE(st.bearing_err_median_deg, 0.03);
-  EXPECT_LE(st.bearing_err_max_deg, 0.1);
-  EXPECT_EQ(st.gross_errors_in_view, 0u);
-}
+// detected >= 97 %, range error median / max <= 0.4 % / 1.0 %, bearing <= 0.03 / 0.1 deg, 0 wrong.
+TEST(PovrayTargets, AprilTagTrackerMeetsTheTargets) { expectWithin(povrayStats("apriltag"), {97.0, 0.4, 1.0, 0.03, 0.1}); }
 
 }  // namespace

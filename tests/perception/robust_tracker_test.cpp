@@ -66,6 +66,12 @@ MarkerMeasurement trackSphere(const vpImage<unsigned char>& I) {
 // The sphere at 1 m, 8 deg to the left: on the image near (275, 240), radius about 16 px.
 const Pose2 kSphere{std::cos(deg2rad(8)), std::sin(deg2rad(8)), 0.0};
 
+void expectSphereAtKSphere(const MarkerMeasurement& r) {
+  ASSERT_EQ(r.status, TrackStatus::ok);
+  EXPECT_NEAR(r.range, 1.0, 0.01);
+  EXPECT_NEAR(r.bearing, deg2rad(8), deg2rad(0.1));
+}
+
 }  // namespace
 
 TEST(CameraResponse, RoundTripAndKnownValues) {
@@ -132,10 +138,7 @@ TEST(SphereTracker, FindsTheSphereNextToADoor) {
   DrawnScene s;
   cv::rectangle(s.view(), cv::Rect(150, 60, 100, 330), cv::Scalar(240), cv::FILLED);  // ends 9 px left of the sphere
   s.sphere(kSphere);
-  const MarkerMeasurement r = trackSphere(s.encoded());
-  ASSERT_EQ(r.status, TrackStatus::ok);
-  EXPECT_NEAR(r.range, 1.0, 0.01);
-  EXPECT_NEAR(r.bearing, deg2rad(8), deg2rad(0.1));
+  expectSphereAtKSphere(trackSphere(s.encoded()));
 }
 
 TEST(SphereTracker, FindsTheSphereOnItsMastAboveTheBody) {
@@ -144,10 +147,7 @@ TEST(SphereTracker, FindsTheSphereOnItsMastAboveTheBody) {
   cv::rectangle(s.view(), cv::Rect(272, 240, 6, 60), cv::Scalar(120), cv::FILLED);    // mast, into the sphere
   cv::rectangle(s.view(), cv::Rect(0, 400, 640, 80), cv::Scalar(150), cv::FILLED);    // floor
   s.sphere(kSphere);
-  const MarkerMeasurement r = trackSphere(s.encoded());
-  ASSERT_EQ(r.status, TrackStatus::ok);
-  EXPECT_NEAR(r.range, 1.0, 0.01);
-  EXPECT_NEAR(r.bearing, deg2rad(8), deg2rad(0.1));
+  expectSphereAtKSphere(trackSphere(s.encoded()));
 }
 
 TEST(Trackers, BeyondTheRangeGateIsMeasuredButNotValid) {

@@ -23,12 +23,8 @@ ImageSensor sensorFor(const Scenario& sc) {
                      sc.sim.followers);
 }
 
-}  // namespace
-
-class ImageLoop : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(ImageLoop, ShortPaperScenarioKeepsEveryGuarantee) {
-  const Scenario sc = paper({"followers=3", "duration_s=20", std::string("marker.type=") + GetParam()});
+// Runs the scenario through its image sensor; the paper's guarantees must all hold.
+RunMetrics runThroughImages(const Scenario& sc) {
   ImageSensor sensor = sensorFor(sc);
   PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
   RunMetricsAccumulator acc(sim.controller(), sc.sim.followers, defaultSteadyStateStart(sim.controller()));
@@ -38,6 +34,16 @@ TEST_P(ImageLoop, ShortPaperScenarioKeepsEveryGuarantee) {
   EXPECT_EQ(m.collisions, 0u);
   EXPECT_EQ(m.connectivity_breaks, 0u);
   EXPECT_EQ(m.nan_commands, 0u);
+  return m;
+}
+
+}  // namespace
+
+class ImageLoop : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ImageLoop, ShortPaperScenarioKeepsEveryGuarantee) {
+  const Scenario sc = paper({"followers=3", "duration_s=20", std::string("marker.type=") + GetParam()});
+  const RunMetrics m = runThroughImages(sc);
   EXPECT_LE(m.frames_marker_lost, m.follower_steps / 100);  // at most 1 % of frames
   EXPECT_LT(m.range_error_median_m, 0.01);
   EXPECT_LT(m.bearing_error_max_rad, deg2rad(0.5));
@@ -77,15 +83,7 @@ void expectRoomLoopKeepsEveryGuarantee(const char* marker) {
   const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
                                    {"followers=3", "duration_s=10", std::string("marker.type=") + marker});
   ASSERT_EQ(sc.render.scene.type, SceneType::room);
-  ImageSensor sensor = sensorFor(sc);
-  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
-  RunMetricsAccumulator acc(sim.controller(), sc.sim.followers, defaultSteadyStateStart(sim.controller()));
-  while (!sim.done()) acc.add(sim.step());
-  const RunMetrics& m = acc.metrics();
-  EXPECT_EQ(m.funnel_violations, 0u);
-  EXPECT_EQ(m.collisions, 0u);
-  EXPECT_EQ(m.connectivity_breaks, 0u);
-  EXPECT_EQ(m.nan_commands, 0u);
+  runThroughImages(sc);
 }
 }  // namespace
 

@@ -84,3 +84,16 @@ add_test(NAME app.platoon_accuracy_cli
 add_test(NAME app.platoon_calibrate_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_calibrate_cli_test.sh $<TARGET_FILE:platoon-calibrate>
           $<TARGET_FILE:platoon-track> ${PROJECT_SOURCE_DIR}/data)
+
+# The bad-input catalogue (tests/app/bad_inputs.sh): one test per entry, and the README's table.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs.sh platoon_bad_inputs)
+string(REGEX MATCHALL "\nbad_input [a-z0-9_]+" platoon_bad_inputs "${platoon_bad_inputs}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs.sh)
+foreach(entry IN LISTS platoon_bad_inputs)
+  string(REGEX REPLACE "\nbad_input " "" id "${entry}")
+  add_test(NAME app.bad_input.${id}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_input_test.sh ${id} $<TARGET_FILE_DIR:platoon-sim>
+            ${PROJECT_SOURCE_DIR}/data)
+endforeach()
+add_test(NAME app.bad_inputs_documented
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs_documented_test.sh ${PROJECT_SOURCE_DIR}/README.md)

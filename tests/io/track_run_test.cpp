@@ -12,7 +12,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -47,6 +49,12 @@ TrackOptions shipped(const std::string& marker, const fs::path& out) {
   o.plots = false;
   o.tracker.response = "linear";  // the shipped sequences come from our void renderer
   return o;
+}
+
+std::string exact17(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
 }
 
 std::vector<std::vector<std::string>> readRows(const fs::path& csv) {
@@ -137,30 +145,74 @@ TEST(TrackRun, InjectedFaultsAreLoggedAndEveryOtherFrameProcessed) {
   fs::remove_all(out);
 }
 
+namespace {
+
+// Replays track.csv's measurements through the library's PPC law and marker-loss policy, the guard
+// period of row i being `period(i)`: every row's command must be the library's. Returns the rows
+// where the guard capped omega.
+std::size_t expectLibraryCommands(const std::vector<std::vector<std::string>>& rows, const Scenario& sc,
+                                  const std::function<double(std::size_t)>& period) {
+  const PpcController ppc(sc.sim.spec, sc.sim.gains);
+  MarkerLossPolicy loss(sc.sim.marker_loss);
+  const double t0 = std::stod(rows[1][1]);
+  std::size_t capped = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double t = std::stod(rows[i][1]) - t0;
+    const bool detected = rows[i][4] == "1";
+    PpcOutput expected;
+    if (detected) expected = ppc.compute(std::stod(rows[i][5]), std::stod(rows[i][6]), t, period(i));
+    const Command cmd = loss.apply(detected, expected.command, t);
+    EXPECT_NEAR(std::stod(rows[i][10]), cmd.v, 1e-8 * (1.0 + std::abs(cmd.v))) << "row " << i;
+    EXPECT_NEAR(std::stod(rows[i][11]), cmd.omega, 1e-8 * (1.0 + std::abs(cmd.omega))) << "row " << i;
+    if (detected) {
+      // The guard's promise on the footage's own clock: omega turns beta at most to zero by the next frame.
+      EXPECT_LE(std::abs(std::stod(rows[i][11])), std::abs(std::stod(rows[i][6])) / period(i) * (1.0 + 1e-8)) << "row " << i;
+      capped += expected.omega_step_limited ? 1 : 0;
+    }
+  }
+  return capped;
+}
+
+}  // namespace
+
 TEST(TrackRun, ControllerReplayMatchesTheLibrary) {
   const fs::path out = tempDir("ctl");
   TrackOptions o = shipped("sphere", out);
   o.controller_file = kData + "/scenarios/paper.yaml";
   runTrack(o);
-  const Scenario sc = loadScenario(o.controller_file);
-  const PpcController ppc(sc.sim.spec, sc.sim.gains);
-  MarkerLossPolicy loss(sc.sim.marker_loss);
   const auto rows = readRows(out / "track.csv");
   ASSERT_EQ(rows.size(), 121u);
-  const double t0 = std::stod(rows[1][1]);
+  // paper.yaml runs at 30 Hz, the footage at 15 fps: the guard holds over 1/15 s.
+  EXPECT_GE(expectLibraryCommands(rows, loadScenario(o.controller_file), [](std::size_t) { return 1.0 / 15.0; }), 1u);
   std::size_t lost = 0;
-  for (std::size_t i = 1; i < rows.size(); ++i) {
-    const double t = std::stod(rows[i][1]) - t0;
-    const bool detected = rows[i][4] == "1";
-    PpcOutput expected;
-    if (detected) expected = ppc.compute(std::stod(rows[i][5]), std::stod(rows[i][6]), t);
-    const Command cmd = loss.apply(detected, expected.command, t);
-    EXPECT_NEAR(std::stod(rows[i][10]), cmd.v, 1e-8 * (1.0 + std::abs(cmd.v))) << "row " << i;
-    EXPECT_NEAR(std::stod(rows[i][11]), cmd.omega, 1e-8 * (1.0 + std::abs(cmd.omega))) << "row " << i;
-    lost += detected ? 0 : 1;
-  }
+  for (std::size_t i = 1; i < rows.size(); ++i) lost += rows[i][4] == "1" ? 0 : 1;
   EXPECT_GT(lost, 10u);  // the sequence exercises hold-then-stop and recovery
   fs::remove_all(out);
+}
+
+TEST(TrackRun, GuardPeriodIsEachFramesIntervalWithIrregularTimestamps) {
+  // The sphere footage stamped at alternating intervals of 1/30 s and 1/10 s: each command is
+  // capped over its own interval to the next frame (the last frame: the interval before it).
+  const fs::path out = tempDir("ctl-stamps");
+  const fs::path stamps = fs::temp_directory_path() / ("platoon-guard-stamps-" + std::to_string(::getpid()) + ".csv");
+  std::vector<double> t{0.0};
+  for (int k = 1; k < 120; ++k) t.push_back(t.back() + (k % 2 ? 1.0 / 30.0 : 0.1));
+  {
+    std::ofstream csv(stamps);
+    csv << "frame,t\n";
+    for (std::size_t k = 0; k < t.size(); ++k) csv << k << ',' << exact17(t[k]) << '\n';
+  }
+  TrackOptions o = shipped("sphere", out);
+  o.fps = 0.0;
+  o.timestamps_file = stamps.string();
+  o.controller_file = kData + "/scenarios/paper.yaml";
+  runTrack(o);
+  const auto rows = readRows(out / "track.csv");
+  ASSERT_EQ(rows.size(), 121u);
+  const auto period = [&](std::size_t row) { return row < t.size() ? t[row] - t[row - 1] : t[row - 1] - t[row - 2]; };
+  EXPECT_GE(expectLibraryCommands(rows, loadScenario(o.controller_file), period), 1u);
+  fs::remove_all(out);
+  fs::remove(stamps);
 }
 
 TEST(TrackRun, BadInputsAreOneLineErrorsAndWriteNothing) {

@@ -81,6 +81,10 @@ PpcController::PpcController(const PpcSpec& spec, const PpcGains& gains)
       funnel_beta_(Funnel::fromMargins(spec.beta_con, spec.beta_con, spec.rho_inf_beta, spec.l_beta)) {}
 
 PpcOutput PpcController::compute(double d, double beta, double t) const {
+  return compute(d, beta, t, gains_.bearing_step_period_s);
+}
+
+PpcOutput PpcController::compute(double d, double beta, double t, double step_period_s) const {
   PpcOutput out;
   if (!std::isfinite(d) || !std::isfinite(beta) || !std::isfinite(t) || d <= 0.0) {
     out.status = ControlStatus::invalid_measurement;  // zero command: never act on garbage
@@ -107,8 +111,8 @@ PpcOutput PpcController::compute(double d, double beta, double t) const {
 
   const double v = gains_.k_d * out.eps_d;                                  // eq. (v_des)
   double omega = gains_.k_beta * out.r_beta * out.eps_beta / out.rho_beta;  // eq. (wmega_des)
-  if (gains_.bearing_step_period_s > 0.0) {
-    const double one_step = std::abs(beta) / gains_.bearing_step_period_s;
+  if (gains_.bearing_step_period_s > 0.0 && step_period_s > 0.0) {
+    const double one_step = std::abs(beta) / step_period_s;
     out.omega_step_limited = std::abs(omega) > one_step;
     if (out.omega_step_limited) omega = std::copysign(one_step, omega);
   }

@@ -183,17 +183,20 @@ TrackResult runTrack(const TrackOptions& o) {
   if (!truth.empty()) csv << ",range_true_m,bearing_true_rad,range_err_m,bearing_err_rad";
   csv << "\n" << std::flush;
 
+  // Frame time: its timestamp, else index / fps, else the index at 30 Hz.
+  auto timeOf = [&](std::size_t index) {
+    const auto it = stamps.find(index);
+    return it != stamps.end() ? it->second : static_cast<double>(index) / (o.fps > 0.0 ? o.fps : 30.0);
+  };
   std::vector<double> track_ms, range_err_pct, bearing_err_deg, ranges, bearings;
-  double t0 = NAN;
+  double t0 = NAN, t_prev = NAN;
   bool controlled = false;  // some frame fed the controller
   SequenceFrame f;
   vpImage<unsigned char> image;
   const auto start = std::chrono::steady_clock::now();
   while (seq.next(f)) {
     ++res.frames;
-    const double t = stamps.count(f.index) ? stamps.at(f.index)
-                     : o.fps > 0.0          ? static_cast<double>(f.index) / o.fps
-                                            : static_cast<double>(f.index) / 30.0;
+    const double t = timeOf(f.index);
     if (std::isnan(t0)) t0 = t;
     MarkerMeasurement m;
     std::string status = toString(f.status);
@@ -226,8 +229,14 @@ TrackResult runTrack(const TrackOptions& o) {
     std::string extra;
     if (ppc) {
       const double tc = t - t0;  // the funnel starts at the first frame
+      // The sampled-data guard's period is the footage's frame interval, not the scenario's control
+      // rate: this command is applied until the next frame. The last stamped frame takes the
+      // interval before it, a single one the scenario's period.
+      double period = scenario->sim.gains.bearing_step_period_s;
+      if (stamps.empty() || stamps.count(f.index + 1)) period = timeOf(f.index + 1) - t;
+      else if (!std::isnan(t_prev)) period = t - t_prev;
       PpcOutput out;
-      if (m.valid()) out = ppc->compute(m.range, m.bearing, tc);
+      if (m.valid()) out = ppc->compute(m.range, m.bearing, tc, period);
       const bool seen = m.valid() && out.status != ControlStatus::invalid_measurement;
       const Command cmd = loss->apply(seen, out.command, tc);
       controlled = controlled || seen;
@@ -260,6 +269,7 @@ TrackResult runTrack(const TrackOptions& o) {
       }
     }
     csv << '\n' << std::flush;
+    t_prev = t;
     if (o.overlay && f.status == FrameStatus::ok) {
       char name[64];
       std::snprintf(name, sizeof name, "/overlay/overlay-%06zu.png", f.index);

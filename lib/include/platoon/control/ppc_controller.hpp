@@ -91,6 +91,10 @@ class PpcController {
   PpcController(const PpcSpec& spec, const PpcGains& gains);
 
   PpcOutput compute(double d, double beta, double t) const;
+  /// The same, with the sampled-data guard's period T for this step: the time until the next
+  /// sample [s], where it is not the gains' bearing_step_period_s (recorded footage at its own frame
+  /// rate, irregular timestamps). Used only when the guard is on; T <= 0 leaves omega uncapped.
+  PpcOutput compute(double d, double beta, double t, double step_period_s) const;
 
   const Funnel& funnelD() const { return funnel_d_; }
   const Funnel& funnelBeta() const { return funnel_beta_; }

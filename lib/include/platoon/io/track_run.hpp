@@ -12,6 +12,8 @@
 //   overlay/      annotated frames (with overlay)
 //   figures.gp, fig_range_bearing.png (+ fig_funnels.png with a controller)
 // Time: from a timestamps CSV (frame,t), else frame / fps, else frame / 30 Hz.
+// Controller: the sampled-data guard (bearing_step_limit) caps omega over the footage's own interval
+// to the next frame, whatever the scenario's control_rate_hz.
 
 #include <functional>
 #include <string>

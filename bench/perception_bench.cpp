@@ -93,8 +93,8 @@ void BM_ImageLoopRealTimeFactor(benchmark::State& state) {
                                    {"sensor=image", std::string("marker.type=") + type, "duration_s=10"});
   double simulated = 0.0;
   for (auto _ : state) {
-    ImageSensor sensor(ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker},
-                       sc.sim.followers);
+    auto sensor = std::make_shared<ImageSensor>(
+        ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker}, sc.sim.followers);
     PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
     RunMetricsAccumulator acc(sim.controller(), sc.sim.followers, 12.0);
     while (!sim.done()) acc.add(sim.step());

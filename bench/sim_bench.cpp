@@ -21,8 +21,7 @@ void BM_SimulatorThroughput(benchmark::State& state) {
   const platoon::Scenario& sc = paper();
   std::size_t follower_steps = 0;
   for (auto _ : state) {
-    platoon::IdealSensor sensor(sc.camera);
-    platoon::PlatoonSimulation sim(sc.sim, platoon::makeLeaderManeuver(sc), sensor);
+    platoon::PlatoonSimulation sim(sc.sim, platoon::makeLeaderManeuver(sc), std::make_shared<platoon::IdealSensor>(sc.camera));
     platoon::RunMetricsAccumulator metrics(sim.controller(), sc.sim.followers, 12.0);
     std::ostringstream sink;
     platoon::StepLogWriter log(sink, sim.controller());

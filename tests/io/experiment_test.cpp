@@ -6,8 +6,11 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "platoon/core/config_error.hpp"
+#include "platoon/io/step_log.hpp"
+#include "platoon/sim/ideal_sensor.hpp"
 #include "test_helpers.hpp"
 
 namespace fs = std::filesystem;
@@ -102,4 +105,20 @@ TEST(Experiment, NeverOverwritesWithoutForce) {
   opt.force = true;
   EXPECT_NO_THROW(runExperiment(sc, opt));
   fs::remove_all(dir);
+}
+
+TEST(StepLog, AWriterFromATemporaryControllerKeepsItsOwnCopy) {
+  // The funnel columns come from the writer's copy of the controller (under ASan a stored reference
+  // to the temporary would be a use after scope); the log is the one of the simulation's controller.
+  const Scenario sc = loadScenario(kPaper, {"followers=2", "duration_s=1"});
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), std::make_shared<IdealSensor>(sc.camera));
+  std::ostringstream from_temporary, from_sim;
+  StepLogWriter a(from_temporary, PpcController(sc.sim.spec, sc.sim.gains)), b(from_sim, sim.controller());
+  while (!sim.done()) {
+    const PlatoonStep& s = sim.step();
+    a.write(s);
+    b.write(s);
+  }
+  EXPECT_GT(from_sim.str().size(), 1000u);
+  EXPECT_EQ(from_temporary.str(), from_sim.str());
 }

@@ -362,6 +362,11 @@ TEST(CameraFile, OpenCvYamlLoadsAndUndistortionIsApplied) {
   for (unsigned v = 0; v < 480; ++v)
     for (unsigned u = 0; u < 640; ++u) I[v][u] = static_cast<unsigned char>((u / 16 + v / 16) % 2 ? 200 : 20);
   Undistorter(c).apply(I, U);
+  // Built straight from the loader's temporary, it keeps its own maps (ASan would flag a reference).
+  const Undistorter from_temporary(loadCameraFile(yml.string(), ""));
+  vpImage<unsigned char> U2;
+  from_temporary.apply(I, U2);
+  EXPECT_TRUE(U2 == U);
   EXPECT_EQ(U[240][320], I[240][320]);
   int changed = 0;
   for (unsigned v = 0; v < 40; ++v)

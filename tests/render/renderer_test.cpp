@@ -8,6 +8,8 @@
 #include <visp3/core/vpPixelMeterConversion.h>
 #include <visp3/core/vpSphere.h>
 
+#include <type_traits>
+
 #include "platoon/core/config_error.hpp"
 #include "platoon/kinematics/unicycle.hpp"
 #include "test_helpers.hpp"
@@ -382,3 +384,12 @@ TEST(GreyTexture, TilesBilinearlyAndReportsUnreadableFiles) {
     EXPECT_EQ(e.field(), "render.walls.texture");
   }
 }
+
+// A scene refers to the renderer's textures (large, shared by every frame): a temporary is refused
+// at compile time, and the spec and camera are copied.
+static_assert(std::is_constructible_v<Scene, const SceneSpec&, const SceneTextures&, const CameraModel&, const MarkerSpec&,
+                                      const vpHomogeneousMatrix&, const std::vector<VehicleInWorld>&,
+                                      const std::vector<MarkerInView>&>);
+static_assert(!std::is_constructible_v<Scene, const SceneSpec&, SceneTextures&&, const CameraModel&, const MarkerSpec&,
+                                       const vpHomogeneousMatrix&, const std::vector<VehicleInWorld>&,
+                                       const std::vector<MarkerInView>&>);

@@ -59,8 +59,7 @@ TEST(FunnelProperty, RandomA1StatesAndManeuversKeepTheFunnel) {
   const Domain dom;
   for (int trial = 0; trial < 200; ++trial) {
     const Scenario sc = randomScenario(rng, dom);
-    IdealSensor sensor(sc.camera);
-    PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
+    PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), std::make_shared<IdealSensor>(sc.camera));
     RunMetricsAccumulator acc(sim.controller(), sc.sim.followers, defaultSteadyStateStart(sim.controller()));
     while (!sim.done()) acc.add(sim.step());
     const RunMetrics& m = acc.metrics();

@@ -18,15 +18,14 @@ Scenario paper(std::vector<std::string> overrides) {
   return loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml", overrides);
 }
 
-ImageSensor sensorFor(const Scenario& sc) {
-  return ImageSensor(ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker},
-                     sc.sim.followers);
+std::shared_ptr<ImageSensor> sensorFor(const Scenario& sc) {
+  return std::make_shared<ImageSensor>(ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker},
+                                       sc.sim.followers);
 }
 
 // Runs the scenario through its image sensor; the paper's guarantees must all hold.
 RunMetrics runThroughImages(const Scenario& sc) {
-  ImageSensor sensor = sensorFor(sc);
-  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensorFor(sc));
   RunMetricsAccumulator acc(sim.controller(), sc.sim.followers, defaultSteadyStateStart(sim.controller()));
   while (!sim.done()) acc.add(sim.step());
   const RunMetrics& m = acc.metrics();
@@ -56,9 +55,9 @@ TEST_P(ImageLoop, MarkerOnTheLeftMeansPositiveBearingAndALeftTurn) {
   Scenario sc = paper({"followers=1", "duration_s=4", std::string("marker.type=") + GetParam()});
   sc.leader.segments = {{SegmentType::straight, 4.0, 0.0, 0.0}};
   sc.sim.initial = {RelativeState{0.8, deg2rad(15), 0.0}};
-  ImageSensor sensor = sensorFor(sc);
+  const std::shared_ptr<ImageSensor> sensor = sensorFor(sc);
   double first_u = -1.0;
-  sensor.setFrameHook([&](const ImageSensor::FrameInfo& f, const vpImage<unsigned char>&) {
+  sensor->setFrameHook([&](const ImageSensor::FrameInfo& f, const vpImage<unsigned char>&) {
     if (f.frame == 0) first_u = f.measured.u;
   });
   PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);

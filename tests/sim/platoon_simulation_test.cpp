@@ -13,8 +13,7 @@ using namespace platoon;
 namespace {
 
 RunMetrics run(const Scenario& sc) {
-  IdealSensor sensor(sc.camera, sc.sensor_noise, sc.seed);
-  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), std::make_shared<IdealSensor>(sc.camera, sc.sensor_noise, sc.seed));
   RunMetricsAccumulator acc(sim.controller(), sc.sim.followers, defaultSteadyStateStart(sim.controller()));
   const PpcSpec& p = sc.sim.spec;
   while (!sim.done()) {
@@ -55,8 +54,7 @@ TEST(PaperScenario, PaperGainsCannotFollowARealisticLeader) {
   const Scenario sc = loadScenario(scenarioPath("paper-gains.yaml"));
   EXPECT_DOUBLE_EQ(sc.sim.gains.k_d, 0.005);
   EXPECT_DOUBLE_EQ(sc.sim.gains.k_beta, 0.001);
-  IdealSensor sensor(sc.camera);
-  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), std::make_shared<IdealSensor>(sc.camera));
   RunMetricsAccumulator acc(sim.controller(), sc.sim.followers, 12.0);
   while (!sim.done()) acc.add(sim.step());
   const RunMetrics& m = acc.metrics();
@@ -72,8 +70,7 @@ TEST(ClosedLoop, BearingSignEndToEnd) {
   Scenario sc = loadScenario(scenarioPath("paper.yaml"), {"followers=1", "duration_s=8"});
   sc.leader.segments = {{SegmentType::straight, 8.0, 0.0, 0.0}};
   sc.sim.initial = {RelativeState{0.75, deg2rad(20), 0.0}};
-  IdealSensor sensor(sc.camera);
-  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), std::make_shared<IdealSensor>(sc.camera));
   const PlatoonStep& first = sim.step();
   EXPECT_GT(first.followers[0].measured.bearing, 0.0);
   EXPECT_GT(first.followers[0].command.omega, 0.0);
@@ -90,8 +87,7 @@ TEST(ClosedLoop, PredecessorOutOfViewStopsTheFollower) {
   // A predecessor beyond the camera range is never seen: the follower must stay put, finite.
   Scenario sc = loadScenario(scenarioPath("paper.yaml"), {"followers=1", "duration_s=2"});
   sc.sim.initial = {RelativeState{2.5, 0.0, 0.0}};
-  IdealSensor sensor(sc.camera);
-  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), std::make_shared<IdealSensor>(sc.camera));
   const Pose2 start = sim.poses()[1];
   while (!sim.done()) {
     const FollowerStep& f = sim.step().followers[0];
@@ -103,8 +99,7 @@ TEST(ClosedLoop, PredecessorOutOfViewStopsTheFollower) {
 
 TEST(ClosedLoop, FollowersMoveContinuouslyOnArcsBetweenSamples) {
   Scenario sc = loadScenario(scenarioPath("paper.yaml"), {"followers=2", "duration_s=1"});
-  IdealSensor sensor(sc.camera);
-  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), std::make_shared<IdealSensor>(sc.camera));
   const PlatoonStep s = sim.step();
   for (std::size_t i = 1; i <= 2; ++i)
     EXPECT_POSE_NEAR(sim.poses()[i], integrateUnicycle(s.followers[i - 1].pose, s.followers[i - 1].command, sim.period()),
@@ -115,6 +110,26 @@ TEST(SimulationConfig, RejectsMismatchedInitialStates) {
   SimulationConfig c;
   c.followers = 3;
   c.initial.resize(2);
-  IdealSensor sensor{FieldOfView{}};
-  EXPECT_THROW(PlatoonSimulation(c, LeaderManeuver({}, 1.0), sensor), ConfigError);
+  EXPECT_THROW(PlatoonSimulation(c, LeaderManeuver({}, 1.0), std::make_shared<IdealSensor>(FieldOfView{})), ConfigError);
+}
+
+TEST(Ownership, SimulationSensorAndMetricsControllerMayBeTemporaries) {
+  // The simulation shares its sensor and the accumulator copies its controller, so both may be
+  // built from temporaries (a stored reference to either would be a use after free under ASan).
+  const Scenario sc = loadScenario(scenarioPath("paper.yaml"), {"followers=2", "duration_s=2"});
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), std::make_shared<IdealSensor>(sc.camera));
+  RunMetricsAccumulator from_temporary(PpcController(sc.sim.spec, sc.sim.gains), 2, 1.0);
+  RunMetricsAccumulator from_sim(sim.controller(), 2, 1.0);
+  while (!sim.done()) {
+    const PlatoonStep& s = sim.step();
+    EXPECT_TRUE(s.followers[0].measured.visible);
+    from_temporary.add(s);
+    from_sim.add(s);
+  }
+  const RunMetrics a = from_temporary.metrics(), b = from_sim.metrics();
+  EXPECT_EQ(a.funnel_violations, b.funnel_violations);
+  EXPECT_GT(a.steady_state_max_abs_e_d_m, 0.0);
+  EXPECT_EQ(a.steady_state_max_abs_e_d_m, b.steady_state_max_abs_e_d_m);
+  EXPECT_EQ(a.steady_state_max_abs_e_beta_rad, b.steady_state_max_abs_e_beta_rad);
+  EXPECT_THROW(PlatoonSimulation(sc.sim, makeLeaderManeuver(sc), nullptr), std::invalid_argument);
 }

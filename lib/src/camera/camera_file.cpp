@@ -62,10 +62,11 @@ CameraFile loadCameraFile(const std::string& path, const std::string& name, doub
   return c;
 }
 
-Undistorter::Undistorter(const CameraFile& camera) : camera_(camera) {
-  if (!camera.distorted) return;
+Undistorter::Undistorter(const CameraFile& camera)
+    : distorted_(camera.distorted), opencv_(camera.format == "opencv-yaml") {
+  if (!distorted_) return;
   const auto w = camera.pinhole.width, h = camera.pinhole.height;
-  if (camera.format == "opencv-yaml")
+  if (opencv_)
     cv::initUndistortRectifyMap(camera.K, camera.D, cv::noArray(), camera.K,
                                 cv::Size(static_cast<int>(w), static_cast<int>(h)), CV_16SC2, map1_, map2_);
   else
@@ -73,11 +74,11 @@ Undistorter::Undistorter(const CameraFile& camera) : camera_(camera) {
 }
 
 void Undistorter::apply(const vpImage<unsigned char>& in, vpImage<unsigned char>& out) const {
-  if (!camera_.distorted) {
+  if (!distorted_) {
     out = in;
     return;
   }
-  if (camera_.format == "opencv-yaml") {
+  if (opencv_) {
     out.resize(in.getHeight(), in.getWidth());
     const cv::Mat src(static_cast<int>(in.getHeight()), static_cast<int>(in.getWidth()), CV_8UC1,
                       const_cast<unsigned char*>(in.bitmap));

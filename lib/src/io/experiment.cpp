@@ -31,8 +31,8 @@ std::unique_ptr<Sensor> makeSensor(const Scenario& sc) {
 
 
 ExperimentResult runExperiment(const Scenario& sc, const ExperimentOptions& opt) {
-  std::unique_ptr<Sensor> sensor = makeSensor(sc);
-  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), *sensor);
+  const std::shared_ptr<Sensor> sensor = makeSensor(sc);
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
   const PpcController& controller = sim.controller();
   const double ss_from = sc.steady_state_from_s >= 0.0 ? sc.steady_state_from_s : defaultSteadyStateStart(controller);
 

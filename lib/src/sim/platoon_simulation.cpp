@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "platoon/core/config_error.hpp"
 #include "platoon/kinematics/unicycle.hpp"
@@ -31,16 +32,18 @@ const SimulationConfig& checked(const SimulationConfig& c) {
 }
 }  // namespace
 
-PlatoonSimulation::PlatoonSimulation(const SimulationConfig& config, LeaderManeuver maneuver, Sensor& sensor)
+PlatoonSimulation::PlatoonSimulation(const SimulationConfig& config, LeaderManeuver maneuver,
+                                     std::shared_ptr<Sensor> sensor)
     : config_(checked(config)),
       maneuver_(std::move(maneuver)),
-      sensor_(sensor),
+      sensor_(std::move(sensor)),
       controller_(config.spec, config.gains),
       loss_(config.followers, MarkerLossPolicy(config.marker_loss)),
       poses_(initialPoses(config.leader_start, config.initial)),
       commands_(poses_.size()),
       period_(1.0 / config.control_rate_hz),
       steps_(static_cast<std::size_t>(std::llround(config.duration_s * config.control_rate_hz))) {
+  if (!sensor_) throw std::invalid_argument("PlatoonSimulation: no sensor");
   current_.followers.resize(config.followers);
 }
 
@@ -59,7 +62,7 @@ const PlatoonStep& PlatoonSimulation::step() {
     f.follower = i;
     f.pose = poses_[i];
     f.truth = rangeBearing(poses_[i], poses_[i - 1]);
-    f.measured = sensor_.measure(poses_, commands_, i, t);
+    f.measured = sensor_->measure(poses_, commands_, i, t);
     f.ppc = f.measured.visible ? controller_.compute(f.measured.range, f.measured.bearing, t) : PpcOutput{};
     const bool seen = f.measured.visible && f.ppc.status != ControlStatus::invalid_measurement;
     f.command = loss_[i - 1].apply(seen, f.ppc.command, t);

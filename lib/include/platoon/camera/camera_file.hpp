@@ -28,6 +28,7 @@ struct CameraFile {
 /// @throws ConfigError "file: field: reason".
 CameraFile loadCameraFile(const std::string& path, const std::string& name, double range_m = 2.0);
 
+/// Keeps what it needs of `camera` (its maps, the model): `camera` may be a temporary.
 class Undistorter {
  public:
   explicit Undistorter(const CameraFile& camera);
@@ -35,7 +36,8 @@ class Undistorter {
   void apply(const vpImage<unsigned char>& in, vpImage<unsigned char>& out) const;
 
  private:
-  const CameraFile& camera_;
+  bool distorted_;
+  bool opencv_;                            // OpenCV model (else ViSP's)
   cv::Mat map1_, map2_;                    // OpenCV model
   vpArray2D<int> mapU_, mapV_;             // ViSP model
   vpArray2D<float> mapDu_, mapDv_;

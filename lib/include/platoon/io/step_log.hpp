@@ -21,12 +21,14 @@ namespace platoon {
 
 class StepLogWriter {
  public:
+  /// @param out        the caller's stream (it must outlive the writer)
+  /// @param controller  its funnels and d_des fill the funnel columns (copied: it may be a temporary)
   StepLogWriter(std::ostream& out, const PpcController& controller);
   void write(const PlatoonStep& step);
 
  private:
   std::ostream& out_;
-  const PpcController& controller_;
+  PpcController controller_;
   std::string buf_;  // reused row buffer
 };
 

@@ -129,8 +129,8 @@ class SceneTextures {
 };
 
 /// One instant of the world seen from one camera: the primitives in the camera frame, binned by
-/// their pixel boxes in tiles of kTile x kTile pixels. It refers to the spec, textures and camera
-/// it is built from, which must outlive it.
+/// their pixel boxes in tiles of kTile x kTile pixels. It copies the spec and the camera, and refers
+/// to the textures (large, shared by every frame), which must outlive it: a temporary is refused.
 class Scene {
  public:
   static constexpr int kTile = 16;
@@ -143,6 +143,8 @@ class Scene {
   Scene(const SceneSpec& spec, const SceneTextures& textures, const CameraModel& camera, const MarkerSpec& marker,
         const vpHomogeneousMatrix& wMc, const std::vector<VehicleInWorld>& vehicles,
         const std::vector<MarkerInView>& markers);
+  Scene(const SceneSpec&, SceneTextures&&, const CameraModel&, const MarkerSpec&, const vpHomogeneousMatrix&,
+        const std::vector<VehicleInWorld>&, const std::vector<MarkerInView>&) = delete;
   ~Scene();
 
   /// Adds `weight` x the box-filtered radiance of every pixel to `radiance` (row-major): a pixel
@@ -168,9 +170,9 @@ class Scene {
   void bin();
   void markPanelCorners();
 
-  const SceneSpec& spec_;
+  SceneSpec spec_;
   const SceneTextures& tex_;
-  const CameraModel& camera_;
+  CameraModel camera_;
   bool distorted_{false};
   std::vector<Primitive> prims_;
   std::vector<Tile> tiles_;

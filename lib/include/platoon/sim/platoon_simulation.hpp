@@ -59,8 +59,10 @@ struct PlatoonStep {
 
 class PlatoonSimulation {
  public:
+  /// @param sensor shared with the caller, who may keep it to read what it saw (an image sensor's
+  ///               timing, its frame hook); never null
   /// @throws ConfigError if the configuration is inconsistent (sizes, rates, PPC spec).
-  PlatoonSimulation(const SimulationConfig& config, LeaderManeuver maneuver, Sensor& sensor);
+  PlatoonSimulation(const SimulationConfig& config, LeaderManeuver maneuver, std::shared_ptr<Sensor> sensor);
 
   bool done() const { return k_ >= steps_; }
   /// Measures, controls and logs the step at t_k, then moves everyone to t_{k+1}.
@@ -74,7 +76,7 @@ class PlatoonSimulation {
  private:
   SimulationConfig config_;
   LeaderManeuver maneuver_;
-  Sensor& sensor_;
+  std::shared_ptr<Sensor> sensor_;
   PpcController controller_;  // same law for every follower; each keeps its own loss policy
   std::vector<MarkerLossPolicy> loss_;
   std::vector<Pose2> poses_;  // [0] leader, [i] follower i

@@ -53,6 +53,7 @@ struct RunMetrics {
 
 class RunMetricsAccumulator {
  public:
+  /// @param controller its funnels and spec judge the run (copied: it may be a temporary)
   /// @param steady_state_from_s errors are "steady state" from this time on [s]
   RunMetricsAccumulator(const PpcController& controller, std::size_t followers, double steady_state_from_s);
   void add(const PlatoonStep& step);
@@ -60,7 +61,7 @@ class RunMetricsAccumulator {
   const RunMetrics& metrics();
 
  private:
-  const PpcController& controller_;
+  PpcController controller_;
   RunMetrics m_;
   std::vector<double> range_errors_, bearing_errors_;
 };

@@ -65,14 +65,18 @@ TEST(Calibration, RecoversTheCameraFromSyntheticViews) {
   const CalibrateOutcome c = runCalibration(options(out));
   const CalibrationResult& r = c.result;
   ASSERT_GE(r.view_names.size(), 12u);
-  EXPECT_NEAR(r.K.at<double>(0, 0), kPx, 0.005 * kPx);
-  EXPECT_NEAR(r.K.at<double>(1, 1), kPy, 0.005 * kPy);
-  EXPECT_NEAR(r.K.at<double>(0, 2), kU0, 1.0);
-  EXPECT_NEAR(r.K.at<double>(1, 2), kV0, 1.0);
-  EXPECT_LT(r.opencv.rms_px, 0.2);
-  EXPECT_LT(r.visp_distorted_fit.rms_px, 0.2);
+  // Measured on these views: fx, fy 0.53 and 0.73 px off (0.13 %, 0.18 %), cx, cy 0.46 and 0.43 px,
+  // RMS 0.074 px (OpenCV) and 0.076 px (ViSP with kud), kud 0.0022 off (README "Worked example" of
+  // "Calibrating a camera", a similar set: RMS 0.063 / 0.065 px, kud -0.1223). Bounds at under
+  // twice those.
+  EXPECT_NEAR(r.K.at<double>(0, 0), kPx, 0.003 * kPx);
+  EXPECT_NEAR(r.K.at<double>(1, 1), kPy, 0.003 * kPy);
+  EXPECT_NEAR(r.K.at<double>(0, 2), kU0, 0.85);
+  EXPECT_NEAR(r.K.at<double>(1, 2), kV0, 0.85);
+  EXPECT_LT(r.opencv.rms_px, 0.14);
+  EXPECT_LT(r.visp_distorted_fit.rms_px, 0.14);
   EXPECT_GT(r.visp_plain_fit.rms_px, r.visp_distorted_fit.rms_px);  // the distortion is real
-  EXPECT_NEAR(r.visp_distorted.get_kud(), kK1, 0.01);
+  EXPECT_NEAR(r.visp_distorted.get_kud(), kK1, 0.004);
 
   // The ViSP model as written and read back reprojects the true board corners (true poses) to
   // where the renderer put them.
@@ -90,7 +94,7 @@ TEST(Calibration, RecoversTheCameraFromSyntheticViews) {
         vpMeterPixelConversion::convertPoint(written.cam, (ideal.x - kU0) / kPx, (ideal.y - kV0) / kPy, u, v);
         worst = std::max(worst, std::hypot(u - truth.x, v - truth.y));
       }
-  EXPECT_LT(worst, 0.5);
+  EXPECT_LT(worst, 0.5);  // measured 0.27 px
   // The true horizontal AoV: rays through the border middles, undistorted (about 82 deg). The
   // paper's beta_con = 45 deg does not fit in half of it, and the report must say so.
   auto undistort = [](double xd) {

@@ -72,11 +72,14 @@ std::vector<std::vector<std::string>> readRows(const fs::path& csv) {
 
 }  // namespace
 
-// Each shipped sequence against its ground truth, within the perception issue's targets.
+// Each shipped sequence against its ground truth, at about twice today's errors (well inside the
+// perception issue's targets), and why each frame without a detection has none.
 struct ShippedCase {
   const char* marker;
   std::size_t min_compared;
   double range_median_pct, range_max_pct, bearing_median_deg, bearing_max_deg;
+  std::size_t misses;     ///< frames not detected
+  const char* miss_status;  ///< the status of each of them
 };
 
 class ShippedSequence : public ::testing::TestWithParam<ShippedCase> {};
@@ -91,12 +94,22 @@ TEST_P(ShippedSequence, MatchesGroundTruth) {
   EXPECT_LE(r.range_error_max_pct, c.range_max_pct);
   EXPECT_LE(r.bearing_error_median_deg, c.bearing_median_deg);
   EXPECT_LE(r.bearing_error_max_deg, c.bearing_max_deg);
+  EXPECT_EQ(r.not_detected, c.misses);
+  const auto rows = readRows(out / "track.csv");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i][4] == "1") continue;
+    EXPECT_EQ(rows[i][3], c.miss_status) << "frame " << rows[i][0];
+  }
   fs::remove_all(out);
 }
 
+// Measured (README "Running on recorded footage" quotes the same table): apriltag 104 compared,
+// 106 detected, range error median / max 0.011 / 0.065 %, bearing error 0.0017 / 0.0083 deg, the 14
+// others edge-on (not_found); sphere 98 compared, 99 detected, 0.31 / 1.85 %, 0.0061 / 0.021 deg,
+// the 21 others beyond the range gate.
 INSTANTIATE_TEST_SUITE_P(TrackRun, ShippedSequence,
-                         ::testing::Values(ShippedCase{"apriltag", 100, 0.5, 2.0, 0.1, 0.3},
-                                           ShippedCase{"sphere", 95, 1.0, 3.0, 0.15, 0.4}),
+                         ::testing::Values(ShippedCase{"apriltag", 100, 0.022, 0.13, 0.0035, 0.016, 14, "not_found"},
+                                           ShippedCase{"sphere", 95, 0.6, 3.0, 0.012, 0.042, 21, "out_of_range"}),
                          [](const ::testing::TestParamInfo<ShippedCase>& p) { return std::string(p.param.marker); });
 
 TEST(TrackRun, InjectedFaultsAreLoggedAndEveryOtherFrameProcessed) {
@@ -336,6 +349,9 @@ TEST(TrackRun, NothingDetectedStillDrawsTheFigures) {
   const TrackResult r = runTrack(o);
   EXPECT_EQ(r.frames, 5u);
   EXPECT_EQ(r.detected, 0u);
+  const auto rows = readRows(out / "track.csv");
+  ASSERT_EQ(rows.size(), 6u);
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i][3], "not_found") << "frame " << rows[i][0];
   for (const std::string& line : log) EXPECT_EQ(line.find("warning"), std::string::npos) << line;
   EXPECT_GT(fs::file_size(out / "fig_range_bearing.png"), 1000u);
   EXPECT_GT(fs::file_size(out / "fig_funnels.png"), 1000u);

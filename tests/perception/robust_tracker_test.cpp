@@ -181,7 +181,8 @@ TEST(Trackers, BeyondTheRangeGateIsMeasuredButNotValid) {
 
 // The tag's range bias on camera-like frames: rendered linear, blurred (sigma 0.5 px), encoded
 // with the sRGB curve, noise sigma 2. Without the edge model the black square shrinks and the tag
-// reads too far; with it the bias stays under 0.3 % median and 0.8 % max up to 2 m.
+// reads too far (0.87 % median); with it the bias is 0.046 % median and 0.53 % max up to 2 m (as
+// this test prints them), bounded at about twice the median and under the 0.8 % target at most.
 TEST(AprilTagTracker, NoRangeBiasOnSrgbBlurredFrames) {
   MarkerSpec m;
   m.type = MarkerType::apriltag;
@@ -215,7 +216,7 @@ TEST(AprilTagTracker, NoRangeBiasOnSrgbBlurredFrames) {
   ASSERT_GE(found, 30u);  // of 36: the detector itself misses a few plates yawed away at 1.95 m
   std::cout << "refined: median " << median(refined) << " %, max " << *std::max_element(refined.begin(), refined.end())
             << " %; detector corners: median " << median(raw) << " %\n";
-  EXPECT_LT(median(refined), 0.3);
+  EXPECT_LT(median(refined), 0.09);
   EXPECT_LT(*std::max_element(refined.begin(), refined.end()), 0.8);
   EXPECT_GT(median(raw), 0.5);  // the bias the edge model removes
 }

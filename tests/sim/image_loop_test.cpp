@@ -36,18 +36,35 @@ RunMetrics runThroughImages(const Scenario& sc) {
   return m;
 }
 
+// Bounds on a loop's measurement errors against the true (d, beta), at about twice today's figures
+// so that a regression to twice the error fails.
+struct ErrorBounds {
+  double range_median_m, range_max_m, bearing_max_deg;
+};
+
+void expectErrorsWithin(const RunMetrics& m, const ErrorBounds& b) {
+  EXPECT_LE(m.range_error_median_m, b.range_median_m);
+  EXPECT_LE(m.range_error_max_m, b.range_max_m);
+  EXPECT_LE(m.bearing_error_max_rad, deg2rad(b.bearing_max_deg));
+}
+
 }  // namespace
 
 class ImageLoop : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ImageLoop, ShortPaperScenarioKeepsEveryGuarantee) {
-  const Scenario sc = paper({"followers=3", "duration_s=20", std::string("marker.type=") + GetParam()});
+  const std::string marker = GetParam();
+  const Scenario sc = paper({"followers=3", "duration_s=20", "marker.type=" + marker});
   const RunMetrics m = runThroughImages(sc);
   EXPECT_LE(m.frames_marker_lost, m.follower_steps / 100);  // at most 1 % of frames
-  EXPECT_LT(m.range_error_median_m, 0.01);
-  EXPECT_LT(m.bearing_error_max_rad, deg2rad(0.5));
-  EXPECT_LE(m.steady_state_max_abs_e_d_m, 0.0625);
-  EXPECT_LE(m.steady_state_max_abs_e_beta_rad, deg2rad(1.15));
+  // Measured on this 3 x 20 s void loop: sphere 0.92 / 2.83 mm range error median / max and
+  // 0.0066 deg bearing error max; AprilTag 0.061 / 0.62 mm and 0.072 deg (README "Closed loop
+  // through images" quotes the 7 x 60 s room loops: AprilTag 0.17 / 1.0 mm, sphere 1.5 mm median).
+  expectErrorsWithin(m, marker == "sphere" ? ErrorBounds{0.0018, 0.0055, 0.013} : ErrorBounds{0.00012, 0.0012, 0.14});
+  // The specification is 0.0625 m and 1.15 deg; measured 0.0262 m and 0.204 deg (sphere), 0.0254 m
+  // and 0.213 deg (AprilTag), as in the ideal-sensor paper run (README: 0.0256 m, 0.256 deg).
+  EXPECT_LE(m.steady_state_max_abs_e_d_m, 0.045);
+  EXPECT_LE(m.steady_state_max_abs_e_beta_rad, deg2rad(0.4));
 }
 
 TEST_P(ImageLoop, MarkerOnTheLeftMeansPositiveBearingAndALeftTurn) {
@@ -78,14 +95,18 @@ INSTANTIATE_TEST_SUITE_P(Markers, ImageLoop, ::testing::Values("sphere", "aprilt
 
 // Through the room of paper.yaml as shipped (sRGB, vignetting, motion blur, bodies, walls, door).
 namespace {
-void expectRoomLoopKeepsEveryGuarantee(const char* marker) {
+void expectRoomLoopKeepsEveryGuarantee(const char* marker, const ErrorBounds& bounds) {
   const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
                                    {"followers=3", "duration_s=10", std::string("marker.type=") + marker});
   ASSERT_EQ(sc.render.scene.type, SceneType::room);
-  runThroughImages(sc);
+  expectErrorsWithin(runThroughImages(sc), bounds);
 }
 }  // namespace
 
-TEST(RoomLoop, AprilTagKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("apriltag"); }
+// Measured on this 3 x 10 s room loop: range error median / max 0.194 / 0.745 mm, bearing error max
+// 0.0925 deg (README "Closed loop through images", 7 x 60 s: 0.17 / 1.0 mm, 0.098 deg).
+TEST(RoomLoop, AprilTagKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("apriltag", {0.00035, 0.0014, 0.18}); }
 
-TEST(RoomLoop, SphereKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("sphere"); }
+// Measured on this 3 x 10 s room loop: range error median / max 1.34 / 12.1 mm, bearing error max
+// 0.0917 deg (README "Closed loop through images", 7 x 60 s: 1.5 mm median; it fails after t = 19 s).
+TEST(RoomLoop, SphereKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("sphere", {0.0025, 0.024, 0.18}); }

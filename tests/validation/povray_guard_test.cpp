@@ -1,5 +1,6 @@
 // Today's level of the trackers on the POV-Ray validation set (validation/povray_stats.hpp), so that
-// a regression fails: a bit above the README's figures, and never a wrong value (> 10 % off).
+// a regression fails: a bit above the README's figures (every error bound under twice its figure),
+// and never a wrong value (> 10 % off).
 // Issue 8's own targets, not all met yet, are in povray_targets_test.cpp.
 
 #include <gtest/gtest.h>
@@ -14,7 +15,8 @@ using platoon::test::povrayStats;
 // README: 88.2 % detected, range 0.11 / 1.34 %, bearing 0.037 / 1.19 deg, 0 wrong.
 TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) { expectWithin(povrayStats("apriltag"), {85.0, 0.2, 1.6, 0.05, 1.5}); }
 
-// README: 84.1 % detected, range 0.42 / 5.43 %, bearing 0.007 / 0.170 deg, 0 wrong.
-TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {80.0, 0.6, 6.0, 0.02, 0.25}); }
+// README: 84.1 % detected, range 0.42 / 5.43 %, bearing 0.007 / 0.170 deg, 0 wrong (the bearing
+// median measured 0.00709 deg: bounded below twice that).
+TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {80.0, 0.6, 6.0, 0.013, 0.25}); }
 
 }  // namespace

@@ -24,6 +24,18 @@ check "overlay frames" test "$(ls "$tmp/run/overlay" | wc -l)" -eq 120
 check "plots" test -s "$tmp/run/fig_range_bearing.png" -a -s "$tmp/run/fig_funnels.png"
 check "prints throughput" grep -q "frames/s" "$tmp/run.out"
 
+# The sampled-data guard holds over the footage's 1/15 s, not paper.yaml's 1/30 s: on every detected
+# row |omega| <= 15 |beta|, and the sphere footage reaches the cap (frame 67).
+sph="$data/sequences/sphere"
+"$track" -i "$sph/follower-1/image-%06d.jpg" --camera "$sph/camera.xml" --marker sphere --response linear --fps 15 \
+  --controller "$data/scenarios/paper.yaml" --no-plots -q -o "$tmp/guard" > /dev/null 2>&1
+check "guard run exits 0" test $? -eq 0
+guard() { awk -F, 'NR > 1 && $5 == 1 { w = $12 < 0 ? -$12 : $12; b = $7 < 0 ? -$7 : $7;
+  if (w > 15 * b * (1 + 1e-8)) over++; if (w > 15 * b * (1 - 1e-8)) capped++ }
+  END { print over + 0, capped + 0 }' "$tmp/guard/track.csv"; }
+check "guard: no omega above |beta| / (1/15 s)" test "$(guard | cut -d' ' -f1)" -eq 0
+check "guard: the cap is reached" test "$(guard | cut -d' ' -f2)" -ge 1
+
 # Directory input gives the same rows.
 "$track" -i "$seq/follower-1" --camera "$seq/camera.xml" --marker apriltag --fps 15 --no-plots -q -o "$tmp/dir" > /dev/null 2>&1
 check "directory input exits 0" test $? -eq 0

@@ -2,7 +2,8 @@
 // bearing and marker yaw; prints a Markdown table per marker and the summary against the targets.
 // With --dataset DIR: the same figures on a labelled set of frames (sim/labelled_dataset.hpp), for
 // the project's trackers and, on the set's AprilTag frames, vpDetectorAprilTag with its defaults.
-// Everything is computed before anything is printed: an error is one line on stderr, exit code 2.
+// Everything is computed before anything is printed: an error is one line on stderr, exit code 2
+// (1 for an internal error).
 // --scene void: the markers alone on grey, linear response (the grid as it always was); --scene
 // room: the scenario's room, mounts and camera response, the predecessor's body under its marker.
 
@@ -13,7 +14,7 @@
 #include <map>
 #include <string>
 
-#include "platoon/core/config_error.hpp"
+#include "app_main.hpp"
 #include "platoon/io/output_dir.hpp"
 #include "platoon/io/scenario.hpp"
 #include "platoon/sim/accuracy_grid.hpp"
@@ -88,9 +89,7 @@ int runDataset(const std::string& dir, const std::string& camera_name, double no
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{"Tracker accuracy against ground truth on rendered frames"};
   std::string marker_name = "both";
   double noise = 2.0;
@@ -115,58 +114,55 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"void", "room"}))->capture_default_str()->excludes(dataset_opt);
   app.add_option("--scenario", scenario_file, "Scenario giving the room, the camera response and the mounts (--scene room)")
       ->capture_default_str()->excludes(dataset_opt);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  try {
-    if (!dataset.empty()) {
-      platoon::TrackerOptions tracker;
-      tracker.quad_decimate = decimate;
-      return runDataset(dataset, camera_name, noise, seed, tracker, per_frame);
-    }
-    const platoon::CameraModel camera = platoon::defaultCamera();
-    platoon::RenderOptions render = platoon::voidTestPattern();
+  if (const auto done = platoon::app::parseCommandLine(app, argc, argv)) return *done;
+  if (!dataset.empty()) {
     platoon::TrackerOptions tracker;
     tracker.quad_decimate = decimate;
-    platoon::AccuracyGridSpec grid;
-    grid.frames_per_point = frames;
-    if (scene == "room") {
-      const platoon::Scenario sc = platoon::loadScenario(scenario_file, {"render.scene=room"});
-      render = sc.render;
-      grid.camera_mount = sc.camera_mount;
-    }
-    render.response.noise_sigma = noise;
-    tracker.response = render.response.curve.spec();  // the renderer's own camera response
-    for (const char* name : {"sphere", "apriltag"}) {
-      if (marker_name != "both" && marker_name != name) continue;
-      platoon::MarkerSpec marker;
-      platoon::parseMarkerType(name, marker.type);
-      if (scene == "room") marker = platoon::loadScenario(scenario_file, {std::string("marker.type=") + name}).marker;
-      const auto samples = platoon::runAccuracyGrid(camera, marker, render, tracker, grid);
-      // Per range row: median / max |range error| [%] and |bearing error| [deg] over the in-view samples.
-      std::printf("\n%s (%s), %s, noise sigma %.1f, %zu frames\n\n", name,
-                  marker.type == platoon::MarkerType::sphere ? "R = 0.05 m" : "36h11, 0.16 m black square", scene.c_str(),
-                  noise, samples.size());
-      std::printf("| range [m] | in view | detected | range err median / max [%%] | bearing err median / max [deg] |\n");
-      std::printf("|---:|---:|---:|---:|---:|\n");
-      std::map<double, std::vector<platoon::AccuracySample>> rows;
-      for (const auto& s : samples) rows[std::round(s.range_m * 100) / 100].push_back(s);
-      for (const auto& [r, v] : rows) {
-        const auto st = platoon::summarize(v);
-        std::printf("| %.2f | %zu | %zu | %s | %s |\n", r, st.in_view, st.valid_in_view, rangeErr(st).c_str(),
-                    bearingErr(st).c_str());
-      }
-      const auto st = platoon::summarize(samples);
-      std::printf("| **all** | %zu | %zu | **%s** | **%s** |\n\n", st.in_view, st.valid_in_view, rangeErr(st).c_str(),
+    return runDataset(dataset, camera_name, noise, seed, tracker, per_frame);
+  }
+  const platoon::CameraModel camera = platoon::defaultCamera();
+  platoon::RenderOptions render = platoon::voidTestPattern();
+  platoon::TrackerOptions tracker;
+  tracker.quad_decimate = decimate;
+  platoon::AccuracyGridSpec grid;
+  grid.frames_per_point = frames;
+  if (scene == "room") {
+    const platoon::Scenario sc = platoon::loadScenario(scenario_file, {"render.scene=room"});
+    render = sc.render;
+    grid.camera_mount = sc.camera_mount;
+  }
+  render.response.noise_sigma = noise;
+  tracker.response = render.response.curve.spec();  // the renderer's own camera response
+  for (const char* name : {"sphere", "apriltag"}) {
+    if (marker_name != "both" && marker_name != name) continue;
+    platoon::MarkerSpec marker;
+    platoon::parseMarkerType(name, marker.type);
+    if (scene == "room") marker = platoon::loadScenario(scenario_file, {std::string("marker.type=") + name}).marker;
+    const auto samples = platoon::runAccuracyGrid(camera, marker, render, tracker, grid);
+    // Per range row: median / max |range error| [%] and |bearing error| [deg] over the in-view samples.
+    std::printf("\n%s (%s), %s, noise sigma %.1f, %zu frames\n\n", name,
+                marker.type == platoon::MarkerType::sphere ? "R = 0.05 m" : "36h11, 0.16 m black square", scene.c_str(),
+                noise, samples.size());
+    std::printf("| range [m] | in view | detected | range err median / max [%%] | bearing err median / max [deg] |\n");
+    std::printf("|---:|---:|---:|---:|---:|\n");
+    std::map<double, std::vector<platoon::AccuracySample>> rows;
+    for (const auto& s : samples) rows[std::round(s.range_m * 100) / 100].push_back(s);
+    for (const auto& [r, v] : rows) {
+      const auto st = platoon::summarize(v);
+      std::printf("| %.2f | %zu | %zu | %s | %s |\n", r, st.in_view, st.valid_in_view, rangeErr(st).c_str(),
                   bearingErr(st).c_str());
-      std::printf("valid while not fully in view: %zu; valid anywhere off by > 10 %%: %zu (worst %.1f %%)\n",
-                  st.valid_not_in_view, st.gross_errors, st.max_range_err_pct_any);
     }
-  } catch (const platoon::ConfigError& e) {
-    std::fprintf(stderr, "platoon-accuracy: error: %s\n", e.what());
-    return 2;
+    const auto st = platoon::summarize(samples);
+    std::printf("| **all** | %zu | %zu | **%s** | **%s** |\n\n", st.in_view, st.valid_in_view, rangeErr(st).c_str(),
+                bearingErr(st).c_str());
+    std::printf("valid while not fully in view: %zu; valid anywhere off by > 10 %%: %zu (worst %.1f %%)\n",
+                st.valid_not_in_view, st.gross_errors, st.max_range_err_pct_any);
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return platoon::app::runMain("platoon-accuracy", [&] { return run(argc, argv); });
 }

@@ -1,14 +1,16 @@
 // platoon-calibrate: calibrates a camera from views of a chessboard or circle grid and writes the
 // camera files platoon-sim and platoon-track read; or writes a printable target (--make-pattern).
-// Exit codes: 0 done, 2 usage or input error (nothing written).
+// Exit codes: 0 done, 2 usage or input error (nothing written), 1 internal error.
 
 #include <CLI/CLI.hpp>
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "app_main.hpp"
 #include "platoon/calib/patterns.hpp"
 #include "platoon/calib/synthetic_views.hpp"
 #include "platoon/core/config_error.hpp"
@@ -16,17 +18,25 @@
 
 namespace {
 
-bool parseBoard(const std::string& s, cv::Size& board) {
+// WxH with W and H plain decimal numbers (no sign, no space); the sizes are checked by validateTarget.
+cv::Size parseBoard(const std::string& s) {
+  const auto bad = [&] { return platoon::ConfigError("--board", "expected WxH, e.g. 9x6 (got '" + s + "')"); };
+  const auto x = s.find_first_of("xX");
+  if (x == std::string::npos) throw bad();
   int w = 0, h = 0;
-  char x = 0, rest = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X')) return false;
-  board = cv::Size(w, h);
-  return true;
+  const char* end = s.data() + s.size();
+  const auto a = std::from_chars(s.data(), s.data() + x, w);
+  const auto b = std::from_chars(s.data() + x + 1, end, h);
+  if (x == 0 || a.ec != std::errc() || a.ptr != s.data() + x || b.ec != std::errc() || b.ptr != end || b.ptr == s.data() + x + 1)
+    throw bad();
+  return cv::Size(w, h);
 }
 
-}  // namespace
+[[noreturn]] void fail(const std::string& field, const std::string& reason, const std::string& file = {}) {
+  throw platoon::ConfigError(field, reason, file);
+}
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{"Calibrate a camera from views of a target, or write a printable target"};
   platoon::CalibrateOptions o;
   std::string pattern = "chessboard", board = "9x6", make_pattern, make_views, output;
@@ -56,62 +66,55 @@ int main(int argc, char** argv) {
   app.add_option("--tag-id", tag_id, "AprilTag id for --make-pattern apriltag")->capture_default_str();
   app.add_option("--tag-size", tag_size, "AprilTag black-square edge [m] for --make-pattern apriltag")->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "Only errors on stderr");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  auto fail = [](const std::string& msg) {
-    std::cerr << "platoon-calibrate: error: " << msg << "\n";
-    return 2;
-  };
-  if (!parseBoard(board, o.target.board)) return fail("--board: expected WxH, e.g. 9x6 (got '" + board + "')");
-  try {
-    if (!make_pattern.empty()) {
-      if (output.empty()) return fail("--make-pattern needs -o FILE.png");
-      if (std::filesystem::exists(output) && !o.force) return fail(output + ": exists (use --force to replace it)");
-      cv::Mat img;
-      if (make_pattern == "apriltag") {
-        if (!(tag_size > 0.0)) return fail("--tag-size: must be > 0");
-        img = platoon::makeAprilTagImage(tag_family, tag_id, tag_size, dpi);
-      } else {
-        platoon::parsePatternType(make_pattern, o.target.pattern);
-        if (!(o.target.square_m > 0.0)) return fail("--square: must be > 0");
-        img = platoon::makeTargetImage(o.target, dpi);
-      }
-      if (!cv::imwrite(output, img)) return fail(output + ": cannot write");
-      if (!quiet)
-        std::cout << "wrote " << output << ": " << img.cols << " x " << img.rows << " px = " << img.cols * 25.4 / dpi << " x "
-                  << img.rows * 25.4 / dpi << " mm at " << dpi << " dpi (print at 100 %)\n";
-      return 0;
+  if (const auto done = platoon::app::parseCommandLine(app, argc, argv)) return *done;
+  if (!make_pattern.empty()) {
+    if (output.empty()) fail("--make-pattern", "needs -o FILE.png");
+    if (std::filesystem::exists(output) && !o.force) fail("", "exists (use --force to replace it)", output);
+    cv::Mat img;
+    if (make_pattern == "apriltag") {
+      img = platoon::makeAprilTagImage(tag_family, tag_id, tag_size, dpi);
+    } else {
+      o.target.board = parseBoard(board);
+      platoon::parsePatternType(make_pattern, o.target.pattern);
+      img = platoon::makeTargetImage(o.target, dpi);
     }
-    if (!make_views.empty()) {
-      if (!(o.target.square_m > 0.0)) return fail("--square: must be > 0");
-      std::error_code ec;
-      if (std::filesystem::exists(make_views) && !std::filesystem::is_empty(make_views, ec) && !o.force)
-        return fail(make_views + ": not empty (use --force)");
-      std::filesystem::create_directories(make_views, ec);
-      o.target.pattern = platoon::PatternType::chessboard;
-      const platoon::SyntheticCamera camera;
-      const auto poses = platoon::syntheticBoardPoses();
-      for (std::size_t k = 0; k < poses.size(); ++k) {
-        char name[32];
-        std::snprintf(name, sizeof name, "/view-%02zu.png", k);
-        if (!cv::imwrite(make_views + name, platoon::renderChessboardView(o.target, camera, poses[k])))
-          return fail(make_views + name + ": cannot write");
-      }
-      if (!quiet) std::cout << "wrote " << poses.size() << " views to " << make_views << "/\n";
-      return 0;
-    }
-    if (o.input.empty()) return fail("-i,--input is required (or --make-pattern, --make-views)");
-    platoon::parsePatternType(pattern, o.target.pattern);
-    o.xml_out = output.empty() ? "camera.xml" : output;
-    if (!quiet) o.log = [](const std::string& s) { std::fprintf(stderr, "platoon-calibrate: %s\n", s.c_str()); };
-    const platoon::CalibrateOutcome c = platoon::runCalibration(o);
-    std::cout << c.report_text << "wrote               " << o.xml_out << (o.yaml_out.empty() ? "" : ", " + o.yaml_out)
-              << ", " << c.report_json << "\n";
+    if (!cv::imwrite(output, img)) fail("", "cannot write", output);
+    if (!quiet)
+      std::cout << "wrote " << output << ": " << img.cols << " x " << img.rows << " px = " << img.cols * 25.4 / dpi << " x "
+                << img.rows * 25.4 / dpi << " mm at " << dpi << " dpi (print at 100 %)\n";
     return 0;
-  } catch (const platoon::ConfigError& e) {
-    return fail(e.what());
   }
+  o.target.board = parseBoard(board);
+  platoon::validateTarget(o.target);
+  if (!make_views.empty()) {
+    std::error_code ec;
+    if (std::filesystem::exists(make_views) && !std::filesystem::is_empty(make_views, ec) && !o.force)
+      fail("", "not empty (use --force)", make_views);
+    std::filesystem::create_directories(make_views, ec);
+    o.target.pattern = platoon::PatternType::chessboard;
+    const platoon::SyntheticCamera camera;
+    const auto poses = platoon::syntheticBoardPoses();
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/view-%02zu.png", k);
+      if (!cv::imwrite(make_views + name, platoon::renderChessboardView(o.target, camera, poses[k])))
+        fail("", "cannot write", make_views + name);
+    }
+    if (!quiet) std::cout << "wrote " << poses.size() << " views to " << make_views << "/\n";
+    return 0;
+  }
+  if (o.input.empty()) fail("-i,--input", "required (or --make-pattern, --make-views)");
+  platoon::parsePatternType(pattern, o.target.pattern);
+  o.xml_out = output.empty() ? "camera.xml" : output;
+  if (!quiet) o.log = [](const std::string& s) { std::fprintf(stderr, "platoon-calibrate: %s\n", s.c_str()); };
+  const platoon::CalibrateOutcome c = platoon::runCalibration(o);
+  std::cout << c.report_text << "wrote               " << o.xml_out << (o.yaml_out.empty() ? "" : ", " + o.yaml_out)
+            << ", " << c.report_json << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return platoon::app::runMain("platoon-calibrate", [&] { return run(argc, argv); });
 }

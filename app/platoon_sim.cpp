@@ -1,6 +1,7 @@
 // platoon-sim: runs a platoon scenario in closed loop and writes log.csv, summary.json, the resolved
 // scenario and the paper's figures. Exit codes: 0 done, 2 usage or input error, 3 with --strict
-// when a guarantee was broken (funnel violation, collision, connectivity break or NaN command).
+// when a guarantee was broken (funnel violation, collision, connectivity break or NaN command),
+// 1 internal error.
 
 #include <CLI/CLI.hpp>
 
@@ -10,12 +11,11 @@
 #include <iostream>
 #include <sstream>
 
-#include "platoon/core/config_error.hpp"
+#include "app_main.hpp"
 #include "platoon/io/experiment.hpp"
 
 namespace {
 
-constexpr int kUsageError = 2;
 constexpr int kGuaranteeBroken = 3;
 
 void warnAboutGains(const platoon::LoopGainReport& g, const platoon::Scenario& sc) {
@@ -33,9 +33,7 @@ void warnAboutGains(const platoon::LoopGainReport& g, const platoon::Scenario& s
               << " m/s at 90% of its funnel: raise k_d\n";
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{"Closed-loop simulation of a vision-based platoon under prescribed performance control"};
   std::string scenario_file = std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml";
   std::string output_dir;
@@ -64,12 +62,7 @@ int main(int argc, char** argv) {
   app.add_flag("--force", force, "Replace results already in the output directory");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.add_flag("--strict", strict, "Exit with code 3 if a guarantee was broken");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : kUsageError;
-  }
+  if (const auto done = platoon::app::parseCommandLine(app, argc, argv)) return *done;
 
   if (followers > 0) overrides.push_back("followers=" + std::to_string(followers));
   if (duration > 0.0) {
@@ -82,60 +75,61 @@ int main(int argc, char** argv) {
   if (!sensor.empty()) overrides.push_back("sensor=" + sensor);
   if (!marker.empty()) overrides.push_back("marker.type=" + marker);
 
-  try {
-    const platoon::Scenario sc = platoon::loadScenario(scenario_file, overrides);
-    platoon::ExperimentOptions opt;
-    opt.output_dir = output_dir.empty() ? "results/" + std::filesystem::path(scenario_file).stem().string() : output_dir;
-    opt.force = force;
-    opt.plots = !no_plots;
-    opt.record_dir = record_dir;
-    opt.record_format = record_format;
-    const auto start = std::chrono::steady_clock::now();
-    if (!quiet) {
-      // Only long runs report progress, once a wall-clock second.
-      auto last = start;
-      opt.progress = [&](double fraction, double t) {
-        const auto now = std::chrono::steady_clock::now();
-        if (now - last < std::chrono::seconds(1) && fraction < 1.0) return;
-        if (fraction >= 1.0 && now - start < std::chrono::seconds(1)) return;
-        last = now;
-        std::fprintf(stderr, "platoon-sim: %5.1f%%  t = %.1f / %.1f s\n", 100.0 * fraction, t, sc.sim.duration_s);
-      };
-    }
-    warnAboutGains(platoon::analyzeLoopGains(platoon::PpcController(sc.sim.spec, sc.sim.gains),
-                                             1.0 / sc.sim.control_rate_hz),
-                   sc);
-    const auto res = platoon::runExperiment(sc, opt);
-    if (opt.plots && !res.plots.ok) std::cerr << "platoon-sim: warning: " << res.plots.message << "\n";
-
-    const auto& m = res.metrics;
-    std::cout << "scenario            " << sc.name << " (" << sc.source << ")\n"
-              << "followers           " << sc.sim.followers << ", " << sc.sim.duration_s << " s at "
-              << sc.sim.control_rate_hz << " Hz, sensor " << sc.sensor
-              << (sc.sensor == "image" ? std::string(" (") + platoon::toString(sc.marker.type) + ")" : "") << "\n"
-              << "funnel violations   " << m.funnel_violations << "\n"
-              << "collisions          " << m.collisions << "\n"
-              << "connectivity breaks " << m.connectivity_breaks << "\n"
-              << "nan commands        " << m.nan_commands << "\n"
-              << "distance range      " << m.min_distance_m << " .. " << m.max_distance_m << " m\n"
-              << "steady state (t >= " << m.steady_state_from_s << " s): max |e_d| = " << m.steady_state_max_abs_e_d_m
-              << " m, max |e_beta| = " << platoon::rad2deg(m.steady_state_max_abs_e_beta_rad) << " deg\n"
-              << "peak commands       |v| = " << m.max_abs_v << " m/s, |omega| = " << m.max_abs_omega << " rad/s\n"
-              << "real-time factor    " << res.timing.real_time_factor << "\n";
-    if (sc.sensor == "image")
-      std::cout << "measurement error   range median " << m.range_error_median_m << " m, max " << m.range_error_max_m
-                << " m; bearing median " << platoon::rad2deg(m.bearing_error_median_rad) << " deg, max "
-                << platoon::rad2deg(m.bearing_error_max_rad) << " deg\n"
-                << "frames lost         " << m.frames_marker_lost << " of " << m.follower_steps << "\n"
-                << "per frame           render " << res.timing.render_ms_median << " ms, track "
-                << res.timing.track_ms_median << " ms (medians)\n";
-    std::cout
-              << "results             " << opt.output_dir << "/ (log.csv, summary.json, scenario.yaml"
-              << (res.plots.ok ? ", fig_*.png" : "") << ")\n";
-    const bool broken = m.funnel_violations || m.collisions || m.connectivity_breaks || m.nan_commands;
-    return strict && broken ? kGuaranteeBroken : 0;
-  } catch (const platoon::ConfigError& e) {
-    std::cerr << "platoon-sim: error: " << e.what() << "\n";
-    return kUsageError;
+  const platoon::Scenario sc = platoon::loadScenario(scenario_file, overrides);
+  platoon::ExperimentOptions opt;
+  opt.output_dir = output_dir.empty() ? "results/" + std::filesystem::path(scenario_file).stem().string() : output_dir;
+  opt.force = force;
+  opt.plots = !no_plots;
+  opt.record_dir = record_dir;
+  opt.record_format = record_format;
+  const auto start = std::chrono::steady_clock::now();
+  if (!quiet) {
+    // Only long runs report progress, once a wall-clock second.
+    auto last = start;
+    opt.progress = [&](double fraction, double t) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last < std::chrono::seconds(1) && fraction < 1.0) return;
+      if (fraction >= 1.0 && now - start < std::chrono::seconds(1)) return;
+      last = now;
+      std::fprintf(stderr, "platoon-sim: %5.1f%%  t = %.1f / %.1f s\n", 100.0 * fraction, t, sc.sim.duration_s);
+    };
   }
+  warnAboutGains(platoon::analyzeLoopGains(platoon::PpcController(sc.sim.spec, sc.sim.gains),
+                                           1.0 / sc.sim.control_rate_hz),
+                 sc);
+  const auto res = platoon::runExperiment(sc, opt);
+  if (opt.plots && !res.plots.ok) std::cerr << "platoon-sim: warning: " << res.plots.message << "\n";
+
+  const auto& m = res.metrics;
+  std::cout << "scenario            " << sc.name << " (" << sc.source << ")\n"
+            << "followers           " << sc.sim.followers << ", " << sc.sim.duration_s << " s at "
+            << sc.sim.control_rate_hz << " Hz, sensor " << sc.sensor
+            << (sc.sensor == "image" ? std::string(" (") + platoon::toString(sc.marker.type) + ")" : "") << "\n"
+            << "funnel violations   " << m.funnel_violations << "\n"
+            << "collisions          " << m.collisions << "\n"
+            << "connectivity breaks " << m.connectivity_breaks << "\n"
+            << "nan commands        " << m.nan_commands << "\n"
+            << "distance range      " << m.min_distance_m << " .. " << m.max_distance_m << " m\n"
+            << "steady state (t >= " << m.steady_state_from_s << " s): max |e_d| = " << m.steady_state_max_abs_e_d_m
+            << " m, max |e_beta| = " << platoon::rad2deg(m.steady_state_max_abs_e_beta_rad) << " deg\n"
+            << "peak commands       |v| = " << m.max_abs_v << " m/s, |omega| = " << m.max_abs_omega << " rad/s\n"
+            << "real-time factor    " << res.timing.real_time_factor << "\n";
+  if (sc.sensor == "image")
+    std::cout << "measurement error   range median " << m.range_error_median_m << " m, max " << m.range_error_max_m
+              << " m; bearing median " << platoon::rad2deg(m.bearing_error_median_rad) << " deg, max "
+              << platoon::rad2deg(m.bearing_error_max_rad) << " deg\n"
+              << "frames lost         " << m.frames_marker_lost << " of " << m.follower_steps << "\n"
+              << "per frame           render " << res.timing.render_ms_median << " ms, track "
+              << res.timing.track_ms_median << " ms (medians)\n";
+  std::cout
+            << "results             " << opt.output_dir << "/ (log.csv, summary.json, scenario.yaml"
+            << (res.plots.ok ? ", fig_*.png" : "") << ")\n";
+  const bool broken = m.funnel_violations || m.collisions || m.connectivity_breaks || m.nan_commands;
+  return strict && broken ? kGuaranteeBroken : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return platoon::app::runMain("platoon-sim", [&] { return run(argc, argv); });
 }

@@ -1,6 +1,6 @@
 // platoon-track: replays recorded camera footage through a marker tracker (and optionally the
 // follower's PPC controller) and writes track.csv, summary.json, plots and overlays.
-// Exit codes: 0 done, 2 usage or input error (nothing written).
+// Exit codes: 0 done, 2 usage or input error (nothing written), 1 internal error.
 
 #include <CLI/CLI.hpp>
 
@@ -8,10 +8,12 @@
 #include <filesystem>
 #include <iostream>
 
-#include "platoon/core/config_error.hpp"
+#include "app_main.hpp"
 #include "platoon/io/track_run.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"Replay a recorded sequence through a marker tracker and the PPC controller"};
   platoon::TrackOptions o;
   std::string marker = "apriltag";
@@ -39,11 +41,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-plots", no_plots, "Do not draw the plots");
   app.add_flag("--force", o.force, "Replace results already in the output directory");
   app.add_flag("-q,--quiet", quiet, "Only errors on stderr");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto done = platoon::app::parseCommandLine(app, argc, argv)) return *done;
   platoon::parseMarkerType(marker, o.marker.type);
   o.plots = !no_plots;
   if (o.output_dir.empty()) {
@@ -52,23 +50,24 @@ int main(int argc, char** argv) {
     o.output_dir = "results/track-" + (stem.find('%') != std::string::npos ? in.parent_path().filename().string() : stem);
   }
   if (!quiet) o.log = [](const std::string& line) { std::fprintf(stderr, "platoon-track: %s\n", line.c_str()); };
-  try {
-    const platoon::TrackResult r = platoon::runTrack(o);
-    std::cout << "frames              " << r.frames << " (" << r.detected << " detected, " << r.not_detected
-              << " not detected" << (r.beyond_range ? " of which " + std::to_string(r.beyond_range) + " beyond range" : "")
-              << ", " << r.unreadable << " unreadable, " << r.missing << " missing, " << r.wrong_size
-              << " of another size)\n"
-              << "tracker             " << r.tracker_ms_median << " ms median, " << r.tracker_ms_p95 << " ms p95\n"
-              << "throughput          " << r.frames_per_second << " frames/s\n";
-    if (r.compared > 0)
-      std::cout << "vs ground truth     range error median " << r.range_error_median_pct << " %, max "
-                << r.range_error_max_pct << " %; bearing error median " << r.bearing_error_median_deg << " deg, max "
-                << r.bearing_error_max_deg << " deg (" << r.compared << " frames)\n";
-    std::cout << "results             " << o.output_dir << "/ (track.csv, summary.json"
-              << (o.plots ? ", fig_*.png" : "") << (o.overlay ? ", overlay/" : "") << ")\n";
-    return 0;
-  } catch (const platoon::ConfigError& e) {
-    std::cerr << "platoon-track: error: " << e.what() << "\n";
-    return 2;
-  }
+  const platoon::TrackResult r = platoon::runTrack(o);
+  std::cout << "frames              " << r.frames << " (" << r.detected << " detected, " << r.not_detected
+            << " not detected" << (r.beyond_range ? " of which " + std::to_string(r.beyond_range) + " beyond range" : "")
+            << ", " << r.unreadable << " unreadable, " << r.missing << " missing, " << r.wrong_size
+            << " of another size)\n"
+            << "tracker             " << r.tracker_ms_median << " ms median, " << r.tracker_ms_p95 << " ms p95\n"
+            << "throughput          " << r.frames_per_second << " frames/s\n";
+  if (r.compared > 0)
+    std::cout << "vs ground truth     range error median " << r.range_error_median_pct << " %, max "
+              << r.range_error_max_pct << " %; bearing error median " << r.bearing_error_median_deg << " deg, max "
+              << r.bearing_error_max_deg << " deg (" << r.compared << " frames)\n";
+  std::cout << "results             " << o.output_dir << "/ (track.csv, summary.json"
+            << (o.plots ? ", fig_*.png" : "") << (o.overlay ? ", overlay/" : "") << ")\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return platoon::app::runMain("platoon-track", [&] { return run(argc, argv); });
 }

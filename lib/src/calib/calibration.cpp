@@ -54,6 +54,15 @@ bool parsePatternType(const std::string& name, PatternType& type) {
   return false;
 }
 
+void validateTarget(const CalibrationTarget& t) {
+  const auto side = [](int n) { return n >= 2 && n <= kMaxBoardSide; };
+  if (!side(t.board.width) || !side(t.board.height))
+    throw ConfigError("--board", "needs 2.." + std::to_string(kMaxBoardSide) + " points a side (got " +
+                                     std::to_string(t.board.width) + "x" + std::to_string(t.board.height) + ")");
+  if (!(t.square_m > 0.0 && std::isfinite(t.square_m)))
+    throw ConfigError("--square", "must be > 0 (got " + std::to_string(t.square_m) + ")");
+}
+
 std::vector<cv::Point2f> detectTarget(const cv::Mat& grey, const CalibrationTarget& target) {
   std::vector<cv::Point2f> pts;
   bool found = false;

@@ -3,14 +3,29 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "platoon/core/config_error.hpp"
 #include "platoon/render/textures.hpp"
 
 namespace platoon {
 namespace {
+
 int px(double metres, double dpi) { return static_cast<int>(std::lround(metres / 0.0254 * dpi)); }
+
+// Checked before anything is allocated, in metres so that no pixel count can overflow.
+void requirePrintable(double width_m, double height_m, double dpi, const std::string& size_field) {
+  if (!(dpi > 0.0 && std::isfinite(dpi))) throw ConfigError("--dpi", "must be > 0");
+  const double side_m = kMaxPatternSidePx * 0.0254 / dpi;
+  if (!(width_m <= side_m && height_m <= side_m))
+    throw ConfigError(size_field, "the pattern would be wider than " + std::to_string(kMaxPatternSidePx) +
+                                      " px at this --dpi (a side of at most " + std::to_string(side_m) + " m)");
+}
+
 }  // namespace
 
 cv::Mat makeTargetImage(const CalibrationTarget& t, double dpi, double margin_m) {
+  validateTarget(t);
+  requirePrintable(2 * margin_m + (t.board.width + 1) * t.square_m, 2 * margin_m + (t.board.height + 1) * t.square_m,
+                   dpi, "--square");
   const int m = px(margin_m, dpi), s = px(t.square_m, dpi);
   if (t.pattern == PatternType::chessboard) {
     // Square edges at rounded cumulative positions: the printed board has its stated size exactly.
@@ -33,7 +48,10 @@ cv::Mat makeTargetImage(const CalibrationTarget& t, double dpi, double margin_m)
 }
 
 cv::Mat makeAprilTagImage(const std::string& family, int id, double tag_size_m, double dpi, double margin_m) {
+  if (!(tag_size_m > 0.0)) throw ConfigError("--tag-size", "must be > 0");
   const AprilTagBitmap probe = aprilTagTexture(family, id, 1);
+  const double side_m = probe.plateSize(tag_size_m) + 2 * margin_m;  // the caption adds a few mm below
+  requirePrintable(side_m, side_m, dpi, "--tag-size");
   const int module = std::max(1, px(tag_size_m / probe.width_at_border, dpi));
   const AprilTagBitmap tag = aprilTagTexture(family, id, module);
   const int m = px(margin_m, dpi), caption = std::max(24, px(0.008, dpi));

@@ -37,20 +37,41 @@ CameraFile loadCameraFile(const std::string& path, const std::string& name, doub
     throw ConfigError("", "not an OpenCV calibration file (it needs the %YAML:1.0 header)", path);
   }
   if (!fs.isOpened()) throw ConfigError("", "cannot read camera file", path);
+  // OpenCV reads a key of the wrong kind as 0 or an empty matrix, and throws on a malformed matrix:
+  // check the kind first, and report either under the key's name.
   auto need = [&](const char* key) {
-    cv::FileNode n = fs[key];
+    const cv::FileNode n = fs[key];
     if (n.empty()) throw ConfigError(key, "missing", path);
     return n;
   };
-  int w = 0, h = 0;
-  need("image_width") >> w;
-  need("image_height") >> h;
-  need("camera_matrix") >> c.K;
-  need("distortion_coefficients") >> c.D;
+  auto whole = [&](const char* key) {
+    const cv::FileNode n = need(key);
+    if (!n.isInt()) throw ConfigError(key, "expected a whole number", path);
+    return static_cast<int>(n);
+  };
+  auto matrix = [&](const char* key, cv::Mat& m) {
+    const cv::FileNode n = need(key);
+    if (!n.isMap()) throw ConfigError(key, "expected an opencv-matrix (rows, cols, dt, data)", path);
+    try {
+      n >> m;
+    } catch (const cv::Exception& e) {
+      throw ConfigError(key, "malformed matrix (" + e.err + ")", path);
+    }
+  };
+  const int w = whole("image_width"), h = whole("image_height");
+  matrix("camera_matrix", c.K);
+  matrix("distortion_coefficients", c.D);
   if (w <= 0 || h <= 0) throw ConfigError("image_width", "image size must be > 0", path);
-  if (c.K.rows != 3 || c.K.cols != 3) throw ConfigError("camera_matrix", "must be 3x3", path);
+  if (static_cast<unsigned>(w) > kMaxImageSide || static_cast<unsigned>(h) > kMaxImageSide)
+    throw ConfigError("image_width", "image size must be at most " + std::to_string(kMaxImageSide), path);
+  if (c.K.rows != 3 || c.K.cols != 3 || c.K.channels() != 1) throw ConfigError("camera_matrix", "must be 3x3", path);
+  const std::size_t nd = c.D.total();
+  if (c.D.channels() != 1 || (c.D.rows != 1 && c.D.cols != 1) || !(nd == 4 || nd == 5 || nd == 8 || nd == 12 || nd == 14))
+    throw ConfigError("distortion_coefficients", "must be a vector of 4, 5, 8, 12 or 14 numbers", path);
   c.K.convertTo(c.K, CV_64F);
   c.D.convertTo(c.D, CV_64F);
+  if (!cv::checkRange(c.K)) throw ConfigError("camera_matrix", "must be finite", path);
+  if (!cv::checkRange(c.D)) throw ConfigError("distortion_coefficients", "must be finite", path);
   const double fx = c.K.at<double>(0, 0), fy = c.K.at<double>(1, 1);
   if (!(fx > 0 && fy > 0)) throw ConfigError("camera_matrix", "fx and fy must be > 0", path);
   c.pinhole.width = static_cast<unsigned>(w);

@@ -101,8 +101,8 @@ CameraModel loadCameraXml(const std::string& path, const std::string& name, bool
   try {
     const SilencedOutput quiet(StdStream::out);  // vpXmlParserCamera reports on stdout
     status = parser.parse(c.cam, path, chosen, model);
-  } catch (...) {
-    throw ConfigError(field, "not a readable ViSP camera file", path);
+  } catch (const vpException& e) {  // ViSP's XML reader throws on malformed XML
+    throw ConfigError(field, "not a readable ViSP camera file: " + e.getStringMessage(), path);
   }
   if (status != vpXmlParserCamera::SEQUENCE_OK)
     throw ConfigError(field, std::string("not found with model ") +
@@ -111,6 +111,8 @@ CameraModel loadCameraXml(const std::string& path, const std::string& name, bool
   c.width = parser.getWidth();
   c.height = parser.getHeight();
   if (c.width == 0 || c.height == 0) throw ConfigError(field, "image_width and image_height are required", path);
+  if (c.width > kMaxImageSide || c.height > kMaxImageSide)
+    throw ConfigError(field, "image_width and image_height must be at most " + std::to_string(kMaxImageSide), path);
   if (!(c.cam.get_px() > 0.0 && c.cam.get_py() > 0.0)) throw ConfigError(field, "px and py must be > 0", path);
   return c;
 }

@@ -1,8 +1,8 @@
 #include "platoon/camera/camera_response.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
 
 #include "platoon/core/config_error.hpp"
 
@@ -23,9 +23,9 @@ CameraResponse CameraResponse::parse(const std::string& spec, const std::string&
   } else if (spec == "srgb") {
     r.kind_ = Kind::srgb;
   } else {
-    char* end = nullptr;
-    const double g = std::strtod(spec.c_str(), &end);
-    if (spec.empty() || end != spec.c_str() + spec.size() || !(g > 0.0 && g < 10.0))
+    double g = 0.0;  // a plain decimal, read in full (no space, no hexadecimal, no trailing text)
+    const auto [end, ec] = std::from_chars(spec.data(), spec.data() + spec.size(), g);
+    if (ec != std::errc() || end != spec.data() + spec.size() || !(g > 0.0 && g < 10.0))
       throw ConfigError(key, "'" + spec + "' is not a camera response (srgb, linear, or a gamma in (0, 10))");
     r.kind_ = Kind::gamma;
     r.gamma_ = g;

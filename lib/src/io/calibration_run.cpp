@@ -52,8 +52,7 @@ void saveOpenCvCalibration(const std::string& path, const CalibrationResult& r, 
 }
 
 CalibrateOutcome runCalibration(const CalibrateOptions& o) {
-  if (!(o.target.square_m > 0.0)) throw ConfigError("--square", "must be > 0 (got " + std::to_string(o.target.square_m) + ")");
-  if (o.target.board.width < 2 || o.target.board.height < 2) throw ConfigError("--board", "needs at least 2x2");
+  validateTarget(o.target);
   requireWritable(o.xml_out, o.force);
   const std::string report_path = (fs::path(o.xml_out).has_parent_path() ? fs::path(o.xml_out).parent_path() : fs::path(".")) /
                                   "calibration-report.json";

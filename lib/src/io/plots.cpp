@@ -16,11 +16,27 @@ std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
+// Text for a single-quoted gnuplot string in an enhanced-text title: inside single quotes gnuplot
+// expands nothing (no backquotes, no macros) and '' is the quote itself; a backslash before each of
+// enhanced text's markup characters prints it as itself. A control character (which a scenario
+// file cannot give its name) becomes a space, so that no newline can end the command.
+std::string gnuplotTitleText(const std::string& s) {
+  std::string q;
+  for (char c : s) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) q += ' ';
+    else if (c == '\'') q += "''";
+    else if (std::string("^_@&~{}\\").find(c) != std::string::npos) q += std::string("\\") + c;
+    else q += c;
+  }
+  return q;
+}
+
 }  // namespace
 
 std::string paperFiguresScript(const Scenario& sc, const std::string& log) {
   const PpcSpec& p = sc.sim.spec;
   const std::size_t n = sc.sim.followers;
+  const std::string name = gnuplotTitleText(sc.name);
   std::ostringstream g;
   g.precision(10);
   // log.csv columns: 1 t, 2 follower, 3 x, 4 y, 6 d, 10 e_d, 11 e_beta, 12-13 e_d funnel, 14-15 e_beta funnel
@@ -33,20 +49,20 @@ std::string paperFiguresScript(const Scenario& sc, const std::string& log) {
     << "N1 = N + 1\n";
 
   g << "\nset output 'fig_distance_errors.png'\nset title 'Distance errors e_d inside the funnel ("
-    << sc.name << ")'\nset ylabel 'e_d [m]'\n"
+    << name << ")'\nset ylabel 'e_d [m]'\n"
     << "set yrange [" << -1.2 * (p.d_des - p.d_col) << ":" << 1.2 * (p.d_con - p.d_des) << "]\n"
     << "plot for [i=1:N] log every N1::i using 1:10 with lines lw 1.2 title sprintf('e_{d,%d}', i), \\\n"
     << "     log every N1::1 using 1:12 with lines lw 2 lc rgb 'red' title '-M_l{/Symbol r}_d', \\\n"
     << "     log every N1::1 using 1:13 with lines lw 2 lc rgb 'red' dt 2 title 'M_u{/Symbol r}_d'\n";
 
   g << "\nset output 'fig_heading_errors.png'\nset title 'Heading errors e_{/Symbol b} inside the funnel ("
-    << sc.name << ")'\nset ylabel 'e_{/Symbol b} [deg]'\n"
+    << name << ")'\nset ylabel 'e_{/Symbol b} [deg]'\n"
     << "set yrange [" << -1.2 * rad2deg(p.beta_con) << ":" << 1.2 * rad2deg(p.beta_con) << "]\n"
     << "plot for [i=1:N] log every N1::i using 1:($11 * rad2deg) with lines lw 1.2 title sprintf('e_{{/Symbol b},%d}', i), \\\n"
     << "     log every N1::1 using 1:($14 * rad2deg) with lines lw 2 lc rgb 'red' title '-M{/Symbol r}_{/Symbol b}', \\\n"
     << "     log every N1::1 using 1:($15 * rad2deg) with lines lw 2 lc rgb 'red' dt 2 title 'M{/Symbol r}_{/Symbol b}'\n";
 
-  g << "\nset output 'fig_distances.png'\nset title 'Inter-vehicle distances (" << sc.name << ")'\n"
+  g << "\nset output 'fig_distances.png'\nset title 'Inter-vehicle distances (" << name << ")'\n"
     << "set ylabel 'd [m]'\nset yrange [0:" << p.d_con * 1.1 << "]\n"
     << "plot for [i=1:N] log every N1::i using 1:6 with lines lw 1.2 title sprintf('d_%d', i), \\\n"
     << "     " << p.d_col << " with lines lw 2 lc rgb 'red' title 'd_{col}', \\\n"
@@ -54,7 +70,7 @@ std::string paperFiguresScript(const Scenario& sc, const std::string& log) {
     << "     " << p.d_des << " with lines lw 1 lc rgb 'black' dt 3 title 'd_{des}'\n"
     << "unset yrange\n";
 
-  g << "\nset output 'fig_trajectories.png'\nset title 'Trajectories (" << sc.name << ")'\n"
+  g << "\nset output 'fig_trajectories.png'\nset title 'Trajectories (" << name << ")'\n"
     << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
     << "plot log every N1::0 using 3:4 with lines lw 3 lc rgb 'black' title 'leader', \\\n"
     << "     for [i=1:N] log every N1::i using 3:4 with lines lw 1.2 title sprintf('follower %d', i)\n"

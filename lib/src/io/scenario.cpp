@@ -3,20 +3,34 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
 #include "platoon/camera/camera_response.hpp"
 #include "platoon/core/config_error.hpp"
+#include "platoon/render/textures.hpp"
 
 namespace platoon {
 namespace {
 
 std::string joinKey(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
+}
+
+// YAML's plain numbers, read in full: an optional sign, then what std::from_chars reads. No
+// surrounding space, no trailing text ("0.3x"), no hexadecimal; the caller checks the range.
+template <typename T>
+bool parseWhole(const std::string& s, T& value) {
+  const std::size_t start = !s.empty() && s[0] == '+' && s.size() > 1 && s[1] != '-' ? 1 : 0;
+  const char* end = s.data() + s.size();
+  const auto r = std::from_chars(s.data() + start, end, value);
+  return r.ec == std::errc() && r.ptr == end;
 }
 
 std::string formatNumber(double v) {
@@ -34,15 +48,22 @@ class MapReader {
       : node_(std::move(node)), prefix_(std::move(prefix)), source_(source) {
     if (node_ && !node_.IsNull() && !node_.IsMap()) fail(prefix_, "expected a map of keys");
     // yaml-cpp keeps duplicate keys and lookups see only the first: refuse them.
+    // A key that is itself a list or a map has no name to report or to look up.
     std::set<std::string> seen;
     if (node_ && node_.IsMap())
-      for (const auto& kv : node_)
-        if (!seen.insert(kv.first.as<std::string>()).second) fail(joinKey(prefix_, kv.first.as<std::string>()), "duplicate key");
+      for (const auto& kv : node_) {
+        if (!kv.first.IsScalar())
+          fail(prefix_, "line " + std::to_string(kv.first.Mark().line + 1) + ": a key must be a plain name, not a list or a map");
+        if (!seen.insert(kv.first.Scalar()).second) fail(joinKey(prefix_, kv.first.Scalar()), "duplicate key");
+      }
   }
 
+  /// The key is given; a key with no value (`k_d:`) is an error, not the default.
   bool has(const std::string& key) {
     used_.insert(key);
-    return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+    if (!node_ || !node_.IsMap() || !node_[key]) return false;
+    if (node_[key].IsNull()) fail(joinKey(prefix_, key), "has no value (leave the key out for the default)");
+    return true;
   }
 
   double number(const std::string& key, double fallback) {
@@ -57,11 +78,28 @@ class MapReader {
     return n.Scalar();
   }
 
-  long long integer(const std::string& key, long long fallback) {
+  /// A whole number in [lo, hi], checked before it is narrowed to any smaller type.
+  long long integer(const std::string& key, long long fallback, long long lo, long long hi) {
     if (!has(key)) return fallback;
-    const double v = toNumber(node_[key], joinKey(prefix_, key));
-    if (v != std::floor(v) || std::abs(v) > 9e15) fail(joinKey(prefix_, key), "expected a whole number");
-    return static_cast<long long>(v);
+    const std::string k = joinKey(prefix_, key);
+    const YAML::Node n = node_[key];
+    long long v = 0;
+    if (!n.IsScalar() || !parseWhole(n.Scalar(), v)) {
+      double x = 0.0;  // a number too big for long long is still out of range, not "not a number"
+      if (n.IsScalar() && parseWhole(n.Scalar(), x) && std::isfinite(x) && x == std::floor(x)) fail(k, range(lo, hi));
+      fail(k, "expected a whole number");
+    }
+    if (v < lo || v > hi) fail(k, range(lo, hi));
+    return v;
+  }
+
+  /// `true` or `false`, spelt so: anything else (True, yes, 1, ture) is an error, not false.
+  bool flag(const std::string& key, bool fallback) {
+    if (!has(key)) return fallback;
+    const YAML::Node n = node_[key];
+    if (!n.IsScalar() || (n.Scalar() != "true" && n.Scalar() != "false"))
+      fail(joinKey(prefix_, key), "expected true or false");
+    return n.Scalar() == "true";
   }
 
   /// A scalar (same value for every entry) or a list of exactly `count` values (extra entries of
@@ -88,10 +126,8 @@ class MapReader {
 
   void rejectUnknownKeys() const {
     if (!node_ || !node_.IsMap()) return;
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
-      if (!used_.count(key)) fail(joinKey(prefix_, key), "unknown key");
-    }
+    for (const auto& kv : node_)
+      if (!used_.count(kv.first.Scalar())) fail(joinKey(prefix_, kv.first.Scalar()), "unknown key");
   }
 
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const {
@@ -101,9 +137,14 @@ class MapReader {
  private:
   double toNumber(const YAML::Node& n, const std::string& key) const {
     double v = 0.0;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) fail(key, "expected a number");
+    if (!n.IsScalar() || !parseWhole(n.Scalar(), v)) fail(key, "expected a number");
     if (!std::isfinite(v)) fail(key, "must be finite");
     return v;
+  }
+
+  static std::string range(long long lo, long long hi) {
+    if (hi == std::numeric_limits<long long>::max()) return "must be >= " + std::to_string(lo);
+    return "must be in " + std::to_string(lo) + ".." + std::to_string(hi);
   }
 
   YAML::Node node_;
@@ -127,22 +168,26 @@ void applyOverride(YAML::Node& root, const std::string& assignment, const std::s
   std::vector<std::string> keys;
   std::stringstream ss(path);
   for (std::string k; std::getline(ss, k, '.');) keys.push_back(k);
+  if (path.back() == '.' || std::find(keys.begin(), keys.end(), "") != keys.end())
+    throw ConfigError(path, "--set: empty key between dots", source);
 
-  // Walks into a list by index, or into a map by key (creating it).
-  auto descend = [&](YAML::Node parent, const std::string& key) -> YAML::Node {
+  // Walks into a list by index, or into a map by key (creating it); a plain value has no keys.
+  auto descend = [&](YAML::Node parent, std::size_t depth) -> YAML::Node {
+    const std::string& key = keys[depth];
+    if (parent.IsScalar()) {
+      std::string parent_key = depth == 0 ? "the scenario" : keys[0];
+      for (std::size_t i = 1; i < depth; ++i) parent_key += "." + keys[i];
+      throw ConfigError(path, parent_key + " is a value, not a map or a list: it has no key '" + key + "'", source);
+    }
     if (!parent.IsSequence()) return parent[key];
     std::size_t idx = 0;
-    try {
-      idx = std::stoul(key);
-    } catch (...) {
-      throw ConfigError(path, "'" + key + "' is not a list index", source);
-    }
+    if (!parseWhole(key, idx) || key[0] == '+') throw ConfigError(path, "'" + key + "' is not a list index", source);
     if (idx >= parent.size()) throw ConfigError(path, "list index " + key + " out of range", source);
     return parent[idx];
   };
   std::vector<YAML::Node> chain{root};
-  for (std::size_t i = 0; i + 1 < keys.size(); ++i) chain.push_back(descend(chain.back(), keys[i]));
-  YAML::Node target = descend(chain.back(), keys.back());
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) chain.push_back(descend(chain.back(), i));
+  YAML::Node target = descend(chain.back(), keys.size() - 1);
   target = value;
 }
 
@@ -153,7 +198,7 @@ LeaderSpec readLeader(MapReader& top, Pose2& start, int& substeps, const std::st
   start.x = r.number("x", 0.0);
   start.y = r.number("y", 0.0);
   start.phi = deg2rad(r.number("phi_deg", 0.0));
-  substeps = static_cast<int>(r.integer("substeps", 10));
+  substeps = static_cast<int>(r.integer("substeps", 10, 1, 1000));
 
   LeaderSpec spec;
   spec.ramp_s = r.number("ramp_s", spec.ramp_s);
@@ -188,15 +233,9 @@ std::string resolvePath(const std::string& path, const std::string& source) {
   return std::filesystem::absolute(p).lexically_normal().string();
 }
 
-bool readFlag(MapReader& r, const std::string& key, const std::string& full_key, bool fallback) {
-  const std::string v = r.text(key, fallback ? "true" : "false");
-  if (v != "true" && v != "false") r.fail(full_key, "expected true or false");
-  return v == "true";
-}
-
 PanelSpec readPanel(YAML::Node node, const std::string& prefix, PanelSpec p, const std::string& source) {
   MapReader r(node, prefix, source);
-  p.enabled = readFlag(r, "enabled", prefix + ".enabled", p.enabled);
+  p.enabled = r.flag("enabled", p.enabled);
   p.width_m = r.number("width_m", p.width_m);
   p.height_m = r.number("height_m", p.height_m);
   p.bottom_m = r.number("bottom_m", p.bottom_m);
@@ -214,7 +253,7 @@ void readRender(MapReader& top, RenderOptions& o, const std::string& source) {
   if (scene == "room") s.type = SceneType::room;
   else if (scene == "void") s.type = SceneType::grey_void;
   else r.fail("render.scene", "expected room or void (got '" + scene + "')");
-  o.supersampling = static_cast<int>(r.integer("supersampling", o.supersampling));
+  o.supersampling = static_cast<int>(r.integer("supersampling", o.supersampling, 1, 16));
   s.background = r.number("background", s.background);
   o.response.noise_sigma = r.number("noise_sigma", o.response.noise_sigma);
   o.blur_sigma = r.number("blur_sigma", o.blur_sigma);
@@ -271,7 +310,7 @@ void readRender(MapReader& top, RenderOptions& o, const std::string& source) {
   {
     MapReader b(r.child("bodies"), "render.bodies", source);
     BodySpec& B = s.bodies;
-    B.enabled = readFlag(b, "enabled", "render.bodies.enabled", B.enabled);
+    B.enabled = b.flag("enabled", B.enabled);
     B.length_m = b.number("length_m", B.length_m);
     B.width_m = b.number("width_m", B.width_m);
     B.height_m = b.number("height_m", B.height_m);
@@ -297,7 +336,6 @@ void validateRender(const Scenario& sc, const Fail& fail) {
   auto positive = [&](const std::string& key, double v) {
     if (!(v > 0.0)) fail(key, "must be > 0");
   };
-  if (ro.supersampling < 1 || ro.supersampling > 16) fail("render.supersampling", "must be in 1..16");
   if (!(s.background >= 0.0 && s.background <= 255.0)) fail("render.background", "must be in [0, 255]");
   if (!(ro.response.noise_sigma >= 0.0)) fail("render.noise_sigma", "must be >= 0");
   if (!(ro.blur_sigma >= 0.0)) fail("render.blur_sigma", "must be >= 0");
@@ -354,10 +392,12 @@ void validate(const Scenario& sc) {
   const PpcSpec& p = c.spec;
   auto fail = [&](const std::string& key, const std::string& reason) { throw ConfigError(key, reason, src); };
 
-  if (c.followers < 1 || c.followers > 1000) fail("followers", "must be in 1..1000");
   if (!(c.duration_s > 0.0)) fail("duration_s", "must be > 0");
   if (!(c.control_rate_hz > 0.0 && c.control_rate_hz <= 1000.0)) fail("control_rate_hz", "must be in (0, 1000]");
-  if (c.leader_substeps < 1 || c.leader_substeps > 1000) fail("leader.substeps", "must be in 1..1000");
+  // The name goes into figure titles and summaries: one line, no control characters.
+  if (sc.name.size() > 200) fail("name", "at most 200 characters");
+  for (const char ch : sc.name)
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) fail("name", "must be one line without control characters");
   if (sc.sensor != "ideal" && sc.sensor != "image")
     fail("sensor", "unknown sensor '" + sc.sensor + "' (available: ideal, image)");
   const MarkerSpec& mk = sc.marker;
@@ -366,6 +406,14 @@ void validate(const Scenario& sc) {
   static const char* families[] = {"36h11", "25h9", "16h5", "standard41h12"};
   if (std::find(std::begin(families), std::end(families), mk.tag_family) == std::end(families))
     fail("marker.tag_family", "unknown AprilTag family '" + mk.tag_family + "' (36h11, 25h9, 16h5, standard41h12)");
+  // Vehicle k carries tag id k, and followers 1..N see the tags of vehicles 0..N-1.
+  if (sc.sensor == "image" && mk.type == MarkerType::apriltag) {
+    const int codes = aprilTagCodes(mk.tag_family);
+    if (c.followers > static_cast<std::size_t>(codes))
+      fail("marker.tag_family", mk.tag_family + " has " + std::to_string(codes) + " codes, too few for " +
+                                    std::to_string(c.followers) + " followers (tag ids 0.." +
+                                    std::to_string(c.followers - 1) + "): use fewer followers or 36h11");
+  }
   validateRender(sc, fail);
   try {
     CameraResponse::parse(sc.tracker.response, "tracker.response");
@@ -375,7 +423,6 @@ void validate(const Scenario& sc) {
   if (!(sc.tracker.min_range_m > mk.sphere_radius_m && sc.tracker.min_range_m < sc.camera.range_m))
     fail("tracker.min_range_m", "must be > marker.sphere_radius_m and < camera.range_m");
   if (!(sc.tracker.min_contrast > 0.0)) fail("tracker.min_contrast", "must be > 0");
-  if (sc.tracker.max_candidates < 1) fail("tracker.max_candidates", "must be >= 1");
   if (!(sc.tracker.quad_decimate >= 1.0)) fail("tracker.quad_decimate", "must be >= 1");
   if (!(sc.tracker.quad_sigma >= 0.0)) fail("tracker.quad_sigma", "must be >= 0");
   const std::string& pm = sc.tracker.pose_method;
@@ -425,14 +472,7 @@ void validate(const Scenario& sc) {
   }
 }
 
-}  // namespace
-
-LeaderManeuver makeLeaderManeuver(const Scenario& sc) {
-  return LeaderManeuver(sc.leader.segments, sc.leader.ramp_s, sc.leader.start_speed);
-}
-
-Scenario parseScenario(const std::string& text, const std::string& source,
-                       const std::vector<std::string>& overrides) {
+Scenario readScenario(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -450,14 +490,10 @@ Scenario parseScenario(const std::string& text, const std::string& source,
   PpcGains& g = c.gains;
 
   sc.name = top.text("name", "scenario");
-  const long long followers = top.integer("followers", 7);
-  if (followers < 1 || followers > 1000) top.fail("followers", "must be in 1..1000");
-  c.followers = static_cast<std::size_t>(followers);
+  c.followers = static_cast<std::size_t>(top.integer("followers", 7, 1, 1000));
   c.duration_s = top.number("duration_s", 60.0);
   c.control_rate_hz = top.number("control_rate_hz", 30.0);
-  const long long seed = top.integer("seed", 1);
-  if (seed < 0) top.fail("seed", "must be >= 0");
-  sc.seed = static_cast<unsigned long long>(seed);
+  sc.seed = static_cast<unsigned long long>(top.integer("seed", 1, 0, std::numeric_limits<long long>::max()));
   sc.sensor = top.text("sensor", "ideal");
   sc.steady_state_from_s = top.number("steady_state_from_s", -1.0);
 
@@ -474,27 +510,21 @@ Scenario parseScenario(const std::string& text, const std::string& source,
   g.v_max = top.number("v_max", g.v_max);
   g.omega_max = top.number("omega_max", g.omega_max);
   g.xi_margin = top.number("xi_margin", g.xi_margin);
-  const std::string guard = top.text("bearing_step_limit", "true");
-  if (guard != "true" && guard != "false") top.fail("bearing_step_limit", "expected true or false");
-  g.bearing_step_period_s = guard == "true" ? 1.0 / c.control_rate_hz : 0.0;
+  g.bearing_step_period_s = top.flag("bearing_step_limit", true) ? 1.0 / c.control_rate_hz : 0.0;
 
   {
     MapReader r(top.child("camera"), "camera", source);
     sc.camera.range_m = r.number("range_m", sc.camera.range_m);
     if (!(sc.camera.range_m > 0.0)) r.fail("camera.range_m", "must be > 0");
-    sc.camera_file = r.text("file", "");
+    sc.camera_file = resolvePath(r.text("file", ""), source);  // absolute, so that toYaml's copy finds it
     const std::string camera_name = r.text("name", "");
-    sc.camera_distortion = r.text("distortion", "false") == "true";
+    sc.camera_distortion = r.flag("distortion", false);
     sc.camera_mount.forward_m = r.number("forward_m", 0.0);
     sc.camera_mount.height_m = r.number("height_m", 0.0);
     if (!sc.camera_file.empty()) {
       if (r.has("aov_deg")) r.fail("camera.aov_deg", "give either camera.file or camera.aov_deg, not both");
-      // Relative paths are relative to the scenario file.
-      std::string path = sc.camera_file;
-      const auto slash = source.find_last_of('/');
-      if (!path.empty() && path[0] != '/' && slash != std::string::npos) path = source.substr(0, slash + 1) + path;
       try {
-        sc.camera_model = loadCameraXml(path, camera_name, sc.camera_distortion, sc.camera.range_m, &sc.camera_name);
+        sc.camera_model = loadCameraXml(sc.camera_file, camera_name, sc.camera_distortion, sc.camera.range_m, &sc.camera_name);
       } catch (const ConfigError& e) {
         r.fail("camera.file", e.what());
       }
@@ -534,12 +564,10 @@ Scenario parseScenario(const std::string& text, const std::string& source,
     o.quad_sigma = r.number("quad_sigma", o.quad_sigma);
     o.max_fit_rms_px = r.number("max_fit_rms_px", o.max_fit_rms_px);
     o.response = r.text("response", o.response);
-    const std::string refine = r.text("refine_corners", o.refine_corners ? "true" : "false");
-    if (refine != "true" && refine != "false") r.fail("tracker.refine_corners", "expected true or false");
-    o.refine_corners = refine == "true";
+    o.refine_corners = r.flag("refine_corners", o.refine_corners);
     o.min_range_m = r.number("min_range_m", o.min_range_m);
     o.min_contrast = r.number("min_contrast", o.min_contrast);
-    o.max_candidates = static_cast<int>(r.integer("max_candidates", o.max_candidates));
+    o.max_candidates = static_cast<int>(r.integer("max_candidates", o.max_candidates, 1, 1000));
     r.rejectUnknownKeys();
   }
   {
@@ -571,6 +599,59 @@ Scenario parseScenario(const std::string& text, const std::string& source,
   return sc;
 }
 
+// Numbers for toYaml, as decimals that read back as exactly the same double, so that the written
+// scenario reproduces the run bit for bit: the shortest of 15, 16 and 17 significant digits.
+std::string number(double v) {
+  char b[32];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+    double back = 0.0;
+    if (parseWhole(b, back) && back == v) break;
+  }
+  return b;
+}
+
+// An angle the scenario holds in radians but reads in degrees: a decimal d with deg2rad(d) == rad
+// exactly. Since rad came from deg2rad of the file's own decimal, one lies within a few ulp of
+// rad2deg(rad).
+std::string degrees(double rad) {
+  const double d = rad2deg(rad);
+  for (int digits = 15; digits <= 17; ++digits) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.*g", digits, d);
+    double back = 0.0;
+    if (parseWhole(b, back) && deg2rad(back) == rad) return b;
+  }
+  double up = d, down = d;
+  for (int k = 0; k < 8; ++k) {
+    up = std::nextafter(up, HUGE_VAL), down = std::nextafter(down, -HUGE_VAL);
+    if (deg2rad(up) == rad) return number(up);
+    if (deg2rad(down) == rad) return number(down);
+  }
+  return number(d);
+}
+
+// camera.aov_deg that gives back the same px: parsing rounds px to 1e-9 px, which absorbs the last
+// bits of the arctangent.
+std::string aovDegrees(const CameraModel& camera) {
+  return number(rad2deg(2.0 * std::atan(320.0 / camera.cam.get_px())));
+}
+
+}  // namespace
+
+LeaderManeuver makeLeaderManeuver(const Scenario& sc) {
+  return LeaderManeuver(sc.leader.segments, sc.leader.ramp_s, sc.leader.start_speed);
+}
+
+Scenario parseScenario(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+  try {
+    return readScenario(text, source, overrides);
+  } catch (const YAML::Exception& e) {  // a shape the readers do not expect still ends as one line naming the file
+    throw ConfigError("", "YAML error" + (e.mark.is_null() ? std::string() : " at line " + std::to_string(e.mark.line + 1)) +
+                              ": " + e.msg, source);
+  }
+}
+
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path);
   if (!in) throw ConfigError("", "cannot open scenario file", path);
@@ -584,126 +665,125 @@ std::string toYaml(const Scenario& sc) {
   const PpcSpec& p = c.spec;
   const PpcGains& g = c.gains;
   YAML::Emitter out;
-  out.SetDoublePrecision(15);
   out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << sc.name;
   out << YAML::Key << "followers" << YAML::Value << c.followers;
-  out << YAML::Key << "duration_s" << YAML::Value << c.duration_s;
-  out << YAML::Key << "control_rate_hz" << YAML::Value << c.control_rate_hz;
+  out << YAML::Key << "duration_s" << YAML::Value << number(c.duration_s);
+  out << YAML::Key << "control_rate_hz" << YAML::Value << number(c.control_rate_hz);
   out << YAML::Key << "seed" << YAML::Value << sc.seed;
   out << YAML::Key << "sensor" << YAML::Value << sc.sensor;
   out << YAML::Key << "sensor_noise" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "range_sigma_m" << YAML::Value << sc.sensor_noise.range_sigma_m
-      << YAML::Key << "bearing_sigma_deg" << YAML::Value << rad2deg(sc.sensor_noise.bearing_sigma_rad)
+      << YAML::Key << "range_sigma_m" << YAML::Value << number(sc.sensor_noise.range_sigma_m)
+      << YAML::Key << "bearing_sigma_deg" << YAML::Value << degrees(sc.sensor_noise.bearing_sigma_rad)
       << YAML::EndMap;
   out << YAML::Key << "camera" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "range_m" << YAML::Value << sc.camera.range_m;
+      << YAML::Key << "range_m" << YAML::Value << number(sc.camera.range_m);
   if (sc.camera_file.empty())
-    out << YAML::Key << "aov_deg" << YAML::Value << rad2deg(sc.camera.aov_rad);
+    out << YAML::Key << "aov_deg" << YAML::Value << aovDegrees(sc.camera_model);
   else
     out << YAML::Key << "file" << YAML::Value << sc.camera_file << YAML::Key << "name" << YAML::Value << sc.camera_name
         << YAML::Key << "distortion" << YAML::Value << sc.camera_distortion;
-  out << YAML::Key << "forward_m" << YAML::Value << sc.camera_mount.forward_m << YAML::Key << "height_m"
-      << YAML::Value << sc.camera_mount.height_m << YAML::EndMap;
+  out << YAML::Key << "forward_m" << YAML::Value << number(sc.camera_mount.forward_m) << YAML::Key << "height_m"
+      << YAML::Value << number(sc.camera_mount.height_m) << YAML::EndMap;
   out << YAML::Key << "marker" << YAML::Value << YAML::Flow << YAML::BeginMap
       << YAML::Key << "type" << YAML::Value << toString(sc.marker.type)
-      << YAML::Key << "sphere_radius_m" << YAML::Value << sc.marker.sphere_radius_m
-      << YAML::Key << "tag_size_m" << YAML::Value << sc.marker.tag_size_m
+      << YAML::Key << "sphere_radius_m" << YAML::Value << number(sc.marker.sphere_radius_m)
+      << YAML::Key << "tag_size_m" << YAML::Value << number(sc.marker.tag_size_m)
       << YAML::Key << "tag_family" << YAML::Value << sc.marker.tag_family
-      << YAML::Key << "sphere_height_m" << YAML::Value << sc.sphere_height_m
-      << YAML::Key << "tag_forward_m" << YAML::Value << sc.tag_forward_m
-      << YAML::Key << "tag_height_m" << YAML::Value << sc.tag_height_m << YAML::EndMap;
+      << YAML::Key << "sphere_height_m" << YAML::Value << number(sc.sphere_height_m)
+      << YAML::Key << "tag_forward_m" << YAML::Value << number(sc.tag_forward_m)
+      << YAML::Key << "tag_height_m" << YAML::Value << number(sc.tag_height_m) << YAML::EndMap;
   const RenderOptions& ro = sc.render;
   const SceneSpec& rs = ro.scene;
   out << YAML::Key << "render" << YAML::Value << YAML::BeginMap
       << YAML::Key << "scene" << YAML::Value << toString(rs.type)
       << YAML::Key << "supersampling" << YAML::Value << ro.supersampling
-      << YAML::Key << "background" << YAML::Value << rs.background
-      << YAML::Key << "noise_sigma" << YAML::Value << ro.response.noise_sigma
-      << YAML::Key << "blur_sigma" << YAML::Value << ro.blur_sigma
+      << YAML::Key << "background" << YAML::Value << number(rs.background)
+      << YAML::Key << "noise_sigma" << YAML::Value << number(ro.response.noise_sigma)
+      << YAML::Key << "blur_sigma" << YAML::Value << number(ro.blur_sigma)
       << YAML::Key << "gamma" << YAML::Value << ro.response.curve.spec()
-      << YAML::Key << "exposure" << YAML::Value << ro.response.exposure
-      << YAML::Key << "vignetting" << YAML::Value << ro.response.vignetting
-      << YAML::Key << "exposure_s" << YAML::Value << ro.exposure_s
-      << YAML::Key << "ambient" << YAML::Value << rs.ambient
-      << YAML::Key << "sphere_albedo" << YAML::Value << rs.sphere_albedo
-      << YAML::Key << "tag_black" << YAML::Value << rs.tag_black
-      << YAML::Key << "tag_white" << YAML::Value << rs.tag_white
+      << YAML::Key << "exposure" << YAML::Value << number(ro.response.exposure)
+      << YAML::Key << "vignetting" << YAML::Value << number(ro.response.vignetting)
+      << YAML::Key << "exposure_s" << YAML::Value << number(ro.exposure_s)
+      << YAML::Key << "ambient" << YAML::Value << number(rs.ambient)
+      << YAML::Key << "sphere_albedo" << YAML::Value << number(rs.sphere_albedo)
+      << YAML::Key << "tag_black" << YAML::Value << number(rs.tag_black)
+      << YAML::Key << "tag_white" << YAML::Value << number(rs.tag_white)
       << YAML::Key << "lights" << YAML::Value << YAML::BeginSeq;
   for (const Light& L : rs.lights)
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "x" << YAML::Value << L.x << YAML::Key << "y" << YAML::Value << L.y
-        << YAML::Key << "z" << YAML::Value << L.z << YAML::Key << "intensity" << YAML::Value << L.intensity << YAML::EndMap;
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "x" << YAML::Value << number(L.x) << YAML::Key << "y" << YAML::Value << number(L.y)
+        << YAML::Key << "z" << YAML::Value << number(L.z) << YAML::Key << "intensity" << YAML::Value << number(L.intensity) << YAML::EndMap;
   out << YAML::EndSeq;
   out << YAML::Key << "floor" << YAML::Value << YAML::Flow << YAML::BeginMap
       << YAML::Key << "pattern" << YAML::Value << toString(rs.floor.pattern)
-      << YAML::Key << "square_m" << YAML::Value << rs.floor.square_m
-      << YAML::Key << "albedo_a" << YAML::Value << rs.floor.albedo_a
-      << YAML::Key << "albedo_b" << YAML::Value << rs.floor.albedo_b
+      << YAML::Key << "square_m" << YAML::Value << number(rs.floor.square_m)
+      << YAML::Key << "albedo_a" << YAML::Value << number(rs.floor.albedo_a)
+      << YAML::Key << "albedo_b" << YAML::Value << number(rs.floor.albedo_b)
       << YAML::Key << "texture" << YAML::Value << rs.floor.texture
-      << YAML::Key << "tile_m" << YAML::Value << rs.floor.tile_m << YAML::EndMap;
+      << YAML::Key << "tile_m" << YAML::Value << number(rs.floor.tile_m) << YAML::EndMap;
   out << YAML::Key << "walls" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "distance_m" << YAML::Value << rs.walls.distance_m
-      << YAML::Key << "height_m" << YAML::Value << rs.walls.height_m
-      << YAML::Key << "albedo" << YAML::Value << rs.walls.albedo
+      << YAML::Key << "distance_m" << YAML::Value << number(rs.walls.distance_m)
+      << YAML::Key << "height_m" << YAML::Value << number(rs.walls.height_m)
+      << YAML::Key << "albedo" << YAML::Value << number(rs.walls.albedo)
       << YAML::Key << "texture" << YAML::Value << rs.walls.texture
-      << YAML::Key << "tile_m" << YAML::Value << rs.walls.tile_m << YAML::EndMap;
+      << YAML::Key << "tile_m" << YAML::Value << number(rs.walls.tile_m) << YAML::EndMap;
   for (const auto& [name, panel] : {std::pair<const char*, const PanelSpec&>{"door", rs.door}, {"painting", rs.painting}})
     out << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginMap
         << YAML::Key << "enabled" << YAML::Value << panel.enabled
-        << YAML::Key << "width_m" << YAML::Value << panel.width_m
-        << YAML::Key << "height_m" << YAML::Value << panel.height_m
-        << YAML::Key << "bottom_m" << YAML::Value << panel.bottom_m
-        << YAML::Key << "offset_m" << YAML::Value << panel.offset_m
-        << YAML::Key << "albedo" << YAML::Value << panel.albedo
+        << YAML::Key << "width_m" << YAML::Value << number(panel.width_m)
+        << YAML::Key << "height_m" << YAML::Value << number(panel.height_m)
+        << YAML::Key << "bottom_m" << YAML::Value << number(panel.bottom_m)
+        << YAML::Key << "offset_m" << YAML::Value << number(panel.offset_m)
+        << YAML::Key << "albedo" << YAML::Value << number(panel.albedo)
         << YAML::Key << "texture" << YAML::Value << panel.texture << YAML::EndMap;
   const BodySpec& B = rs.bodies;
   out << YAML::Key << "bodies" << YAML::Value << YAML::Flow << YAML::BeginMap
       << YAML::Key << "enabled" << YAML::Value << B.enabled
-      << YAML::Key << "length_m" << YAML::Value << B.length_m
-      << YAML::Key << "width_m" << YAML::Value << B.width_m
-      << YAML::Key << "height_m" << YAML::Value << B.height_m
-      << YAML::Key << "clearance_m" << YAML::Value << B.clearance_m
-      << YAML::Key << "albedo" << YAML::Value << B.albedo
-      << YAML::Key << "wheel_radius_m" << YAML::Value << B.wheel_radius_m
-      << YAML::Key << "wheel_width_m" << YAML::Value << B.wheel_width_m
-      << YAML::Key << "wheel_albedo" << YAML::Value << B.wheel_albedo
-      << YAML::Key << "mast_radius_m" << YAML::Value << B.mast_radius_m
-      << YAML::Key << "mast_albedo" << YAML::Value << B.mast_albedo << YAML::EndMap;
+      << YAML::Key << "length_m" << YAML::Value << number(B.length_m)
+      << YAML::Key << "width_m" << YAML::Value << number(B.width_m)
+      << YAML::Key << "height_m" << YAML::Value << number(B.height_m)
+      << YAML::Key << "clearance_m" << YAML::Value << number(B.clearance_m)
+      << YAML::Key << "albedo" << YAML::Value << number(B.albedo)
+      << YAML::Key << "wheel_radius_m" << YAML::Value << number(B.wheel_radius_m)
+      << YAML::Key << "wheel_width_m" << YAML::Value << number(B.wheel_width_m)
+      << YAML::Key << "wheel_albedo" << YAML::Value << number(B.wheel_albedo)
+      << YAML::Key << "mast_radius_m" << YAML::Value << number(B.mast_radius_m)
+      << YAML::Key << "mast_albedo" << YAML::Value << number(B.mast_albedo) << YAML::EndMap;
   out << YAML::EndMap;
   out << YAML::Key << "tracker" << YAML::Value << YAML::Flow << YAML::BeginMap
       << YAML::Key << "pose_method" << YAML::Value << sc.tracker.pose_method
-      << YAML::Key << "quad_decimate" << YAML::Value << sc.tracker.quad_decimate
-      << YAML::Key << "quad_sigma" << YAML::Value << sc.tracker.quad_sigma
-      << YAML::Key << "max_fit_rms_px" << YAML::Value << sc.tracker.max_fit_rms_px
+      << YAML::Key << "quad_decimate" << YAML::Value << number(sc.tracker.quad_decimate)
+      << YAML::Key << "quad_sigma" << YAML::Value << number(sc.tracker.quad_sigma)
+      << YAML::Key << "max_fit_rms_px" << YAML::Value << number(sc.tracker.max_fit_rms_px)
       << YAML::Key << "response" << YAML::Value << sc.tracker.response
       << YAML::Key << "refine_corners" << YAML::Value << sc.tracker.refine_corners
-      << YAML::Key << "min_range_m" << YAML::Value << sc.tracker.min_range_m
-      << YAML::Key << "min_contrast" << YAML::Value << sc.tracker.min_contrast
+      << YAML::Key << "min_range_m" << YAML::Value << number(sc.tracker.min_range_m)
+      << YAML::Key << "min_contrast" << YAML::Value << number(sc.tracker.min_contrast)
       << YAML::Key << "max_candidates" << YAML::Value << sc.tracker.max_candidates << YAML::EndMap;
   if (sc.steady_state_from_s >= 0.0)
-    out << YAML::Key << "steady_state_from_s" << YAML::Value << sc.steady_state_from_s;
-  out << YAML::Key << "d_des" << YAML::Value << p.d_des;
-  out << YAML::Key << "d_col" << YAML::Value << p.d_col;
-  out << YAML::Key << "d_con" << YAML::Value << p.d_con;
-  out << YAML::Key << "beta_con_deg" << YAML::Value << rad2deg(p.beta_con);
-  out << YAML::Key << "rho_inf_d" << YAML::Value << p.rho_inf_d;
-  out << YAML::Key << "rho_inf_beta_deg" << YAML::Value << rad2deg(p.rho_inf_beta);
-  out << YAML::Key << "l_d" << YAML::Value << p.l_d;
-  out << YAML::Key << "l_beta" << YAML::Value << p.l_beta;
-  out << YAML::Key << "k_d" << YAML::Value << g.k_d;
-  out << YAML::Key << "k_beta" << YAML::Value << g.k_beta;
-  out << YAML::Key << "v_max" << YAML::Value << g.v_max;
-  out << YAML::Key << "omega_max" << YAML::Value << g.omega_max;
-  out << YAML::Key << "xi_margin" << YAML::Value << g.xi_margin;
+    out << YAML::Key << "steady_state_from_s" << YAML::Value << number(sc.steady_state_from_s);
+  out << YAML::Key << "d_des" << YAML::Value << number(p.d_des);
+  out << YAML::Key << "d_col" << YAML::Value << number(p.d_col);
+  out << YAML::Key << "d_con" << YAML::Value << number(p.d_con);
+  out << YAML::Key << "beta_con_deg" << YAML::Value << degrees(p.beta_con);
+  out << YAML::Key << "rho_inf_d" << YAML::Value << number(p.rho_inf_d);
+  out << YAML::Key << "rho_inf_beta_deg" << YAML::Value << degrees(p.rho_inf_beta);
+  out << YAML::Key << "l_d" << YAML::Value << number(p.l_d);
+  out << YAML::Key << "l_beta" << YAML::Value << number(p.l_beta);
+  out << YAML::Key << "k_d" << YAML::Value << number(g.k_d);
+  out << YAML::Key << "k_beta" << YAML::Value << number(g.k_beta);
+  out << YAML::Key << "v_max" << YAML::Value << number(g.v_max);
+  out << YAML::Key << "omega_max" << YAML::Value << number(g.omega_max);
+  out << YAML::Key << "xi_margin" << YAML::Value << number(g.xi_margin);
   out << YAML::Key << "bearing_step_limit" << YAML::Value << (g.bearing_step_period_s > 0.0);
   out << YAML::Key << "marker_loss" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "hold_s" << YAML::Value << c.marker_loss.hold_s << YAML::EndMap;
+      << YAML::Key << "hold_s" << YAML::Value << number(c.marker_loss.hold_s) << YAML::EndMap;
 
-  std::vector<double> d, beta, gamma;
+  std::vector<std::string> d, beta, gamma;
   for (const RelativeState& s : c.initial) {
-    d.push_back(s.d);
-    beta.push_back(rad2deg(s.beta));
-    gamma.push_back(rad2deg(s.gamma));
+    d.push_back(number(s.d));
+    beta.push_back(degrees(s.beta));
+    gamma.push_back(degrees(s.gamma));
   }
   out << YAML::Key << "initial" << YAML::Value << YAML::BeginMap
       << YAML::Key << "d" << YAML::Value << YAML::Flow << d
@@ -711,17 +791,17 @@ std::string toYaml(const Scenario& sc) {
       << YAML::Key << "gamma_deg" << YAML::Value << YAML::Flow << gamma << YAML::EndMap;
 
   out << YAML::Key << "leader" << YAML::Value << YAML::BeginMap
-      << YAML::Key << "x" << YAML::Value << c.leader_start.x
-      << YAML::Key << "y" << YAML::Value << c.leader_start.y
-      << YAML::Key << "phi_deg" << YAML::Value << rad2deg(c.leader_start.phi)
+      << YAML::Key << "x" << YAML::Value << number(c.leader_start.x)
+      << YAML::Key << "y" << YAML::Value << number(c.leader_start.y)
+      << YAML::Key << "phi_deg" << YAML::Value << degrees(c.leader_start.phi)
       << YAML::Key << "substeps" << YAML::Value << c.leader_substeps
-      << YAML::Key << "start_speed" << YAML::Value << sc.leader.start_speed
-      << YAML::Key << "ramp_s" << YAML::Value << sc.leader.ramp_s
+      << YAML::Key << "start_speed" << YAML::Value << number(sc.leader.start_speed)
+      << YAML::Key << "ramp_s" << YAML::Value << number(sc.leader.ramp_s)
       << YAML::Key << "segments" << YAML::Value << YAML::BeginSeq;
   for (const ManeuverSegment& s : sc.leader.segments) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << toString(s.type)
-        << YAML::Key << "duration_s" << YAML::Value << s.duration_s << YAML::Key << "v" << YAML::Value << s.v
-        << YAML::Key << "omega" << YAML::Value << s.omega << YAML::EndMap;
+        << YAML::Key << "duration_s" << YAML::Value << number(s.duration_s) << YAML::Key << "v" << YAML::Value << number(s.v)
+        << YAML::Key << "omega" << YAML::Value << number(s.omega) << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

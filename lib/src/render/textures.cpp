@@ -33,11 +33,23 @@ void destroyFamily(const std::string& f, apriltag_family_t* fam) {
   else if (f == "standard41h12") tagStandard41h12_destroy(fam);
 }
 
+ConfigError unknownFamily(const std::string& family) {
+  return ConfigError("marker.tag_family", "unknown AprilTag family '" + family + "' (36h11, 25h9, 16h5, standard41h12)");
+}
+
 }  // namespace
+
+int aprilTagCodes(const std::string& family) {
+  apriltag_family_t* fam = createFamily(family);
+  if (!fam) throw unknownFamily(family);
+  const int n = static_cast<int>(fam->ncodes);
+  destroyFamily(family, fam);
+  return n;
+}
 
 AprilTagBitmap aprilTagTexture(const std::string& family, int id, int pixels_per_module) {
   apriltag_family_t* fam = createFamily(family);
-  if (!fam) throw ConfigError("marker.tag_family", "unknown AprilTag family '" + family + "' (36h11, 25h9, 16h5, standard41h12)");
+  if (!fam) throw unknownFamily(family);
   if (id < 0 || static_cast<uint32_t>(id) >= fam->ncodes) {
     const uint32_t n = fam->ncodes;
     destroyFamily(family, fam);
@@ -76,9 +88,9 @@ std::shared_ptr<const GreyTexture> loadGreyTexture(const std::string& path, cons
   vpImage<unsigned char> I;
   try {
     vpImageIo::read(I, path);
-  } catch (...) {
+  } catch (const vpException& e) {  // missing, or not an image ViSP decodes
     cache.erase(path);
-    throw ConfigError(key, "cannot read texture '" + path + "'");
+    throw ConfigError(key, "cannot read texture '" + path + "': " + e.getStringMessage());
   }
   if (I.getSize() == 0) {
     cache.erase(path);

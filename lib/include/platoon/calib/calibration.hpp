@@ -33,6 +33,12 @@ struct CalibrationTarget {
   double square_m{0.025}; ///< square side or circle spacing [m], > 0
 };
 
+constexpr int kMaxBoardSide = 200;  ///< most inner corners or circles along one side of a target
+
+/// @throws ConfigError (field --board or --square) unless the board has 2..kMaxBoardSide points a
+/// side and square_m is a finite value > 0.
+void validateTarget(const CalibrationTarget& target);
+
 /// Image points of the target in one view; empty when not found.
 std::vector<cv::Point2f> detectTarget(const cv::Mat& grey, const CalibrationTarget& target);
 

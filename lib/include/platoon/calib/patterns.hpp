@@ -10,12 +10,17 @@
 
 namespace platoon {
 
+constexpr int kMaxPatternSidePx = 30000;  ///< widest pattern image: A0 (1.19 m) at 600 dpi fits
+
+
 /// Chessboard with target.board inner corners ((W+1) x (H+1) squares of target.square_m), or a
 /// circle grid (dark circles of diameter square_m / 2 on white), with a white margin [m].
+/// @throws ConfigError for a bad target (validateTarget) or an image wider than kMaxPatternSidePx.
 cv::Mat makeTargetImage(const CalibrationTarget& target, double dpi, double margin_m = 0.01);
 
 /// An AprilTag whose black square is `tag_size_m`, with its white border, a white margin and a
-/// caption (family, id, size). @throws ConfigError for an unknown family or id.
+/// caption (family, id, size). @throws ConfigError for an unknown family or id, a size <= 0, or an
+/// image wider than kMaxPatternSidePx.
 cv::Mat makeAprilTagImage(const std::string& family, int id, double tag_size_m, double dpi, double margin_m = 0.01);
 
 }  // namespace platoon

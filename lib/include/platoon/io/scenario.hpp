@@ -32,7 +32,7 @@ struct Scenario {
   std::string sensor{"ideal"};     ///< "ideal" or "image"
   FieldOfView camera;              ///< range and AoV of camera_model (what the ideal sensor uses)
   CameraModel camera_model;        ///< intrinsics: calib file or 640 x 480 at camera.aov_deg
-  std::string camera_file;         ///< ViSP camera XML, empty = built from camera.aov_deg
+  std::string camera_file;         ///< ViSP camera XML as an absolute path, empty = built from camera.aov_deg
   std::string camera_name{"camera-90deg"};  ///< camera.name, else camera_file's only camera; the recorder writes it
   bool camera_distortion{false};   ///< use the file's perspectiveProjWithDistortion model
   CameraMount camera_mount;
@@ -56,7 +56,8 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
 Scenario parseScenario(const std::string& yaml_text, const std::string& source,
                        const std::vector<std::string>& overrides = {});
 
-/// The resolved scenario as YAML (every key explicit, lists expanded); parses back to the same values.
+/// The resolved scenario as YAML (every key explicit, lists expanded, numbers exact, paths absolute);
+/// parses back to the same values, bit for bit.
 std::string toYaml(const Scenario& scenario);
 
 LeaderManeuver makeLeaderManeuver(const Scenario& scenario);

@@ -24,6 +24,10 @@ struct AprilTagBitmap {
 /// @throws ConfigError for an unknown family or an id outside it.
 AprilTagBitmap aprilTagTexture(const std::string& family, int id, int pixels_per_module = 8);
 
+/// How many codes (ids 0..n-1) `family` holds: 30 for 16h5, 587 for 36h11.
+/// @throws ConfigError for an unknown family.
+int aprilTagCodes(const std::string& family);
+
 /// Side of the whole bitmap (white border included) over the black square's, for `family`
 /// (1.25 for 36h11). Cached. @throws ConfigError for an unknown family.
 double aprilTagPlateRatio(const std::string& family);

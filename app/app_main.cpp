@@ -1,0 +1,68 @@
+#include "app_main.hpp"
+
+#include <yaml-cpp/exceptions.h>
+
+#include <cstdio>
+#include <opencv2/core.hpp>
+#include <stdexcept>
+
+#include "platoon/core/config_error.hpp"
+
+namespace platoon::app {
+namespace {
+
+// The report is one line whatever the exception says.
+std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+ExitReport reportException(const std::exception_ptr& e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const ConfigError& x) {
+    return {kInputError, oneLine(x.what())};
+  } catch (const CLI::ParseError& x) {
+    return {kInputError, oneLine(x.what())};
+  } catch (const YAML::Exception& x) {
+    return {kInputError, oneLine(x.what())};
+  } catch (const cv::Exception& x) {
+    return {kInputError, oneLine("OpenCV: " + x.err + (x.func.empty() ? "" : " (in " + x.func + ")"))};
+  } catch (const std::invalid_argument& x) {
+    return {kInputError, oneLine(std::string("invalid value: ") + x.what())};
+  } catch (const std::out_of_range& x) {
+    return {kInputError, oneLine(std::string("value out of range: ") + x.what())};
+  } catch (const std::exception& x) {
+    return {kInternalError, oneLine(std::string("internal error: ") + x.what())};
+  } catch (...) {
+    return {kInternalError, "internal error: unknown exception"};
+  }
+}
+
+std::optional<int> parseCommandLine(CLI::App& cli, int argc, char** argv) {
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() != 0) throw;
+    return cli.exit(e);  // --help, --version: print, and the app is done
+  }
+  return std::nullopt;
+}
+
+int runMain(const char* app_name, const std::function<int()>& body) noexcept {
+  ExitReport report;
+  try {
+    return body();
+  } catch (...) {
+    report = reportException(std::current_exception());
+  }
+  std::fflush(stdout);
+  std::fprintf(stderr, "%s: error: %s\n", app_name, report.message.c_str());
+  return report.code;
+}
+
+}  // namespace platoon::app

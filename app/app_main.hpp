@@ -1,0 +1,37 @@
+#pragma once
+// The one way out of every app: a main runs its body through runMain, which turns whatever is
+// thrown into one line on stderr, "<app>: error: <message>", and an exit code. Input and usage
+// errors (bad options, bad files, bad values) exit with kInputError; anything else is a bug and
+// exits with kInternalError, its message saying "internal error".
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace platoon::app {
+
+constexpr int kInputError = 2;
+constexpr int kInternalError = 1;
+
+/// How an app ends with an exception in flight.
+struct ExitReport {
+  int code{kInternalError};  ///< kInputError or kInternalError
+  std::string message;       ///< one line, without the "<app>: error: " prefix
+};
+
+/// Classifies an exception: platoon::ConfigError, CLI11 parse errors, yaml-cpp exceptions,
+/// cv::Exception (raised on bad input data) and std::invalid_argument / std::out_of_range (from
+/// number parsing) are input errors; everything else is an internal error.
+ExitReport reportException(const std::exception_ptr& e);
+
+/// Parses the command line. --help and --version print and give their exit code (0); a bad option
+/// throws CLI::ParseError, for runMain to report.
+std::optional<int> parseCommandLine(CLI::App& cli, int argc, char** argv);
+
+/// Runs `body` and returns its exit code, or reports what it threw on stderr as one line.
+int runMain(const char* app_name, const std::function<int()>& body) noexcept;
+
+}  // namespace platoon::app

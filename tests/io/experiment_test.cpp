@@ -103,3 +103,65 @@ TEST(Experiment, NeverOverwritesWithoutForce) {
   EXPECT_NO_THROW(runExperiment(sc, opt));
   fs::remove_all(dir);
 }
+
+namespace {
+
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Runs `sc`, then the scenario.yaml it wrote: both runs must log the same bytes.
+void expectRerunIsIdentical(const Scenario& sc, const std::string& tag) {
+  const fs::path first = tempDir(tag + "-1"), second = tempDir(tag + "-2");
+  ExperimentOptions opt;
+  opt.plots = false;
+  opt.output_dir = first.string();
+  runExperiment(sc, opt);
+  opt.output_dir = second.string();
+  runExperiment(loadScenario((first / "scenario.yaml").string()), opt);
+  const std::string log = bytes(first / "log.csv");
+  EXPECT_GT(log.size(), 1000u);
+  EXPECT_TRUE(log == bytes(second / "log.csv")) << tag << ": the re-run logged other values";
+  EXPECT_EQ(bytes(second / "scenario.yaml"), bytes(first / "scenario.yaml"));
+  fs::remove_all(first);
+  fs::remove_all(second);
+}
+
+}  // namespace
+
+TEST(Experiment, RerunningTheWrittenScenarioGivesTheSameLog) {
+  // An AoV whose px is irrational and angles without a short radian form, and a camera file given
+  // relative to a scenario that is not next to the results.
+  expectRerunIsIdentical(loadScenario(kPaper, {"followers=3", "duration_s=10", "camera.aov_deg=83.3",
+                                               "beta_con_deg=41.1", "initial.beta_deg=[3.7, -1.1, 0.1]",
+                                               "sensor_noise.range_sigma_m=0.003", "sensor_noise.bearing_sigma_deg=0.3"}),
+                         "rerun-ideal");
+  const fs::path dir = tempDir("rerun-scenario");
+  fs::create_directories(dir);
+  writeCameraXml((dir / "cam.xml").string(), {{"Camera", 301.7}});
+  std::ofstream(dir / "s.yaml") << "followers: 2\nduration_s: 5\ncamera: {file: cam.xml}\n"
+                                  "leader: {segments: [{type: turn, duration_s: 5, v: 0.2, omega: 0.1}]}\n";
+  expectRerunIsIdentical(loadScenario((dir / "s.yaml").string()), "rerun-file");
+  fs::remove_all(dir);
+}
+
+TEST(Experiment, RerunningTheWrittenScenarioGivesTheSameImageSensorLog) {
+  expectRerunIsIdentical(loadScenario(kPaper, {"followers=1", "duration_s=0.5", "sensor=image"}), "rerun-image");
+}
+
+TEST(Experiment, ScenarioNameStaysTextInTheFigures) {
+  // A quote used to end gnuplot's string: the rest ran as gnuplot commands, system() included.
+  const fs::path dir = tempDir("name");
+  const Scenario sc = loadScenario(kPaper, {"followers=1", "duration_s=1",
+                                            "name=it's' ; system('touch pwned') ; x=' `touch pwned2` @x e_d^2 {z}"});
+  ExperimentOptions opt;
+  opt.output_dir = dir.string();
+  const ExperimentResult res = runExperiment(sc, opt);
+  EXPECT_TRUE(res.plots.ok) << res.plots.message << "\n" << bytes(dir / "figures.log");
+  EXPECT_FALSE(fs::exists(dir / "pwned"));
+  EXPECT_FALSE(fs::exists(dir / "pwned2"));
+  EXPECT_NE(bytes(dir / "figures.gp").find("(it''s'' ; system(''touch pwned'') ; x='' `touch pwned2` \\@x e\\_d\\^2 \\{z\\})'"),
+            std::string::npos);
+  fs::remove_all(dir);
+}

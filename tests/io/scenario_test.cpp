@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "platoon/core/config_error.hpp"
+#include "temp_dir.hpp"
 #include "test_helpers.hpp"
 
 using namespace platoon;
@@ -193,9 +194,51 @@ TEST(Scenario, ErrorsNameTheFileAndTheKey) {
       {{"render.door.albedo=2"}, "test.yaml: render.door.albedo: must be in [0, 1]"},
       {{"render.ground=true"}, "test.yaml: render.ground: unknown key"},
       {{"marker.forward_m=-0.1"}, "test.yaml: marker.forward_m: unknown key"},
+      // --set into a plain value (was YAML::BadSubscript, an abort), empty keys, bad list indices.
+      {{"followers.x=1"}, "test.yaml: followers.x: followers is a value, not a map or a list: it has no key 'x'"},
+      {{"leader.segments.0.v.w=1"}, "test.yaml: leader.segments.0.v.w: leader.segments.0.v is a value"},
+      {{"a..b=1"}, "test.yaml: a..b: --set: empty key between dots"},
+      {{"k_d.=1"}, "test.yaml: k_d.: --set: empty key between dots"},
+      {{"leader.segments.x.v=1"}, "test.yaml: leader.segments.x.v: 'x' is not a list index"},
+      {{"leader.segments.-1.v=1"}, "test.yaml: leader.segments.-1.v: '-1' is not a list index"},
+      {{"leader.segments.99999999999999999999.v=1"}, "'99999999999999999999' is not a list index"},
+      {{"k_d="}, "test.yaml: k_d: has no value"},
+      // Whole numbers: range-checked before they are narrowed (2^32 + 1 used to become 1).
+      {{"leader.substeps=4294967297"}, "test.yaml: leader.substeps: must be in 1..1000"},
+      {{"followers=4294967297"}, "test.yaml: followers: must be in 1..1000"},
+      {{"followers=99999999999999999999999"}, "test.yaml: followers: must be in 1..1000"},
+      {{"followers=1e2"}, "test.yaml: followers: expected a whole number"},
+      {{"followers=3.0"}, "test.yaml: followers: expected a whole number"},
+      {{"followers=0x3"}, "test.yaml: followers: expected a whole number"},
+      {{"render.supersampling=4294967300"}, "test.yaml: render.supersampling: must be in 1..16"},
+      {{"tracker.max_candidates=4294967297"}, "test.yaml: tracker.max_candidates: must be in 1..1000"},
+      {{"seed=-1"}, "test.yaml: seed: must be >= 0"},
+      {{"seed=18446744073709551617"}, "test.yaml: seed: must be >= 0"},
+      // Numbers are read in full.
+      {{"k_d=0.3x"}, "test.yaml: k_d: expected a number"},
+      {{"k_d=0x10"}, "test.yaml: k_d: expected a number"},
+      {{"k_d=.inf"}, "test.yaml: k_d: expected a number"},
+      {{"k_d=inf"}, "test.yaml: k_d: must be finite"},
+      {{"k_d=1e999"}, "test.yaml: k_d: expected a number"},
+      {{"render.gamma=0x1p1"}, "test.yaml: render.gamma: '0x1p1' is not a camera response"},
+      {{"render.gamma=2.2x"}, "test.yaml: render.gamma: '2.2x' is not a camera response"},
+      // Flags are true or false, nothing else (True, yes and ture used to mean false).
+      {{"camera.distortion=True"}, "test.yaml: camera.distortion: expected true or false"},
+      {{"camera.distortion=yes"}, "test.yaml: camera.distortion: expected true or false"},
+      {{"camera.distortion=ture"}, "test.yaml: camera.distortion: expected true or false"},
+      {{"camera.distortion=1"}, "test.yaml: camera.distortion: expected true or false"},
+      {{"render.door.enabled=True"}, "test.yaml: render.door.enabled: expected true or false"},
+      {{"tracker.refine_corners=no"}, "test.yaml: tracker.refine_corners: expected true or false"},
+      {{"bearing_step_limit=[true]"}, "test.yaml: bearing_step_limit: expected true or false"},
+      // The name goes into figure titles: one line.
+      {{"name=\"two\\nlines\""}, "test.yaml: name: must be one line without control characters"},
+      // Vehicle k carries tag id k: a family must hold an id for every vehicle that is seen.
+      {{"followers=31", "marker.tag_family=16h5", "sensor=image", "marker.type=apriltag"},
+       "test.yaml: marker.tag_family: 16h5 has 30 codes, too few for 31 followers (tag ids 0..30)"},
   };
   for (const Case& c : cases) {
     const std::string msg = errorOf(kMinimal, c.overrides);
+    ASSERT_FALSE(msg.empty()) << "override " << c.overrides[0] << " was accepted";
     EXPECT_NE(msg.find(c.expected), std::string::npos) << "override " << c.overrides[0] << " gave: '" << msg << "'";
     EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
   }
@@ -225,6 +268,12 @@ TEST(Scenario, MalformedYamlAndMissingParts) {
   EXPECT_NE(errorOf("- a\n- b\n").find("expected a map"), std::string::npos);
   EXPECT_NE(errorOf(std::string(kMinimal) + "k_d: 0.3\nk_d: 0.4\n").find("test.yaml: k_d: duplicate key"),
             std::string::npos);
+  // A list or a map as a key (yaml-cpp threw TypedBadConversion, an abort).
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "[a, b]: 1\n"),
+            "test.yaml: line 6: a key must be a plain name, not a list or a map");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "render: {{x: 1}: 2}\n"),
+            "test.yaml: render: line 6: a key must be a plain name, not a list or a map");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "k_d:\n"), "test.yaml: k_d: has no value (leave the key out for the default)");
   try {
     loadScenario("/nonexistent/dir/s.yaml");
     FAIL();
@@ -259,4 +308,33 @@ TEST(Scenario, TrackerKeysParseValidateAndRoundTrip) {
            {"tracker: {max_candidates: 0}", "tracker.max_candidates"}}) {
     EXPECT_NE(errorOf(std::string(kMinimal) + yaml + "\n").find("test.yaml: " + key + ":"), std::string::npos) << yaml;
   }
+}
+
+TEST(Scenario, ResolvedCopyIsExactBitForBit) {
+  // Values that do not survive 15 digits or a degrees round trip: an AoV whose px is irrational,
+  // angles in degrees with no short radian form, a gain with 17 significant digits.
+  const Scenario a = loadScenario(kPaper, {"camera.aov_deg=83.3", "beta_con_deg=41.1", "initial.beta_deg=[3.7, -1.1, 0.1]",
+                                           "k_d=0.30000000000000004", "leader.phi_deg=12.345", "followers=3"});
+  const std::string yaml = toYaml(a);
+  const Scenario b = parseScenario(yaml, "/tmp/elsewhere/copy.yaml");
+  EXPECT_EQ(b.camera_model.cam.get_px(), a.camera_model.cam.get_px());
+  EXPECT_EQ(b.camera.aov_rad, a.camera.aov_rad);
+  EXPECT_EQ(b.sim.spec.beta_con, a.sim.spec.beta_con);
+  EXPECT_EQ(b.sim.gains.k_d, 0.30000000000000004);
+  EXPECT_EQ(b.sim.leader_start.phi, a.sim.leader_start.phi);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(b.sim.initial[i].beta, a.sim.initial[i].beta) << i;
+  EXPECT_EQ(toYaml(b), yaml);  // a fixed point: the copy of the copy is the copy
+  // The paper's 90 deg camera is written as 90, not as the 89.99993 deg its borders span.
+  EXPECT_NE(toYaml(loadScenario(kPaper)).find("aov_deg: 90,"), std::string::npos);
+}
+
+TEST(Scenario, CameraFileRelativeToTheScenarioIsWrittenAbsolute) {
+  const test::TempDir dir("scenario-camera");
+  writeCameraXml((dir / "cam.xml").string(), {{"Camera", 300.0}});
+  std::ofstream((dir / "s.yaml").string()) << kMinimal << "camera: {file: cam.xml}\n";
+  const Scenario a = loadScenario((dir / "s.yaml").string());
+  EXPECT_EQ(a.camera_file, (dir / "cam.xml").string());
+  const Scenario b = parseScenario(toYaml(a), "/tmp/elsewhere/copy.yaml");  // not next to cam.xml
+  EXPECT_EQ(b.camera_file, a.camera_file);
+  EXPECT_EQ(b.camera_model.cam.get_px(), 300.0);
 }

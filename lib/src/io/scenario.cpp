@@ -85,8 +85,9 @@ class MapReader {
     const YAML::Node n = node_[key];
     long long v = 0;
     if (!n.IsScalar() || !parseWhole(n.Scalar(), v)) {
-      double x = 0.0;  // a number too big for long long is still out of range, not "not a number"
-      if (n.IsScalar() && parseWhole(n.Scalar(), x) && std::isfinite(x) && x == std::floor(x)) fail(k, range(lo, hi));
+      double x = 0.0;  // a whole number too big for long long is out of range, not "not a number"
+      if (n.IsScalar() && n.Scalar().find_first_not_of("+-0123456789") == std::string::npos && parseWhole(n.Scalar(), x))
+        fail(k, range(lo, hi));
       fail(k, "expected a whole number");
     }
     if (v < lo || v > hi) fail(k, range(lo, hi));

@@ -49,6 +49,11 @@ platoon_add_test(test_io
   io/track_run_test.cpp
   io/csv_table_test.cpp)
 
+# The apps' shared main (app/app_main.hpp).
+platoon_add_test(test_app
+  app/app_main_test.cpp)
+target_link_libraries(test_app PRIVATE platoon_app_main yaml-cpp)
+
 # Independent validation: POV-Ray renders (scripts/install-deps.sh installs it).
 find_program(PLATOON_POVRAY povray)
 if(NOT PLATOON_POVRAY)

@@ -108,6 +108,64 @@ TEST(CameraModel, ViSPParserChatterStaysOffStdout) {
   EXPECT_EQ(testing::internal::GetCapturedStdout(), "before after");
 }
 
+TEST(CameraModel, StdoutComesBackWhenViSPThrowsWhileSilenced) {
+  // A px that is not a number makes vpXmlParserCamera throw inside the silenced call.
+  const auto path = std::filesystem::temp_directory_path() / "platoon-camera-px-abc.xml";
+  std::ofstream(path) << "<?xml version=\"1.0\"?>\n<root><camera><name>c</name><image_width>640</image_width>"
+                         "<image_height>480</image_height><model><type>perspectiveProjWithoutDistortion</type>"
+                         "<px>abc</px><py>320</py><u0>320</u0><v0>240</v0></model></camera></root>\n";
+  testing::internal::CaptureStdout();
+  try {
+    loadCameraXml(path.string(), "c");
+    ADD_FAILURE() << "px abc accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": camera 'c': not a readable ViSP camera file", 0), 0u) << e.what();
+  }
+  std::cout << "after";
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "after");
+  std::filesystem::remove(path);
+}
+
+namespace {
+
+// An OpenCV calibration YAML with the given camera_matrix and image_width entries.
+std::string openCvYaml(const std::string& matrix, const std::string& width = "640") {
+  return "%YAML:1.0\n---\nimage_width: " + width + "\nimage_height: 480\ncamera_matrix: " + matrix +
+         "\ndistortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 5\n   dt: d\n   data: [ 0., 0., 0., 0., 0. ]\n";
+}
+
+const char* kGoodMatrix = "!!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 400., 0., 320., 0., 400., 240., 0., 0., 1. ]";
+
+}  // namespace
+
+TEST(CameraFile, OpenCvYamlErrorsNameTheKey) {
+  const auto path = (std::filesystem::temp_directory_path() / "platoon-camera-bad.yml").string();
+  auto what = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    try {
+      loadCameraFile(path, "");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(what(openCvYaml(kGoodMatrix)), "");
+  // Fewer numbers than rows x cols: OpenCV threw from outside any handler, an abort.
+  EXPECT_EQ(what(openCvYaml("!!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1., 2. ]")).rfind(
+                path + ": camera_matrix: malformed matrix", 0),
+            0u);
+  EXPECT_EQ(what(openCvYaml("!!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: q\n   data: [ 1. ]")).rfind(
+                path + ": camera_matrix: malformed matrix", 0),
+            0u);
+  EXPECT_EQ(what(openCvYaml("[ 1, 2, 3 ]")), path + ": camera_matrix: expected an opencv-matrix (rows, cols, dt, data)");
+  EXPECT_EQ(what(openCvYaml(kGoodMatrix, "abc")), path + ": image_width: expected a whole number");
+  EXPECT_EQ(what(openCvYaml(kGoodMatrix, "99999")), path + ": image_width: image size must be at most 32768");
+  EXPECT_EQ(what(openCvYaml("!!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ .nan, 0., 320., 0., 400., "
+                            "240., 0., 0., 1. ]")),
+            path + ": camera_matrix: must be finite");
+  std::filesystem::remove(path);
+}
+
 TEST(CameraModel, SeesInsideViewAndRangeOnly) {
   const CameraModel c = defaultCamera();
   EXPECT_TRUE(c.sees(0.0, 0.0, 1.0));

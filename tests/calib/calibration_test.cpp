@@ -197,3 +197,29 @@ TEST(Patterns, HaveTheirPhysicalSizeAtTheirDpi) {
   const cv::Mat tag = makeAprilTagImage("36h11", 3, 0.16, 300.0);
   EXPECT_NEAR(tag.cols, (0.16 * 10 / 8 + 0.02) / 0.0254 * 300, 10);  // white border included
 }
+
+TEST(Patterns, BadTargetsAndHugeImagesAreRefusedBeforeAnyAllocation) {
+  auto error = [](const auto& make) {
+    try {
+      make();
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  // A negative board made cv::Mat throw (an abort in platoon-calibrate).
+  EXPECT_EQ(error([] { makeTargetImage({PatternType::chessboard, cv::Size(-5, 6), 0.025}, 300.0); }),
+            "--board: needs 2..200 points a side (got -5x6)");
+  EXPECT_EQ(error([] { makeTargetImage({PatternType::circles, cv::Size(7, 1), 0.025}, 300.0); }),
+            "--board: needs 2..200 points a side (got 7x1)");
+  EXPECT_EQ(error([] { makeTargetImage({PatternType::chessboard, cv::Size(9, 6), -0.025}, 300.0); }).rfind("--square: must be > 0", 0),
+            0u);
+  // 10 squares of 1 m at 2400 dpi: 945,000 px a side.
+  EXPECT_EQ(error([] { makeTargetImage({PatternType::chessboard, cv::Size(9, 6), 1.0}, 2400.0); }).rfind(
+                "--square: the pattern would be wider than 30000 px", 0),
+            0u);
+  EXPECT_EQ(error([] { makeAprilTagImage("36h11", 0, 5.0, 2400.0); }).rfind("--tag-size: the pattern would be wider", 0), 0u);
+  EXPECT_EQ(error([] { makeAprilTagImage("36h11", 0, -0.1, 300.0); }), "--tag-size: must be > 0");
+  // The largest board is a valid target.
+  EXPECT_EQ(error([] { validateTarget({PatternType::chessboard, cv::Size(200, 200), 0.001}); }), "");
+}

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/exceptions.h>
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <opencv2/core.hpp>
 #include <stdexcept>
@@ -19,7 +21,24 @@ std::string oneLine(std::string s) {
   return s;
 }
 
+CLI::Validator numberCheck(const std::string& description, bool (*accept)(double)) {
+  return CLI::Validator(
+      [description, accept](std::string& text) -> std::string {
+        double v = 0.0;
+        const char* end = text.data() + text.size();
+        const auto r = std::from_chars(text.data(), end, v);
+        if (r.ec != std::errc() || r.ptr != end || !std::isfinite(v) || !accept(v))
+          return "must be " + description + " (got '" + text + "')";
+        return {};
+      },
+      description);
+}
+
 }  // namespace
+
+const CLI::Validator FiniteNumber = numberCheck("a finite number", [](double) { return true; });
+const CLI::Validator PositiveFinite = numberCheck("a finite number > 0", [](double v) { return v > 0.0; });
+const CLI::Validator NonNegativeFinite = numberCheck("a finite number >= 0", [](double v) { return v >= 0.0; });
 
 ExitReport reportException(const std::exception_ptr& e) {
   try {

@@ -27,6 +27,12 @@ struct ExitReport {
 /// number parsing) are input errors; everything else is an internal error.
 ExitReport reportException(const std::exception_ptr& e);
 
+/// Checks for number options that, unlike CLI::PositiveNumber and CLI::Range, refuse nan and inf
+/// and read the text in full ("0.3x" is an error).
+extern const CLI::Validator FiniteNumber;
+extern const CLI::Validator PositiveFinite;
+extern const CLI::Validator NonNegativeFinite;
+
 /// Parses the command line. --help and --version print and give their exit code (0); a bad option
 /// throws CLI::ParseError, for runMain to report.
 std::optional<int> parseCommandLine(CLI::App& cli, int argc, char** argv);

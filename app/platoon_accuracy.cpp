@@ -103,9 +103,9 @@ int run(int argc, char** argv) {
   app.add_option("--marker", marker_name, "sphere, apriltag or both (grid)")
       ->check(CLI::IsMember({"sphere", "apriltag", "both"}))
       ->excludes(dataset_opt);
-  app.add_option("--noise", noise, "Sensor noise sigma [grey levels]")->check(CLI::NonNegativeNumber);
+  app.add_option("--noise", noise, "Sensor noise sigma [grey levels]")->check(platoon::app::NonNegativeFinite);
   app.add_option("--frames", frames, "Noise draws per grid point (grid)")->check(CLI::Range(1, 100))->excludes(dataset_opt);
-  app.add_option("--quad-decimate", decimate, "AprilTag quad_decimate")->check(CLI::Range(1.0, 8.0));
+  app.add_option("--quad-decimate", decimate, "AprilTag quad_decimate")->check(platoon::app::FiniteNumber & CLI::Range(1.0, 8.0));
   app.add_option("--camera-name", camera_name, "Camera in DIR/camera.xml; default: the file's only camera")
       ->needs(dataset_opt);
   app.add_option("--seed", seed, "Noise seed (--dataset)")->needs(dataset_opt);

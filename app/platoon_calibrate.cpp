@@ -53,15 +53,15 @@ int run(int argc, char** argv) {
   app.add_option("--yaml", o.yaml_out, "Also write an OpenCV calibration YAML");
   app.add_option("--camera-name", o.camera_name, "Camera name in the XML")->capture_default_str();
   app.add_flag("--fix-aspect-ratio", o.fix_aspect_ratio, "Estimate one focal length (fx = fy)");
-  app.add_option("--marker-size", o.marker_size_m, "Marker size [m] for the feasibility report")->check(CLI::PositiveNumber);
-  app.add_option("--range", o.range_m, "Range [m] for the feasibility report (the paper: 2)")->check(CLI::PositiveNumber);
-  app.add_option("--beta-con", o.beta_con_deg, "Connectivity bearing [deg] to check against AoV / 2")->capture_default_str();
+  app.add_option("--marker-size", o.marker_size_m, "Marker size [m] for the feasibility report")->check(platoon::app::PositiveFinite);
+  app.add_option("--range", o.range_m, "Range [m] for the feasibility report (the paper: 2)")->check(platoon::app::PositiveFinite);
+  app.add_option("--beta-con", o.beta_con_deg, "Connectivity bearing [deg] to check against AoV / 2")->capture_default_str()->check(platoon::app::FiniteNumber);
   app.add_flag("--force", o.force, "Replace existing output files");
   app.add_option("--make-pattern", make_pattern, "Write a printable target instead: chessboard, circles, acircles or apriltag")
       ->check(CLI::IsMember({"chessboard", "circles", "acircles", "apriltag"}));
   app.add_option("--make-views", make_views,
                  "Write 15 synthetic chessboard views (a 640x480 camera, px 400, k1 -0.12) to DIR, to try the workflow");
-  app.add_option("--dpi", dpi, "Printer resolution for --make-pattern")->check(CLI::Range(50.0, 2400.0))->capture_default_str();
+  app.add_option("--dpi", dpi, "Printer resolution for --make-pattern")->check(platoon::app::FiniteNumber & CLI::Range(50.0, 2400.0))->capture_default_str();
   app.add_option("--tag-family", tag_family, "AprilTag family for --make-pattern apriltag")->capture_default_str();
   app.add_option("--tag-id", tag_id, "AprilTag id for --make-pattern apriltag")->capture_default_str();
   app.add_option("--tag-size", tag_size, "AprilTag black-square edge [m] for --make-pattern apriltag")->capture_default_str();

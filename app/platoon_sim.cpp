@@ -39,7 +39,7 @@ int run(int argc, char** argv) {
   std::string output_dir;
   std::size_t followers = 0;
   double duration = 0.0;
-  long long seed = -1;
+  std::string seed;  // checked by the scenario reader, which refuses what does not fit (CLI11 clamps)
   bool no_plots = false, force = false, quiet = false, strict = false;
   std::string sensor, marker, record_dir, record_format = "png";
   std::vector<std::string> overrides;
@@ -47,8 +47,8 @@ int run(int argc, char** argv) {
   app.add_option("scenario", scenario_file, "Scenario YAML file")->capture_default_str();
   app.add_option("-o,--output", output_dir, "Results directory (default: results/<scenario file name>)");
   app.add_option("--followers", followers, "Number of followers N (overrides the scenario)")->check(CLI::Range(1, 1000));
-  app.add_option("--duration", duration, "Simulated time [s] (overrides the scenario)")->check(CLI::PositiveNumber);
-  app.add_option("--seed", seed, "Random seed (overrides the scenario)")->check(CLI::NonNegativeNumber);
+  app.add_option("--duration", duration, "Simulated time [s] (overrides the scenario)")->check(platoon::app::PositiveFinite);
+  app.add_option("--seed", seed, "Random seed, a whole number >= 0 (overrides the scenario)");
   app.add_option("--set", overrides, "Override a scenario key, e.g. --set k_d=0.3 --set leader.segments.0.v=0.2")
       ->allow_extra_args(false);  // one KEY=VALUE per --set, so a scenario file after it is not swallowed
   app.add_option("--sensor", sensor, "ideal (geometry) or image (render -> track); overrides the scenario")
@@ -71,7 +71,7 @@ int run(int argc, char** argv) {
     d << duration;
     overrides.push_back("duration_s=" + d.str());
   }
-  if (seed >= 0) overrides.push_back("seed=" + std::to_string(seed));
+  if (!seed.empty()) overrides.push_back("seed=" + seed);
   if (!sensor.empty()) overrides.push_back("sensor=" + sensor);
   if (!marker.empty()) overrides.push_back("marker.type=" + marker);
 

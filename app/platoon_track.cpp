@@ -9,9 +9,25 @@
 #include <iostream>
 
 #include "app_main.hpp"
+#include "platoon/camera/camera_response.hpp"
+#include "platoon/core/config_error.hpp"
+#include "platoon/render/textures.hpp"
 #include "platoon/io/track_run.hpp"
 
 namespace {
+
+// An id outside the family would never be detected: every frame would read not_found.
+void checkTag(const std::string& family, int id) {
+  int codes = 0;
+  try {
+    codes = platoon::aprilTagCodes(family);
+  } catch (const platoon::ConfigError& e) {
+    throw platoon::ConfigError("--tag-family", e.reason());
+  }
+  if (id >= codes)
+    throw platoon::ConfigError("--tag-id", "family " + family + " has ids 0.." + std::to_string(codes - 1) + " (got " +
+                                               std::to_string(id) + ")");
+}
 
 int run(int argc, char** argv) {
   CLI::App app{"Replay a recorded sequence through a marker tracker and the PPC controller"};
@@ -26,13 +42,13 @@ int run(int argc, char** argv) {
   app.add_option("--tag-family", o.marker.tag_family, "AprilTag family")->capture_default_str();
   app.add_option("--tag-id", o.tracker.tag_id, "AprilTag id of the predecessor")->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--response", o.tracker.response, "Camera response of the frames: srgb, linear or a gamma (2.2)")->capture_default_str();
-  app.add_option("--tag-size", o.marker.tag_size_m, "AprilTag black-square edge [m]")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--sphere-radius", o.marker.sphere_radius_m, "Sphere radius [m]")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--camera-forward", o.mount.forward_m, "Camera forward of the follower's reference point [m]")->capture_default_str();
-  app.add_option("--camera-height", o.mount.height_m, "Camera height above the reference point [m]")->capture_default_str();
-  app.add_option("--marker-forward", o.marker.forward_m, "Marker forward of the predecessor's reference point [m] (< 0 behind)")->capture_default_str();
-  app.add_option("--marker-height", o.marker.height_m, "Marker height above the predecessor's reference point [m]")->capture_default_str();
-  auto* fps = app.add_option("--fps", o.fps, "Frame rate [Hz] (default: frame index at 30 Hz)")->check(CLI::PositiveNumber);
+  app.add_option("--tag-size", o.marker.tag_size_m, "AprilTag black-square edge [m]")->capture_default_str()->check(platoon::app::PositiveFinite);
+  app.add_option("--sphere-radius", o.marker.sphere_radius_m, "Sphere radius [m]")->capture_default_str()->check(platoon::app::PositiveFinite);
+  app.add_option("--camera-forward", o.mount.forward_m, "Camera forward of the follower's reference point [m]")->capture_default_str()->check(platoon::app::FiniteNumber);
+  app.add_option("--camera-height", o.mount.height_m, "Camera height above the reference point [m]")->capture_default_str()->check(platoon::app::FiniteNumber);
+  app.add_option("--marker-forward", o.marker.forward_m, "Marker forward of the predecessor's reference point [m] (< 0 behind)")->capture_default_str()->check(platoon::app::FiniteNumber);
+  app.add_option("--marker-height", o.marker.height_m, "Marker height above the predecessor's reference point [m]")->capture_default_str()->check(platoon::app::FiniteNumber);
+  auto* fps = app.add_option("--fps", o.fps, "Frame rate [Hz] (default: frame index at 30 Hz)")->check(platoon::app::PositiveFinite);
   app.add_option("--timestamps", o.timestamps_file, "CSV with columns frame,t [s]")->excludes(fps);
   app.add_option("--controller", o.controller_file, "Scenario YAML: run its PPC controller on the measurements");
   app.add_option("--ground-truth", o.ground_truth_file, "CSV with frame,range_m,bearing_rad[,visible] (as platoon-sim --record writes)");
@@ -43,6 +59,8 @@ int run(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "Only errors on stderr");
   if (const auto done = platoon::app::parseCommandLine(app, argc, argv)) return *done;
   platoon::parseMarkerType(marker, o.marker.type);
+  platoon::CameraResponse::parse(o.tracker.response, "--response");
+  if (o.marker.type == platoon::MarkerType::apriltag) checkTag(o.marker.tag_family, o.tracker.tag_id);
   o.plots = !no_plots;
   if (o.output_dir.empty()) {
     std::filesystem::path in(o.input);

@@ -78,7 +78,7 @@ bad_input set_empty_value platoon-sim '`--set` with no value (`k_d=`)' \
   'paper.yaml: k_d: has no value' 2 '' \
   --set k_d= -o out -q
 bad_input set_negative_seed platoon-sim '`--set` of a negative seed' \
-  'paper.yaml: seed: must be >= 0' 2 '' \
+  'paper.yaml: seed: must be in 0..9223372036854775807' 2 '' \
   --set seed=-1 -o out -q
 
 # --- camera files (platoon-track) ---
@@ -113,6 +113,27 @@ bad_input cli_sim_unknown_option platoon-sim 'an unknown option (CLI11 used to a
 bad_input cli_sim_followers_zero platoon-sim '`--followers 0`' \
   '--followers: Value 0 not in range 1 to 1000' 2 '' \
   --followers 0 -o out -q
+bad_input cli_sim_duration_nan platoon-sim '`--duration nan` (CLI11 let it through, and the scenario duration was used)' \
+  "--duration: must be a finite number > 0 (got 'nan')" 2 '' \
+  --duration nan -o out -q
+bad_input cli_sim_seed_overflow platoon-sim '`--seed` beyond 63 bits (CLI11 clamped it)' \
+  'paper.yaml: seed: must be in 0..9223372036854775807' 2 '' \
+  --seed 99999999999999999999 -o out -q
+bad_input cli_track_tag_id_outside_family platoon-track '`--tag-id 587` with the 36h11 family (ids 0..586)' \
+  '--tag-id: family 36h11 has ids 0..586 (got 587)' 2 '' \
+  -i "$data/sequences/apriltag/follower-1" --camera "$data/sequences/apriltag/camera.xml" --tag-id 587 -o out -q
+bad_input cli_track_bad_response platoon-track '`--response` that is no camera response' \
+  "--response: 'bright' is not a camera response" 2 '' \
+  -i "$data/sequences/apriltag/follower-1" --camera "$data/sequences/apriltag/camera.xml" --response bright -o out -q
+bad_input cli_track_mount_nan platoon-track '`--camera-height nan`' \
+  "--camera-height: must be a finite number (got 'nan')" 2 '' \
+  -i "$data/sequences/apriltag/follower-1" --camera "$data/sequences/apriltag/camera.xml" --camera-height nan -o out -q
+bad_input cli_accuracy_noise_nan platoon-accuracy '`--noise nan`' \
+  "--noise: must be a finite number >= 0 (got 'nan')" 2 '' \
+  --noise nan
+bad_input cli_calibrate_tag_id_negative platoon-calibrate '`--make-pattern apriltag --tag-id -1`' \
+  '--tag-id: id -1 not in family 36h11 (0..586)' 2 '' \
+  --make-pattern apriltag --tag-id -1 -o p.png -q
 bad_input cli_track_no_input platoon-track 'no `-i` input' \
   'platoon-track: error: --input is required' 2 '' \
   --camera "$data/sequences/apriltag/camera.xml" -o out -q

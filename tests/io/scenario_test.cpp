@@ -212,8 +212,8 @@ TEST(Scenario, ErrorsNameTheFileAndTheKey) {
       {{"followers=0x3"}, "test.yaml: followers: expected a whole number"},
       {{"render.supersampling=4294967300"}, "test.yaml: render.supersampling: must be in 1..16"},
       {{"tracker.max_candidates=4294967297"}, "test.yaml: tracker.max_candidates: must be in 1..1000"},
-      {{"seed=-1"}, "test.yaml: seed: must be >= 0"},
-      {{"seed=18446744073709551617"}, "test.yaml: seed: must be >= 0"},
+      {{"seed=-1"}, "test.yaml: seed: must be in 0..9223372036854775807"},
+      {{"seed=18446744073709551617"}, "test.yaml: seed: must be in 0..9223372036854775807"},
       // Numbers are read in full.
       {{"k_d=0.3x"}, "test.yaml: k_d: expected a number"},
       {{"k_d=0x10"}, "test.yaml: k_d: expected a number"},

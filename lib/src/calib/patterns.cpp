@@ -49,7 +49,12 @@ cv::Mat makeTargetImage(const CalibrationTarget& t, double dpi, double margin_m)
 
 cv::Mat makeAprilTagImage(const std::string& family, int id, double tag_size_m, double dpi, double margin_m) {
   if (!(tag_size_m > 0.0)) throw ConfigError("--tag-size", "must be > 0");
-  const AprilTagBitmap probe = aprilTagTexture(family, id, 1);
+  AprilTagBitmap probe;
+  try {
+    probe = aprilTagTexture(family, id, 1);
+  } catch (const ConfigError& e) {  // reported under the scenario's key names: give the options'
+    throw ConfigError(e.field() == "marker.tag_id" ? "--tag-id" : "--tag-family", e.reason());
+  }
   const double side_m = probe.plateSize(tag_size_m) + 2 * margin_m;  // the caption adds a few mm below
   requirePrintable(side_m, side_m, dpi, "--tag-size");
   const int module = std::max(1, px(tag_size_m / probe.width_at_border, dpi));

@@ -144,7 +144,6 @@ class MapReader {
   }
 
   static std::string range(long long lo, long long hi) {
-    if (hi == std::numeric_limits<long long>::max()) return "must be >= " + std::to_string(lo);
     return "must be in " + std::to_string(lo) + ".." + std::to_string(hi);
   }
 

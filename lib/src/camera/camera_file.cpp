@@ -34,7 +34,7 @@ CameraFile loadCameraFile(const std::string& path, const std::string& name, doub
   try {
     fs.open(path, cv::FileStorage::READ);
   } catch (const cv::Exception& e) {
-    throw ConfigError("", "not an OpenCV calibration file (it needs the %YAML:1.0 header)", path);
+    throw ConfigError("", "not an OpenCV calibration file (it needs the %YAML:1.0 header; OpenCV: " + e.err + ")", path);
   }
   if (!fs.isOpened()) throw ConfigError("", "cannot read camera file", path);
   // OpenCV reads a key of the wrong kind as 0 or an empty matrix, and throws on a malformed matrix:

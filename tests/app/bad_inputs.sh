@@ -101,6 +101,10 @@ bad_input camera_xml_px_not_a_number platoon-track 'camera: a ViSP XML px that i
   "c.xml: camera 'camera-90deg': not a readable ViSP camera file" 2 \
   'sed "s/<px>320</<px>wide</" "$data/sequences/apriltag/camera.xml" > c.xml' \
   -i "$data/sequences/apriltag/follower-1" --camera c.xml -o out -q
+bad_input camera_xml_broken_distortion_model platoon-track 'camera: a ViSP XML whose distortion model has px 0 (the plain model was used instead)' \
+  "c.xml: camera 'camera-90deg': not a readable ViSP camera file: Camera parameter px = 0" 2 \
+  'awk "/perspectiveProjWithDistortion/ {d = 1} d && /<px>/ {sub(/<px>320/, \"<px>0\")} {print}" "$data/sequences/apriltag/camera.xml" > c.xml' \
+  -i "$data/sequences/apriltag/follower-1" --camera c.xml -o out -q
 bad_input camera_xml_huge_image platoon-track 'camera: a ViSP XML image size of 10^8 px' \
   "c.xml: camera 'camera-90deg': image_width and image_height must be at most 32768" 2 \
   'sed "s/<image_width>640</<image_width>100000000</" "$data/sequences/apriltag/camera.xml" > c.xml' \

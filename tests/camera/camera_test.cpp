@@ -126,6 +126,25 @@ TEST(CameraModel, StdoutComesBackWhenViSPThrowsWhileSilenced) {
   std::filesystem::remove(path);
 }
 
+TEST(CameraFile, ABrokenDistortionModelIsAnErrorNotThePlainModel) {
+  const auto path = std::filesystem::temp_directory_path() / "platoon-camera-bad-kud.xml";
+  std::ofstream(path) << "<?xml version=\"1.0\"?>\n<root><camera><name>c</name><image_width>640</image_width>"
+                         "<image_height>480</image_height><model><type>perspectiveProjWithoutDistortion</type>"
+                         "<px>320</px><py>320</py><u0>320</u0><v0>240</v0></model><model>"
+                         "<type>perspectiveProjWithDistortion</type><px>0</px><py>320</py><u0>320</u0><v0>240</v0>"
+                         "<kud>0.1</kud><kdu>-0.1</kdu></model></camera></root>\n";
+  try {
+    loadCameraFile(path.string(), "");
+    ADD_FAILURE() << "the plain model was used in place of the broken distortion model";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": camera 'c': ", 0), 0u) << e.what();
+  }
+  std::filesystem::remove(path);
+  const CameraFile plain = loadCameraFile(kCalib, "");  // both models, kud = kdu = 0
+  EXPECT_FALSE(plain.distorted);
+  EXPECT_EQ(plain.visp.get_projModel(), vpCameraParameters::perspectiveProjWithDistortion);
+}
+
 namespace {
 
 // An OpenCV calibration YAML with the given camera_matrix and image_width entries.

@@ -15,16 +15,13 @@ CameraFile loadCameraFile(const std::string& path, const std::string& name, doub
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".xml") {
     c.format = "visp-xml";
-    try {
-      c.pinhole = loadCameraXml(path, name, true, range_m, &c.name);  // the distortion model, if present
-      c.visp = c.pinhole.cam;
-      c.distorted = c.visp.get_kud() != 0.0 || c.visp.get_kdu() != 0.0;
-      c.pinhole.cam.initPersProjWithoutDistortion(c.visp.get_px(), c.visp.get_py(), c.visp.get_u0(), c.visp.get_v0());
-    } catch (const ConfigError&) {
-      if (c.name.empty()) throw;  // no such camera: the plain model is no better
-      c.pinhole = loadCameraXml(path, c.name, false, range_m);  // only the plain model
-      c.visp = c.pinhole.cam;
-    }
+    // The distortion model when the camera has one: a broken one is an error, not the plain model.
+    c.name = selectCameraInXml(path, name);
+    const bool distortion_model = xmlCameraHasDistortionModel(path, c.name);
+    c.pinhole = loadCameraXml(path, c.name, distortion_model, range_m);
+    c.visp = c.pinhole.cam;
+    c.distorted = distortion_model && (c.visp.get_kud() != 0.0 || c.visp.get_kdu() != 0.0);
+    c.pinhole.cam.initPersProjWithoutDistortion(c.visp.get_px(), c.visp.get_py(), c.visp.get_u0(), c.visp.get_v0());
     return c;
   }
   if (ext != ".yml" && ext != ".yaml") throw ConfigError("", "camera file must be ViSP .xml or OpenCV .yml/.yaml", path);

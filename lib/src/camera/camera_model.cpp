@@ -40,26 +40,43 @@ CameraModel defaultCamera() {
 
 namespace {
 
-// The <name> of each <camera> element, in file order ("" for a camera without one). A minimal
-// reading, enough to choose a camera; vpXmlParserCamera then reads the chosen one.
-std::vector<std::string> cameraNames(std::string text) {
+struct XmlCamera {
+  std::string name;   ///< "" for a camera without one
+  std::string block;  ///< the element's text, from <camera to </camera>
+};
+
+std::string trimmed(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t\r\n"), last = s.find_last_not_of(" \t\r\n");
+  return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
+}
+
+// Each <camera> element with its <name>, in file order. A minimal reading, enough to choose a
+// camera and see its models; vpXmlParserCamera then reads the chosen one.
+std::vector<XmlCamera> xmlCameras(std::string text) {
   for (auto c = text.find("<!--"); c != std::string::npos; c = text.find("<!--", c)) {
     const auto end = text.find("-->", c);
     text.erase(c, end == std::string::npos ? std::string::npos : end + 3 - c);
   }
-  std::vector<std::string> names;
+  std::vector<XmlCamera> cameras;
   for (auto open = text.find("<camera"); open != std::string::npos; open = text.find("<camera", open + 1)) {
     const char after = open + 7 < text.size() ? text[open + 7] : '\0';
     if (after != '>' && !std::isspace(static_cast<unsigned char>(after))) continue;  // <camera_...>
     const auto close = text.find("</camera>", open);
-    const std::string block = text.substr(open, close == std::string::npos ? std::string::npos : close - open);
-    std::string name;
-    const auto b = block.find("<name>"), e = block.find("</name>");
-    if (b != std::string::npos && e != std::string::npos && e > b) name = block.substr(b + 6, e - b - 6);
-    const auto first = name.find_first_not_of(" \t\r\n"), last = name.find_last_not_of(" \t\r\n");
-    names.push_back(first == std::string::npos ? std::string() : name.substr(first, last - first + 1));
+    XmlCamera c;
+    c.block = text.substr(open, close == std::string::npos ? std::string::npos : close - open);
+    const auto b = c.block.find("<name>"), e = c.block.find("</name>");
+    if (b != std::string::npos && e != std::string::npos && e > b) c.name = trimmed(c.block.substr(b + 6, e - b - 6));
+    cameras.push_back(c);
   }
-  return names;
+  return cameras;
+}
+
+std::vector<XmlCamera> readXmlCameras(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("", "cannot open camera file", path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return xmlCameras(text.str());
 }
 
 std::string quotedList(const std::vector<std::string>& names) {
@@ -71,11 +88,8 @@ std::string quotedList(const std::vector<std::string>& names) {
 }  // namespace
 
 std::string selectCameraInXml(const std::string& path, const std::string& name) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError("", "cannot open camera file", path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::vector<std::string> names = cameraNames(text.str());
+  std::vector<std::string> names;
+  for (const XmlCamera& c : readXmlCameras(path)) names.push_back(c.name);
   if (names.empty()) throw ConfigError("", "no <camera> element: not a ViSP camera file", path);
   if (name.empty()) {
     if (names.size() == 1) return names.front();
@@ -85,6 +99,19 @@ std::string selectCameraInXml(const std::string& path, const std::string& name) 
   if (std::find(names.begin(), names.end(), name) == names.end())
     throw ConfigError("camera '" + name + "'", "not found; the file holds " + quotedList(names), path);
   return name;
+}
+
+bool xmlCameraHasDistortionModel(const std::string& path, const std::string& name) {
+  for (const XmlCamera& c : readXmlCameras(path)) {
+    if (c.name != name) continue;
+    for (auto t = c.block.find("<type>"); t != std::string::npos; t = c.block.find("<type>", t + 1)) {
+      const auto end = c.block.find("</type>", t);
+      if (end != std::string::npos && trimmed(c.block.substr(t + 6, end - t - 6)) == "perspectiveProjWithDistortion")
+        return true;
+    }
+    return false;
+  }
+  return false;
 }
 
 CameraModel loadCameraXml(const std::string& path, const std::string& name, bool with_distortion, double range_m,

@@ -35,6 +35,10 @@ CameraModel defaultCamera();
 /// is empty while the file holds several cameras; or if the file cannot be read or holds none.
 std::string selectCameraInXml(const std::string& path, const std::string& name);
 
+/// Whether camera `name` (as selectCameraInXml returns it) has a perspectiveProjWithDistortion model
+/// in the file. @throws ConfigError if the file cannot be opened.
+bool xmlCameraHasDistortionModel(const std::string& path, const std::string& name);
+
 /// Loads camera `name` (chosen as selectCameraInXml does) from a ViSP camera XML file
 /// (vpXmlParserCamera). ViSP's own console output is suppressed. @throws ConfigError
 /// "file: camera 'name': reason" if the file, the camera or the model is missing or unreadable, or

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "platoon/core/config_error.hpp"
+#include "platoon/io/image_sequence.hpp"
 #include "platoon/io/track_run.hpp"
 
 int main(int argc, char** argv) {
@@ -16,7 +17,10 @@ int main(int argc, char** argv) {
   platoon::TrackOptions o;
   std::string marker = "apriltag";
   bool quiet = false, no_plots = false;
-  app.add_option("-i,--input", o.input, "Image pattern (frames/image-%04d.png), directory or video file")->required();
+  app.add_option("-i,--input", o.input,
+                 "Image pattern (frames/image-%04d.png: every index from the first file to the last, consecutive files at most " +
+                     std::to_string(platoon::kMaxIndexGap) + " apart), directory or video file")
+      ->required();
   app.add_option("--camera", o.camera_file, "Camera file: ViSP .xml or OpenCV .yml/.yaml")->required();
   app.add_option("--camera-name", o.camera_name, "Camera name in a ViSP file (needed only if it holds several)");
   app.add_option("--range", o.range_m, "Camera range gate [m]: a marker beyond it is out_of_range")->capture_default_str();

@@ -60,3 +60,25 @@ TEST(CsvTable, ErrorsAreOneLineNamingFileLineAndColumn) {
 }
 
 }  // namespace
+
+TEST(CsvTable, RowsByAFrameColumnAreInOrderAndUnique) {
+  const platoon::test::TempDir dir("csv");
+  const std::string path = (dir / "t.csv").string();
+  std::ofstream(path) << "frame,v\n2,b\n0,a\n10,c\n";
+  {
+    const CsvTable t(path);
+    const auto by = t.rowsBy("frame");
+    ASSERT_EQ(by.size(), 3u);
+    EXPECT_EQ(by.begin()->first, 0u);
+    EXPECT_EQ(by.begin()->second->text("v"), "a");
+    EXPECT_EQ(by.rbegin()->first, 10u);
+    EXPECT_EQ(by.rbegin()->second->line(), 4u);
+  }
+  std::ofstream(path) << "frame,v\n2,b\n0,a\n02,c\n";
+  try {
+    CsvTable(path).rowsBy("frame");
+    ADD_FAILURE() << "a duplicate frame was accepted";
+  } catch (const platoon::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": line 4, frame: duplicate 02 (first on line 2)");
+  }
+}

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -102,4 +103,39 @@ TEST(Experiment, NeverOverwritesWithoutForce) {
   opt.force = true;
   EXPECT_NO_THROW(runExperiment(sc, opt));
   fs::remove_all(dir);
+}
+
+TEST(Experiment, ARecordingDirectoryItCannotUseIsRefusedBeforeTheResultsAreTouched) {
+  const fs::path dir = tempDir("record-refused"), record = tempDir("record-refused-frames");
+  const Scenario sc = loadScenario(kPaper, {"followers=1", "duration_s=0.1", "sensor=image", "render.scene=void"});
+  ExperimentOptions opt;
+  opt.output_dir = dir.string();
+  opt.plots = false;
+  runExperiment(sc, opt);
+  const auto before = fs::last_write_time(dir / "log.csv");
+  fs::create_directories(record);
+  std::ofstream(record / "notes.txt") << "the user's";
+  opt.force = true;
+  opt.record_dir = record.string();
+  try {
+    runExperiment(sc, opt);
+    ADD_FAILURE() << "a recording directory holding another file was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find((record / "notes.txt").string() + ": not part of a recording"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(fs::last_write_time(dir / "log.csv"), before);
+  EXPECT_TRUE(fs::exists(record / "notes.txt"));
+
+  // An earlier recording is replaced with --force; camera.xml is written anew, not appended to.
+  fs::remove(record / "notes.txt");
+  runExperiment(sc, opt);
+  runExperiment(sc, opt);
+  const auto xml = lines(record / "camera.xml");
+  EXPECT_EQ(std::count_if(xml.begin(), xml.end(), [](const std::string& l) { return l.find("<type>perspectiveProj") != std::string::npos; }),
+            2);
+  EXPECT_FALSE(fs::exists(record / "camera.xml.part"));
+  EXPECT_TRUE(fs::exists(record / "follower-1" / "image-000000.png"));
+  fs::remove_all(dir);
+  fs::remove_all(record);
 }

@@ -81,3 +81,29 @@ TEST(AtomicFile, AbandonedWriteLeavesNothing) {
 TEST(AtomicFile, UnwritableLocationIsAConfigError) {
   EXPECT_THROW(AtomicFile("/nonexistent-dir/x.csv"), ConfigError);
 }
+
+TEST(OutputDir, CheckFindsWhatPrepareWouldRefuseAndChangesNothing) {
+  TempDir t;
+  checkOutputDir((t.path / "a" / "b").string(), false);
+  EXPECT_FALSE(fs::exists(t.path));
+  fs::create_directories(t.path);
+  touch(t.path / "log.csv");
+  EXPECT_THROW(checkOutputDir(t.path.string(), false), ConfigError);
+  checkOutputDir(t.path.string(), true);
+  EXPECT_TRUE(fs::exists(t.path / "log.csv"));
+  try {
+    checkOutputDir((t.path / "log.csv" / "sub").string(), false);
+    ADD_FAILURE() << "a directory under a file";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), (t.path / "log.csv" / "sub").string() + ": cannot create output directory: " +
+                                         (t.path / "log.csv").string() + " is not a writable directory");
+  }
+}
+
+TEST(OutputDir, ForceReplacesOurDirectoriesToo) {
+  TempDir t;
+  fs::create_directories(t.path / "overlay");
+  touch(t.path / "overlay" / "overlay-000000.png");
+  prepareOutputDir(t.path.string(), true, {"overlay"});
+  EXPECT_FALSE(fs::exists(t.path / "overlay"));
+}

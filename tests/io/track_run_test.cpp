@@ -3,11 +3,13 @@
 #include "platoon/io/track_run.hpp"
 
 #include "platoon/camera/camera_file.hpp"
+#include "platoon/io/grey_image.hpp"
 #include "platoon/io/image_sequence.hpp"
 #include <opencv2/videoio.hpp>
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -363,4 +365,219 @@ TEST(ImageSequence, ReadsAVideoFile) {
   }
   EXPECT_EQ(n, 10u);
   fs::remove(video);
+}
+
+namespace {
+
+// The error runTrack throws for `o`, checking that it left no output directory behind.
+std::string trackError(const TrackOptions& o) {
+  try {
+    runTrack(o);
+  } catch (const ConfigError& e) {
+    EXPECT_FALSE(fs::exists(o.output_dir)) << e.what();
+    return e.what();
+  }
+  return "no error";
+}
+
+// `frames` frames of the shipped tag footage as PNG files frame-0000.png ... in `dir`.
+void copyTagFrames(const fs::path& dir, int frames) {
+  fs::create_directories(dir);
+  for (int k = 0; k < frames; ++k) {
+    char src[96], dst[32];
+    std::snprintf(src, sizeof src, "%s/sequences/apriltag/follower-1/image-%06d.jpg", kData.c_str(), k);
+    std::snprintf(dst, sizeof dst, "frame-%04d.png", k);
+    cv::imwrite((dir / dst).string(), cv::imread(src, cv::IMREAD_GRAYSCALE));
+  }
+}
+
+}  // namespace
+
+TEST(TrackRun, TimestampsAreOnePerFrameAndStrictlyIncreasing) {
+  const test::TempDir dir("stamps");
+  const fs::path stamps = dir / "t.csv";
+  TrackOptions o = shipped("apriltag", dir / "out");
+  o.fps = 0;
+  o.ground_truth_file.clear();
+  o.timestamps_file = stamps.string();
+  auto stampsFile = [&](const std::string& body) { std::ofstream(stamps) << "frame,t\n" << body; };
+  std::ostringstream all;  // frames 0..119 at 20 Hz, exact, listed in reverse: order in the file is free
+  all.precision(17);
+  for (int k = 119; k >= 0; --k) all << k << ',' << 0.05 * k << '\n';
+  const std::string p = stamps.string();
+  stampsFile("0,0\n1,0.05\n1,0.1\n");
+  EXPECT_EQ(trackError(o), p + ": line 4, frame: duplicate 1 (first on line 3)");
+  stampsFile("0,0\n1,0.05\n2,0.05\n");
+  EXPECT_EQ(trackError(o), p + ": line 4, t: must increase with the frame: 0.05 s at frame 2 is not after 0.05 s at frame 1 (line 3)");
+  stampsFile("1,0.05\n0,0.1\n");
+  EXPECT_EQ(trackError(o), p + ": line 2, t: must increase with the frame: 0.05 s at frame 1 is not after 0.1 s at frame 0 (line 3)");
+  stampsFile("0,0.1s\n");
+  EXPECT_EQ(trackError(o), p + ": line 2, t: not a number: '0.1s'");
+  stampsFile("-1,0\n");
+  EXPECT_EQ(trackError(o), p + ": line 2, frame: not a non-negative integer: '-1'");
+  stampsFile("0.5,0\n");
+  EXPECT_EQ(trackError(o), p + ": line 2, frame: not a non-negative integer: '0.5'");
+  std::string gap = all.str();
+  gap.erase(gap.find("\n7,") + 1, gap.find("\n6,") - gap.find("\n7,"));  // frame 7 has no time
+  stampsFile(gap);
+  EXPECT_EQ(trackError(o), p + ": frame 7: no time for this frame (image-000007.jpg): the file needs a row for every frame");
+
+  stampsFile(all.str() + "500,99\n");  // a row for a frame the footage does not have is harmless
+  runTrack(o);
+  const auto rows = readRows(dir / "out" / "track.csv");
+  ASSERT_EQ(rows.size(), 121u);
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(std::stod(rows[i][1]), 0.05 * static_cast<double>(i - 1));
+  std::ifstream summary(dir / "out" / "summary.json");
+  const std::string json((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("\"time_source\": \"timestamps\""), std::string::npos);
+}
+
+TEST(TrackRun, GroundTruthIsOnePlausibleRowPerFrame) {
+  const test::TempDir dir("truth");
+  const fs::path truth = dir / "gt.csv";
+  TrackOptions o = shipped("apriltag", dir / "out");
+  o.ground_truth_file = truth.string();
+  const std::string p = truth.string();
+  auto truthFile = [&](const std::string& body) { std::ofstream(truth) << "frame,t,range_m,bearing_rad,visible\n" << body; };
+  truthFile("0,0,1,0,1\n0,0.1,1,0,1\n");
+  EXPECT_EQ(trackError(o), p + ": line 3, frame: duplicate 0 (first on line 2)");
+  truthFile("0,0,1,0,1\n1.5,0.1,1,0,1\n");
+  EXPECT_EQ(trackError(o), p + ": line 3, frame: not a non-negative integer: '1.5'");
+  truthFile("0,0,0,0,1\n");
+  EXPECT_EQ(trackError(o), p + ": line 2, range_m: must be > 0 (got 0)");
+  truthFile("0,0,1m,0,1\n");
+  EXPECT_EQ(trackError(o), p + ": line 2, range_m: not a number: '1m'");
+  truthFile("0,0,1,4,1\n");
+  EXPECT_EQ(trackError(o), p + ": line 2, bearing_rad: must be in [-pi, pi] (got 4)");
+  truthFile("0,0,1,0,yes\n");
+  EXPECT_EQ(trackError(o), p + ": line 2, visible: must be 0 or 1 (got 'yes')");
+}
+
+TEST(TrackRun, TheFirstFrameMustFitTheCameraALaterOneIsSkipped) {
+  const test::TempDir dir("first");
+  const fs::path in = dir / "in";
+  copyTagFrames(in, 3);
+  const fs::path fixtures = fs::path(PLATOON_SOURCE_DIR) / "tests/app/bad_inputs";
+  TrackOptions o = shipped("apriltag", dir / "out");
+  o.input = (in / "frame-%04d.png").string();
+  o.ground_truth_file.clear();
+
+  // A 16-bit frame and one of another size after the first: logged and skipped.
+  fs::copy_file(fixtures / "grey16-gradient-640x480.png", in / "frame-0001.png", fs::copy_options::overwrite_existing);
+  cv::imwrite((in / "frame-0003.png").string(), cv::Mat(240, 320, CV_8UC1, cv::Scalar(60)));
+  std::vector<std::string> log;
+  o.log = [&](const std::string& s) { log.push_back(s); };
+  const TrackResult r = runTrack(o);
+  EXPECT_EQ(r.frames, 4u);
+  EXPECT_EQ(r.wrong_depth, 1u);
+  EXPECT_EQ(r.wrong_size, 1u);
+  EXPECT_EQ(r.detected + r.not_detected, 2u);
+  const auto rows = readRows(dir / "out" / "track.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[2][3], "wrong_depth");
+  EXPECT_EQ(rows[4][3], "wrong_size");
+  EXPECT_NE(std::find(log.begin(), log.end(), "frame 1 (frame-0001.png): wrong_depth: more than 8 bits per sample, frames must be 8-bit"),
+            log.end());
+  fs::remove_all(dir / "out");
+
+  // The same frames first: the camera does not fit the footage, an error before anything is written.
+  fs::copy_file(in / "frame-0001.png", in / "frame-0000.png", fs::copy_options::overwrite_existing);
+  EXPECT_EQ(trackError(o), (in / "frame-0000.png").string() +
+                               ": first frame: more than 8 bits per sample, frames must be 8-bit (every frame must fit the camera)");
+  fs::copy_file(in / "frame-0003.png", in / "frame-0000.png", fs::copy_options::overwrite_existing);
+  EXPECT_EQ(trackError(o), (in / "frame-0000.png").string() + ": first frame: 320x240 but the camera is 640x480 (every frame must fit the camera)");
+  // What decides is the first frame that decodes: an empty file and a missing index before it are
+  // skipped as usual.
+  std::ofstream(in / "frame-0000.png", std::ios::trunc).close();
+  fs::remove(in / "frame-0001.png");
+  fs::copy_file(in / "frame-0003.png", in / "frame-0002.png", fs::copy_options::overwrite_existing);
+  EXPECT_EQ(trackError(o), (in / "frame-0002.png").string() + ": first frame: 320x240 but the camera is 640x480 (every frame must fit the camera)");
+}
+
+TEST(TrackRun, NoFrameThatDecodesIsAnError) {
+  const test::TempDir dir("undecodable");
+  fs::create_directories(dir / "in");
+  std::ofstream(dir / "in" / "a.png").close();
+  std::ofstream(dir / "in" / "b.jpg") << "not a JPEG";
+  TrackOptions o = shipped("apriltag", dir / "out");
+  o.input = (dir / "in").string();
+  EXPECT_EQ(trackError(o), o.input + ": no frame decodes (2 files, the first a.png: cannot decode the file (empty, truncated or not an image))");
+}
+
+TEST(TrackRun, AVideoFrameWithoutATimeFailsAndTakesItsPartialOutputsWithIt) {
+  const test::TempDir dir("video-stamps");
+  const fs::path video = dir / "v.avi";
+  {
+    cv::VideoWriter w(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15.0, cv::Size(640, 480), false);
+    if (!w.isOpened()) GTEST_SKIP() << "this OpenCV build cannot write MJPG video";
+    for (int k = 0; k < 6; ++k) w.write(cv::Mat(480, 640, CV_8UC1, cv::Scalar(40 * k)));
+  }
+  std::ofstream(dir / "t.csv") << "frame,t\n0,0\n1,0.1\n2,0.2\n";
+  TrackOptions o = shipped("apriltag", dir / "out");
+  o.input = video.string();
+  o.ground_truth_file.clear();
+  o.fps = 0;
+  o.timestamps_file = (dir / "t.csv").string();
+  o.overlay = true;
+  try {
+    runTrack(o);
+    ADD_FAILURE() << "frame 3 had no time";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), o.timestamps_file + ": frame 3: no time for this frame: the file needs a row for every frame");
+  }
+  EXPECT_FALSE(fs::exists(dir / "out" / "track.csv"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "overlay"));
+}
+
+TEST(ImageSequence, APatternBoundsItsIndicesAndTheGapBetweenFiles) {
+  const test::TempDir dir("gap");
+  const cv::Mat img(48, 64, CV_8UC1, cv::Scalar(90));
+  cv::imwrite((dir / "image-1.png").string(), img);
+  cv::imwrite((dir / "image-1001.png").string(), img);  // a step of exactly kMaxIndexGap: 999 missing
+  const std::string pattern = (dir / "image-%d.png").string();
+  {
+    ImageSequence seq(pattern);
+    EXPECT_EQ(seq.size(), kMaxIndexGap + 1);
+    EXPECT_EQ(seq.fileOf(1001), (dir / "image-1001.png").string());
+    EXPECT_EQ(seq.fileOf(2), "");
+  }
+  auto error = [&] {
+    try {
+      ImageSequence seq(pattern);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  cv::imwrite((dir / "image-99999999.png").string(), img);
+  EXPECT_EQ(error(), (dir / "image-99999999.png").string() +
+                         ": frame index 99999999 is 99998998 after the previous file's (image-1001.png); a pattern allows a "
+                         "step of at most 1000 (a stray file?)");
+  fs::remove(dir / "image-99999999.png");
+  cv::imwrite((dir / "image-123456789012345678901234567890.png").string(), img);  // beyond std::stoul
+  EXPECT_EQ(error(), (dir / "image-123456789012345678901234567890.png").string() +
+                         ": frame index has 30 digits, at most 9 are read");
+  try {
+    ImageSequence seq((dir / "image-%d-%d.png").string());
+    ADD_FAILURE() << "two conversions were accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("a pattern needs exactly one %d"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GreyImage, CmykJpegDecodesToItsGreyLevelsAndSixteenBitIsRefused) {
+  const fs::path fixtures = fs::path(PLATOON_SOURCE_DIR) / "tests/app/bad_inputs";
+  ImageFault fault = ImageFault::none;
+  // ImageMagick's gradient:gray20-gray80, rows from 51 at the top to 204 at the bottom, as CMYK.
+  const cv::Mat cmyk = readGreyImage((fixtures / "cmyk-gradient-640x480.jpg").string(), fault);
+  EXPECT_EQ(fault, ImageFault::none);
+  ASSERT_EQ(cmyk.type(), CV_8UC1);
+  ASSERT_EQ(cmyk.size(), cv::Size(640, 480));
+  for (int r = 0; r < 480; r += 37)
+    for (int c = 0; c < 640; c += 91)
+      EXPECT_NEAR(cmyk.at<unsigned char>(r, c), 51.0 + 153.0 * r / 479.0, 2.0) << "row " << r << ", column " << c;
+  EXPECT_TRUE(readGreyImage((fixtures / "grey16-gradient-640x480.png").string(), fault).empty());
+  EXPECT_EQ(fault, ImageFault::not_8_bit);
+  EXPECT_TRUE(readGreyImage((fixtures / "README.txt").string(), fault).empty());
+  EXPECT_EQ(fault, ImageFault::undecodable);
 }

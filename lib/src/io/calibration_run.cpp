@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <sstream>
+#include <unistd.h>
 
 #include "platoon/core/config_error.hpp"
 #include "platoon/core/types.hpp"
@@ -18,18 +19,23 @@ namespace fs = std::filesystem;
 namespace platoon {
 namespace {
 
-// The output must be creatable: check before any work, with a probe file next to it.
+// The output must be creatable: checked before any work, changing nothing.
 void requireWritable(const std::string& path, bool force) {
   std::error_code ec;
+  if (fs::is_directory(path, ec)) throw ConfigError("", "is a directory", path);
   if (fs::exists(path, ec) && !force) throw ConfigError("", "exists (use --force to replace it)", path);
   const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
   if (!fs::is_directory(dir, ec)) throw ConfigError("", "directory does not exist", dir.string());
-  const fs::path probe = dir / ".platoon-write-test";
-  {
-    std::ofstream f(probe);
-    if (!f) throw ConfigError("", "cannot write in this directory", dir.string());
-  }
-  fs::remove(probe, ec);
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) throw ConfigError("", "cannot write in this directory", dir.string());
+}
+
+// Two outputs at one path: the second would replace the first.
+void requireDistinct(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  std::error_code ec;
+  for (std::size_t k = 0; k < outputs.size(); ++k)
+    for (std::size_t l = 0; l < k && !outputs[k].second.empty(); ++l)
+      if (fs::weakly_canonical(outputs[k].second, ec) == fs::weakly_canonical(outputs[l].second, ec))
+        throw ConfigError("", "named for two outputs, " + outputs[l].first + " and " + outputs[k].first, outputs[k].second);
 }
 
 }  // namespace
@@ -58,6 +64,8 @@ CalibrateOutcome runCalibration(const CalibrateOptions& o) {
   const std::string report_path = (fs::path(o.xml_out).has_parent_path() ? fs::path(o.xml_out).parent_path() : fs::path(".")) /
                                   "calibration-report.json";
   if (!o.yaml_out.empty()) requireWritable(o.yaml_out, o.force);
+  requireWritable(report_path, o.force);
+  requireDistinct({{"the camera XML (-o)", o.xml_out}, {"the report", report_path}, {"the OpenCV YAML (--yaml)", o.yaml_out}});
 
   ImageSequence seq(o.input);
   std::vector<CalibrationView> views;
@@ -65,9 +73,11 @@ CalibrateOutcome runCalibration(const CalibrateOptions& o) {
   cv::Size size;
   SequenceFrame f;
   std::size_t images = 0;
+  std::vector<std::string> unusable;  // files that do not decode as 8-bit images
   while (seq.next(f)) {
     if (f.status != FrameStatus::ok) {
-      if (o.log) o.log(f.file + ": skipped (" + toString(f.status) + ")");
+      if (f.status != FrameStatus::missing) unusable.push_back(f.file + ": " + f.reason);
+      if (o.log) o.log(f.file + ": skipped (" + toString(f.status) + (f.reason.empty() ? "" : ": " + f.reason) + ")");
       continue;
     }
     ++images;
@@ -86,7 +96,10 @@ CalibrateOutcome runCalibration(const CalibrateOptions& o) {
     }
     views.push_back(CalibrationView{f.file, pts});
   }
-  if (images == 0) throw ConfigError("", "no readable images", o.input);
+  if (images == 0)
+    throw ConfigError("", "no readable images" + (unusable.empty() ? std::string() : " (" + std::to_string(unusable.size()) +
+                                                                                        " files, the first " + unusable.front() + ")"),
+                      o.input);
   if (views.empty())
     throw ConfigError("", "the " + std::string(toString(o.target.pattern)) + " " + std::to_string(o.target.board.width) +
                               "x" + std::to_string(o.target.board.height) + " was found in none of " +

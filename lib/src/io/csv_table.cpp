@@ -38,6 +38,16 @@ CsvTable::CsvTable(const std::string& path, const std::vector<std::string>& requ
   }
 }
 
+std::map<unsigned long, const CsvTable::Row*> CsvTable::rowsBy(const std::string& column) const {
+  std::map<unsigned long, const Row*> by;
+  for (const Row& r : rows_) {
+    const auto [it, fresh] = by.emplace(r.integer(column), &r);
+    if (!fresh)
+      throw r.error(column, "duplicate " + r.text(column) + " (first on line " + std::to_string(it->second->line()) + ")");
+  }
+  return by;
+}
+
 ConfigError CsvTable::Row::error(const std::string& column, const std::string& reason) const {
   return ConfigError("line " + std::to_string(line_) + ", " + column, reason, *path_);
 }

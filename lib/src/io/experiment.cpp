@@ -38,6 +38,9 @@ ExperimentResult runExperiment(const Scenario& sc, const ExperimentOptions& opt)
 
   auto* camera = dynamic_cast<ImageSensor*>(sensor.get());
   if (!opt.record_dir.empty() && !camera) throw ConfigError("--record", "needs the image sensor (--sensor image)", sc.source);
+  // Both directories are checked before either is touched.
+  checkOutputDir(opt.output_dir, opt.force);
+  if (!opt.record_dir.empty()) FrameRecorder::check(opt.record_dir, opt.force);
   prepareOutputDir(opt.output_dir, opt.force, experimentOutputs());
   std::unique_ptr<FrameRecorder> recorder;
   if (!opt.record_dir.empty()) {

@@ -4,11 +4,11 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "platoon/core/config_error.hpp"
 #include "platoon/core/silenced_output.hpp"
+#include "platoon/io/grey_image.hpp"
 #include "platoon/io/output_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -17,17 +17,23 @@ namespace platoon {
 
 void saveCameraXml(const std::string& path, const vpCameraParameters& plain, const vpCameraParameters& distorted,
                    unsigned width, unsigned height, const std::string& name, const std::string& info) {
+  // vpXmlParserCamera appends to an existing file (and refuses a model already there): it writes a
+  // fresh temporary file, renamed over `path` once both models are in.
+  const std::string part = path + ".part";
   std::error_code ec;
-  fs::remove(path, ec);  // vpXmlParserCamera refuses to overwrite a model that is already there
+  fs::remove(part, ec);
   vpXmlParserCamera parser;
   int a = vpXmlParserCamera::SEQUENCE_ERROR, b = a;
   {
     const SilencedOutput quiet(StdStream::out);  // vpXmlParserCamera reports on stdout
-    a = parser.save(plain, path, name, width, height, info);
-    b = parser.save(distorted, path, name, width, height);
+    a = parser.save(plain, part, name, width, height, info);
+    b = parser.save(distorted, part, name, width, height);
   }
-  if (a != vpXmlParserCamera::SEQUENCE_OK || b != vpXmlParserCamera::SEQUENCE_OK)
+  if (a == vpXmlParserCamera::SEQUENCE_OK && b == vpXmlParserCamera::SEQUENCE_OK) fs::rename(part, path, ec);
+  if (a != vpXmlParserCamera::SEQUENCE_OK || b != vpXmlParserCamera::SEQUENCE_OK || ec) {
+    fs::remove(part, ec);
     throw ConfigError("", "cannot write camera file", path);
+  }
 }
 
 void saveCameraXml(const std::string& path, const CameraModel& camera, const std::string& name, const std::string& info) {
@@ -40,14 +46,37 @@ void saveCameraXml(const std::string& path, const CameraModel& camera, const std
   saveCameraXml(path, plain, distorted, camera.width, camera.height, name, info);
 }
 
+namespace {
+
+bool isRecordingEntry(const std::string& name) {
+  const std::string prefix = "follower-";
+  return name == "camera.xml" || name == "marker.yaml" ||
+         (name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0 &&
+          name.find_first_not_of("0123456789", prefix.size()) == std::string::npos);
+}
+
+}  // namespace
+
+void FrameRecorder::check(const std::string& dir, bool force) {
+  checkOutputDir(dir, force);
+  std::error_code ec;
+  if (!force || !fs::is_directory(dir, ec)) return;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (!isRecordingEntry(e.path().filename().string()))
+      throw ConfigError("", "not part of a recording: --force replaces a recording only in a directory that holds "
+                            "nothing else",
+                        e.path().string());
+}
+
 FrameRecorder::FrameRecorder(const std::string& dir, const Scenario& sc, bool force, const std::string& format)
     : dir_(dir), format_(format) {
   if (format != "png" && format != "jpg") throw ConfigError("--record-format", "expected png or jpg (got '" + format + "')");
-  std::vector<std::string> ours{"camera.xml", "marker.yaml"};
-  for (std::size_t i = 1; i <= sc.sim.followers; ++i) ours.push_back("follower-" + std::to_string(i));
+  check(dir, force);
   std::error_code ec;
+  std::vector<fs::path> earlier;  // check() made sure it is all an earlier recording
   if (force && fs::is_directory(dir, ec))
-    for (const std::string& f : ours) fs::remove_all(fs::path(dir) / f, ec);
+    for (const auto& e : fs::directory_iterator(dir, ec)) earlier.push_back(e.path());
+  for (const fs::path& p : earlier) fs::remove_all(p, ec);
   prepareOutputDir(dir, false, {});
   saveCameraXml(dir + "/camera.xml", sc.camera_model, sc.camera_name, "<source>platoon-sim --record</source>");
   std::ostringstream marker;
@@ -74,8 +103,7 @@ void FrameRecorder::record(const ImageSensor::FrameInfo& info, const vpImage<uns
   std::snprintf(name, sizeof name, "/follower-%zu/image-%06zu.%s", info.follower, info.frame, format_.c_str());
   const cv::Mat view(static_cast<int>(I.getHeight()), static_cast<int>(I.getWidth()), CV_8UC1,
                      const_cast<unsigned char*>(I.bitmap));
-  if (!cv::imwrite(dir_ + name, view, {cv::IMWRITE_JPEG_QUALITY, 80}))
-    throw ConfigError("", "cannot write frame", dir_ + name);
+  writeImageFile(dir_ + name, view);
   std::ofstream& f = *truth_[info.follower - 1];
   char row[160];
   std::snprintf(row, sizeof row, "%zu,%.6f,%.9g,%.9g,%d\n", info.frame, info.t, info.truth.range, info.truth.bearing,

@@ -3,14 +3,40 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
+#include <filesystem>
+#include <vector>
+
+#include "platoon/core/config_error.hpp"
+#include "platoon/io/output_dir.hpp"
 
 #include "platoon/core/silenced_output.hpp"
 
 namespace platoon {
 
+cv::Mat readGreyImage(const std::string& path, ImageFault& fault) {
+  cv::Mat img;
+  {
+    const SilencedOutput quiet(StdStream::err);
+    img = cv::imread(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_ANYDEPTH);  // ANYDEPTH: a 16-bit file stays 16-bit
+  }
+  fault = img.empty() ? ImageFault::undecodable : img.depth() != CV_8U ? ImageFault::not_8_bit : ImageFault::none;
+  return fault == ImageFault::none ? img : cv::Mat();
+}
+
 cv::Mat readGreyImage(const std::string& path) {
-  const SilencedOutput quiet(StdStream::err);
-  return cv::imread(path, cv::IMREAD_GRAYSCALE);
+  ImageFault fault = ImageFault::none;
+  return readGreyImage(path, fault);
+}
+
+void writeImageFile(const std::string& path, const cv::Mat& image) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext.empty() || !cv::haveImageWriter(path))
+    throw ConfigError("", "cannot write an image in this format (use .png, .jpg, .pgm, .ppm or .bmp)", path);
+  std::vector<unsigned char> bytes;
+  if (!cv::imencode(ext, image, bytes, {cv::IMWRITE_JPEG_QUALITY, 80})) throw ConfigError("", "cannot encode the image", path);
+  AtomicFile f(path);
+  f.stream().write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  f.commit();
 }
 
 void toVispImage(const cv::Mat& grey, vpImage<unsigned char>& I) {

@@ -35,6 +35,7 @@ const char* toString(FrameStatus s) {
     case FrameStatus::unreadable: return "unreadable";
     case FrameStatus::missing: return "missing";
     case FrameStatus::wrong_size: return "wrong_size";
+    case FrameStatus::wrong_depth: return "wrong_depth";
   }
   return "unknown";
 }
@@ -50,16 +51,33 @@ ImageSequence::ImageSequence(const std::string& input, unsigned w, unsigned h) :
     const std::string name = pattern.filename().string();
     static const std::regex conv(R"(%(0?)(\d*)d)");
     std::smatch m;
-    if (!std::regex_search(name, m, conv)) throw ConfigError("", "pattern needs one %d or %0Nd", input);
+    if (!std::regex_search(name, m, conv) || m.suffix().str().find('%') != std::string::npos ||
+        m.prefix().str().find('%') != std::string::npos)
+      throw ConfigError("", "a pattern needs exactly one %d or %0Nd in the file name (and no other %)", input);
     const std::string digits = m[2].str().empty() ? "\\d+" : (m[1].str().empty() ? " *\\d+" : "\\d{" + m[2].str() + "}");
     const std::regex file_re(regexEscape(m.prefix().str()) + "(" + digits + ")" + regexEscape(m.suffix().str()));
     std::map<std::size_t, std::string> found;
     for (const auto& e : fs::directory_iterator(dir, ec)) {
       std::smatch fm;
       const std::string fn = e.path().filename().string();
-      if (std::regex_match(fn, fm, file_re)) found[std::stoul(fm[1].str())] = e.path().string();
+      if (!std::regex_match(fn, fm, file_re)) continue;
+      const std::string index = fm[1].str().substr(fm[1].str().find_first_not_of(' '));
+      if (index.size() > kMaxIndexDigits)
+        throw ConfigError("", "frame index has " + std::to_string(index.size()) + " digits, at most " +
+                                  std::to_string(kMaxIndexDigits) + " are read",
+                          e.path().string());
+      found[std::stoul(index)] = e.path().string();
     }
     if (found.empty()) throw ConfigError("", "no file matches the pattern", input);
+    for (auto it = std::next(found.begin()); it != found.end(); ++it) {
+      const auto prev = std::prev(it);
+      if (it->first - prev->first > kMaxIndexGap)
+        throw ConfigError("", "frame index " + std::to_string(it->first) + " is " + std::to_string(it->first - prev->first) +
+                                  " after the previous file's (" + fs::path(prev->second).filename().string() +
+                                  "); a pattern allows a step of at most " + std::to_string(kMaxIndexGap) +
+                                  " (a stray file?)",
+                          it->second);
+    }
     for (std::size_t i = found.begin()->first; i <= found.rbegin()->first; ++i) {
       const auto it = found.find(i);
       entries_.push_back(Entry{i, it == found.end() ? std::string() : it->second});
@@ -85,6 +103,18 @@ ImageSequence::ImageSequence(const std::string& input, unsigned w, unsigned h) :
 
 std::size_t ImageSequence::size() const { return video_ ? video_frames_ : entries_.size(); }
 
+std::vector<std::size_t> ImageSequence::indices() const {
+  std::vector<std::size_t> out;
+  for (const Entry& e : entries_) out.push_back(e.index);
+  return out;
+}
+
+std::string ImageSequence::fileOf(std::size_t index) const {
+  // A pattern's and a directory's indices are consecutive from the first entry's.
+  if (entries_.empty() || index < entries_.front().index || index - entries_.front().index >= entries_.size()) return {};
+  return entries_[index - entries_.front().index].path;
+}
+
 bool ImageSequence::next(SequenceFrame& f) {
   cv::Mat img;
   f.reason.clear();
@@ -93,8 +123,13 @@ bool ImageSequence::next(SequenceFrame& f) {
     if (!video_->read(raw) || raw.empty()) return false;
     f.index = pos_++;
     f.file.clear();
-    if (raw.channels() == 3) cv::cvtColor(raw, img, cv::COLOR_BGR2GRAY);
-    else img = raw;
+    if (raw.depth() != CV_8U || (raw.channels() != 1 && raw.channels() != 3 && raw.channels() != 4)) {
+      f.status = FrameStatus::wrong_depth;
+      f.reason = "video frame is not 8-bit grey, BGR or BGRA";
+      return true;
+    }
+    if (raw.channels() == 1) img = raw;
+    else cv::cvtColor(raw, img, raw.channels() == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
   } else {
     if (pos_ >= entries_.size()) return false;
     const Entry& e = entries_[pos_++];
@@ -105,10 +140,16 @@ bool ImageSequence::next(SequenceFrame& f) {
       f.reason = "no file for this index";
       return true;
     }
-    img = readGreyImage(e.path);  // a damaged file: the status below says it
-    if (img.empty()) {
+    ImageFault fault = ImageFault::none;
+    img = readGreyImage(e.path, fault);  // a damaged file: the status says it
+    if (fault == ImageFault::undecodable) {
       f.status = FrameStatus::unreadable;
-      f.reason = "cannot decode " + f.file;
+      f.reason = "cannot decode the file (empty, truncated or not an image)";
+      return true;
+    }
+    if (fault == ImageFault::not_8_bit) {
+      f.status = FrameStatus::wrong_depth;
+      f.reason = "more than 8 bits per sample, frames must be 8-bit";
       return true;
     }
   }

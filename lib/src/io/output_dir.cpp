@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
+#include <unistd.h>
 
 #include "platoon/core/config_error.hpp"
 
@@ -10,14 +11,28 @@ namespace fs = std::filesystem;
 
 namespace platoon {
 
-void prepareOutputDir(const std::string& dir, bool force, const std::vector<std::string>& outputs) {
+void checkOutputDir(const std::string& dir, bool force) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec)) throw ConfigError("", "exists and is not a directory", dir);
-    if (!fs::is_empty(dir, ec)) {
-      if (!force) throw ConfigError("", "output directory is not empty (use --force to replace its results)", dir);
-      for (const std::string& name : outputs) fs::remove(fs::path(dir) / name, ec);
-    }
+    if (!fs::is_empty(dir, ec) && !force)
+      throw ConfigError("", "output directory is not empty (use --force to replace its results)", dir);
+    if (::access(dir.c_str(), W_OK | X_OK) != 0) throw ConfigError("", "output directory is not writable", dir);
+    return;
+  }
+  fs::path ancestor = fs::absolute(dir, ec).parent_path();
+  while (!fs::exists(ancestor, ec) && ancestor.has_parent_path() && ancestor != ancestor.parent_path())
+    ancestor = ancestor.parent_path();
+  if (!fs::is_directory(ancestor, ec) || ::access(ancestor.c_str(), W_OK | X_OK) != 0)
+    throw ConfigError("", "cannot create output directory: " + ancestor.string() + " is not a writable directory", dir);
+}
+
+void prepareOutputDir(const std::string& dir, bool force, const std::vector<std::string>& outputs) {
+  checkOutputDir(dir, force);
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (force)
+      for (const std::string& name : outputs) fs::remove_all(fs::path(dir) / name, ec);
     return;
   }
   fs::create_directories(dir, ec);
@@ -25,7 +40,7 @@ void prepareOutputDir(const std::string& dir, bool force, const std::vector<std:
 }
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), part_(path_ + ".part") {
-  out_.open(part_, std::ios::out | std::ios::trunc);
+  out_.open(part_, std::ios::out | std::ios::trunc | std::ios::binary);
   if (!out_) throw ConfigError("", "cannot open for writing", part_);
 }
 

@@ -1,6 +1,7 @@
 #include "platoon/io/track_run.hpp"
 
 #include <chrono>
+#include <deque>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include "platoon/core/config_error.hpp"
 #include "platoon/core/stats.hpp"
 #include "platoon/io/csv_table.hpp"
+#include "platoon/io/grey_image.hpp"
 #include "platoon/io/image_sequence.hpp"
 #include "platoon/io/output_dir.hpp"
 #include "platoon/io/plots.hpp"
@@ -113,6 +115,65 @@ std::string plotScript(const PlotContent& c) {
   return g.str();
 }
 
+// frame -> t: every frame number once, times strictly increasing with it.
+std::map<std::size_t, double> readTimestamps(const std::string& path) {
+  const CsvTable table(path, {"frame", "t"});
+  std::map<std::size_t, double> stamps;
+  const CsvTable::Row* prev = nullptr;
+  for (const auto& [frame, row] : table.rowsBy("frame")) {
+    const double t = row->number("t");
+    if (prev && !(t > stamps.rbegin()->second))
+      throw row->error("t", "must increase with the frame: " + row->text("t") + " s at frame " + std::to_string(frame) +
+                                " is not after " + prev->text("t") + " s at frame " + prev->text("frame") + " (line " +
+                                std::to_string(prev->line()) + ")");
+    stamps.emplace_hint(stamps.end(), frame, t);
+    prev = row;
+  }
+  return stamps;
+}
+
+ConfigError noTimestamp(const std::string& path, std::size_t frame, const std::string& file) {
+  return ConfigError("frame " + std::to_string(frame), "no time for this frame" + (file.empty() ? "" : " (" + file + ")") +
+                                                           ": the file needs a row for every frame",
+                     path);
+}
+
+// frame -> truth: every frame number once, a range > 0, a bearing in [-pi, pi], visible 0 or 1.
+std::map<std::size_t, Truth> readGroundTruth(const std::string& path) {
+  const CsvTable table(path, {"frame", "range_m", "bearing_rad"});
+  std::map<std::size_t, Truth> truth;
+  for (const auto& [frame, row] : table.rowsBy("frame")) {
+    Truth t{row->number("range_m"), row->number("bearing_rad"), true};
+    if (!(t.range > 0.0)) throw row->error("range_m", "must be > 0 (got " + row->text("range_m") + ")");
+    if (std::abs(t.bearing) > kPi) throw row->error("bearing_rad", "must be in [-pi, pi] (got " + row->text("bearing_rad") + ")");
+    if (row->has("visible")) {
+      const std::string& v = row->text("visible");
+      if (v != "0" && v != "1") throw row->error("visible", "must be 0 or 1 (got '" + v + "')");
+      t.visible = v == "1";
+    }
+    truth.emplace_hint(truth.end(), frame, t);
+  }
+  return truth;
+}
+
+// A run that fails midway takes the outputs it has begun with it.
+class PartialOutputs {
+ public:
+  explicit PartialOutputs(std::vector<fs::path> paths) : paths_(std::move(paths)) {}
+  ~PartialOutputs() {
+    std::error_code ec;
+    if (!done_)
+      for (const fs::path& p : paths_) fs::remove_all(p, ec);
+  }
+  PartialOutputs(const PartialOutputs&) = delete;
+  PartialOutputs& operator=(const PartialOutputs&) = delete;
+  void done() { done_ = true; }
+
+ private:
+  std::vector<fs::path> paths_;
+  bool done_{false};
+};
+
 // A tracker may still measure a marker it rejects for being beyond the range gate.
 bool beyondRange(const MarkerMeasurement& m) { return m.status == TrackStatus::out_of_range && m.range > 0.0; }
 
@@ -132,7 +193,7 @@ void drawOverlay(const std::string& path, const vpImage<unsigned char>& I, const
   }
   cv::putText(bgr, text, cv::Point(10, 24), cv::FONT_HERSHEY_SIMPLEX, 0.6, colour, 2);
   if (!extra.empty()) cv::putText(bgr, extra, cv::Point(10, 50), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 200, 255), 2);
-  cv::imwrite(path, bgr);
+  writeImageFile(path, bgr);
 }
 
 }  // namespace
@@ -145,16 +206,12 @@ TrackResult runTrack(const TrackOptions& o) {
   ImageSequence seq(o.input, camera.pinhole.width, camera.pinhole.height);
   std::map<std::size_t, double> stamps;
   if (!o.timestamps_file.empty()) {
-    const CsvTable table(o.timestamps_file, {"frame", "t"});
-    for (const auto& r : table.rows()) stamps[r.integer("frame")] = r.number("t");
+    stamps = readTimestamps(o.timestamps_file);
+    for (std::size_t i : seq.indices())
+      if (!stamps.count(i)) throw noTimestamp(o.timestamps_file, i, fs::path(seq.fileOf(i)).filename().string());
   }
   std::map<std::size_t, Truth> truth;
-  if (!o.ground_truth_file.empty()) {
-    const CsvTable table(o.ground_truth_file, {"frame", "range_m", "bearing_rad"});
-    for (const auto& r : table.rows())
-      truth[r.integer("frame")] =
-          Truth{r.number("range_m"), r.number("bearing_rad"), !r.has("visible") || r.number("visible") != 0.0};
-  }
+  if (!o.ground_truth_file.empty()) truth = readGroundTruth(o.ground_truth_file);
   std::optional<Scenario> scenario;
   std::optional<PpcController> ppc;
   std::optional<MarkerLossPolicy> loss;
@@ -165,13 +222,30 @@ TrackResult runTrack(const TrackOptions& o) {
   }
   auto tracker = makeTracker(camera.pinhole, o.mount, o.marker, o.tracker);
   const Undistorter undistort(camera);
+  // The footage must fit the camera: if the first frame that decodes does not, none will, and that
+  // is an error; a later frame that does not is one bad frame, logged and skipped.
+  std::deque<SequenceFrame> pending;
+  for (SequenceFrame f; pending.empty() || pending.back().status == FrameStatus::unreadable ||
+                        pending.back().status == FrameStatus::missing;) {
+    if (!seq.next(f)) break;
+    pending.push_back(f);
+  }
+  if (pending.empty()) throw ConfigError("", "holds no frames", o.input);
+  if (pending.back().status == FrameStatus::unreadable || pending.back().status == FrameStatus::missing)
+    throw ConfigError("", "no frame decodes (" + std::to_string(pending.size()) + " files, the first " +
+                              pending.front().file + ": " + pending.front().reason + ")",
+                      o.input);
+  if (pending.back().status == FrameStatus::wrong_size || pending.back().status == FrameStatus::wrong_depth)
+    throw ConfigError("", "first frame: " + pending.back().reason + " (every frame must fit the camera)",
+                      pending.back().file.empty() ? o.input : seq.fileOf(pending.back().index));
 
   const std::vector<std::string> outputs{"track.csv", "summary.json", "figures.gp", "figures.log",
-                                         "fig_range_bearing.png", "fig_funnels.png"};
-  std::error_code ec;
-  if (o.force) fs::remove_all(fs::path(o.output_dir) / "overlay", ec);
+                                         "fig_range_bearing.png", "fig_funnels.png", "overlay"};
   prepareOutputDir(o.output_dir, o.force, outputs);
+  PartialOutputs partial({fs::path(o.output_dir) / "track.csv", fs::path(o.output_dir) / "overlay"});
+  std::error_code ec;
   if (o.overlay) fs::create_directories(fs::path(o.output_dir) / "overlay", ec);
+  if (ec) throw ConfigError("", "cannot create directory: " + ec.message(), o.output_dir + "/overlay");
 
   TrackResult res;
   res.track_csv = o.output_dir + "/track.csv";
@@ -188,12 +262,19 @@ TrackResult runTrack(const TrackOptions& o) {
   bool controlled = false;  // some frame fed the controller
   SequenceFrame f;
   vpImage<unsigned char> image;
+  auto next = [&]() {
+    if (pending.empty()) return seq.next(f);
+    f = std::move(pending.front());
+    pending.pop_front();
+    return true;
+  };
   const auto start = std::chrono::steady_clock::now();
-  while (seq.next(f)) {
+  while (next()) {
     ++res.frames;
-    const double t = stamps.count(f.index) ? stamps.at(f.index)
-                     : o.fps > 0.0          ? static_cast<double>(f.index) / o.fps
-                                            : static_cast<double>(f.index) / 30.0;
+    if (!o.timestamps_file.empty() && !stamps.count(f.index)) throw noTimestamp(o.timestamps_file, f.index, f.file);  // a video
+    const double t = !o.timestamps_file.empty() ? stamps.at(f.index)
+                     : o.fps > 0.0              ? static_cast<double>(f.index) / o.fps
+                                                : static_cast<double>(f.index) / 30.0;
     if (std::isnan(t0)) t0 = t;
     MarkerMeasurement m;
     std::string status = toString(f.status);
@@ -212,7 +293,10 @@ TrackResult runTrack(const TrackOptions& o) {
         res.beyond_range += beyondRange(m) ? 1 : 0;
       }
     } else {
-      (f.status == FrameStatus::missing ? res.missing : f.status == FrameStatus::wrong_size ? res.wrong_size : res.unreadable)++;
+      (f.status == FrameStatus::missing       ? res.missing
+       : f.status == FrameStatus::wrong_size  ? res.wrong_size
+       : f.status == FrameStatus::wrong_depth ? res.wrong_depth
+                                              : res.unreadable)++;
     }
     if ((f.status != FrameStatus::ok || !m.valid()) && o.log)
       o.log("frame " + std::to_string(f.index) + (f.file.empty() ? "" : " (" + f.file + ")") + ": " + status +
@@ -296,6 +380,7 @@ TrackResult runTrack(const TrackOptions& o) {
   j["unreadable"] = res.unreadable;
   j["missing"] = res.missing;
   j["wrong_size"] = res.wrong_size;
+  j["wrong_depth"] = res.wrong_depth;
   auto stats = [](const std::vector<double>& v, double scale) {
     if (v.empty()) return nlohmann::ordered_json();
     return nlohmann::ordered_json{{"min", scale * *std::min_element(v.begin(), v.end())},
@@ -307,7 +392,7 @@ TrackResult runTrack(const TrackOptions& o) {
   j["tracker_ms_median"] = res.tracker_ms_median;
   j["tracker_ms_p95"] = res.tracker_ms_p95;
   j["frames_per_second"] = res.frames_per_second;
-  j["time_source"] = !stamps.empty() ? "timestamps" : o.fps > 0.0 ? "fps" : "frame index at 30 Hz";
+  j["time_source"] = !o.timestamps_file.empty() ? "timestamps" : o.fps > 0.0 ? "fps" : "frame index at 30 Hz";
   if (!truth.empty()) {
     j["ground_truth_compared"] = res.compared;
     j["range_error_median_pct"] = res.range_error_median_pct;
@@ -328,6 +413,7 @@ TrackResult runTrack(const TrackOptions& o) {
     const PlotResult p = runGnuplot(o.output_dir, plotScript(content));
     if (!p.ok && o.log) o.log("warning: " + p.message);
   }
+  partial.done();
   return res;
 }
 

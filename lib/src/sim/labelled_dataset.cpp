@@ -105,7 +105,9 @@ DatasetRun runOnDataset(const LabelledDataset& set, DatasetDetector detector, co
   std::vector<vpImage<unsigned char>> images(run.frame.size());
   for (std::size_t i = 0; i < run.frame.size(); ++i) {
     const LabelledFrame& f = set.frames[run.frame[i]];
-    const cv::Mat img = readGreyImage(f.image_path);
+    ImageFault fault = ImageFault::none;
+    const cv::Mat img = readGreyImage(f.image_path, fault);
+    if (fault == ImageFault::not_8_bit) throw ConfigError("", "more than 8 bits per sample, frames must be 8-bit", f.image_path);
     if (img.empty()) throw ConfigError("", "cannot read the image", f.image_path);
     if (img.cols != static_cast<int>(set.camera.width) || img.rows != static_cast<int>(set.camera.height))
       throw ConfigError("", "image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) + ", the camera " +

@@ -45,6 +45,9 @@ class CsvTable {
   };
 
   const std::vector<Row>& rows() const { return rows_; }
+  /// The rows by the non-negative integer in `column` (a frame number), in increasing order.
+  /// @throws ConfigError "FILE: line N, COLUMN: duplicate K (first on line M)", or the cell's own error.
+  std::map<unsigned long, const Row*> rowsBy(const std::string& column) const;
   const std::string& path() const { return *path_; }
 
  private:

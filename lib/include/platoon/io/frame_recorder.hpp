@@ -18,7 +18,11 @@ namespace platoon {
 
 class FrameRecorder {
  public:
-  /// @throws ConfigError if DIR exists and is not empty (unless force) or cannot be written.
+  /// Whether the constructor would accept DIR, changing nothing. With force, DIR may hold an earlier
+  /// recording (camera.xml, marker.yaml, follower-<i>/), which is replaced, and nothing else.
+  /// @throws ConfigError naming DIR (or the entry that is not a recording's) otherwise.
+  static void check(const std::string& dir, bool force);
+  /// @throws ConfigError as check(), or if DIR cannot be written.
   /// @param format "png" (lossless) or "jpg" (quality 80: about 10x smaller for noisy frames)
   FrameRecorder(const std::string& dir, const Scenario& scenario, bool force, const std::string& format = "png");
   void record(const ImageSensor::FrameInfo& info, const vpImage<unsigned char>& I);
@@ -33,7 +37,8 @@ class FrameRecorder {
 
 /// Writes a ViSP camera XML with both models, perspectiveProjWithoutDistortion (`plain`) and
 /// perspectiveProjWithDistortion (`distorted`), keeping vpXmlParserCamera's console output out of
-/// ours. `info` is an XML fragment (stored as additional_information). @throws ConfigError.
+/// ours. `info` is an XML fragment (stored as additional_information). Atomic: a file already at
+/// `path` is replaced only once the new one is complete. @throws ConfigError.
 void saveCameraXml(const std::string& path, const vpCameraParameters& plain, const vpCameraParameters& distorted,
                    unsigned width, unsigned height, const std::string& name, const std::string& info = "");
 

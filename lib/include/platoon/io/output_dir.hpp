@@ -1,7 +1,9 @@
 #pragma once
 // Output files are never silently overwritten and never left half-written:
+//   - checkOutputDir finds, without touching anything, whether prepareOutputDir would refuse: a run
+//     with several outputs checks them all before it prepares any;
 //   - prepareOutputDir refuses a directory that already holds files, unless `force`, in which case it
-//     removes only the files this run will write (a user's other files stay);
+//     removes only the files (and directories) this run will write (a user's other files stay);
 //   - AtomicFile writes to "<name>.part" and renames on commit(); if the run fails before that,
 //     the destructor removes the partial file.
 
@@ -11,8 +13,11 @@
 
 namespace platoon {
 
-/// Creates `dir` (and parents). @throws ConfigError if it exists and is not empty (unless force),
-/// is not a directory, or cannot be created.
+/// @throws ConfigError if `dir` exists and is not empty (unless force), is not a directory, or
+/// cannot be created (its nearest existing ancestor is not a writable directory). Changes nothing.
+void checkOutputDir(const std::string& dir, bool force);
+
+/// checkOutputDir, then creates `dir` (and parents) or, with force, removes `outputs` from it.
 void prepareOutputDir(const std::string& dir, bool force, const std::vector<std::string>& outputs);
 
 class AtomicFile {

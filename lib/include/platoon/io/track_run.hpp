@@ -42,7 +42,7 @@ struct TrackOptions {
 };
 
 struct TrackResult {
-  std::size_t frames{0}, detected{0}, not_detected{0}, unreadable{0}, missing{0}, wrong_size{0};
+  std::size_t frames{0}, detected{0}, not_detected{0}, unreadable{0}, missing{0}, wrong_size{0}, wrong_depth{0};
   std::size_t beyond_range{0};  ///< of not_detected: measured beyond the range gate (out_of_range)
   double frames_per_second{0.0};
   double tracker_ms_median{0.0}, tracker_ms_p95{0.0};

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs one entry of the bad-input catalogue (bad_inputs.sh) as a user would, in a fresh directory:
 # the app must exit with the entry's code (2 unless stated), print exactly one line on stderr that
-# contains the expected message, and leave no file behind that was not there after the entry's setup.
+# contains the expected message and nothing on stdout, and leave no file behind that was not there
+# after the entry's setup.
 # Usage: bad_input_test.sh ID BIN_DIR DATA_DIR
 #        bad_input_test.sh --table          prints the README table of every entry
 set -u
@@ -23,16 +24,17 @@ run_entry() {  # run_entry ID APP DESCRIPTION EXPECTED EXIT SETUP ARGS...
   cd "$work" || exit 1
   eval "$setup" || { echo "FAIL $id: setup failed"; exit 1; }
   find . | sort > "$work.before"
-  "$bin/$app" "$@" > /dev/null 2> "$work.err" < /dev/null
+  "$bin/$app" "$@" > "$work.out" 2> "$work.err" < /dev/null
   local rc=$?
   find . | sort > "$work.after"
   local ok=1
   if [ "$rc" -ne "$code" ]; then echo "FAIL $id: exit $rc, expected $code"; ok=0; fi
   if [ "$(wc -l < "$work.err")" -ne 1 ]; then echo "FAIL $id: stderr is $(wc -l < "$work.err") lines, expected 1"; ok=0; fi
   if ! grep -qF -- "$expected" "$work.err"; then echo "FAIL $id: message does not contain: $expected"; ok=0; fi
+  if [ -s "$work.out" ]; then echo "FAIL $id: something on stdout: $(head -c 200 "$work.out")"; ok=0; fi
   if ! diff -u "$work.before" "$work.after" > "$work.diff"; then echo "FAIL $id: files left behind:"; grep '^+\.' "$work.diff"; ok=0; fi
   echo "stderr: $(cat "$work.err")"
-  rm -f "$work.before" "$work.after" "$work.err" "$work.diff"
+  rm -f "$work.before" "$work.after" "$work.out" "$work.err" "$work.diff"
   [ "$ok" -eq 1 ] && echo "PASS $id"
   [ "$ok" -eq 1 ]
   exit

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # platoon-accuracy --dataset as a user runs it on the shipped POV-Ray set: the table, the per-frame
-# file, exit codes and messages.
+# file, exit codes. Its bad inputs are entries of the catalogue (bad_inputs.sh).
 # Usage: platoon_accuracy_cli_test.sh PLATOON_ACCURACY DATA_DIR
 set -u
 accuracy=$1
@@ -34,34 +34,10 @@ printf 'file,marker,range_m,bearing_rad,camera_forward_m,camera_height_m,marker_
 check "nothing detected: exit 0" test $? -eq 0
 check "nothing detected: dashes" grep -q "^| platoon | 1 | 1 | 0.0 | - | - | 0 | 0 |" "$tmp/none.out"
 
-# A missing image: one line, nothing on stdout, no per-frame file.
-printf 'frame_9999.png,apriltag,1,0,0.12,0.3,-0.262,0.26,0.05,36h11,0.16,0,0,1\n' >> "$tmp/none/ground_truth.csv"
-"$accuracy" --dataset "$tmp/none" --per-frame "$tmp/bad.csv" > "$tmp/bad.out" 2> "$tmp/bad.err"
-check "missing image: exit 2" test $? -eq 2
-check "missing image: message" grep -q "frame_9999.png: cannot read the image" "$tmp/bad.err"
-check "missing image: one line" test "$(wc -l < "$tmp/bad.err")" -eq 1
-check "missing image: no output" test ! -s "$tmp/bad.out"
-check "missing image: no per-frame file" test ! -e "$tmp/bad.csv" -a ! -e "$tmp/bad.csv.part"
-
-# An unwritable per-frame file: one line, nothing on stdout.
-"$accuracy" --dataset "$data/validation/povray/sphere" --per-frame "$tmp/no/such/dir/f.csv" > "$tmp/pf.out" 2> "$tmp/pf.err"
-check "unwritable per-frame: exit 2" test $? -eq 2
-check "unwritable per-frame: one line" test "$(wc -l < "$tmp/pf.err")" -eq 1
-check "unwritable per-frame: no output" test ! -s "$tmp/pf.out"
-
 # Options that belong to one mode only.
 "$accuracy" --seed 3 > /dev/null 2>&1
 check "--seed without --dataset: exit 2" test $? -eq 2
 "$accuracy" --dataset "$data/validation/povray/sphere" --marker sphere > /dev/null 2>&1
 check "--marker with --dataset: exit 2" test $? -eq 2
-
-"$accuracy" --dataset "$tmp/nowhere" > /dev/null 2> "$tmp/missing.err"
-check "missing dataset: exit 2" test $? -eq 2
-check "missing dataset: message" grep -q "nowhere/camera.xml: cannot open camera file" "$tmp/missing.err"
-check "missing dataset: one line" test "$(wc -l < "$tmp/missing.err")" -eq 1
-
-"$accuracy" --dataset "$data/validation/povray/sphere" --camera-name nope > /dev/null 2> "$tmp/name.err"
-check "unknown camera: exit 2" test $? -eq 2
-check "unknown camera: message" grep -q "camera 'nope'" "$tmp/name.err"
 
 finish

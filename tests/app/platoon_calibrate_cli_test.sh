@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# platoon-calibrate as a user runs it: patterns, synthetic views, calibration, errors.
+# platoon-calibrate as a user runs it: patterns, synthetic views, calibration, --force. Its bad
+# inputs are entries of the catalogue (bad_inputs.sh).
 # Usage: platoon_calibrate_cli_test.sh PLATOON_CALIBRATE PLATOON_TRACK DATA_DIR
 set -u
 cal=$1
@@ -15,10 +16,6 @@ check "apriltag pattern: exit 0" test $? -eq 0 -a -s "$tmp/tag.png"
 
 "$cal" --make-views "$tmp/views" --board 9x6 --square 0.03 -q
 check "views: 15" test "$(ls "$tmp/views" | wc -l)" -eq 15
-"$cal" -i "$tmp/views" --board 9x6 --square 0.03 -o "$tmp/out/camera.xml" --yaml "$tmp/out/camera.yml" \
-  --marker-size 0.16 --range 2 -q > "$tmp/cal.out" 2> "$tmp/cal.err"
-check "calibration without out dir: exit 2" test $? -eq 2
-check "says the directory is missing" grep -q "$tmp/out: directory does not exist" "$tmp/cal.err"
 mkdir -p "$tmp/out"
 "$cal" -i "$tmp/views" --board 9x6 --square 0.03 -o "$tmp/out/camera.xml" --yaml "$tmp/out/camera.yml" \
   --marker-size 0.16 --range 2 -q > "$tmp/cal.out" 2>&1
@@ -28,23 +25,10 @@ check "report: marker size" grep -q "0.160 m at 2.00 m is" "$tmp/cal.out"
 check "report json" grep -q '"aov_horizontal_deg"' "$tmp/out/calibration-report.json"
 check "xml has both models" test "$(grep -c "<type>perspectiveProj" "$tmp/out/camera.xml")" -eq 2
 check "yaml has the standard keys" grep -q "per_view_reprojection_errors" "$tmp/out/camera.yml"
-"$cal" -i "$tmp/views" --board 9x6 --square 0.03 -o "$tmp/out/camera.xml" -q > /dev/null 2> "$tmp/again.err"
-check "existing output: exit 2" test $? -eq 2
-check "existing output: says --force" grep -q -- "--force" "$tmp/again.err"
 # The files feed platoon-track.
 "$track" -i "$data/sequences/apriltag/follower-1" --camera "$tmp/out/camera.yml" --marker apriltag -q --no-plots -o "$tmp/t1" > /dev/null 2>&1
 check "platoon-track reads the yaml" test $? -eq 0
 "$track" -i "$data/sequences/apriltag/follower-1" --camera "$tmp/out/camera.xml" --camera-name camera --marker apriltag -q --no-plots -o "$tmp/t2" > /dev/null 2>&1
 check "platoon-track reads the xml" test $? -eq 0
-
-mkdir -p "$tmp/empty"
-expect_error empty "directory holds no image files" "$tmp/bad-empty.xml" "$cal" -i "$tmp/empty" --square 0.03
-expect_error board "was found in none of 15 images" "$tmp/bad-board.xml" "$cal" -i "$tmp/views" --board 7x7 --square 0.03
-expect_error square0 "--square: must be > 0" "$tmp/bad-square0.xml" "$cal" -i "$tmp/views" --square 0
-expect_error squareneg "--square: must be > 0" "$tmp/bad-squareneg.xml" "$cal" -i "$tmp/views" --square -0.03
-expect_error boardfmt "--board: expected WxH" "$tmp/bad-boardfmt.xml" "$cal" -i "$tmp/views" --board nine --square 0.03
-"$cal" -i "$tmp/views" --square 0.03 -o /proc/nope/camera.xml -q > /dev/null 2> "$tmp/unw.err"
-check "unwritable output: exit 2" test $? -eq 2
-check "unwritable output: message" grep -q "/proc/nope" "$tmp/unw.err"
 
 finish

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# platoon-track as a user runs it on the shipped footage: outputs, exit codes and messages.
+# platoon-track as a user runs it on the shipped footage: outputs and exit codes. Its bad inputs are
+# entries of the catalogue (bad_inputs.sh).
 # Usage: platoon_track_cli_test.sh PLATOON_TRACK DATA_DIR
 set -u
 track=$1
@@ -29,27 +30,16 @@ check "prints throughput" grep -q "frames/s" "$tmp/run.out"
 check "directory input exits 0" test $? -eq 0
 check "directory input: 120 frames" grep -q '"frames": 120' "$tmp/dir/summary.json"
 
-# Never overwrite silently.
-"$track" -i "$seq/follower-1" --camera "$seq/camera.xml" --marker apriltag -q --no-plots -o "$tmp/dir" > /dev/null 2> "$tmp/again.err"
-check "existing output: exit 2" test $? -eq 2
-check "existing output: says --force" grep -q -- "--force" "$tmp/again.err"
 
-expect_error nomatch "$tmp/none-%04d.png: no file matches the pattern" "$tmp/out-nomatch" "$track" -i "$tmp/none-%04d.png" --camera "$seq/camera.xml"
-expect_error nocam "$tmp/missing.xml: cannot open camera file" "$tmp/out-nocam" "$track" -i "$seq/follower-1" --camera "$tmp/missing.xml"
-expect_error camname "camera 'front': not found" "$tmp/out-camname" "$track" -i "$seq/follower-1" --camera "$seq/camera.xml" --camera-name front
 # A ViSP file with one camera is used whatever its name (here ViSP's default, Camera).
 sed 's|<name>camera-90deg</name>|<name>Camera</name>|' "$seq/camera.xml" > "$tmp/one.xml"
 "$track" -i "$seq/follower-1" --camera "$tmp/one.xml" --marker apriltag --no-plots -q -o "$tmp/one" > /dev/null 2>&1
 check "only camera, any name: exit 0" test $? -eq 0
 check "only camera, any name: used" grep -q '"camera_name": "Camera"' "$tmp/one/summary.json"
-expect_error onename "$tmp/one.xml: camera 'front': not found; the file holds 'Camera'" "$tmp/out-onename" \
-  "$track" -i "$seq/follower-1" --camera "$tmp/one.xml" --camera-name front
-# With several, a name is needed and the error lists them.
+# With several, --camera-name picks one (without it, the error lists them: a catalogue entry).
 sed -n '1,/<\/camera>/p' "$seq/camera.xml" | sed 's|<name>camera-90deg</name>|<name>left</name>|' > "$tmp/two.xml"
 sed -n '/<camera>/,/<\/camera>/p' "$seq/camera.xml" | sed 's|<name>camera-90deg</name>|<name>right</name>|' >> "$tmp/two.xml"
 echo '</root>' >> "$tmp/two.xml"
-expect_error twonames "$tmp/two.xml: camera: 2 cameras in the file ('left', 'right')" "$tmp/out-twonames" \
-  "$track" -i "$seq/follower-1" --camera "$tmp/two.xml"
 "$track" -i "$seq/follower-1" --camera "$tmp/two.xml" --camera-name right --marker apriltag --no-plots -q -o "$tmp/right" > /dev/null 2>&1
 check "two cameras, named: exit 0" test $? -eq 0
 
@@ -68,8 +58,6 @@ check "range 2: beyond the gate" test "$(tail -n 1 "$tmp/gate2/track.csv" | cut 
 check "range 3: detected" test "$(tail -n 1 "$tmp/gate3/track.csv" | cut -d, -f4,5)" = "ok,1"
 check "range 3: about 2.39 m" awk -F, 'NR == 2 { exit !($6 > 2.37 && $6 < 2.41) }' "$tmp/gate3/track.csv"
 check "range 3: in summary" grep -q '"range_gate_m": 3' "$tmp/gate3/summary.json"
-expect_error range0 "--range: must be a finite number > 0" "$tmp/out-range0" "$track" -i "$seq/follower-1" --camera "$seq/camera.xml" --range 0
-expect_error rangeneg "--range: must be a finite number > 0" "$tmp/out-rangeneg" "$track" -i "$seq/follower-1" --camera "$seq/camera.xml" --range -1
 
 # Nothing detected (blank PGM frames) and one truncated PNG: all outputs, figures included, and
 # nothing on stderr but our own per-frame reasons (no gnuplot warning, no decoder chatter).
@@ -88,9 +76,5 @@ check "truncated: unreadable" test "$(tail -n 1 "$tmp/blank-out/track.csv" | cut
 check "truncated: no decoder chatter" test -z "$(grep -i -e libpng -e 'read error' "$tmp/blank.err")"
 check "stderr: our lines only" test -z "$(grep -v '^platoon-track: ' "$tmp/blank.err")"
 
-printf 'frame,t\n0,abc\n' > "$tmp/stamps.csv"
-expect_error stamps "$tmp/stamps.csv: line 2, t: not a number" "$tmp/out-stamps" "$track" -i "$seq/follower-1" --camera "$seq/camera.xml" --timestamps "$tmp/stamps.csv"
-printf '%%YAML:1.0\nimage_width: 640\n' > "$tmp/cam.yml"
-expect_error yaml "$tmp/cam.yml: image_height: missing" "$tmp/out-yaml" "$track" -i "$seq/follower-1" --camera "$tmp/cam.yml"
 
 finish

@@ -525,8 +525,7 @@ TEST(TrackRun, AVideoFrameWithoutATimeFailsAndTakesItsPartialOutputsWithIt) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), o.timestamps_file + ": frame 3: no time for this frame: the file needs a row for every frame");
   }
-  EXPECT_FALSE(fs::exists(dir / "out" / "track.csv"));
-  EXPECT_FALSE(fs::exists(dir / "out" / "overlay"));
+  EXPECT_FALSE(fs::exists(dir / "out")) << "the run made it, and the run failed";
 }
 
 TEST(ImageSequence, APatternBoundsItsIndicesAndTheGapBetweenFiles) {

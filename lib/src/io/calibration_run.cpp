@@ -86,7 +86,7 @@ CalibrateOutcome runCalibration(const CalibrateOptions& o) {
     if (s != size)
       throw ConfigError("", "image is " + std::to_string(s.width) + "x" + std::to_string(s.height) + " but the first was " +
                                 std::to_string(size.width) + "x" + std::to_string(size.height) + ": one camera, one size",
-                        f.file);
+                        seq.fileOf(f.index));
     const cv::Mat grey(s, CV_8UC1, f.image.bitmap);
     auto pts = detectTarget(grey, o.target);
     if (pts.empty()) {

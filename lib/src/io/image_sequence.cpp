@@ -9,6 +9,7 @@
 #include <regex>
 
 #include "platoon/core/config_error.hpp"
+#include "platoon/core/silenced_output.hpp"
 #include "platoon/io/grey_image.hpp"
 
 namespace fs = std::filesystem;
@@ -92,7 +93,10 @@ ImageSequence::ImageSequence(const std::string& input, unsigned w, unsigned h) :
     for (std::size_t i = 0; i < files.size(); ++i) entries_.push_back(Entry{i, files[i]});
   } else if (fs::is_regular_file(input, ec)) {
     kind_ = "video";
-    video_ = std::make_unique<cv::VideoCapture>(input);
+    {
+      const SilencedOutput quiet(StdStream::err);  // each videoio backend that fails says so on stderr
+      video_ = std::make_unique<cv::VideoCapture>(input);
+    }
     if (!video_->isOpened()) throw ConfigError("", "cannot open as a video (and it is no pattern or directory)", input);
     const double n = video_->get(cv::CAP_PROP_FRAME_COUNT);
     video_frames_ = n > 0 ? static_cast<std::size_t>(n) : 0;
@@ -120,7 +124,12 @@ bool ImageSequence::next(SequenceFrame& f) {
   f.reason.clear();
   if (video_) {
     cv::Mat raw;
-    if (!video_->read(raw) || raw.empty()) return false;
+    bool got = false;
+    {
+      const SilencedOutput quiet(StdStream::err);  // the decoder's complaints: a damaged frame ends the video
+      got = video_->read(raw);
+    }
+    if (!got || raw.empty()) return false;
     f.index = pos_++;
     f.file.clear();
     if (raw.depth() != CV_8U || (raw.channels() != 1 && raw.channels() != 3 && raw.channels() != 4)) {

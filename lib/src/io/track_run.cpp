@@ -156,14 +156,15 @@ std::map<std::size_t, Truth> readGroundTruth(const std::string& path) {
   return truth;
 }
 
-// A run that fails midway takes the outputs it has begun with it.
+// A run that fails midway takes the outputs it has begun with it, and the directory it made.
 class PartialOutputs {
  public:
-  explicit PartialOutputs(std::vector<fs::path> paths) : paths_(std::move(paths)) {}
+  PartialOutputs(std::vector<fs::path> paths, std::string made_dir) : paths_(std::move(paths)), made_dir_(std::move(made_dir)) {}
   ~PartialOutputs() {
     std::error_code ec;
-    if (!done_)
-      for (const fs::path& p : paths_) fs::remove_all(p, ec);
+    if (done_) return;
+    for (const fs::path& p : paths_) fs::remove_all(p, ec);
+    if (!made_dir_.empty()) fs::remove(made_dir_, ec);  // only if empty
   }
   PartialOutputs(const PartialOutputs&) = delete;
   PartialOutputs& operator=(const PartialOutputs&) = delete;
@@ -171,6 +172,7 @@ class PartialOutputs {
 
  private:
   std::vector<fs::path> paths_;
+  std::string made_dir_;
   bool done_{false};
 };
 
@@ -220,7 +222,15 @@ TrackResult runTrack(const TrackOptions& o) {
     ppc.emplace(scenario->sim.spec, scenario->sim.gains);
     loss.emplace(scenario->sim.marker_loss);
   }
-  auto tracker = makeTracker(camera.pinhole, o.mount, o.marker, o.tracker);
+  std::unique_ptr<MarkerTracker> tracker;
+  try {
+    tracker = makeTracker(camera.pinhole, o.mount, o.marker, o.tracker);
+  } catch (const ConfigError& e) {  // named after the scenario's keys: say the options that set them
+    static const std::map<std::string, std::string> option{
+        {"marker.tag_family", "--tag-family"}, {"tracker.response", "--response"}, {"tracker.min_range_m", "--range"}};
+    const auto it = option.find(e.field());
+    throw ConfigError(it == option.end() ? e.field() : it->second, e.reason(), e.source());
+  }
   const Undistorter undistort(camera);
   // The footage must fit the camera: if the first frame that decodes does not, none will, and that
   // is an error; a later frame that does not is one bad frame, logged and skipped.
@@ -241,9 +251,11 @@ TrackResult runTrack(const TrackOptions& o) {
 
   const std::vector<std::string> outputs{"track.csv", "summary.json", "figures.gp", "figures.log",
                                          "fig_range_bearing.png", "fig_funnels.png", "overlay"};
-  prepareOutputDir(o.output_dir, o.force, outputs);
-  PartialOutputs partial({fs::path(o.output_dir) / "track.csv", fs::path(o.output_dir) / "overlay"});
   std::error_code ec;
+  const bool fresh = !fs::exists(o.output_dir, ec);
+  prepareOutputDir(o.output_dir, o.force, outputs);
+  PartialOutputs partial({fs::path(o.output_dir) / "track.csv", fs::path(o.output_dir) / "overlay"},
+                         fresh ? o.output_dir : std::string());
   if (o.overlay) fs::create_directories(fs::path(o.output_dir) / "overlay", ec);
   if (ec) throw ConfigError("", "cannot create directory: " + ec.message(), o.output_dir + "/overlay");
 

@@ -81,6 +81,9 @@ bad_input timestamps_missing_column platoon-track 'timestamps: no `t` column' \
 bad_input timestamps_empty_file platoon-track 'timestamps: an empty file' \
   't.csv: empty file (a header row is needed)' 2 ': > t.csv' \
   "${track_in[@]}" --timestamps t.csv
+bad_input timestamps_no_rows platoon-track 'timestamps: a header and no rows' \
+  't.csv: no rows (one frame,t row per frame is needed)' 2 'printf "frame,t\n" > t.csv' \
+  "${track_in[@]}" --timestamps t.csv
 bad_input timestamps_missing_file platoon-track 'timestamps: the file does not exist' \
   'none.csv: cannot open' 2 '' \
   "${track_in[@]}" --timestamps none.csv
@@ -114,6 +117,10 @@ bad_input truth_bearing_in_degrees platoon-track 'ground truth: a bearing outsid
 bad_input truth_visible_not_boolean platoon-track 'ground truth: `visible` neither 0 nor 1' \
   'gt.csv: line 2, visible: must be 0 or 1 (got '"'"'yes'"'"')' 2 \
   "printf '$truth_header\n0,0,1,0,yes\n' > gt.csv" \
+  "${track_in[@]}" --ground-truth gt.csv
+bad_input truth_no_rows platoon-track 'ground truth: a header and no rows' \
+  'gt.csv: no rows (one frame,range_m,bearing_rad row per frame)' 2 \
+  "printf '$truth_header\n' > gt.csv" \
   "${track_in[@]}" --ground-truth gt.csv
 bad_input truth_missing_column platoon-track 'ground truth: no `bearing_rad` column' \
   'gt.csv: bearing_rad: column missing from the header' 2 \

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -129,6 +130,7 @@ std::map<std::size_t, double> readTimestamps(const std::string& path) {
     stamps.emplace_hint(stamps.end(), frame, t);
     prev = row;
   }
+  if (stamps.empty()) throw ConfigError("", "no rows (one frame,t row per frame is needed)", path);
   return stamps;
 }
 
@@ -153,6 +155,7 @@ std::map<std::size_t, Truth> readGroundTruth(const std::string& path) {
     }
     truth.emplace_hint(truth.end(), frame, t);
   }
+  if (truth.empty()) throw ConfigError("", "no rows (one frame,range_m,bearing_rad row per frame)", path);
   return truth;
 }
 

@@ -11,7 +11,8 @@
 //                 frames per second, ground-truth errors
 //   overlay/      annotated frames (with overlay)
 //   figures.gp, fig_range_bearing.png (+ fig_funnels.png with a controller)
-// Time: from a timestamps CSV (frame,t), else frame / fps, else frame / 30 Hz.
+// Time: from a timestamps CSV (frame,t: a row for every frame, t strictly increasing with the
+// frame), else frame / fps, else frame / 30 Hz.
 
 #include <functional>
 #include <string>
@@ -53,7 +54,9 @@ struct TrackResult {
 };
 
 /// Runs it. @throws ConfigError (nothing written) on a bad input, camera, range, timestamps, ground
-/// truth or controller file, or an output directory that is not empty without force.
+/// truth or controller file, footage whose first decodable frame does not fit the camera (size,
+/// 8-bit) or in which nothing decodes, or an output directory that is not empty without force;
+/// also for a video frame without a timestamp, found as it is read (the partial outputs removed).
 TrackResult runTrack(const TrackOptions& options);
 
 }  // namespace platoon

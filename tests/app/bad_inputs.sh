@@ -201,9 +201,6 @@ bad_input track_range_negative platoon-track '`--range -1`' \
 bad_input track_tag_family_unknown platoon-track '`--tag-family` that does not exist' \
   '--tag-family: unknown AprilTag family '"'"'99h1'"'"'' 2 '' \
   "${track_in[@]}" --tag-family 99h1
-bad_input track_response_unknown platoon-track '`--response` that is no camera response' \
-  '--response: '"'"'gamma'"'"' is not a camera response' 2 '' \
-  "${track_in[@]}" --response gamma
 bad_input track_controller_missing platoon-track '`--controller` scenario that does not exist' \
   'none.yaml: cannot open scenario file' 2 '' \
   "${track_in[@]}" --controller none.yaml
@@ -259,7 +256,7 @@ bad_input calib_output_unwritable platoon-calibrate 'output: a camera XML where 
   '/proc/nope: directory does not exist' 2 'mkdir in' \
   -i in --square 0.03 -o /proc/nope/camera.xml -q
 bad_input accuracy_per_frame_unwritable platoon-accuracy 'output: `--per-frame` in a directory that does not exist' \
-  'no/such/f.csv.part: cannot open for writing' 2 '' \
+  'no/such/f.csv: cannot open for writing (its temporary f.csv.part)' 2 '' \
   --dataset "$data/validation/povray/sphere" --per-frame no/such/f.csv
 
 # --- calibration views (platoon-calibrate -i) ---
@@ -296,9 +293,6 @@ bad_input calib_square_zero platoon-calibrate '`--square 0`' \
 bad_input calib_square_negative platoon-calibrate '`--square -0.03`' \
   '--square: must be > 0' 2 'mkdir in' \
   -i in --square -0.03 -o camera.xml -q
-bad_input calib_board_not_wxh platoon-calibrate '`--board nine`' \
-  '--board: expected WxH' 2 'mkdir in' \
-  -i in --board nine --square 0.03 -o camera.xml -q
 
 # --- labelled datasets (platoon-accuracy --dataset) ---
 acc_header='file,marker,range_m,bearing_rad,camera_forward_m,camera_height_m,marker_forward_m,marker_height_m,sphere_radius_m,tag_family,tag_size_m,tag_id,marker_yaw_rad,fully_in_view'

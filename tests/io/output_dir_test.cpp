@@ -78,8 +78,13 @@ TEST(AtomicFile, AbandonedWriteLeavesNothing) {
   EXPECT_FALSE(fs::exists(p.string() + ".part"));
 }
 
-TEST(AtomicFile, UnwritableLocationIsAConfigError) {
-  EXPECT_THROW(AtomicFile("/nonexistent-dir/x.csv"), ConfigError);
+TEST(AtomicFile, UnwritableLocationIsAConfigErrorNamingTheFile) {
+  try {
+    AtomicFile f("/nonexistent-dir/x.csv");
+    ADD_FAILURE() << "opened";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent-dir/x.csv: cannot open for writing (its temporary x.csv.part)");
+  }
 }
 
 TEST(OutputDir, CheckFindsWhatPrepareWouldRefuseAndChangesNothing) {

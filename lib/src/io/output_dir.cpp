@@ -41,7 +41,7 @@ void prepareOutputDir(const std::string& dir, bool force, const std::vector<std:
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), part_(path_ + ".part") {
   out_.open(part_, std::ios::out | std::ios::trunc | std::ios::binary);
-  if (!out_) throw ConfigError("", "cannot open for writing", part_);
+  if (!out_) throw ConfigError("", "cannot open for writing (its temporary " + fs::path(part_).filename().string() + ")", path_);
 }
 
 AtomicFile::~AtomicFile() {

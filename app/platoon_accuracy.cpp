@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <string>
 
@@ -63,6 +64,11 @@ void writePerFrame(std::ostream& out, const char* who, const platoon::LabelledDa
 
 int runDataset(const std::string& dir, const std::string& camera_name, double noise, unsigned seed,
                const platoon::TrackerOptions& tracker, const std::string& per_frame) {
+  if (!per_frame.empty()) {  // checked before the run: never replaced, and writable
+    if (std::filesystem::exists(per_frame))
+      throw platoon::ConfigError("", "exists (platoon-accuracy does not replace it: remove it or name another)", per_frame);
+    platoon::checkOutputFile(per_frame, false);
+  }
   const platoon::LabelledDataset set = platoon::loadLabelledDataset(dir, camera_name);
   bool any_tag = false;
   for (const auto& f : set.frames) any_tag = any_tag || f.marker.type == platoon::MarkerType::apriltag;

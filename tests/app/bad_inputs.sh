@@ -256,8 +256,11 @@ bad_input calib_output_unwritable platoon-calibrate 'output: a camera XML where 
   '/proc/nope: directory does not exist' 2 'mkdir in' \
   -i in --square 0.03 -o /proc/nope/camera.xml -q
 bad_input accuracy_per_frame_unwritable platoon-accuracy 'output: `--per-frame` in a directory that does not exist' \
-  'no/such/f.csv: cannot open for writing (its temporary f.csv.part)' 2 '' \
+  'no/such: directory does not exist' 2 '' \
   --dataset "$data/validation/povray/sphere" --per-frame no/such/f.csv
+bad_input accuracy_per_frame_exists platoon-accuracy 'output: `--per-frame` names an existing file' \
+  'f.csv: exists (platoon-accuracy does not replace it: remove it or name another)' 2 'echo x > f.csv' \
+  --dataset "$data/validation/povray/sphere" --per-frame f.csv
 
 # --- calibration views (platoon-calibrate -i) ---
 bad_input views_empty_directory platoon-calibrate 'views: an empty directory' \

@@ -112,3 +112,15 @@ TEST(OutputDir, ForceReplacesOurDirectoriesToo) {
   prepareOutputDir(t.path.string(), true, {"overlay"});
   EXPECT_FALSE(fs::exists(t.path / "overlay"));
 }
+
+TEST(OutputDir, CheckOutputFileRefusesAnExistingFileUnlessForcedAndAMissingDirectory) {
+  TempDir t;
+  fs::create_directories(t.path);
+  checkOutputFile((t.path / "camera.xml").string(), false);
+  EXPECT_FALSE(fs::exists(t.path / "camera.xml"));
+  touch(t.path / "camera.xml");
+  EXPECT_THROW(checkOutputFile((t.path / "camera.xml").string(), false), ConfigError);
+  checkOutputFile((t.path / "camera.xml").string(), true);
+  EXPECT_THROW(checkOutputFile(t.path.string(), true), ConfigError);  // a directory
+  EXPECT_THROW(checkOutputFile((t.path / "no" / "camera.xml").string(), true), ConfigError);
+}

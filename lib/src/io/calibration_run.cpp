@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <sstream>
-#include <unistd.h>
 
 #include "platoon/core/config_error.hpp"
 #include "platoon/core/types.hpp"
@@ -18,16 +17,6 @@ namespace fs = std::filesystem;
 
 namespace platoon {
 namespace {
-
-// The output must be creatable: checked before any work, changing nothing.
-void requireWritable(const std::string& path, bool force) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw ConfigError("", "is a directory", path);
-  if (fs::exists(path, ec) && !force) throw ConfigError("", "exists (use --force to replace it)", path);
-  const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
-  if (!fs::is_directory(dir, ec)) throw ConfigError("", "directory does not exist", dir.string());
-  if (::access(dir.c_str(), W_OK | X_OK) != 0) throw ConfigError("", "cannot write in this directory", dir.string());
-}
 
 // Two outputs at one path: the second would replace the first.
 void requireDistinct(const std::vector<std::pair<std::string, std::string>>& outputs) {
@@ -60,11 +49,11 @@ void saveOpenCvCalibration(const std::string& path, const CalibrationResult& r, 
 CalibrateOutcome runCalibration(const CalibrateOptions& o) {
   if (!(o.target.square_m > 0.0)) throw ConfigError("--square", "must be > 0 (got " + std::to_string(o.target.square_m) + ")");
   if (o.target.board.width < 2 || o.target.board.height < 2) throw ConfigError("--board", "needs at least 2x2");
-  requireWritable(o.xml_out, o.force);
+  checkOutputFile(o.xml_out, o.force);
   const std::string report_path = (fs::path(o.xml_out).has_parent_path() ? fs::path(o.xml_out).parent_path() : fs::path(".")) /
                                   "calibration-report.json";
-  if (!o.yaml_out.empty()) requireWritable(o.yaml_out, o.force);
-  requireWritable(report_path, o.force);
+  if (!o.yaml_out.empty()) checkOutputFile(o.yaml_out, o.force);
+  checkOutputFile(report_path, o.force);
   requireDistinct({{"the camera XML (-o)", o.xml_out}, {"the report", report_path}, {"the OpenCV YAML (--yaml)", o.yaml_out}});
 
   ImageSequence seq(o.input);

@@ -27,6 +27,15 @@ void checkOutputDir(const std::string& dir, bool force) {
     throw ConfigError("", "cannot create output directory: " + ancestor.string() + " is not a writable directory", dir);
 }
 
+void checkOutputFile(const std::string& path, bool force) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw ConfigError("", "is a directory", path);
+  if (fs::exists(path, ec) && !force) throw ConfigError("", "exists (use --force to replace it)", path);
+  const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec)) throw ConfigError("", "directory does not exist", dir.string());
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) throw ConfigError("", "cannot write in this directory", dir.string());
+}
+
 void prepareOutputDir(const std::string& dir, bool force, const std::vector<std::string>& outputs) {
   checkOutputDir(dir, force);
   std::error_code ec;

@@ -17,6 +17,10 @@ namespace platoon {
 /// cannot be created (its nearest existing ancestor is not a writable directory). Changes nothing.
 void checkOutputDir(const std::string& dir, bool force);
 
+/// @throws ConfigError if the file `path` is a directory, exists (unless force), or its directory
+/// does not exist or is not writable. Changes nothing.
+void checkOutputFile(const std::string& path, bool force);
+
 /// checkOutputDir, then creates `dir` (and parents) or, with force, removes `outputs` from it.
 void prepareOutputDir(const std::string& dir, bool force, const std::vector<std::string>& outputs);
 

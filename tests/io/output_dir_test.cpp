@@ -78,6 +78,49 @@ TEST(AtomicFile, AbandonedWriteLeavesNothing) {
   EXPECT_FALSE(fs::exists(p.string() + ".part"));
 }
 
-TEST(AtomicFile, UnwritableLocationIsAConfigError) {
-  EXPECT_THROW(AtomicFile("/nonexistent-dir/x.csv"), ConfigError);
+TEST(AtomicFile, UnwritableLocationIsAConfigErrorNamingTheFile) {
+  try {
+    AtomicFile f("/nonexistent-dir/x.csv");
+    ADD_FAILURE() << "opened";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent-dir/x.csv: cannot open for writing (its temporary x.csv.part)");
+  }
+}
+
+TEST(OutputDir, CheckFindsWhatPrepareWouldRefuseAndChangesNothing) {
+  TempDir t;
+  checkOutputDir((t.path / "a" / "b").string(), false);
+  EXPECT_FALSE(fs::exists(t.path));
+  fs::create_directories(t.path);
+  touch(t.path / "log.csv");
+  EXPECT_THROW(checkOutputDir(t.path.string(), false), ConfigError);
+  checkOutputDir(t.path.string(), true);
+  EXPECT_TRUE(fs::exists(t.path / "log.csv"));
+  try {
+    checkOutputDir((t.path / "log.csv" / "sub").string(), false);
+    ADD_FAILURE() << "a directory under a file";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), (t.path / "log.csv" / "sub").string() + ": cannot create output directory: " +
+                                         (t.path / "log.csv").string() + " is not a writable directory");
+  }
+}
+
+TEST(OutputDir, ForceReplacesOurDirectoriesToo) {
+  TempDir t;
+  fs::create_directories(t.path / "overlay");
+  touch(t.path / "overlay" / "overlay-000000.png");
+  prepareOutputDir(t.path.string(), true, {"overlay"});
+  EXPECT_FALSE(fs::exists(t.path / "overlay"));
+}
+
+TEST(OutputDir, CheckOutputFileRefusesAnExistingFileUnlessForcedAndAMissingDirectory) {
+  TempDir t;
+  fs::create_directories(t.path);
+  checkOutputFile((t.path / "camera.xml").string(), false);
+  EXPECT_FALSE(fs::exists(t.path / "camera.xml"));
+  touch(t.path / "camera.xml");
+  EXPECT_THROW(checkOutputFile((t.path / "camera.xml").string(), false), ConfigError);
+  checkOutputFile((t.path / "camera.xml").string(), true);
+  EXPECT_THROW(checkOutputFile(t.path.string(), true), ConfigError);  // a directory
+  EXPECT_THROW(checkOutputFile((t.path / "no" / "camera.xml").string(), true), ConfigError);
 }

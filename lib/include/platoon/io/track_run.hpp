@@ -11,7 +11,8 @@
 //                 frames per second, ground-truth errors
 //   overlay/      annotated frames (with overlay)
 //   figures.gp, fig_range_bearing.png (+ fig_funnels.png with a controller)
-// Time: from a timestamps CSV (frame,t), else frame / fps, else frame / 30 Hz.
+// Time: from a timestamps CSV (frame,t: a row for every frame, t strictly increasing with the
+// frame), else frame / fps, else frame / 30 Hz.
 
 #include <functional>
 #include <string>
@@ -42,7 +43,7 @@ struct TrackOptions {
 };
 
 struct TrackResult {
-  std::size_t frames{0}, detected{0}, not_detected{0}, unreadable{0}, missing{0}, wrong_size{0};
+  std::size_t frames{0}, detected{0}, not_detected{0}, unreadable{0}, missing{0}, wrong_size{0}, wrong_depth{0};
   std::size_t beyond_range{0};  ///< of not_detected: measured beyond the range gate (out_of_range)
   double frames_per_second{0.0};
   double tracker_ms_median{0.0}, tracker_ms_p95{0.0};
@@ -53,7 +54,9 @@ struct TrackResult {
 };
 
 /// Runs it. @throws ConfigError (nothing written) on a bad input, camera, range, timestamps, ground
-/// truth or controller file, or an output directory that is not empty without force.
+/// truth or controller file, footage whose first decodable frame does not fit the camera (size,
+/// 8-bit) or in which nothing decodes, or an output directory that is not empty without force;
+/// also for a video frame without a timestamp, found as it is read (the partial outputs removed).
 TrackResult runTrack(const TrackOptions& options);
 
 }  // namespace platoon

@@ -14,8 +14,11 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "app_main.hpp"
+#include "platoon/core/config_error.hpp"
 #include "platoon/io/output_dir.hpp"
 #include "platoon/io/scenario.hpp"
 #include "platoon/sim/accuracy_grid.hpp"
@@ -139,14 +142,19 @@ int run(int argc, char** argv) {
   }
   render.response.noise_sigma = noise;
   tracker.response = render.response.curve.spec();  // the renderer's own camera response
+  // Every marker is loaded before the first table is printed: a bad scenario writes nothing.
+  std::vector<std::pair<std::string, platoon::MarkerSpec>> markers;
   for (const char* name : {"sphere", "apriltag"}) {
     if (marker_name != "both" && marker_name != name) continue;
     platoon::MarkerSpec marker;
     platoon::parseMarkerType(name, marker.type);
     if (scene == "room") marker = platoon::loadScenario(scenario_file, {std::string("marker.type=") + name}).marker;
+    markers.emplace_back(name, marker);
+  }
+  for (const auto& [name, marker] : markers) {
     const auto samples = platoon::runAccuracyGrid(camera, marker, render, tracker, grid);
     // Per range row: median / max |range error| [%] and |bearing error| [deg] over the in-view samples.
-    std::printf("\n%s (%s), %s, noise sigma %.1f, %zu frames\n\n", name,
+    std::printf("\n%s (%s), %s, noise sigma %.1f, %zu frames\n\n", name.c_str(),
                 marker.type == platoon::MarkerType::sphere ? "R = 0.05 m" : "36h11, 0.16 m black square", scene.c_str(),
                 noise, samples.size());
     std::printf("| range [m] | in view | detected | range err median / max [%%] | bearing err median / max [deg] |\n");

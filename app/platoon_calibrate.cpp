@@ -8,13 +8,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <opencv2/imgcodecs.hpp>
 
 #include "app_main.hpp"
 #include "platoon/calib/patterns.hpp"
 #include "platoon/calib/synthetic_views.hpp"
 #include "platoon/core/config_error.hpp"
 #include "platoon/io/calibration_run.hpp"
+#include "platoon/io/grey_image.hpp"
+#include "platoon/io/image_sequence.hpp"
 
 namespace {
 
@@ -44,7 +45,8 @@ int run(int argc, char** argv) {
   int tag_id = 0;
   std::string tag_family = "36h11";
   bool quiet = false;
-  app.add_option("-i,--input", o.input, "Views: printf pattern (views/img-%02d.png) or directory");
+  app.add_option("-i,--input", o.input, "Views: printf pattern (views/img-%02d.png: consecutive files at most " +
+                                          std::to_string(platoon::kMaxIndexGap) + " apart) or directory");
   app.add_option("--pattern", pattern, "chessboard, circles or acircles (asymmetric circles)")
       ->check(CLI::IsMember({"chessboard", "circles", "acircles"}))->capture_default_str();
   app.add_option("--board", board, "Inner corners (chessboard) or circles, WxH; 9x6 = a 10x7-square board")->capture_default_str();
@@ -78,7 +80,7 @@ int run(int argc, char** argv) {
       platoon::parsePatternType(make_pattern, o.target.pattern);
       img = platoon::makeTargetImage(o.target, dpi);
     }
-    if (!cv::imwrite(output, img)) fail("", "cannot write", output);
+    platoon::writeImageFile(output, img);
     if (!quiet)
       std::cout << "wrote " << output << ": " << img.cols << " x " << img.rows << " px = " << img.cols * 25.4 / dpi << " x "
                 << img.rows * 25.4 / dpi << " mm at " << dpi << " dpi (print at 100 %)\n";
@@ -97,8 +99,7 @@ int run(int argc, char** argv) {
     for (std::size_t k = 0; k < poses.size(); ++k) {
       char name[32];
       std::snprintf(name, sizeof name, "/view-%02zu.png", k);
-      if (!cv::imwrite(make_views + name, platoon::renderChessboardView(o.target, camera, poses[k])))
-        fail("", "cannot write", make_views + name);
+      platoon::writeImageFile(make_views + name, platoon::renderChessboardView(o.target, camera, poses[k]));
     }
     if (!quiet) std::cout << "wrote " << poses.size() << " views to " << make_views << "/\n";
     return 0;

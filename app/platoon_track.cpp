@@ -76,7 +76,7 @@ int run(int argc, char** argv) {
   std::cout << "frames              " << r.frames << " (" << r.detected << " detected, " << r.not_detected
             << " not detected" << (r.beyond_range ? " of which " + std::to_string(r.beyond_range) + " beyond range" : "")
             << ", " << r.unreadable << " unreadable, " << r.missing << " missing, " << r.wrong_size
-            << " of another size)\n"
+            << " of another size, " << r.wrong_depth << " not 8-bit)\n"
             << "tracker             " << r.tracker_ms_median << " ms median, " << r.tracker_ms_p95 << " ms p95\n"
             << "throughput          " << r.frames_per_second << " frames/s\n";
   if (r.compared > 0)

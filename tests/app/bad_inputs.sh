@@ -138,6 +138,12 @@ bad_input cli_accuracy_noise_nan platoon-accuracy '`--noise nan`' \
 bad_input cli_calibrate_tag_id_negative platoon-calibrate '`--make-pattern apriltag --tag-id -1`' \
   '--tag-id: id -1 not in family 36h11 (0..586)' 2 '' \
   --make-pattern apriltag --tag-id -1 -o p.png -q
+bad_input cli_track_fps_zero platoon-track '`--fps 0`' \
+  "--fps: must be a finite number > 0 (got '0')" 2 '' \
+  -i "$data/sequences/apriltag/follower-1" --camera "$data/sequences/apriltag/camera.xml" --fps 0 -o out -q
+bad_input cli_track_fps_and_timestamps platoon-track '`--fps` together with `--timestamps`' \
+  'excludes --timestamps' 2 'printf "frame,t\n1,0\n" > t.csv' \
+  -i "$data/sequences/apriltag/follower-1" --camera "$data/sequences/apriltag/camera.xml" --fps 15 --timestamps t.csv -o out -q
 bad_input cli_track_no_input platoon-track 'no `-i` input' \
   'platoon-track: error: --input is required' 2 '' \
   --camera "$data/sequences/apriltag/camera.xml" -o out -q

@@ -165,6 +165,8 @@ TEST(Experiment, ScenarioNameStaysTextInTheFigures) {
   EXPECT_NE(bytes(dir / "figures.gp").find("(it''s'' ; system(''touch pwned'') ; x='' `touch pwned2` \\@x e\\_d\\^2 \\{z\\})'"),
             std::string::npos);
   fs::remove_all(dir);
+}
+
 TEST(Experiment, ARecordingDirectoryItCannotUseIsRefusedBeforeTheResultsAreTouched) {
   const fs::path dir = tempDir("record-refused"), record = tempDir("record-refused-frames");
   const Scenario sc = loadScenario(kPaper, {"followers=1", "duration_s=0.1", "sensor=image", "render.scene=void"});

@@ -69,8 +69,8 @@ TEST(Calibration, RecoversTheCameraFromSyntheticViews) {
   // RMS 0.074 px (OpenCV) and 0.076 px (ViSP with kud), kud 0.0022 off (README "Worked example" of
   // "Calibrating a camera", a similar set: RMS 0.063 / 0.065 px, kud -0.1223). Bounds at under
   // twice those.
-  EXPECT_NEAR(r.K.at<double>(0, 0), kPx, 0.003 * kPx);
-  EXPECT_NEAR(r.K.at<double>(1, 1), kPy, 0.003 * kPy);
+  EXPECT_NEAR(r.K.at<double>(0, 0), kPx, 0.0025 * kPx);
+  EXPECT_NEAR(r.K.at<double>(1, 1), kPy, 0.0025 * kPy);
   EXPECT_NEAR(r.K.at<double>(0, 2), kU0, 0.85);
   EXPECT_NEAR(r.K.at<double>(1, 2), kV0, 0.85);
   EXPECT_LT(r.opencv.rms_px, 0.14);

@@ -110,7 +110,7 @@ TEST_P(ShippedSequence, MatchesGroundTruth) {
 // others edge-on (not_found); sphere 98 compared, 99 detected, 0.31 / 1.85 %, 0.0061 / 0.021 deg,
 // the 21 others beyond the range gate.
 INSTANTIATE_TEST_SUITE_P(TrackRun, ShippedSequence,
-                         ::testing::Values(ShippedCase{"apriltag", 100, 0.022, 0.13, 0.0035, 0.016, 14, "not_found"},
+                         ::testing::Values(ShippedCase{"apriltag", 100, 0.022, 0.13, 0.0033, 0.016, 14, "not_found"},
                                            ShippedCase{"sphere", 95, 0.6, 3.0, 0.012, 0.042, 21, "out_of_range"}),
                          [](const ::testing::TestParamInfo<ShippedCase>& p) { return std::string(p.param.marker); });
 

@@ -4,6 +4,7 @@ project(platoon VERSION 0.1.0 DESCRIPTION "Vision-based platoon control with pre
 option(PLATOON_BUILD_TESTS "Build the unit and integration tests" ON)
 option(PLATOON_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(PLATOON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PLATOON_FUZZ "Build the libFuzzer targets in tests/fuzz/ (needs clang; best with PLATOON_SANITIZE)" OFF)
 
 # ViSP first and once: its config sets CMAKE_CXX_STANDARD and appends -fopenmp -fPIC to the global
 # flags (CONVENTIONS.md section 3).
@@ -33,12 +34,26 @@ if(PLATOON_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(PLATOON_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PLATOON_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: configure a fresh "
+                        "build directory with -DCMAKE_CXX_COMPILER=clang++ (scripts/install-deps.sh installs it)")
+  endif()
+  # Coverage feedback from everything we compile; the fuzz targets link the engine (tests/fuzz/).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 add_subdirectory(lib)
 add_subdirectory(app)
 
-if(PLATOON_BUILD_TESTS)
+if(PLATOON_BUILD_TESTS OR PLATOON_FUZZ)
   enable_testing()
+endif()
+if(PLATOON_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(PLATOON_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(PLATOON_BUILD_BENCHMARKS)

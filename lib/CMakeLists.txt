@@ -50,3 +50,9 @@ target_compile_features(platoon PUBLIC cxx_std_17)
 target_link_libraries(platoon
   PUBLIC nlohmann_json::nlohmann_json visp_core visp_io visp_detection visp_robot ${OpenCV_LIBS}
   PRIVATE yaml-cpp apriltag::apriltag apriltag::apriltag-utils platoon_warnings)
+
+if(PLATOON_FUZZ)
+  # Comparison tracing (how libFuzzer learns the values an input is compared with) makes the sphere
+  # tracker's per-pixel loops several times slower and finds nothing there: edge coverage only.
+  set_source_files_properties(src/perception/sphere_tracker.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp)
+endif()

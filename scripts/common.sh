@@ -13,3 +13,9 @@ build() {
   cmake --build "$dir" -j "$jobs" > "$dir/build.log" 2>&1 || { grep -E 'error|Error' -A3 "$dir/build.log" | head -n 60 >&2; return 1; }
   if grep -q 'warning:' "$dir/build.log"; then grep 'warning:' "$dir/build.log" >&2; fi
 }
+
+# The sanitizer build in build-asan/: clang with AddressSanitizer + UBSan, tests and fuzz targets
+# (tests/fuzz/, libFuzzer), one build for both.
+sanitized_dir="$root/build-asan"
+sanitized_options=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DPLATOON_BUILD_TESTS=ON
+                   -DPLATOON_BUILD_BENCHMARKS=OFF -DPLATOON_SANITIZE=ON -DPLATOON_FUZZ=ON)

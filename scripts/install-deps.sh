@@ -11,6 +11,9 @@ packages=(
   gnuplot-nox
   povray             # an independent ray tracer: the validation set and its camera-convention test
   visp-images-data   # ViSP's own test images (AprilTag benchmark, real marker-free footage) used by the tests
+  # The sanitizer and fuzzing build (PLATOON_SANITIZE=ON scripts/test.sh): clang with its
+  # sanitizer runtimes, libFuzzer, and LLVM's OpenMP (ViSP's config adds -fopenmp).
+  clang libclang-rt-14-dev libfuzzer-14-dev libomp-14-dev
 )
 
 missing=()

@@ -3,17 +3,26 @@
 #include <visp3/core/vpImageTools.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <type_traits>
 
 #include "platoon/core/config_error.hpp"
 
 namespace platoon {
 
 CameraFile loadCameraFile(const std::string& path, const std::string& name, double range_m) {
-  CameraFile c;
   const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".xml") {
+  if (ext == ".xml") return loadCameraFileAs(path, CameraFileFormat::visp_xml, name, range_m);
+  if (ext != ".yml" && ext != ".yaml") throw ConfigError("", "camera file must be ViSP .xml or OpenCV .yml/.yaml", path);
+  return loadCameraFileAs(path, CameraFileFormat::opencv_yaml, name, range_m);
+}
+
+CameraFile loadCameraFileAs(const std::string& path, CameraFileFormat format, const std::string& name, double range_m) {
+  CameraFile c;
+  if (format == CameraFileFormat::visp_xml) {
     c.format = "visp-xml";
     try {
       c.pinhole = loadCameraXml(path, name, true, range_m, &c.name);  // the distortion model, if present
@@ -27,30 +36,54 @@ CameraFile loadCameraFile(const std::string& path, const std::string& name, doub
     }
     return c;
   }
-  if (ext != ".yml" && ext != ".yaml") throw ConfigError("", "camera file must be ViSP .xml or OpenCV .yml/.yaml", path);
   c.format = "opencv-yaml";
   if (!std::filesystem::exists(path)) throw ConfigError("", "cannot open camera file", path);
+  {
+    // OpenCV 4.6's YAML parser never returns on some texts with a NUL byte; no calibration file has one.
+    std::ifstream in(path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text.find('\0') != std::string::npos)
+      throw ConfigError("", "not an OpenCV calibration file (it holds binary data)", path);
+  }
   cv::FileStorage fs;
   try {
     fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception&) {  // cv::Exception, or std::length_error on some damaged files
     throw ConfigError("", "not an OpenCV calibration file (it needs the %YAML:1.0 header)", path);
   }
   if (!fs.isOpened()) throw ConfigError("", "cannot read camera file", path);
-  auto need = [&](const char* key) {
-    cv::FileNode n = fs[key];
-    if (n.empty()) throw ConfigError(key, "missing", path);
-    return n;
+  // cv::FileNode throws cv::Exception on a lookup in a file whose top level is not a map, a value
+  // of another type, or a matrix whose data do not fit its size; and it allocates rows x cols
+  // before it checks the data, so a matrix's size is checked first.
+  auto read = [&](const char* key, auto& value) {
+    try {
+      const cv::FileNode n = fs[key];
+      if (n.empty()) throw ConfigError(key, "missing", path);
+      if constexpr (std::is_same_v<std::decay_t<decltype(value)>, cv::Mat>) {
+        const bool sized = n.isMap() && n["rows"].isInt() && n["cols"].isInt() && static_cast<int>(n["rows"]) >= 1 &&
+                           static_cast<int>(n["cols"]) >= 1 &&
+                           static_cast<double>(static_cast<int>(n["rows"])) * static_cast<int>(n["cols"]) <= 14.0;
+        if (!sized) throw ConfigError(key, "must be an opencv-matrix of at most 14 values", path);
+      }
+      n >> value;
+    } catch (const cv::Exception&) {
+      throw ConfigError(key, "malformed value", path);
+    }
   };
   int w = 0, h = 0;
-  need("image_width") >> w;
-  need("image_height") >> h;
-  need("camera_matrix") >> c.K;
-  need("distortion_coefficients") >> c.D;
+  read("image_width", w);
+  read("image_height", h);
+  read("camera_matrix", c.K);
+  read("distortion_coefficients", c.D);
   if (w <= 0 || h <= 0) throw ConfigError("image_width", "image size must be > 0", path);
-  if (c.K.rows != 3 || c.K.cols != 3) throw ConfigError("camera_matrix", "must be 3x3", path);
+  if (c.K.rows != 3 || c.K.cols != 3 || c.K.channels() != 1) throw ConfigError("camera_matrix", "must be 3x3", path);
+  const std::size_t n_d = c.D.total();
+  if (c.D.channels() != 1 || !(n_d == 4 || n_d == 5 || n_d == 8 || n_d == 12 || n_d == 14))
+    throw ConfigError("distortion_coefficients", "must hold 4, 5, 8, 12 or 14 coefficients (k1 k2 p1 p2 [k3 ...])", path);
   c.K.convertTo(c.K, CV_64F);
   c.D.convertTo(c.D, CV_64F);
+  if (!cv::checkRange(c.K)) throw ConfigError("camera_matrix", "values must be finite", path);
+  if (!cv::checkRange(c.D)) throw ConfigError("distortion_coefficients", "values must be finite", path);
   const double fx = c.K.at<double>(0, 0), fy = c.K.at<double>(1, 1);
   if (!(fx > 0 && fy > 0)) throw ConfigError("camera_matrix", "fx and fy must be > 0", path);
   c.pinhole.width = static_cast<unsigned>(w);

@@ -36,8 +36,10 @@ class MapReader {
     // yaml-cpp keeps duplicate keys and lookups see only the first: refuse them.
     std::set<std::string> seen;
     if (node_ && node_.IsMap())
-      for (const auto& kv : node_)
+      for (const auto& kv : node_) {
+        if (!kv.first.IsScalar()) fail(prefix_, "a key must be a name, not a list or a map");
         if (!seen.insert(kv.first.as<std::string>()).second) fail(joinKey(prefix_, kv.first.as<std::string>()), "duplicate key");
+      }
   }
 
   bool has(const std::string& key) {
@@ -130,6 +132,7 @@ void applyOverride(YAML::Node& root, const std::string& assignment, const std::s
 
   // Walks into a list by index, or into a map by key (creating it).
   auto descend = [&](YAML::Node parent, const std::string& key) -> YAML::Node {
+    if (parent.IsScalar()) throw ConfigError(path, "'" + key + "' is below a value, not a map", source);
     if (!parent.IsSequence()) return parent[key];
     std::size_t idx = 0;
     try {

@@ -130,6 +130,9 @@ MarkerMeasurement AprilTagTracker::track(const vpImage<unsigned char>& I) {
 
 MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, int left, int top, int right, int bottom) {
   MarkerMeasurement out;
+  // No tag fits in fewer pixels than its modules with the white ring (8 across for 16h5, more for
+  // the others); and ViSP 3.5's AprilTag reads out of bounds on images of fewer than 5 rows.
+  if (right - left < 8 || bottom - top < 8) return out;
   const bool whole = left == 0 && top == 0 && right == static_cast<int>(I.getWidth()) &&
                      bottom == static_cast<int>(I.getHeight());
   // detect() takes a non-const image in ViSP 3.5: always hand it our own copy (or crop).

@@ -28,6 +28,12 @@ struct CameraFile {
 /// @throws ConfigError "file: field: reason".
 CameraFile loadCameraFile(const std::string& path, const std::string& name, double range_m = 2.0);
 
+enum class CameraFileFormat { visp_xml, opencv_yaml };
+
+/// Same, in the given format whatever the file's name (a descriptor path such as /proc/self/fd/N).
+CameraFile loadCameraFileAs(const std::string& path, CameraFileFormat format, const std::string& name,
+                            double range_m = 2.0);
+
 class Undistorter {
  public:
   explicit Undistorter(const CameraFile& camera);

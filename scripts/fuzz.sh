@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Fuzzes the libFuzzer targets (tests/fuzz/) in the ASan + UBSan build (build-asan/, configured
+# and built here as `PLATOON_SANITIZE=ON scripts/test.sh` does, if it is not there yet).
+#   scripts/fuzz.sh [SECONDS] [TARGET...]   each target (default: all) for SECONDS (default 30)
+#   PLATOON_FUZZ_FLAGS=-runs=1000000 scripts/fuzz.sh 1200 scenario   stops at whichever comes first
+# The seed corpus tests/fuzz/corpus/TARGET/ is only read; new inputs go to build-asan/fuzz/TARGET/corpus/.
+# A crash is saved as build-asan/fuzz/TARGET/crash-* and fails the script. For each target it
+# prints the executions and libFuzzer's final coverage (cov: edges, ft: features).
+set -euo pipefail
+source "$(dirname "$0")/common.sh"
+
+seconds=${1:-30}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(scenario camera_xml camera_yaml track_csv decode_track pixels_track)
+
+if [ ! -f "$sanitized_dir/CMakeCache.txt" ]; then
+  "$root/scripts/install-deps.sh"
+  build "$sanitized_dir" "${sanitized_options[@]}"
+fi
+cmake --build "$sanitized_dir" -j "$jobs" --target "${targets[@]/#/fuzz_}" > "$sanitized_dir/fuzz-build.log" 2>&1 ||
+  { tail -n 40 "$sanitized_dir/fuzz-build.log" >&2; exit 1; }
+
+failed=0
+for t in "${targets[@]}"; do
+  out="$sanitized_dir/fuzz/$t"
+  mkdir -p "$out/corpus"
+  # shellcheck disable=SC2086  # PLATOON_FUZZ_FLAGS holds several flags
+  if ! "$sanitized_dir/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=25 -print_final_stats=1 \
+      -artifact_prefix="$out/" ${PLATOON_FUZZ_FLAGS:-} "$out/corpus" "$root/tests/fuzz/corpus/$t" > "$out/fuzz.log" 2>&1; then
+    failed=1
+    echo "fuzz: $t: FAILED (log: $out/fuzz.log)" >&2
+    grep -E 'ERROR|SUMMARY|Test unit written' "$out/fuzz.log" | head -n 5 >&2
+    continue
+  fi
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$out/fuzz.log")
+  time_s=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$out/fuzz.log")
+  last=$(grep -E '^#[0-9]+' "$out/fuzz.log" | tail -n 1)
+  cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<< "$last")
+  ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<< "$last")
+  echo "fuzz: $t: $runs executions in ${time_s:-?} s, cov: $cov, ft: $ft, no crash"
+done
+exit "$failed"

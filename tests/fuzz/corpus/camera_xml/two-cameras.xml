@@ -1,0 +1,29 @@
+<?xml version="1.0"?>
+<root>
+  <camera>
+    <name>Camera</name>
+    <image_width>320</image_width>
+    <image_height>240</image_height>
+    <model>
+      <type>perspectiveProjWithoutDistortion</type>
+      <px>160</px>
+      <py>160</py>
+      <u0>159.5</u0>
+      <v0>119.5</v0>
+    </model>
+  </camera>
+  <camera>
+    <name>other</name>
+    <image_width>640</image_width>
+    <image_height>480</image_height>
+    <model>
+      <type>perspectiveProjWithDistortion</type>
+      <px>400</px>
+      <py>401</py>
+      <u0>320</u0>
+      <v0>240</v0>
+      <kud>-0.1</kud>
+      <kdu>0.12</kdu>
+    </model>
+  </camera>
+</root>

@@ -50,9 +50,8 @@ if(PLATOON_BUILD_TESTS OR PLATOON_FUZZ)
   enable_testing()
 endif()
 if(PLATOON_BUILD_TESTS)
-  add_subdirectory(tests)
-endif()
-if(PLATOON_FUZZ)
+  add_subdirectory(tests)  # with tests/fuzz
+elseif(PLATOON_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 

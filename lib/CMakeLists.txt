@@ -56,3 +56,10 @@ if(PLATOON_FUZZ)
   # tracker's per-pixel loops several times slower and finds nothing there: edge coverage only.
   set_source_files_properties(src/perception/sphere_tracker.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp)
 endif()
+
+if(PLATOON_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 with the sanitizers warns -Wmaybe-uninitialized inside <regex> (a std::function in its
+  # automaton: a false positive in a system header). Off for the file that uses <regex>, in that
+  # build only: the Release build and the clang sanitizer build still check it.
+  set_source_files_properties(src/io/image_sequence.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()

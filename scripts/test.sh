@@ -1,19 +1,30 @@
 #!/usr/bin/env bash
 # Installs missing dependencies, builds (with tests) and runs the whole suite with ctest.
-#   scripts/test.sh                 Release build in build/
-#   PLATOON_SANITIZE=ON scripts/test.sh   AddressSanitizer + UBSan build in build-asan/
+#   scripts/test.sh                       Release build in build/
+#   PLATOON_SANITIZE=ON scripts/test.sh   clang AddressSanitizer + UBSan build in build-asan/, which
+#                                         also builds the fuzz targets and replays their corpora
+# It prints how long the build and the tests took.
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 "$root/scripts/install-deps.sh"
 
+# Issue 8's accuracy targets on the POV-Ray set are not met yet (README "Independent validation"):
+# they run with `ctest -L targets`; the suite holds a guard against regressions from today's level.
+exclude=targets
+start=$SECONDS
 if [ "${PLATOON_SANITIZE:-OFF}" = "ON" ]; then
-  dir="$root/build-asan"
-  build "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPLATOON_BUILD_TESTS=ON -DPLATOON_BUILD_BENCHMARKS=OFF -DPLATOON_SANITIZE=ON
+  # The closed loops through images (label image_loop) take some 15 minutes each there: they run
+  # in the Release build; their parts (renderer, trackers, simulation) run here in their own tests.
+  exclude="targets|image_loop"
+  dir="$sanitized_dir"
+  build "$dir" "${sanitized_options[@]}"
 else
   dir="$root/build"
   build "$dir" -DCMAKE_BUILD_TYPE=Release -DPLATOON_BUILD_TESTS=ON -DPLATOON_BUILD_BENCHMARKS=ON
 fi
+built=$SECONDS
 cd "$dir"
-# Issue 8's accuracy targets on the POV-Ray set are not met yet (README "Independent validation"):
-# they run with `ctest -L targets`; the suite holds a guard against regressions from today's level.
-ctest --output-on-failure -j "$jobs" -LE targets
+status=0
+ctest --output-on-failure -j "$jobs" -LE "$exclude" || status=$?
+echo "test.sh: $(basename "$dir"): build $((built - start)) s, tests $((SECONDS - built)) s"
+exit "$status"

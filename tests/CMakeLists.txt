@@ -31,8 +31,11 @@ platoon_add_test(test_sim
   sim/marker_loss_policy_test.cpp
   sim/platoon_simulation_test.cpp
   sim/funnel_property_test.cpp
-  sim/image_loop_test.cpp
   sim/labelled_dataset_test.cpp)
+# The closed loops through images (label `image_loop`): some 15 minutes each under the sanitizers,
+# so the sanitizer build leaves them to the Release build (scripts/test.sh).
+platoon_add_test(test_sim_image_loop LABEL image_loop
+  sim/image_loop_test.cpp)
 platoon_add_test(test_camera
   camera/camera_test.cpp)
 platoon_add_test(test_render
@@ -60,6 +63,10 @@ platoon_add_test(test_validation
   validation/real_negatives_test.cpp
   validation/povray_guard_test.cpp)
 target_compile_definitions(test_validation PRIVATE PLATOON_POVRAY="${PLATOON_POVRAY}")
+if(PLATOON_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # As for lib/src/io/image_sequence.cpp (lib/CMakeLists.txt): GCC 12's false positive in <regex>.
+  set_source_files_properties(validation/real_negatives_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 # Issue 8's accuracy targets on that set, apart (label `targets`, not run by scripts/test.sh while
 # they are not met; `ctest -L targets` runs them). test_validation holds the guard against regressions.
 platoon_add_test(test_validation_targets LABEL targets
@@ -73,6 +80,9 @@ add_custom_target(povray-set
           ${PROJECT_SOURCE_DIR}/data/validation/povray
   DEPENDS make_povray_set
   USES_TERMINAL)
+
+# The fuzz targets' corpora (tests/fuzz/; fuzzing itself needs PLATOON_FUZZ and clang).
+add_subdirectory(fuzz)
 
 # The app as a user runs it: exit codes, messages, files.
 add_test(NAME app.platoon_sim_cli

@@ -1,13 +1,14 @@
 #include "platoon/camera/camera_file.hpp"
 
 #include <visp3/core/vpImageTools.h>
+#include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
-#include <type_traits>
 
 #include "platoon/core/config_error.hpp"
 
@@ -37,57 +38,60 @@ CameraFile loadCameraFileAs(const std::string& path, CameraFileFormat format, co
     return c;
   }
   c.format = "opencv-yaml";
-  if (!std::filesystem::exists(path)) throw ConfigError("", "cannot open camera file", path);
-  {
-    // OpenCV 4.6's YAML parser never returns on some texts with a NUL byte; no calibration file has one.
-    std::ifstream in(path, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (text.find('\0') != std::string::npos)
-      throw ConfigError("", "not an OpenCV calibration file (it holds binary data)", path);
-  }
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const std::exception&) {  // cv::Exception, or std::length_error on some damaged files
+  // Read with yaml-cpp, not cv::FileStorage: OpenCV 4.6's parser never returns on some damaged
+  // files, and allocates a matrix's rows x cols before it checks its data.
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError("", "cannot open camera file", path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.rfind("%YAML", 0) != 0)
     throw ConfigError("", "not an OpenCV calibration file (it needs the %YAML:1.0 header)", path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg, path);
   }
-  if (!fs.isOpened()) throw ConfigError("", "cannot read camera file", path);
-  // cv::FileNode throws cv::Exception on a lookup in a file whose top level is not a map, a value
-  // of another type, or a matrix whose data do not fit its size; and it allocates rows x cols
-  // before it checks the data, so a matrix's size is checked first.
-  auto read = [&](const char* key, auto& value) {
-    try {
-      const cv::FileNode n = fs[key];
-      if (n.empty()) throw ConfigError(key, "missing", path);
-      if constexpr (std::is_same_v<std::decay_t<decltype(value)>, cv::Mat>) {
-        const bool sized = n.isMap() && n["rows"].isInt() && n["cols"].isInt() && static_cast<int>(n["rows"]) >= 1 &&
-                           static_cast<int>(n["cols"]) >= 1 &&
-                           static_cast<double>(static_cast<int>(n["rows"])) * static_cast<int>(n["cols"]) <= 14.0;
-        if (!sized) throw ConfigError(key, "must be an opencv-matrix of at most 14 values", path);
-      }
-      n >> value;
-    } catch (const cv::Exception&) {
-      throw ConfigError(key, "malformed value", path);
-    }
+  if (!root.IsMap()) throw ConfigError("", "not an OpenCV calibration file (expected a map of keys)", path);
+  auto need = [&](const YAML::Node& map, const std::string& key) {
+    const YAML::Node n = map[key];
+    if (!n) throw ConfigError(key, "missing", path);
+    return n;
   };
-  int w = 0, h = 0;
-  read("image_width", w);
-  read("image_height", h);
-  read("camera_matrix", c.K);
-  read("distortion_coefficients", c.D);
-  if (w <= 0 || h <= 0) throw ConfigError("image_width", "image size must be > 0", path);
-  if (c.K.rows != 3 || c.K.cols != 3 || c.K.channels() != 1) throw ConfigError("camera_matrix", "must be 3x3", path);
+  auto number = [&](const YAML::Node& n, const std::string& key) {
+    double v = 0.0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v))
+      throw ConfigError(key, "expected a finite number", path);
+    return v;
+  };
+  // Image sizes as AprilTag takes them (below 32768 px), matrices as OpenCV writes them.
+  auto size = [&](const std::string& key) {
+    const double v = number(need(root, key), key);
+    if (!(v >= 1.0 && v < 32768.0 && v == std::floor(v))) throw ConfigError(key, "must be a whole number of pixels in 1..32767", path);
+    return static_cast<unsigned>(v);
+  };
+  auto matrix = [&](const std::string& key) {
+    const YAML::Node n = need(root, key);
+    if (!n.IsMap()) throw ConfigError(key, "expected an opencv-matrix (rows, cols, dt, data)", path);
+    const double rows = number(need(n, "rows"), key + ".rows"), cols = number(need(n, "cols"), key + ".cols");
+    const YAML::Node data = need(n, "data");
+    if (!(rows >= 1 && cols >= 1 && rows * cols <= 14 && rows == std::floor(rows) && cols == std::floor(cols)))
+      throw ConfigError(key, "must be a matrix of at most 14 values", path);
+    cv::Mat m(static_cast<int>(rows), static_cast<int>(cols), CV_64F);
+    if (!data.IsSequence() || data.size() != m.total())
+      throw ConfigError(key + ".data", "must be a list of rows x cols = " + std::to_string(m.total()) + " numbers", path);
+    for (std::size_t k = 0; k < m.total(); ++k) m.at<double>(static_cast<int>(k)) = number(data[k], key + ".data");
+    return m;
+  };
+  c.pinhole.width = size("image_width");
+  c.pinhole.height = size("image_height");
+  c.K = matrix("camera_matrix");
+  c.D = matrix("distortion_coefficients");
+  if (c.K.rows != 3 || c.K.cols != 3) throw ConfigError("camera_matrix", "must be 3x3", path);
   const std::size_t n_d = c.D.total();
-  if (c.D.channels() != 1 || !(n_d == 4 || n_d == 5 || n_d == 8 || n_d == 12 || n_d == 14))
+  if (!(n_d == 4 || n_d == 5 || n_d == 8 || n_d == 12 || n_d == 14))
     throw ConfigError("distortion_coefficients", "must hold 4, 5, 8, 12 or 14 coefficients (k1 k2 p1 p2 [k3 ...])", path);
-  c.K.convertTo(c.K, CV_64F);
-  c.D.convertTo(c.D, CV_64F);
-  if (!cv::checkRange(c.K)) throw ConfigError("camera_matrix", "values must be finite", path);
-  if (!cv::checkRange(c.D)) throw ConfigError("distortion_coefficients", "values must be finite", path);
   const double fx = c.K.at<double>(0, 0), fy = c.K.at<double>(1, 1);
   if (!(fx > 0 && fy > 0)) throw ConfigError("camera_matrix", "fx and fy must be > 0", path);
-  c.pinhole.width = static_cast<unsigned>(w);
-  c.pinhole.height = static_cast<unsigned>(h);
   c.pinhole.range_m = range_m;
   c.pinhole.cam.initPersProjWithoutDistortion(fx, fy, c.K.at<double>(0, 2), c.K.at<double>(1, 2));
   c.visp = c.pinhole.cam;

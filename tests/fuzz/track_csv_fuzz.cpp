@@ -1,10 +1,10 @@
-// Fuzz target: platoon-track's side files, read as runTrack (io/track_run.cpp) reads them: the
-// same bytes as a timestamps CSV (frame, t) and as a ground-truth CSV (frame, range_m,
-// bearing_rad [, visible]), through CsvTable and its cell parsers.
+// Fuzz target: platoon-track's side files through CsvTable, as runTrack's readers
+// (io/track_run.cpp, readTimestamps and readGroundTruth) take them: the same bytes as a timestamps
+// CSV (frame, t) and as a ground-truth CSV (frame, range_m, bearing_rad [, visible]), rows by frame
+// number (duplicates refused), each cell through its parser.
 
 #include <cstddef>
 #include <cstdint>
-#include <map>
 
 #include "memory_file.hpp"
 #include "platoon/core/config_error.hpp"
@@ -15,20 +15,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string& path = file.assign(data, size);
   try {
     const platoon::CsvTable table(path, {"frame", "t"});
-    std::map<std::size_t, double> stamps;
-    for (const auto& r : table.rows()) stamps[r.integer("frame")] = r.number("t");
+    for (const auto& [frame, row] : table.rowsBy("frame")) row->number("t");
   } catch (const platoon::ConfigError&) {
   }
   try {
     const platoon::CsvTable table(path, {"frame", "range_m", "bearing_rad"});
-    struct Truth {
-      double range, bearing;
-      bool visible;
-    };
-    std::map<std::size_t, Truth> truth;
-    for (const auto& r : table.rows())
-      truth[r.integer("frame")] =
-          Truth{r.number("range_m"), r.number("bearing_rad"), !r.has("visible") || r.number("visible") != 0.0};
+    for (const auto& [frame, row] : table.rowsBy("frame")) {
+      row->number("range_m");
+      row->number("bearing_rad");
+      if (row->has("visible")) row->text("visible");
+    }
   } catch (const platoon::ConfigError&) {
   }
   return 0;

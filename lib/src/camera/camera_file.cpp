@@ -25,16 +25,13 @@ CameraFile loadCameraFileAs(const std::string& path, CameraFileFormat format, co
   CameraFile c;
   if (format == CameraFileFormat::visp_xml) {
     c.format = "visp-xml";
-    try {
-      c.pinhole = loadCameraXml(path, name, true, range_m, &c.name);  // the distortion model, if present
-      c.visp = c.pinhole.cam;
-      c.distorted = c.visp.get_kud() != 0.0 || c.visp.get_kdu() != 0.0;
-      c.pinhole.cam.initPersProjWithoutDistortion(c.visp.get_px(), c.visp.get_py(), c.visp.get_u0(), c.visp.get_v0());
-    } catch (const ConfigError&) {
-      if (c.name.empty()) throw;  // no such camera: the plain model is no better
-      c.pinhole = loadCameraXml(path, c.name, false, range_m);  // only the plain model
-      c.visp = c.pinhole.cam;
-    }
+    // The distortion model when the camera has one: a broken one is an error, not the plain model.
+    c.name = selectCameraInXml(path, name);
+    const bool distortion_model = xmlCameraHasDistortionModel(path, c.name);
+    c.pinhole = loadCameraXml(path, c.name, distortion_model, range_m);
+    c.visp = c.pinhole.cam;
+    c.distorted = distortion_model && (c.visp.get_kud() != 0.0 || c.visp.get_kdu() != 0.0);
+    c.pinhole.cam.initPersProjWithoutDistortion(c.visp.get_px(), c.visp.get_py(), c.visp.get_u0(), c.visp.get_v0());
     return c;
   }
   c.format = "opencv-yaml";
@@ -49,7 +46,8 @@ CameraFile loadCameraFileAs(const std::string& path, CameraFileFormat format, co
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError("", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg, path);
+    throw ConfigError("", "not an OpenCV calibration file (YAML syntax error at line " +
+                              std::to_string(e.mark.line + 1) + ": " + e.msg + ")", path);
   }
   if (!root.IsMap()) throw ConfigError("", "not an OpenCV calibration file (expected a map of keys)", path);
   auto need = [&](const YAML::Node& map, const std::string& key) {
@@ -57,39 +55,40 @@ CameraFile loadCameraFileAs(const std::string& path, CameraFileFormat format, co
     if (!n) throw ConfigError(key, "missing", path);
     return n;
   };
-  auto number = [&](const YAML::Node& n, const std::string& key) {
-    double v = 0.0;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v))
-      throw ConfigError(key, "expected a finite number", path);
-    return v;
+  auto number = [](const YAML::Node& n, double& v) {
+    return n.IsScalar() && YAML::convert<double>::decode(n, v) && std::isfinite(v);
   };
-  // Image sizes as AprilTag takes them (below 32768 px), matrices as OpenCV writes them.
-  auto size = [&](const std::string& key) {
-    const double v = number(need(root, key), key);
-    if (!(v >= 1.0 && v < 32768.0 && v == std::floor(v))) throw ConfigError(key, "must be a whole number of pixels in 1..32767", path);
+  auto whole = [&](const std::string& key) {
+    double v = 0.0;
+    if (!number(need(root, key), v) || v != std::floor(v)) throw ConfigError(key, "expected a whole number", path);
+    if (v <= 0.0) throw ConfigError(key, "image size must be > 0", path);
+    if (v > kMaxImageSide) throw ConfigError(key, "image size must be at most " + std::to_string(kMaxImageSide), path);
     return static_cast<unsigned>(v);
   };
+  // An opencv-matrix of at most 14 values (the longest distortion model), as OpenCV writes it.
   auto matrix = [&](const std::string& key) {
     const YAML::Node n = need(root, key);
     if (!n.IsMap()) throw ConfigError(key, "expected an opencv-matrix (rows, cols, dt, data)", path);
-    const double rows = number(need(n, "rows"), key + ".rows"), cols = number(need(n, "cols"), key + ".cols");
-    const YAML::Node data = need(n, "data");
-    if (!(rows >= 1 && cols >= 1 && rows * cols <= 14 && rows == std::floor(rows) && cols == std::floor(cols)))
-      throw ConfigError(key, "must be a matrix of at most 14 values", path);
+    double rows = 0.0, cols = 0.0;
+    if (!number(need(n, "rows"), rows) || !number(need(n, "cols"), cols) || rows < 1 || cols < 1 ||
+        rows != std::floor(rows) || cols != std::floor(cols) || rows * cols > 14)
+      throw ConfigError(key, "malformed matrix (rows and cols: whole numbers, at most 14 values)", path);
     cv::Mat m(static_cast<int>(rows), static_cast<int>(cols), CV_64F);
+    const YAML::Node data = need(n, "data");
     if (!data.IsSequence() || data.size() != m.total())
-      throw ConfigError(key + ".data", "must be a list of rows x cols = " + std::to_string(m.total()) + " numbers", path);
-    for (std::size_t k = 0; k < m.total(); ++k) m.at<double>(static_cast<int>(k)) = number(data[k], key + ".data");
+      throw ConfigError(key, "malformed matrix (data must hold rows x cols = " + std::to_string(m.total()) + " numbers)", path);
+    for (std::size_t k = 0; k < m.total(); ++k)
+      if (!number(data[k], m.at<double>(static_cast<int>(k)))) throw ConfigError(key, "must be finite numbers", path);
     return m;
   };
-  c.pinhole.width = size("image_width");
-  c.pinhole.height = size("image_height");
+  c.pinhole.width = whole("image_width");
+  c.pinhole.height = whole("image_height");
   c.K = matrix("camera_matrix");
   c.D = matrix("distortion_coefficients");
   if (c.K.rows != 3 || c.K.cols != 3) throw ConfigError("camera_matrix", "must be 3x3", path);
-  const std::size_t n_d = c.D.total();
-  if (!(n_d == 4 || n_d == 5 || n_d == 8 || n_d == 12 || n_d == 14))
-    throw ConfigError("distortion_coefficients", "must hold 4, 5, 8, 12 or 14 coefficients (k1 k2 p1 p2 [k3 ...])", path);
+  const std::size_t nd = c.D.total();
+  if ((c.D.rows != 1 && c.D.cols != 1) || !(nd == 4 || nd == 5 || nd == 8 || nd == 12 || nd == 14))
+    throw ConfigError("distortion_coefficients", "must be a vector of 4, 5, 8, 12 or 14 numbers", path);
   const double fx = c.K.at<double>(0, 0), fy = c.K.at<double>(1, 1);
   if (!(fx > 0 && fy > 0)) throw ConfigError("camera_matrix", "fx and fy must be > 0", path);
   c.pinhole.range_m = range_m;

@@ -78,7 +78,7 @@ CameraFile loadCameraFileAs(const std::string& path, CameraFileFormat format, co
     if (!data.IsSequence() || data.size() != m.total())
       throw ConfigError(key, "malformed matrix (data must hold rows x cols = " + std::to_string(m.total()) + " numbers)", path);
     for (std::size_t k = 0; k < m.total(); ++k)
-      if (!number(data[k], m.at<double>(static_cast<int>(k)))) throw ConfigError(key, "must be finite numbers", path);
+      if (!number(data[k], m.at<double>(static_cast<int>(k)))) throw ConfigError(key, "must be finite", path);
     return m;
   };
   c.pinhole.width = whole("image_width");

@@ -50,3 +50,16 @@ target_compile_features(platoon PUBLIC cxx_std_17)
 target_link_libraries(platoon
   PUBLIC nlohmann_json::nlohmann_json visp_core visp_io visp_detection visp_robot ${OpenCV_LIBS}
   PRIVATE yaml-cpp apriltag::apriltag apriltag::apriltag-utils platoon_warnings)
+
+if(PLATOON_FUZZ)
+  # Comparison tracing (how libFuzzer learns the values an input is compared with) makes the sphere
+  # tracker's per-pixel loops several times slower and finds nothing there: edge coverage only.
+  set_source_files_properties(src/perception/sphere_tracker.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp)
+endif()
+
+if(PLATOON_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 with the sanitizers warns -Wmaybe-uninitialized inside <regex> (a std::function in its
+  # automaton: a false positive in a system header). Off for the file that uses <regex>, in that
+  # build only: the Release build and the clang sanitizer build still check it.
+  set_source_files_properties(src/io/image_sequence.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()

@@ -1,8 +1,12 @@
 #include "platoon/camera/camera_file.hpp"
 
 #include <visp3/core/vpImageTools.h>
+#include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -11,9 +15,15 @@
 namespace platoon {
 
 CameraFile loadCameraFile(const std::string& path, const std::string& name, double range_m) {
-  CameraFile c;
   const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".xml") {
+  if (ext == ".xml") return loadCameraFileAs(path, CameraFileFormat::visp_xml, name, range_m);
+  if (ext != ".yml" && ext != ".yaml") throw ConfigError("", "camera file must be ViSP .xml or OpenCV .yml/.yaml", path);
+  return loadCameraFileAs(path, CameraFileFormat::opencv_yaml, name, range_m);
+}
+
+CameraFile loadCameraFileAs(const std::string& path, CameraFileFormat format, const std::string& name, double range_m) {
+  CameraFile c;
+  if (format == CameraFileFormat::visp_xml) {
     c.format = "visp-xml";
     // The distortion model when the camera has one: a broken one is an error, not the plain model.
     c.name = selectCameraInXml(path, name);
@@ -24,55 +34,63 @@ CameraFile loadCameraFile(const std::string& path, const std::string& name, doub
     c.pinhole.cam.initPersProjWithoutDistortion(c.visp.get_px(), c.visp.get_py(), c.visp.get_u0(), c.visp.get_v0());
     return c;
   }
-  if (ext != ".yml" && ext != ".yaml") throw ConfigError("", "camera file must be ViSP .xml or OpenCV .yml/.yaml", path);
   c.format = "opencv-yaml";
-  if (!std::filesystem::exists(path)) throw ConfigError("", "cannot open camera file", path);
-  cv::FileStorage fs;
+  // Read with yaml-cpp, not cv::FileStorage: OpenCV 4.6's parser never returns on some damaged
+  // files, and allocates a matrix's rows x cols before it checks its data.
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError("", "cannot open camera file", path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.rfind("%YAML", 0) != 0)
+    throw ConfigError("", "not an OpenCV calibration file (it needs the %YAML:1.0 header)", path);
+  YAML::Node root;
   try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw ConfigError("", "not an OpenCV calibration file (it needs the %YAML:1.0 header; OpenCV: " + e.err + ")", path);
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("", "not an OpenCV calibration file (YAML syntax error at line " +
+                              std::to_string(e.mark.line + 1) + ": " + e.msg + ")", path);
   }
-  if (!fs.isOpened()) throw ConfigError("", "cannot read camera file", path);
-  // OpenCV reads a key of the wrong kind as 0 or an empty matrix, and throws on a malformed matrix:
-  // check the kind first, and report either under the key's name.
-  auto need = [&](const char* key) {
-    const cv::FileNode n = fs[key];
-    if (n.empty()) throw ConfigError(key, "missing", path);
+  if (!root.IsMap()) throw ConfigError("", "not an OpenCV calibration file (expected a map of keys)", path);
+  auto need = [&](const YAML::Node& map, const std::string& key) {
+    const YAML::Node n = map[key];
+    if (!n) throw ConfigError(key, "missing", path);
     return n;
   };
-  auto whole = [&](const char* key) {
-    const cv::FileNode n = need(key);
-    if (!n.isInt()) throw ConfigError(key, "expected a whole number", path);
-    return static_cast<int>(n);
+  auto number = [](const YAML::Node& n, double& v) {
+    return n.IsScalar() && YAML::convert<double>::decode(n, v) && std::isfinite(v);
   };
-  auto matrix = [&](const char* key, cv::Mat& m) {
-    const cv::FileNode n = need(key);
-    if (!n.isMap()) throw ConfigError(key, "expected an opencv-matrix (rows, cols, dt, data)", path);
-    try {
-      n >> m;
-    } catch (const cv::Exception& e) {
-      throw ConfigError(key, "malformed matrix (" + e.err + ")", path);
-    }
+  auto whole = [&](const std::string& key) {
+    double v = 0.0;
+    if (!number(need(root, key), v) || v != std::floor(v)) throw ConfigError(key, "expected a whole number", path);
+    if (v <= 0.0) throw ConfigError(key, "image size must be > 0", path);
+    if (v > kMaxImageSide) throw ConfigError(key, "image size must be at most " + std::to_string(kMaxImageSide), path);
+    return static_cast<unsigned>(v);
   };
-  const int w = whole("image_width"), h = whole("image_height");
-  matrix("camera_matrix", c.K);
-  matrix("distortion_coefficients", c.D);
-  if (w <= 0 || h <= 0) throw ConfigError("image_width", "image size must be > 0", path);
-  if (static_cast<unsigned>(w) > kMaxImageSide || static_cast<unsigned>(h) > kMaxImageSide)
-    throw ConfigError("image_width", "image size must be at most " + std::to_string(kMaxImageSide), path);
-  if (c.K.rows != 3 || c.K.cols != 3 || c.K.channels() != 1) throw ConfigError("camera_matrix", "must be 3x3", path);
+  // An opencv-matrix of at most 14 values (the longest distortion model), as OpenCV writes it.
+  auto matrix = [&](const std::string& key) {
+    const YAML::Node n = need(root, key);
+    if (!n.IsMap()) throw ConfigError(key, "expected an opencv-matrix (rows, cols, dt, data)", path);
+    double rows = 0.0, cols = 0.0;
+    if (!number(need(n, "rows"), rows) || !number(need(n, "cols"), cols) || rows < 1 || cols < 1 ||
+        rows != std::floor(rows) || cols != std::floor(cols) || rows * cols > 14)
+      throw ConfigError(key, "malformed matrix (rows and cols: whole numbers, at most 14 values)", path);
+    cv::Mat m(static_cast<int>(rows), static_cast<int>(cols), CV_64F);
+    const YAML::Node data = need(n, "data");
+    if (!data.IsSequence() || data.size() != m.total())
+      throw ConfigError(key, "malformed matrix (data must hold rows x cols = " + std::to_string(m.total()) + " numbers)", path);
+    for (std::size_t k = 0; k < m.total(); ++k)
+      if (!number(data[k], m.at<double>(static_cast<int>(k)))) throw ConfigError(key, "must be finite", path);
+    return m;
+  };
+  c.pinhole.width = whole("image_width");
+  c.pinhole.height = whole("image_height");
+  c.K = matrix("camera_matrix");
+  c.D = matrix("distortion_coefficients");
+  if (c.K.rows != 3 || c.K.cols != 3) throw ConfigError("camera_matrix", "must be 3x3", path);
   const std::size_t nd = c.D.total();
-  if (c.D.channels() != 1 || (c.D.rows != 1 && c.D.cols != 1) || !(nd == 4 || nd == 5 || nd == 8 || nd == 12 || nd == 14))
+  if ((c.D.rows != 1 && c.D.cols != 1) || !(nd == 4 || nd == 5 || nd == 8 || nd == 12 || nd == 14))
     throw ConfigError("distortion_coefficients", "must be a vector of 4, 5, 8, 12 or 14 numbers", path);
-  c.K.convertTo(c.K, CV_64F);
-  c.D.convertTo(c.D, CV_64F);
-  if (!cv::checkRange(c.K)) throw ConfigError("camera_matrix", "must be finite", path);
-  if (!cv::checkRange(c.D)) throw ConfigError("distortion_coefficients", "must be finite", path);
   const double fx = c.K.at<double>(0, 0), fy = c.K.at<double>(1, 1);
   if (!(fx > 0 && fy > 0)) throw ConfigError("camera_matrix", "fx and fy must be > 0", path);
-  c.pinhole.width = static_cast<unsigned>(w);
-  c.pinhole.height = static_cast<unsigned>(h);
   c.pinhole.range_m = range_m;
   c.pinhole.cam.initPersProjWithoutDistortion(fx, fy, c.K.at<double>(0, 2), c.K.at<double>(1, 2));
   c.visp = c.pinhole.cam;

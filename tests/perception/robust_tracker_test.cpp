@@ -162,13 +162,18 @@ TEST(Trackers, BeyondTheRangeGateIsMeasuredButNotValid) {
     opt.response = "linear";  // our void renderer's frames
     auto tracker = makeTracker(defaultCamera(), CameraMount{}, m, opt);
     if (type == MarkerType::sphere) {
-      // A sphere is measured beyond the gate when it was tracked there from inside (at 1.8 m);
-      // found fresh out there, it is not reported (clutter imitates small far spheres).
+      // A sphere is measured beyond the gate when it was tracked there from inside (from 1.8 m,
+      // 6 cm a frame: the tracker refuses jumps no vehicle makes in a frame); found fresh out
+      // there, it is not reported (clutter imitates small far spheres).
       EXPECT_EQ(tracker->track(I).status, TrackStatus::not_found);
-      vpImage<unsigned char> near;
-      const Pose2 inside{1.8 * std::cos(deg2rad(5)), 1.8 * std::sin(deg2rad(5)), 0.0};
-      scene.render(near, {MarkerInView{markerInCamera(Pose2{}, inside, CameraMount{}, m), m, 0}});
-      ASSERT_TRUE(tracker->track(near).valid());
+      for (int k = 0; k < 9; ++k) {
+        const double d = 1.8 + 0.06 * k;
+        vpImage<unsigned char> nearer;
+        const Pose2 at{d * std::cos(deg2rad(5)), d * std::sin(deg2rad(5)), 0.0};
+        scene.render(nearer, {MarkerInView{markerInCamera(Pose2{}, at, CameraMount{}, m), m, 0}});
+        const TrackStatus s = tracker->track(nearer).status;
+        ASSERT_TRUE(k == 0 ? s == TrackStatus::ok : s == TrackStatus::ok || s == TrackStatus::out_of_range) << d;
+      }
     }
     const MarkerMeasurement r = tracker->track(I);
     EXPECT_EQ(r.status, TrackStatus::out_of_range) << toString(type);

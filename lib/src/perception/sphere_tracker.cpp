@@ -23,6 +23,10 @@ constexpr double kMaxRoughness = 0.06;  // interior residual to smooth shading, 
 constexpr double kMinRadialGradient = 24.0;  // Sobel response of an outline point [grey levels x 8 / px]
 constexpr int kCircleCandidates = 4;    // gradient circles looked at per tracker.max_candidates
 constexpr double kRowSlackPx = 16.0;    // image rows a candidate may lie off the sphere's expected row [px]
+constexpr double kMinStep = 8.0;        // an outline step along a ray, over the noise [linear grey levels]
+constexpr int kHitsPerRay = 3;          // edges kept per ray, from the inside out
+constexpr double kInlierPx = 0.5;       // an edge on the fitted outline: within this of it [px]
+constexpr int kMaxDraws = 200;          // RANSAC draws at most per outline
 
 struct EllipseFit {
   bool ok{false};
@@ -32,6 +36,15 @@ struct EllipseFit {
   double rms{0};        // over `scored`
   std::vector<double> residuals;  // signed radial distance of each scored point to the ellipse [px], > 0 outside
 };
+
+// Signed distance [px] of p from ellipse f along the ray from its centre, > 0 outside.
+double radialResidual(const EllipseFit& f, const cv::Point2f& p) {
+  const double x = (p.x - f.box.center.x) * f.ca + (p.y - f.box.center.y) * f.sa;
+  const double y = -(p.x - f.box.center.x) * f.sa + (p.y - f.box.center.y) * f.ca;
+  const double rho = std::hypot(x, y);
+  const double r_el = rho > 0.0 ? 1.0 / std::sqrt(std::pow(x / rho / f.a, 2) + std::pow(y / rho / f.b, 2)) : f.a;
+  return rho - r_el;
+}
 
 // Fits `points` (cv::fitEllipseDirect) and scores `scored` (default: the same points).
 EllipseFit fitEllipse(const std::vector<cv::Point2f>& points, const std::vector<cv::Point2f>* scored = nullptr) {
@@ -46,70 +59,195 @@ EllipseFit fitEllipse(const std::vector<cv::Point2f>& points, const std::vector<
   double ss = 0.0;
   const std::vector<cv::Point2f>& pts = scored ? *scored : points;
   for (const cv::Point2f& p : pts) {
-    const double x = (p.x - f.box.center.x) * f.ca + (p.y - f.box.center.y) * f.sa;
-    const double y = -(p.x - f.box.center.x) * f.sa + (p.y - f.box.center.y) * f.ca;
-    const double rho = std::hypot(x, y);
-    const double r_el = rho > 0.0 ? 1.0 / std::sqrt(std::pow(x / rho / f.a, 2) + std::pow(y / rho / f.b, 2)) : f.a;
-    f.residuals.push_back(rho - r_el);
-    ss += (rho - r_el) * (rho - r_el);
+    const double e = radialResidual(f, p);
+    f.residuals.push_back(e);
+    ss += e * e;
   }
   f.rms = std::sqrt(ss / static_cast<double>(pts.size()));
   f.ok = true;
   return f;
 }
 
-// The dominant ellipse of an outline that a merged sphere or the mast bends in places: RANSAC over
-// 5-point fits, then the fit redone on the consensus. Leaves `edge` as is if no consensus of half.
-EllipseFit robustFit(std::vector<cv::Point2f>& edge) {
-  EllipseFit fit = fitEllipse(edge);
-  // A clean outline in sigma = 2 noise fits to about 0.1-0.2 px; a bump shows as a larger residual
-  // long before the fit is rejected, and would bias it.
-  if (fit.ok && fit.rms < 0.3) return fit;
-  std::mt19937 rng(12345);  // deterministic: the same frame gives the same answer
-  std::uniform_int_distribution<std::size_t> pick(0, edge.size() - 1);
-  std::vector<cv::Point2f> consensus;
-  // Adaptive RANSAC: stop once a clean 5-point sample was drawn with probability 0.999 given the
-  // best inlier ratio w so far, N = log(0.001) / log(1 - w^5), and at 60 draws at most.
-  double needed = 60.0;
-  for (int it = 0; it < 60 && it < needed; ++it) {
-    std::vector<cv::Point2f> five;
-    for (int k = 0; k < 5; ++k) five.push_back(edge[pick(rng)]);
-    const EllipseFit trial = fitEllipse(five, &edge);
-    if (!trial.ok) continue;
-    std::vector<cv::Point2f> inliers;
-    for (std::size_t k = 0; k < edge.size(); ++k)
-      if (std::abs(trial.residuals[k]) < 0.35) inliers.push_back(edge[k]);
-    if (inliers.size() > consensus.size()) {
-      consensus.swap(inliers);
-      const double w5 = std::pow(static_cast<double>(consensus.size()) / static_cast<double>(edge.size()), 5.0);
-      needed = w5 >= 1.0 ? 0.0 : std::log(0.001) / std::log(1.0 - w5);
-    }
-  }
-  if (consensus.size() < edge.size() / 2) return fit;
-  edge.swap(consensus);
-  return fitEllipse(edge);
-}
-
 struct Outline {
-  std::vector<cv::Point2f> edge;
-  int rays{0}, border_rays{0};     // rays cast; rays that reached the border before an edge
+  std::vector<cv::Point2f> edge;              // the outline point of each ray that has one
+  std::vector<std::vector<cv::Point2f>> hits;  // per such ray, its edges from the inside out (edge = one of them)
+  std::vector<cv::Point2f> strongest;          // per such ray, its strongest edge
+  std::vector<std::vector<float>> strength;    // per hit, its step over the ray's strongest step, (0, 1]
+  int rays{0}, border_rays{0};                // rays cast; rays that reached the border before an edge
 };
 
-// Step 2: the sphere's outline along rays from (u, v), searched between r_in and r_out [px]: the
-// first strong edge; with a `prior` ellipse centred at (u, v), the strongest edge near it instead
-// (the terminator of a sphere lit from the side, or its highlight, lies further in).
+// The sphere's cone: the rays m (unit vectors, camera frame) through its outline satisfy
+// m . c = cos(a), c the unit direction of its centre and sin(a) = R / D. With w = c / cos(a) that is
+// linear, m . w = 1: three unknowns, the sphere's image fitted as the camera model predicts it.
+struct ConeFit {
+  bool ok{false};
+  cv::Vec3d c;                    // centre direction, unit
+  double cos_a{1}, sin_a{0};      // cone half-angle
+  double rms{0};                  // over the points fitted [px]
+  double strength{1};             // mean step of the edges fitted over their rays' strongest, (0, 1]
+};
+
+struct OutlineRays {
+  std::vector<cv::Vec3d> m;       // per edge, its unit ray
+  std::vector<double> px_per_rad; // per edge, image motion along its ray per radian of cone angle [px]
+  std::vector<std::size_t> ray_of;
+  std::vector<cv::Point2f> point;
+  std::vector<double> weight;     // per edge, its step over its ray's strongest
+};
+
+ConeFit fitCone(const OutlineRays& r, const std::vector<std::size_t>& use) {
+  ConeFit f;
+  if (use.size() < 3) return f;
+  cv::Matx33d AtA = cv::Matx33d::zeros();
+  cv::Vec3d Atb(0, 0, 0);
+  for (std::size_t i : use) {
+    AtA += r.m[i] * r.m[i].t();
+    Atb += r.m[i];
+  }
+  cv::Vec3d w;
+  if (!cv::solve(AtA, Atb, w, cv::DECOMP_CHOLESKY)) return f;
+  const double n = cv::norm(w);
+  if (!(n > 1.0 && n < 1e6)) return f;
+  f.c = w / n, f.cos_a = 1.0 / n, f.sin_a = std::sqrt(1.0 - f.cos_a * f.cos_a);
+  if (!(f.c[2] > 0.0 && f.sin_a > 1e-6)) return f;
+  double ss = 0.0;
+  for (std::size_t i : use) {
+    const double e = (f.cos_a - r.m[i].dot(f.c)) / f.sin_a * r.px_per_rad[i];
+    ss += e * e;
+  }
+  f.rms = std::sqrt(ss / static_cast<double>(use.size()));
+  f.ok = true;
+  return f;
+}
+
+// Signed image distance [px] of edge i from the cone's outline, > 0 outside.
+double coneResidual(const ConeFit& f, const OutlineRays& r, std::size_t i) {
+  return (f.cos_a - r.m[i].dot(f.c)) / f.sin_a * r.px_per_rad[i];
+}
+
+// The sphere's cone through an outline whose rays may have stopped at the wrong edge (a mortar line
+// or a door edge just outside a weak limb) or that a merged sphere or the mast bends in places:
+// RANSAC over 3-edge cones, each ray contributing any of its edges (scored by their strength), then
+// the cone refitted on the
+// edge of each ray that lies on the consensus (which becomes o.edge). Rays are cast from (u, v).
+// With no consensus of half the rays, the cone of every ray's first edge (its rms says so).
+ConeFit robustCone(Outline& o, const vpCameraParameters& cam, double u, double v) {
+  OutlineRays r;
+  std::vector<std::size_t> first;
+  for (std::size_t k = 0; k < o.hits.size(); ++k)
+    for (std::size_t j = 0; j < o.hits[k].size(); ++j) {
+      const cv::Point2f& p = o.hits[k][j];
+      if (j == 0) first.push_back(r.m.size());
+      double x = 0, y = 0, x2 = 0, y2 = 0;
+      const double du = p.x - u, dv = p.y - v, dn = std::max(1e-9, std::hypot(du, dv));
+      vpPixelMeterConversion::convertPoint(cam, p.x, p.y, x, y);
+      vpPixelMeterConversion::convertPoint(cam, p.x + du / dn, p.y + dv / dn, x2, y2);
+      const cv::Vec3d m = cv::normalize(cv::Vec3d(x, y, 1.0)), m2 = cv::normalize(cv::Vec3d(x2, y2, 1.0));
+      r.m.push_back(m);
+      r.px_per_rad.push_back(1.0 / std::max(1e-12, cv::norm(m2 - m)));
+      r.ray_of.push_back(k);
+      r.point.push_back(p);
+      r.weight.push_back(o.strength[k][j]);
+    }
+  ConeFit fit = fitCone(r, first);
+  // A clean outline in sigma = 2 noise fits to about 0.1-0.2 px; a bump shows as a larger residual
+  // long before the fit is rejected, and would bias it.
+  if (first.size() < 5 || (fit.ok && fit.rms < 0.3)) return fit;
+  const std::size_t rays = o.hits.size();
+  std::vector<double> best(rays);
+  // Edges on cone f: per ray the one nearest to it, if within kInlierPx; returns the sum of their
+  // weights (the limb is its ray's strongest edge, or nearly, where nothing brighter lies behind).
+  auto consensusOf = [&](const ConeFit& f, std::vector<std::size_t>& in) {
+    in.clear();
+    std::fill(best.begin(), best.end(), 1e9);
+    std::vector<std::size_t> pick(rays, r.m.size());
+    for (std::size_t i = 0; i < r.m.size(); ++i) {
+      const double e = std::abs(coneResidual(f, r, i));
+      if (e < kInlierPx && e < best[r.ray_of[i]]) best[r.ray_of[i]] = e, pick[r.ray_of[i]] = i;
+    }
+    double score = 0.0;
+    for (std::size_t i : pick)
+      if (i < r.m.size()) in.push_back(i), score += r.weight[i];
+    return score;
+  };
+  std::mt19937 rng(12345);  // deterministic: the same frame gives the same answer
+  std::discrete_distribution<std::size_t> any(r.weight.begin(), r.weight.end());  // strong edges first
+  std::vector<std::size_t> consensus, trial_in, three(3);
+  double best_score = 0.0;
+  // Adaptive RANSAC: stop once a clean 3-edge sample was drawn with probability 0.999 given the
+  // best inlier ratio w so far, N = log(0.001) / log(1 - w^3), and at kMaxDraws draws at most.
+  double needed = kMaxDraws;
+  for (int it = 0; it < kMaxDraws && it < needed; ++it) {
+    for (std::size_t& i : three) i = any(rng);
+    if (r.ray_of[three[0]] == r.ray_of[three[1]] || r.ray_of[three[0]] == r.ray_of[three[2]] ||
+        r.ray_of[three[1]] == r.ray_of[three[2]])
+      continue;
+    const ConeFit trial = fitCone(r, three);
+    if (!trial.ok) continue;
+    const double score = consensusOf(trial, trial_in);
+    if (score > best_score) {
+      best_score = score;
+      consensus.swap(trial_in);
+      const double w3 = std::pow(static_cast<double>(consensus.size()) / static_cast<double>(r.m.size()), 3.0);
+      needed = w3 >= 1.0 ? 0.0 : std::log(0.001) / std::log(1.0 - w3);
+    }
+  }
+  if (consensus.size() < rays / 2) return fit;
+  ConeFit refit = fitCone(r, consensus);
+  if (!refit.ok) return fit;
+  consensusOf(refit, trial_in);  // once more on the refitted cone: edges near it may have moved in or out
+  if (trial_in.size() >= rays / 2) {
+    const ConeFit again = fitCone(r, trial_in);
+    if (again.ok) refit = again, consensus.swap(trial_in);
+  }
+  o.edge.clear();
+  for (std::size_t i : consensus) o.edge.push_back(r.point[i]);
+  refit.strength = 0.0;
+  for (std::size_t i : consensus) refit.strength += r.weight[i] / static_cast<double>(consensus.size());
+  return refit;
+}
+
+// The image ellipse of the sphere of radius R on cone f (vpSphere, exact), its rms carried over.
+EllipseFit ellipseOf(const ConeFit& f, const vpCameraParameters& cam, double R) {
+  EllipseFit e;
+  if (!f.ok) return e;
+  const double D = R / f.sin_a;
+  vpSphere sphere(D * f.c[0], D * f.c[1], D * f.c[2], R);
+  sphere.track(vpHomogeneousMatrix());
+  vpImagePoint pc;
+  double n20 = 0, n11 = 0, n02 = 0;
+  vpMeterPixelConversion::convertEllipse(cam, sphere, pc, n20, n11, n02);
+  const double tr = n20 + n02, det = n20 * n02 - n11 * n11, disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+  e.a = 2.0 * std::sqrt(std::max(0.0, 0.5 * tr + disc));
+  e.b = 2.0 * std::sqrt(std::max(0.0, 0.5 * tr - disc));
+  const double ang = 0.5 * std::atan2(2.0 * n11, n20 - n02);
+  e.ca = std::cos(ang), e.sa = std::sin(ang);
+  e.box = cv::RotatedRect(cv::Point2f(static_cast<float>(pc.get_u()), static_cast<float>(pc.get_v())),
+                          cv::Size2f(static_cast<float>(2.0 * e.a), static_cast<float>(2.0 * e.b)),
+                          static_cast<float>(ang * 180.0 / kPi));
+  e.rms = f.rms;
+  e.ok = e.a > 0.5 && e.b > 0.25 && std::isfinite(e.a);
+  return e;
+}
+
+// Step 2: the sphere's outline along rays from (u, v), searched between r_in and r_out [px]. On each
+// ray, its first few edges from the inside out: a step of either sign (the shaded limb may be
+// darker than a white wall behind it) that stands out of the noise, whose image gradient points
+// along the ray (an outline seen from near its centre; a brick's mortar line or a door edge crossed
+// at a slant does not; checked with a `prior` ellipse centred at (u, v), when the rays start near
+// the centre), and then only edges near that ellipse. The first edge is the ray's outline point;
+// robustCone may pick another.
 Outline castRays(const LinearImage& L, double u, double v, double radius, double r_in, double r_out,
                  const EllipseFit* prior, int rays = 0) {
   Outline o;
   o.rays = rays > 0 ? rays : std::clamp(static_cast<int>(2.0 * kPi * radius), 32, 120);
   const double coarse = std::clamp(radius / 20.0, 0.5, 1.0), step = 0.2;
   std::vector<double> p;
+  std::vector<cv::Point2f> hits;
+  std::vector<float> steps;
   for (int k = 0; k < o.rays; ++k) {
     const double th = 2.0 * kPi * k / o.rays, du = std::cos(th), dv = std::sin(th);
     auto prof = [&](double r) { return L(u + r * du, v + r * dv); };
-    // Coarse profile up to the border; the first strong edge (at least half the ray's strongest)
-    // is this sphere's: a door or a sphere further ahead lies beyond it. Either sign: the shaded
-    // limb may be darker than a white wall behind it.
     p.clear();
     double reach = r_out + 3.5;
     for (double r = r_in; r <= r_out + 3.5; r += coarse) {
@@ -119,47 +257,67 @@ Outline castRays(const LinearImage& L, double u, double v, double radius, double
       }
       p.push_back(prof(r));
     }
-    double step_max = 0.0;
-    for (std::size_t i = 1; i + 1 < p.size(); ++i) step_max = std::max(step_max, std::abs(p[i - 1] - p[i + 1]));
-    double e = -1.0;
+    double lo = r_in, hi = r_out;
     if (prior) {
       const double c = std::cos(th) * prior->ca + std::sin(th) * prior->sa, sn = -std::cos(th) * prior->sa + std::sin(th) * prior->ca;
       const double expected = 1.0 / std::sqrt(std::pow(c / prior->a, 2) + std::pow(sn / prior->b, 2));
       const double window = 0.2 * prior->a + 2.0;
-      double best = 4.0;
-      for (std::size_t i = 1; i + 1 < p.size(); ++i) {
-        const double r = r_in + coarse * static_cast<double>(i), here = std::abs(p[i - 1] - p[i + 1]);
-        if (std::abs(r - expected) <= window && here > best) best = here, e = r;
-      }
-    } else {
-      for (std::size_t i = 1; i + 1 < p.size() && step_max > 4.0; ++i) {
-        const double here = std::abs(p[i - 1] - p[i + 1]);
-        const double prev = i >= 2 ? std::abs(p[i - 2] - p[i]) : 0.0, next = i + 2 < p.size() ? std::abs(p[i] - p[i + 2]) : 0.0;
-        if (here >= 0.5 * step_max && here >= prev && here >= next) {
-          e = r_in + coarse * static_cast<double>(i);
-          break;
-        }
-      }
+      lo = std::max(lo, expected - window), hi = std::min(hi, expected + window);
     }
-    if (e < 0.0 || e > r_out || e + 3.5 > reach) {
-      if (reach < r_out + 3.5 && (e < 0.0 || e + 3.5 > reach)) ++o.border_rays;
+    double step_max = 0.0;
+    for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+      const double e = r_in + coarse * static_cast<double>(i);
+      if (e >= lo && e <= hi) step_max = std::max(step_max, std::abs(p[i - 1] - p[i + 1]));
+    }
+    // An edge: a local maximum of the step, at least kMinStep and a quarter of the strongest searched.
+    // Without a prior (rays from a coarse candidate centre): the first edge of at least half the
+    // strongest, as the sphere's own limb is where nothing brighter lies behind it.
+    const double threshold = std::max(kMinStep, (prior ? 0.25 : 0.5) * step_max);
+    const int max_hits = prior ? kHitsPerRay : 1;
+    hits.clear();
+    steps.clear();
+    double strongest = 0.0;
+    std::size_t strongest_at = 0;
+    bool cut = false;
+    for (std::size_t i = 1; i + 1 < p.size() && static_cast<int>(hits.size()) < max_hits; ++i) {
+      const double here = std::abs(p[i - 1] - p[i + 1]), e = r_in + coarse * static_cast<double>(i);
+      if (e < lo || here < threshold) continue;
+      if (e > hi) break;
+      const double prev = i >= 2 ? std::abs(p[i - 2] - p[i]) : 0.0, next = i + 2 < p.size() ? std::abs(p[i] - p[i + 2]) : 0.0;
+      if (here < prev || here < next) continue;
+      if (e + 3.5 > reach) {
+        cut = true;
+        break;
+      }
+      const double ex = u + e * du, ey = v + e * dv;
+      const double tangential = std::abs(L(ex - coarse * dv, ey + coarse * du) - L(ex + coarse * dv, ey - coarse * du));
+      if (prior && tangential > here) continue;
+      const double bg = (prof(e + 2.5) + prof(e + 3.0) + prof(e + 3.5)) / 3.0;
+      // Limb brightness: the inside profile extrapolated linearly to the edge from 1.5 and 2.5 px in
+      // (clear of the edge pixel's own blur, which reaches about 1 px in). A shaded sphere darkens
+      // towards its limb; taking the inside level as is would put the edge too far in.
+      const double i1 = prof(std::max(0.0, e - 1.5)), i2 = prof(std::max(0.0, e - 2.5));
+      const double darker = i1 - 1.5 * std::max(0.0, i2 - i1);
+      const double limb = i1 > bg ? std::clamp(darker, bg + 0.3 * (i1 - bg), i1) : std::max(0.0, darker);
+      if (!(std::abs(limb - bg) > 4.0)) continue;
+      // Edge = where the covered fraction integrates to: r_a + integral of min(1, (I - bg)/(limb - bg)).
+      const double ra = std::max(0.0, e - 2.0), rb = e + 2.5;
+      double covered = 0.0;
+      for (double r = ra + 0.5 * step; r < rb; r += step)
+        covered += step * std::clamp((prof(r) - bg) / (limb - bg), 0.0, 1.0);
+      const double edge = ra + covered;
+      if (here > strongest) strongest = here, strongest_at = hits.size();
+      hits.emplace_back(static_cast<float>(u + edge * du), static_cast<float>(v + edge * dv));
+      steps.push_back(static_cast<float>(here / step_max));
+    }
+    if (hits.empty()) {
+      if (cut || reach < r_out + 3.5) ++o.border_rays;
       continue;
     }
-    const double bg = (prof(e + 2.5) + prof(e + 3.0) + prof(e + 3.5)) / 3.0;
-    // Limb brightness: the inside profile extrapolated linearly to the edge from 1.5 and 2.5 px in
-    // (clear of the edge pixel's own blur, which reaches about 1 px in). A shaded sphere darkens
-    // towards its limb; taking the inside level as is would put the edge too far in.
-    const double i1 = prof(std::max(0.0, e - 1.5)), i2 = prof(std::max(0.0, e - 2.5));
-    const double darker = i1 - 1.5 * std::max(0.0, i2 - i1);
-    const double limb = i1 > bg ? std::clamp(darker, bg + 0.3 * (i1 - bg), i1) : std::max(0.0, darker);
-    if (!(std::abs(limb - bg) > 4.0)) continue;
-    // Edge = where the covered fraction integrates to: r_a + integral of min(1, (I - bg)/(limb - bg)).
-    const double ra = std::max(0.0, e - 2.0), rb = e + 2.5;
-    double covered = 0.0;
-    for (double r = ra + 0.5 * step; r < rb; r += step)
-      covered += step * std::clamp((prof(r) - bg) / (limb - bg), 0.0, 1.0);
-    const double edge = ra + covered;
-    o.edge.emplace_back(static_cast<float>(u + edge * du), static_cast<float>(v + edge * dv));
+    o.edge.push_back(hits.front());
+    o.strongest.push_back(hits[strongest_at]);
+    o.hits.push_back(hits);
+    o.strength.push_back(steps);
   }
   return o;
 }
@@ -180,40 +338,63 @@ SphereTracker::SphereTracker(const CameraModel& camera, const CameraMount& mount
   max_radius_px_ = 1.5 * imageRadius(camera.cam.get_px(), marker.sphere_radius_m, options.min_range_m);
 }
 
+bool SphereTracker::consistentWithTrack(const MarkerMeasurement& m) const {
+  if (lost_frames_ >= kGateFrames) return true;
+  // The predecessor moves little between frames (at 30 Hz a few mm and a fraction of a degree in
+  // the loop): a gate of 5 % of the range (its noise, which grows with the range) + 6 cm, and
+  // 2 deg + 4 deg, per frame since the last measurement.
+  const double n = lost_frames_ + 1.0;
+  return std::abs(m.range - track_range_) <= 0.05 * track_range_ + 0.06 * n &&
+         std::abs(m.bearing - track_bearing_) <= deg2rad(2.0) + deg2rad(4.0) * n;
+}
+
 MarkerMeasurement SphereTracker::track(const vpImage<unsigned char>& I) {
   auto measured = [](const MarkerMeasurement& m) {
     return m.status == TrackStatus::ok || m.status == TrackStatus::out_of_range;
   };
-  double major = 0.0;
+  Candidate fitted;
   MarkerMeasurement m;
-  if (have_last_) m = verify(I, last_, major);
-  if (!measured(m)) {
-    // Whole frame: the largest verified sphere is the nearest, the predecessor.
+  if (have_last_) m = verify(I, last_, fitted);
+  if (!measured(m) || !consistentWithTrack(m)) {
+    // Whole frame: the largest verified sphere is the nearest, the predecessor; while a track is
+    // recent, the largest one where the track says the predecessor can be (another vehicle's
+    // sphere, or clutter that passes for a sphere, is no measurement of it).
     m = MarkerMeasurement{};
-    major = 0.0;
-    bool outline_seen = false;
+    fitted = Candidate{};
+    bool outline_seen = false, elsewhere = false;
     std::vector<Candidate> verified;
     for (const Candidate& c : candidates(I)) {
       // The same sphere again, at another scale or position, or a blob around it; or one too
       // small to be nearer than the largest sphere verified so far.
-      bool seen = c.radius < 0.6 * major;
+      bool seen = c.radius < 0.6 * fitted.radius;
       for (const Candidate& v : verified) seen = seen || std::hypot(c.u - v.u, c.v - v.v) < std::max(v.radius, c.radius);
       if (seen) continue;
-      double a = 0.0;
-      const MarkerMeasurement r = verify(I, c, a);
+      Candidate f;
+      const MarkerMeasurement r = verify(I, c, f);
       // Beyond the gate a sphere is small and clutter imitates it (knuckles, far specks in real
       // footage): a sphere is reported out_of_range only when it was tracked there from inside.
       if (r.status == TrackStatus::out_of_range) continue;
+      if (measured(r) && !consistentWithTrack(r)) {
+        elsewhere = true;
+        continue;
+      }
       if (measured(r) || r.status == TrackStatus::cut_by_border) {
-        verified.push_back(Candidate{r.u, r.v, a, c.score});
-        if (a > major) major = a, m = r;
-      } else if (major == 0.0 && r.status == TrackStatus::implausible_shape && !outline_seen) {
+        verified.push_back(f);
+        if (f.radius > fitted.radius) fitted = f, m = r;
+      } else if (fitted.radius == 0.0 && r.status == TrackStatus::implausible_shape && !outline_seen) {
         outline_seen = true, m = r;
       }
     }
+    if (elsewhere && !measured(m)) m = MarkerMeasurement{};  // not_found: a sphere, but not where the track is
   }
-  have_last_ = measured(m);
-  if (have_last_) last_ = Candidate{m.u, m.v, major, 0.0};
+  if (measured(m)) {
+    have_last_ = true, last_ = fitted;
+    track_range_ = m.range, track_bearing_ = m.bearing, lost_frames_ = 0;
+  } else {
+    // Keep looking where the track was, for as long as it gates the search.
+    lost_frames_ = std::min(lost_frames_ + 1, kGateFrames);
+    have_last_ = have_last_ && lost_frames_ < kGateFrames;
+  }
   return m;
 }
 
@@ -404,10 +585,10 @@ double SphereTracker::markerRow(double radius, double& slack) const {
   return camera_.cam.get_v0() + offset;
 }
 
-MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const Candidate& c, double& major_px) const {
+MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const Candidate& c, Candidate& fitted) const {
   MarkerMeasurement out;
   out.u = c.u, out.v = c.v;
-  major_px = 0.0;
+  fitted = Candidate{};
   const LinearImage L{I, response_.table()};
   const int W = static_cast<int>(I.getWidth()), H = static_cast<int>(I.getHeight());
 
@@ -415,14 +596,18 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
   // fitted one.
   double cu = c.u, cv_ = c.v, radius = c.radius, r_in = 0.25 * c.radius, r_out = 2.2 * c.radius + 6.0;
   Outline o;
-  std::vector<cv::Point2f> found;  // every outline point of the last pass, before RANSAC
   EllipseFit fit;
+  ConeFit cone;
+  const bool tracked = c.minor > 0.0;  // the candidate is the last frame's ellipse: search near it from the start
+  if (tracked) {
+    fit.a = c.radius, fit.b = c.minor, fit.ca = std::cos(c.angle), fit.sa = std::sin(c.angle);
+    r_in = 0.5 * c.minor, r_out = 1.25 * c.radius + 3.0;
+  }
   std::size_t all_points = 0;
   for (int pass = 0; pass < 3; ++pass) {
-    o = castRays(L, cu, cv_, radius, r_in, r_out, pass > 0 ? &fit : nullptr);
+    o = castRays(L, cu, cv_, radius, r_in, r_out, pass > 0 || tracked ? &fit : nullptr);
     const int in_image = o.rays - o.border_rays;
     all_points = o.edge.size();
-    found = o.edge;
     // Not a closed outline: nothing sphere-like here.
     // (Looser on the first pass, from the coarse candidate centre; a closed outline that opens up
     // from the fitted centre is not a sphere's.)
@@ -430,7 +615,8 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
       if (pass > 0) out.status = TrackStatus::implausible_shape;
       return out;
     }
-    fit = robustFit(o.edge);
+    cone = robustCone(o, camera_.cam, cu, cv_);
+    fit = ellipseOf(cone, camera_.cam, marker_.sphere_radius_m);
     if (!fit.ok || fit.a > 2.0 * max_radius_px_) return out;
     if (pass > 0 && !(fit.rms < 3.0 * opt_.max_fit_rms_px)) {  // far from an ellipse: no further pass
       out.status = TrackStatus::implausible_shape;
@@ -444,11 +630,21 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
   }
   out.u = cu, out.v = cv_;
   out.status = TrackStatus::implausible_shape;
-  if (!(fit.rms < opt_.max_fit_rms_px) || o.edge.size() < all_points / 2) return out;
+  // A sphere found afresh must be the outline of most rays that stayed on the image: with a few
+  // edges per ray, clutter (a box corner, bricks) lines up with a cone on fewer by chance. A
+  // tracked one is held to the track's gate as well.
+  const bool majority = 2 * static_cast<int>(o.edge.size()) >= o.rays - o.border_rays;
+  if (!(fit.rms < opt_.max_fit_rms_px) || o.edge.size() < all_points / 2 || (!tracked && !majority)) return out;
   // Outline points well inside the ellipse: a half-disc or a D shape, not a sphere partly hidden
   // behind by what is further away.
+  // (Rays off the outline whose strongest edge lies inside it: a shaded sphere's terminator is
+  // stronger than its limb in places, but the limb is there too.)
   std::size_t inside = 0;
-  for (double r : fitEllipse(o.edge, &found).residuals) inside += r < -1.0 ? 1 : 0;
+  for (std::size_t k = 0; k < o.hits.size(); ++k) {
+    bool on = false;
+    for (const cv::Point2f& p : o.hits[k]) on = on || std::abs(radialResidual(fit, p)) < kInlierPx;
+    inside += !on && radialResidual(fit, o.strongest[k]) < -1.0 ? 1 : 0;
+  }
   const cv::RotatedRect& el = fit.box;
   const double a = fit.a, bmin = fit.b, ca = fit.ca, sa = fit.sa;
 
@@ -493,42 +689,27 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
     if (rough > kMaxRoughness * level + 2.0) return out;
   }
 
-  // Step 4. The cone through the major-axis ends.
-  double x1 = 0, y1 = 0, x2 = 0, y2 = 0;
-  vpPixelMeterConversion::convertPoint(camera_.cam, el.center.x + a * ca, el.center.y + a * sa, x1, y1);
-  vpPixelMeterConversion::convertPoint(camera_.cam, el.center.x - a * ca, el.center.y - a * sa, x2, y2);
-  const double n1 = std::sqrt(x1 * x1 + y1 * y1 + 1.0), n2 = std::sqrt(x2 * x2 + y2 * y2 + 1.0);
-  const double cos2a = std::clamp((x1 * x2 + y1 * y2 + 1.0) / (n1 * n2), -1.0, 1.0);
-  const double half_angle = 0.5 * std::acos(cos2a);
-  if (!(half_angle > 0.0)) return out;
-  const double D = marker_.sphere_radius_m / std::sin(half_angle);
+  // Step 4. The sphere's centre on its cone, D = R / sin(a).
+  const double D = marker_.sphere_radius_m / cone.sin_a;
   // Within the sizes searched for: between min_range_m and 1.5x the range gate.
   if (!(D > 0.8 * opt_.min_range_m && D < 1.5 * camera_.range_m)) return out;
-  double ax = x1 / n1 + x2 / n2, ay = y1 / n1 + y2 / n2, az = 1.0 / n1 + 1.0 / n2;
-  const double an = std::sqrt(ax * ax + ay * ay + az * az);
-  ax *= D / an, ay *= D / an, az *= D / an;
-
-  // The sphere this predicts must have the minor axis we saw.
-  vpSphere predicted(ax, ay, az, marker_.sphere_radius_m);
-  predicted.track(vpHomogeneousMatrix());
-  vpImagePoint pc;
-  double n20 = 0, n11 = 0, n02 = 0;
-  vpMeterPixelConversion::convertEllipse(camera_.cam, predicted, pc, n20, n11, n02);
-  const double tr = n20 + n02, det = n20 * n02 - n11 * n11;
-  const double minor_pred = 2.0 * std::sqrt(std::max(0.0, 0.5 * tr - std::sqrt(std::max(0.0, 0.25 * tr * tr - det))));
-  if (std::abs(bmin - minor_pred) > std::max(0.5, opt_.max_minor_axis_error * minor_pred)) return out;
+  const double ax = D * cone.c[0], ay = D * cone.c[1], az = D * cone.c[2];
+  // The outline itself, fitted freely, must have the minor axis of the sphere's image.
+  const EllipseFit free_fit = fitEllipse(o.edge);
+  if (!free_fit.ok || std::abs(free_fit.b - bmin) > std::max(0.5, opt_.max_minor_axis_error * bmin)) return out;
+  const vpImagePoint pc(el.center.y, el.center.x);
 
   // A verified outline that touches the border is a cut sphere.
   const double mgn = opt_.border_margin_px;
   const double ext_u = std::sqrt(a * a * ca * ca + bmin * bmin * sa * sa), ext_v = std::sqrt(a * a * sa * sa + bmin * bmin * ca * ca);
   if (el.center.x - ext_u < mgn || el.center.y - ext_v < mgn || el.center.x + ext_u > W - 1 - mgn ||
       el.center.y + ext_v > H - 1 - mgn) {
-    major_px = a;
+    fitted = Candidate{el.center.x, el.center.y, a, c.score, bmin, std::atan2(sa, ca)};
     out.status = TrackStatus::cut_by_border;
     return out;
   }
 
-  major_px = a;
+  fitted = Candidate{el.center.x, el.center.y, a, c.score, bmin, std::atan2(sa, ca)};
   out.marker_x = ax, out.marker_y = ay, out.marker_z = az;
   out.u = pc.get_u(), out.v = pc.get_v();
   const RangeBearing rb = predecessorFromMarkerCentre(ax, ay, az, mount_, marker_);

@@ -14,21 +14,28 @@
 //      16-ray outline, and the roundest 20 x max_candidates are verified.
 //      When tracking, the last detection is the only candidate (the whole frame if it fails);
 //   2. outline: along rays from the candidate centre, on linearized intensities (the camera
-//      response inverted), the first strong edge of either sign (a shaded limb may be darker than
-//      a white wall behind it), later the strongest one near the ellipse fitted so far (not the
-//      terminator or the highlight inside); located to sub-pixel accuracy where the
-//      covered fraction (I - background) / (limb - background), integrated across the edge, puts
-//      it (exact for a box-filtered edge), with the local background just outside this ray's edge
-//      and the limb brightness extrapolated from the inside profile (a shaded sphere darkens
-//      towards its limb). Up to three passes, each from the centre fitted by the one before;
-//   3. verification: ellipse fit (cv::fitEllipseDirect; a RANSAC over 5-point fits when the mast or
-//      a sphere further ahead bends part of the outline), fit residual, few outline points inside
-//      the ellipse (a half-disc or a D shape), the minor axis predicted by the camera model from
-//      the major axis, a plausible range, and shading: a lit sphere's interior varies smoothly
-//      (centre against limb, or one side against the other), a lamp or a tile is flat, a ring is
-//      darker inside than all around, a face or a print is not smooth (residual to a quadratic);
-//   4. D = R / sin(a) from the rays through the major-axis ends (not from the blob's area, which
-//      under-reads the radius), centre direction = the bisector of the two rays.
+//      response inverted), edges of either sign (a shaded limb may be darker than a white wall
+//      behind it): from a coarse centre the first of at least half the ray's strongest step; from
+//      a fitted ellipse (later passes, or the last frame's when tracking) up to 3 edges near it
+//      whose gradient points along the ray (a brick's mortar line or a door edge crossed at a
+//      slant does not), as a weak limb in front of a brick wall is not the strongest edge on its
+//      ray. Each located to sub-pixel accuracy where the covered fraction
+//      (I - background) / (limb - background), integrated across the edge, puts it (exact for a
+//      box-filtered edge), with the local background just outside and the limb brightness
+//      extrapolated from the inside profile. Up to three passes, each from the centre fitted before;
+//   3. verification: the sphere's own image fitted, not a free ellipse: its outline rays m satisfy
+//      m . c = cos(a) (c the centre direction, sin(a) = R / D), linear in c / cos(a), so 3 edges
+//      give a cone; RANSAC over the rays' edges (scored by their strength) picks one edge per ray.
+//      Then the fit residual, the share of rays on the cone (most rays, for a sphere found afresh:
+//      with several edges per ray, clutter lines up by chance on fewer), few rays whose strongest
+//      edge lies inside (a half-disc or a D shape), the free ellipse's minor axis, a plausible
+//      range, and shading: a lit sphere's interior varies smoothly (centre against limb, or one
+//      side against the other), a lamp or a tile is flat, a ring is darker inside than all
+//      around, a face or a print is not smooth (residual to a quadratic);
+//   4. D = R / sin(a) and the centre direction c, from the cone.
+// Temporal gating: while a track is under kGateFrames old, a measurement must lie within the range
+// and bearing the predecessor can have moved since (another vehicle's sphere or clutter elsewhere
+// is no measurement of it: not_found), and the last outline is searched first.
 // Among verified spheres the largest (nearest) is the predecessor. The whole-frame search reports
 // spheres within the range gate only; one tracked from inside keeps being measured beyond it
 // (out_of_range). Statuses: cut_by_border only
@@ -49,19 +56,24 @@ class SphereTracker final : public MarkerTracker {
   SphereTracker(const CameraModel& camera, const CameraMount& mount, const MarkerSpec& marker,
                 const TrackerOptions& options);
   MarkerMeasurement track(const vpImage<unsigned char>& I) override;
-  void reset() override { have_last_ = false; }
+  void reset() override {
+    have_last_ = false;
+    lost_frames_ = kGateFrames;
+  }
   std::string name() const override { return "sphere"; }
 
   /// A blob worth verifying: centre and radius estimate [px]; score: for a box-response blob its
   /// contrast to its surround over the surround's deviation (+ 4 grey levels), for a circle of the
-  /// gradient vote the number of its 24 samples with a radial gradient.
+  /// gradient vote the number of its 24 samples with a radial gradient. A fitted outline (the last
+  /// frame's, when tracking) also has its semi-minor axis `minor` [px] (0: unknown) and the major
+  /// axis direction `angle` [rad]; `radius` is then the semi-major axis.
   struct Candidate {
-    double u{0}, v{0}, radius{0}, score{0};
+    double u{0}, v{0}, radius{0}, score{0}, minor{0}, angle{0};
   };
   /// Step 1 on the whole frame: the strongest blobs, roundest first (at most 20 x tracker.max_candidates).
   std::vector<Candidate> candidates(const vpImage<unsigned char>& I);
-  /// Steps 2-4 for one candidate; `major_px` receives the fitted semi-major axis [px] (0 if none).
-  MarkerMeasurement verify(const vpImage<unsigned char>& I, const Candidate& c, double& major_px) const;
+  /// Steps 2-4 for one candidate; `fitted` receives the verified outline (radius 0 if none).
+  MarkerMeasurement verify(const vpImage<unsigned char>& I, const Candidate& c, Candidate& fitted) const;
 
  private:
   /// Circles of radial gradient on the rows a sphere can lie on, most complete first.
@@ -80,8 +92,16 @@ class SphereTracker final : public MarkerTracker {
   std::vector<double> integral_, integral_sq_;  // integral images of the block means and their squares
   std::vector<float> response_map_;             // per scale, centre minus surround over the surround's deviation
   cv::Mat smoothed_, gx_, gy_;                  // the frame smoothed, and its Sobel gradients
+  /// A measurement agrees with the track: within the range and bearing the predecessor can have
+  /// moved since it was last measured (always, once the track is kGateFrames old).
+  bool consistentWithTrack(const MarkerMeasurement& m) const;
+
+  /// Frames after which a lost track no longer gates the search (1 s at 30 Hz).
+  static constexpr int kGateFrames = 30;
   bool have_last_{false};
-  Candidate last_;
+  Candidate last_;                              // the last verified outline, searched first
+  double track_range_{0}, track_bearing_{0};    // its measurement [m, rad]
+  int lost_frames_{kGateFrames};                // frames since it (kGateFrames: no track)
 };
 
 }  // namespace platoon

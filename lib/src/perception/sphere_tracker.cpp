@@ -634,7 +634,7 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
   // edges per ray, clutter (a box corner, bricks) lines up with a cone on fewer by chance. A
   // tracked one is held to the track's gate as well.
   const bool majority = 2 * static_cast<int>(o.edge.size()) >= o.rays - o.border_rays;
-  if (!(fit.rms < opt_.max_fit_rms_px) || o.edge.size() < all_points / 2 || (!tracked && !majority)) return out;
+  if (!(fit.rms < opt_.max_fit_rms_px) || o.edge.size() < all_points / 2 || !majority) return out;
   // Outline points well inside the ellipse: a half-disc or a D shape, not a sphere partly hidden
   // behind by what is further away.
   // (Rays off the outline whose strongest edge lies inside it: a shaded sphere's terminator is

@@ -291,7 +291,9 @@ Outline castRays(const LinearImage& L, double u, double v, double radius, double
       }
       const double ex = u + e * du, ey = v + e * dv;
       const double tangential = std::abs(L(ex - coarse * dv, ey + coarse * du) - L(ex + coarse * dv, ey - coarse * du));
-      if (prior && tangential > here) continue;
+      // Within about 27 deg of the ray: a sphere's outline seen from near its centre is (its
+      // normal leans by at most 15 deg at 40 deg off axis); the sides of a box corner are not.
+      if (prior && tangential > 0.5 * here) continue;
       const double bg = (prof(e + 2.5) + prof(e + 3.0) + prof(e + 3.5)) / 3.0;
       // Limb brightness: the inside profile extrapolated linearly to the edge from 1.5 and 2.5 px in
       // (clear of the edge pixel's own blur, which reaches about 1 px in). A shaded sphere darkens

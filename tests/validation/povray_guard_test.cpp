@@ -14,7 +14,7 @@ using platoon::test::povrayStats;
 // README: 88.2 % detected, range 0.11 / 1.34 %, bearing 0.037 / 1.19 deg, 0 wrong.
 TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) { expectWithin(povrayStats("apriltag"), {85.0, 0.2, 1.6, 0.05, 1.5}); }
 
-// README: 84.1 % detected, range 0.42 / 5.43 %, bearing 0.007 / 0.170 deg, 0 wrong.
-TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {80.0, 0.6, 6.0, 0.02, 0.25}); }
+// README: 84.1 % detected, range 0.25 / 5.25 %, bearing 0.007 / 0.043 deg, 0 wrong.
+TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {84.0, 0.3, 5.5, 0.01, 0.06}); }
 
 }  // namespace

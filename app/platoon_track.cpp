@@ -1,6 +1,6 @@
 // platoon-track: replays recorded camera footage through a marker tracker (and optionally the
 // follower's PPC controller) and writes track.csv, summary.json, plots and overlays.
-// Exit codes: 0 done, 2 usage or input error (nothing written).
+// Exit codes: 0 done, 2 usage or input error (nothing written), 1 internal error.
 
 #include <CLI/CLI.hpp>
 
@@ -8,15 +8,37 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app_main.hpp"
+#include "platoon/camera/camera_response.hpp"
 #include "platoon/core/config_error.hpp"
+#include "platoon/render/textures.hpp"
+#include "platoon/io/image_sequence.hpp"
 #include "platoon/io/track_run.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+// An id outside the family would never be detected: every frame would read not_found.
+void checkTag(const std::string& family, int id) {
+  int codes = 0;
+  try {
+    codes = platoon::aprilTagCodes(family);
+  } catch (const platoon::ConfigError& e) {
+    throw platoon::ConfigError("--tag-family", e.reason());
+  }
+  if (id >= codes)
+    throw platoon::ConfigError("--tag-id", "family " + family + " has ids 0.." + std::to_string(codes - 1) + " (got " +
+                                               std::to_string(id) + ")");
+}
+
+int run(int argc, char** argv) {
   CLI::App app{"Replay a recorded sequence through a marker tracker and the PPC controller"};
   platoon::TrackOptions o;
   std::string marker = "apriltag";
   bool quiet = false, no_plots = false;
-  app.add_option("-i,--input", o.input, "Image pattern (frames/image-%04d.png), directory or video file")->required();
+  app.add_option("-i,--input", o.input,
+                 "Image pattern (frames/image-%04d.png: every index from the first file to the last, consecutive files at most " +
+                     std::to_string(platoon::kMaxIndexGap) + " apart), directory or video file")
+      ->required();
   app.add_option("--camera", o.camera_file, "Camera file: ViSP .xml or OpenCV .yml/.yaml")->required();
   app.add_option("--camera-name", o.camera_name, "Camera name in a ViSP file (needed only if it holds several)");
   app.add_option("--range", o.range_m, "Camera range gate [m]: a marker beyond it is out_of_range")->capture_default_str();
@@ -24,13 +46,13 @@ int main(int argc, char** argv) {
   app.add_option("--tag-family", o.marker.tag_family, "AprilTag family")->capture_default_str();
   app.add_option("--tag-id", o.tracker.tag_id, "AprilTag id of the predecessor")->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--response", o.tracker.response, "Camera response of the frames: srgb, linear or a gamma (2.2)")->capture_default_str();
-  app.add_option("--tag-size", o.marker.tag_size_m, "AprilTag black-square edge [m]")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--sphere-radius", o.marker.sphere_radius_m, "Sphere radius [m]")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--camera-forward", o.mount.forward_m, "Camera forward of the follower's reference point [m]")->capture_default_str();
-  app.add_option("--camera-height", o.mount.height_m, "Camera height above the reference point [m]")->capture_default_str();
-  app.add_option("--marker-forward", o.marker.forward_m, "Marker forward of the predecessor's reference point [m] (< 0 behind)")->capture_default_str();
-  app.add_option("--marker-height", o.marker.height_m, "Marker height above the predecessor's reference point [m]")->capture_default_str();
-  auto* fps = app.add_option("--fps", o.fps, "Frame rate [Hz] (default: frame index at 30 Hz)")->check(CLI::PositiveNumber);
+  app.add_option("--tag-size", o.marker.tag_size_m, "AprilTag black-square edge [m]")->capture_default_str()->check(platoon::app::PositiveFinite);
+  app.add_option("--sphere-radius", o.marker.sphere_radius_m, "Sphere radius [m]")->capture_default_str()->check(platoon::app::PositiveFinite);
+  app.add_option("--camera-forward", o.mount.forward_m, "Camera forward of the follower's reference point [m]")->capture_default_str()->check(platoon::app::FiniteNumber);
+  app.add_option("--camera-height", o.mount.height_m, "Camera height above the reference point [m]")->capture_default_str()->check(platoon::app::FiniteNumber);
+  app.add_option("--marker-forward", o.marker.forward_m, "Marker forward of the predecessor's reference point [m] (< 0 behind)")->capture_default_str()->check(platoon::app::FiniteNumber);
+  app.add_option("--marker-height", o.marker.height_m, "Marker height above the predecessor's reference point [m]")->capture_default_str()->check(platoon::app::FiniteNumber);
+  auto* fps = app.add_option("--fps", o.fps, "Frame rate [Hz] (default: frame index at 30 Hz)")->check(platoon::app::PositiveFinite);
   app.add_option("--timestamps", o.timestamps_file, "CSV with columns frame,t [s]")->excludes(fps);
   app.add_option("--controller", o.controller_file, "Scenario YAML: run its PPC controller on the measurements");
   app.add_option("--ground-truth", o.ground_truth_file, "CSV with frame,range_m,bearing_rad[,visible] (as platoon-sim --record writes)");
@@ -39,12 +61,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-plots", no_plots, "Do not draw the plots");
   app.add_flag("--force", o.force, "Replace results already in the output directory");
   app.add_flag("-q,--quiet", quiet, "Only errors on stderr");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto done = platoon::app::parseCommandLine(app, argc, argv)) return *done;
   platoon::parseMarkerType(marker, o.marker.type);
+  platoon::CameraResponse::parse(o.tracker.response, "--response");
+  if (o.marker.type == platoon::MarkerType::apriltag) checkTag(o.marker.tag_family, o.tracker.tag_id);
   o.plots = !no_plots;
   if (o.output_dir.empty()) {
     std::filesystem::path in(o.input);
@@ -52,23 +72,24 @@ int main(int argc, char** argv) {
     o.output_dir = "results/track-" + (stem.find('%') != std::string::npos ? in.parent_path().filename().string() : stem);
   }
   if (!quiet) o.log = [](const std::string& line) { std::fprintf(stderr, "platoon-track: %s\n", line.c_str()); };
-  try {
-    const platoon::TrackResult r = platoon::runTrack(o);
-    std::cout << "frames              " << r.frames << " (" << r.detected << " detected, " << r.not_detected
-              << " not detected" << (r.beyond_range ? " of which " + std::to_string(r.beyond_range) + " beyond range" : "")
-              << ", " << r.unreadable << " unreadable, " << r.missing << " missing, " << r.wrong_size
-              << " of another size)\n"
-              << "tracker             " << r.tracker_ms_median << " ms median, " << r.tracker_ms_p95 << " ms p95\n"
-              << "throughput          " << r.frames_per_second << " frames/s\n";
-    if (r.compared > 0)
-      std::cout << "vs ground truth     range error median " << r.range_error_median_pct << " %, max "
-                << r.range_error_max_pct << " %; bearing error median " << r.bearing_error_median_deg << " deg, max "
-                << r.bearing_error_max_deg << " deg (" << r.compared << " frames)\n";
-    std::cout << "results             " << o.output_dir << "/ (track.csv, summary.json"
-              << (o.plots ? ", fig_*.png" : "") << (o.overlay ? ", overlay/" : "") << ")\n";
-    return 0;
-  } catch (const platoon::ConfigError& e) {
-    std::cerr << "platoon-track: error: " << e.what() << "\n";
-    return 2;
-  }
+  const platoon::TrackResult r = platoon::runTrack(o);
+  std::cout << "frames              " << r.frames << " (" << r.detected << " detected, " << r.not_detected
+            << " not detected" << (r.beyond_range ? " of which " + std::to_string(r.beyond_range) + " beyond range" : "")
+            << ", " << r.unreadable << " unreadable, " << r.missing << " missing, " << r.wrong_size
+            << " of another size, " << r.wrong_depth << " not 8-bit)\n"
+            << "tracker             " << r.tracker_ms_median << " ms median, " << r.tracker_ms_p95 << " ms p95\n"
+            << "throughput          " << r.frames_per_second << " frames/s\n";
+  if (r.compared > 0)
+    std::cout << "vs ground truth     range error median " << r.range_error_median_pct << " %, max "
+              << r.range_error_max_pct << " %; bearing error median " << r.bearing_error_median_deg << " deg, max "
+              << r.bearing_error_max_deg << " deg (" << r.compared << " frames)\n";
+  std::cout << "results             " << o.output_dir << "/ (track.csv, summary.json"
+            << (o.plots ? ", fig_*.png" : "") << (o.overlay ? ", overlay/" : "") << ")\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return platoon::app::runMain("platoon-track", [&] { return run(argc, argv); });
 }

@@ -65,14 +65,18 @@ TEST(Calibration, RecoversTheCameraFromSyntheticViews) {
   const CalibrateOutcome c = runCalibration(options(out));
   const CalibrationResult& r = c.result;
   ASSERT_GE(r.view_names.size(), 12u);
-  EXPECT_NEAR(r.K.at<double>(0, 0), kPx, 0.005 * kPx);
-  EXPECT_NEAR(r.K.at<double>(1, 1), kPy, 0.005 * kPy);
-  EXPECT_NEAR(r.K.at<double>(0, 2), kU0, 1.0);
-  EXPECT_NEAR(r.K.at<double>(1, 2), kV0, 1.0);
-  EXPECT_LT(r.opencv.rms_px, 0.2);
-  EXPECT_LT(r.visp_distorted_fit.rms_px, 0.2);
+  // Measured on these views: fx, fy 0.53 and 0.73 px off (0.13 %, 0.18 %), cx, cy 0.46 and 0.43 px,
+  // RMS 0.074 px (OpenCV) and 0.076 px (ViSP with kud), kud 0.0022 off (README "Worked example" of
+  // "Calibrating a camera", a similar set: RMS 0.063 / 0.065 px, kud -0.1223). Bounds at under
+  // twice those.
+  EXPECT_NEAR(r.K.at<double>(0, 0), kPx, 0.0025 * kPx);
+  EXPECT_NEAR(r.K.at<double>(1, 1), kPy, 0.0025 * kPy);
+  EXPECT_NEAR(r.K.at<double>(0, 2), kU0, 0.85);
+  EXPECT_NEAR(r.K.at<double>(1, 2), kV0, 0.85);
+  EXPECT_LT(r.opencv.rms_px, 0.14);
+  EXPECT_LT(r.visp_distorted_fit.rms_px, 0.14);
   EXPECT_GT(r.visp_plain_fit.rms_px, r.visp_distorted_fit.rms_px);  // the distortion is real
-  EXPECT_NEAR(r.visp_distorted.get_kud(), kK1, 0.01);
+  EXPECT_NEAR(r.visp_distorted.get_kud(), kK1, 0.004);
 
   // The ViSP model as written and read back reprojects the true board corners (true poses) to
   // where the renderer put them.
@@ -90,7 +94,7 @@ TEST(Calibration, RecoversTheCameraFromSyntheticViews) {
         vpMeterPixelConversion::convertPoint(written.cam, (ideal.x - kU0) / kPx, (ideal.y - kV0) / kPy, u, v);
         worst = std::max(worst, std::hypot(u - truth.x, v - truth.y));
       }
-  EXPECT_LT(worst, 0.5);
+  EXPECT_LT(worst, 0.5);  // measured 0.27 px
   // The true horizontal AoV: rays through the border middles, undistorted (about 82 deg). The
   // paper's beta_con = 45 deg does not fit in half of it, and the report must say so.
   auto undistort = [](double xd) {
@@ -196,4 +200,30 @@ TEST(Patterns, HaveTheirPhysicalSizeAtTheirDpi) {
   EXPECT_FALSE(detectTarget(makeTargetImage(acircles, 150.0), acircles).empty());
   const cv::Mat tag = makeAprilTagImage("36h11", 3, 0.16, 300.0);
   EXPECT_NEAR(tag.cols, (0.16 * 10 / 8 + 0.02) / 0.0254 * 300, 10);  // white border included
+}
+
+TEST(Patterns, BadTargetsAndHugeImagesAreRefusedBeforeAnyAllocation) {
+  auto error = [](const auto& make) {
+    try {
+      make();
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  // A negative board made cv::Mat throw (an abort in platoon-calibrate).
+  EXPECT_EQ(error([] { makeTargetImage({PatternType::chessboard, cv::Size(-5, 6), 0.025}, 300.0); }),
+            "--board: needs 2..200 points a side (got -5x6)");
+  EXPECT_EQ(error([] { makeTargetImage({PatternType::circles, cv::Size(7, 1), 0.025}, 300.0); }),
+            "--board: needs 2..200 points a side (got 7x1)");
+  EXPECT_EQ(error([] { makeTargetImage({PatternType::chessboard, cv::Size(9, 6), -0.025}, 300.0); }).rfind("--square: must be > 0", 0),
+            0u);
+  // 10 squares of 1 m at 2400 dpi: 945,000 px a side.
+  EXPECT_EQ(error([] { makeTargetImage({PatternType::chessboard, cv::Size(9, 6), 1.0}, 2400.0); }).rfind(
+                "--square: the pattern would be wider than 30000 px", 0),
+            0u);
+  EXPECT_EQ(error([] { makeAprilTagImage("36h11", 0, 5.0, 2400.0); }).rfind("--tag-size: the pattern would be wider", 0), 0u);
+  EXPECT_EQ(error([] { makeAprilTagImage("36h11", 0, -0.1, 300.0); }), "--tag-size: must be > 0");
+  // The largest board is a valid target.
+  EXPECT_EQ(error([] { validateTarget({PatternType::chessboard, cv::Size(200, 200), 0.001}); }), "");
 }

@@ -1,5 +1,6 @@
 // Today's level of the trackers on the POV-Ray validation set (validation/povray_stats.hpp), so that
-// a regression fails: a bit above the README's figures, and never a wrong value (> 10 % off).
+// a regression fails: a bit above the README's figures (every error bound under twice its figure),
+// and never a wrong value (> 10 % off).
 // Issue 8's own targets, not all met yet, are in povray_targets_test.cpp.
 
 #include <gtest/gtest.h>

@@ -31,13 +31,16 @@ std::unique_ptr<Sensor> makeSensor(const Scenario& sc) {
 
 
 ExperimentResult runExperiment(const Scenario& sc, const ExperimentOptions& opt) {
-  std::unique_ptr<Sensor> sensor = makeSensor(sc);
-  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), *sensor);
+  const std::shared_ptr<Sensor> sensor = makeSensor(sc);
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
   const PpcController& controller = sim.controller();
   const double ss_from = sc.steady_state_from_s >= 0.0 ? sc.steady_state_from_s : defaultSteadyStateStart(controller);
 
   auto* camera = dynamic_cast<ImageSensor*>(sensor.get());
   if (!opt.record_dir.empty() && !camera) throw ConfigError("--record", "needs the image sensor (--sensor image)", sc.source);
+  // Both directories are checked before either is touched.
+  checkOutputDir(opt.output_dir, opt.force);
+  if (!opt.record_dir.empty()) FrameRecorder::check(opt.record_dir, opt.force);
   prepareOutputDir(opt.output_dir, opt.force, experimentOutputs());
   std::unique_ptr<FrameRecorder> recorder;
   if (!opt.record_dir.empty()) {

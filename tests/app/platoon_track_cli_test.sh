@@ -26,10 +26,11 @@ check "plots" test -s "$tmp/run/fig_range_bearing.png" -a -s "$tmp/run/fig_funne
 check "prints throughput" grep -q "frames/s" "$tmp/run.out"
 
 # The sampled-data guard holds over the footage's 1/15 s, not paper.yaml's 1/30 s: on every detected
-# row |omega| <= 15 |beta|, and the sphere footage reaches the cap (frame 67).
+# row |omega| <= 15 |beta|. With the range gate at 2.2 m the sphere at 2.0-2.15 m, 6.5 deg off the
+# axis (frames 64-67), is a measurement: the funnel asks for more omega there and the cap is reached.
 sph="$data/sequences/sphere"
 "$track" -i "$sph/follower-1/image-%06d.jpg" --camera "$sph/camera.xml" --marker sphere --response linear --fps 15 \
-  --controller "$data/scenarios/paper.yaml" --no-plots -q -o "$tmp/guard" > /dev/null 2>&1
+  --range 2.2 --controller "$data/scenarios/paper.yaml" --no-plots -q -o "$tmp/guard" > /dev/null 2>&1
 check "guard run exits 0" test $? -eq 0
 guard() { awk -F, 'NR > 1 && $5 == 1 { w = $12 < 0 ? -$12 : $12; b = $7 < 0 ? -$7 : $7;
   if (w > 15 * b * (1 + 1e-8)) over++; if (w > 15 * b * (1 - 1e-8)) capped++ }

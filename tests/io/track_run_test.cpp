@@ -107,11 +107,12 @@ TEST_P(ShippedSequence, MatchesGroundTruth) {
 
 // Measured (README "Running on recorded footage" quotes the same table): apriltag 104 compared,
 // 106 detected, range error median / max 0.011 / 0.065 %, bearing error 0.0017 / 0.0083 deg, the 14
-// others edge-on (not_found); sphere 98 compared, 99 detected, 0.31 / 1.85 %, 0.0061 / 0.021 deg,
-// the 21 others beyond the range gate.
+// others edge-on (not_found); sphere 97 compared, 97 detected, 0.15 / 0.56 %, 0.0043 / 0.015 deg,
+// the 23 others measured beyond the range gate (the 22 frames truly beyond 2 m, and frame 45 at
+// 1.995 m, measured at 2.005 m).
 INSTANTIATE_TEST_SUITE_P(TrackRun, ShippedSequence,
                          ::testing::Values(ShippedCase{"apriltag", 100, 0.022, 0.13, 0.0033, 0.016, 14, "not_found"},
-                                           ShippedCase{"sphere", 95, 0.6, 3.0, 0.012, 0.042, 21, "out_of_range"}),
+                                           ShippedCase{"sphere", 95, 0.3, 1.1, 0.009, 0.03, 23, "out_of_range"}),
                          [](const ::testing::TestParamInfo<ShippedCase>& p) { return std::string(p.param.marker); });
 
 TEST(TrackRun, InjectedFaultsAreLoggedAndEveryOtherFrameProcessed) {
@@ -162,6 +163,10 @@ TEST(TrackRun, InjectedFaultsAreLoggedAndEveryOtherFrameProcessed) {
 
 namespace {
 
+// With the range gate at 2.2 m the sphere footage's frames 64-67 (2.0-2.15 m, 6.5 deg off the axis)
+// are measurements where the funnel asks for more omega than the guard allows: the cap is reached.
+constexpr double kGuardRange = 2.2;
+
 // Replays track.csv's measurements through the library's PPC law and marker-loss policy, the guard
 // period of row i being `period(i)`: every row's command must be the library's. Returns the rows
 // where the guard capped omega.
@@ -194,6 +199,7 @@ TEST(TrackRun, ControllerReplayMatchesTheLibrary) {
   const fs::path out = tempDir("ctl");
   TrackOptions o = shipped("sphere", out);
   o.controller_file = kData + "/scenarios/paper.yaml";
+  o.range_m = kGuardRange;
   runTrack(o);
   const auto rows = readRows(out / "track.csv");
   ASSERT_EQ(rows.size(), 121u);
@@ -221,6 +227,7 @@ TEST(TrackRun, GuardPeriodIsEachFramesIntervalWithIrregularTimestamps) {
   o.fps = 0.0;
   o.timestamps_file = stamps.string();
   o.controller_file = kData + "/scenarios/paper.yaml";
+  o.range_m = kGuardRange;
   runTrack(o);
   const auto rows = readRows(out / "track.csv");
   ASSERT_EQ(rows.size(), 121u);

@@ -344,10 +344,12 @@ bool SphereTracker::consistentWithTrack(const MarkerMeasurement& m) const {
   if (lost_frames_ >= kGateFrames) return true;
   // The predecessor moves little between frames (at 30 Hz a few mm and a fraction of a degree in
   // the loop): a gate of 5 % of the range (its noise, which grows with the range) + 6 cm, and
-  // 2 deg + 4 deg, per frame since the last measurement.
+  // 2 deg + 8 deg, per frame since the last measurement. The bearing allowance covers a follower
+  // turning at 2 rad/s in footage at 15 fps (the shipped sphere footage turns 6.5 deg between
+  // frames 67 and 68); a false sphere elsewhere in the room is tens of degrees off.
   const double n = lost_frames_ + 1.0;
   return std::abs(m.range - track_range_) <= 0.05 * track_range_ + 0.06 * n &&
-         std::abs(m.bearing - track_bearing_) <= deg2rad(2.0) + deg2rad(4.0) * n;
+         std::abs(m.bearing - track_bearing_) <= deg2rad(2.0) + deg2rad(8.0) * n;
 }
 
 MarkerMeasurement SphereTracker::track(const vpImage<unsigned char>& I) {

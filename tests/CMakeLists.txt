@@ -109,6 +109,12 @@ foreach(entry IN LISTS platoon_bad_inputs)
   add_test(NAME app.bad_input.${id}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_input_test.sh ${id} $<TARGET_FILE_DIR:platoon-sim>
             ${PROJECT_SOURCE_DIR}/data)
+  if(PLATOON_SANITIZE)
+    # A file that is no video makes OpenCV probe cameras through libraries that leak (lsan.supp);
+    # the slow unwinder gives LeakSanitizer the stacks those suppressions match.
+    set_tests_properties(app.bad_input.${id} PROPERTIES
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:fast_unwind_on_malloc=0:print_suppressions=0")
+  endif()
 endforeach()
 add_test(NAME app.bad_inputs_documented
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs_documented_test.sh ${PROJECT_SOURCE_DIR}/README.md)

@@ -241,7 +241,7 @@ TrackResult runTrack(const TrackOptions& o) {
   for (SequenceFrame f; pending.empty() || pending.back().status == FrameStatus::unreadable ||
                         pending.back().status == FrameStatus::missing;) {
     if (!seq.next(f)) break;
-    pending.push_back(f);
+    pending.push_back(std::move(f));  // a move: ViSP copies an empty vpImage through memcpy(nullptr)
   }
   if (pending.empty()) throw ConfigError("", "holds no frames", o.input);
   if (pending.back().status == FrameStatus::unreadable || pending.back().status == FrameStatus::missing)

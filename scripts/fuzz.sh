@@ -26,11 +26,15 @@ for t in "${targets[@]}"; do
   out="$sanitized_dir/fuzz/$t"
   mkdir -p "$out/corpus"
   # shellcheck disable=SC2086  # PLATOON_FUZZ_FLAGS holds several flags
-  if ! "$sanitized_dir/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=25 -print_final_stats=1 \
-      -artifact_prefix="$out/" ${PLATOON_FUZZ_FLAGS:-} "$out/corpus" "$root/tests/fuzz/corpus/$t" > "$out/fuzz.log" 2>&1; then
+  status=0
+  "$sanitized_dir/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=25 -rss_limit_mb=4096 -print_final_stats=1 \
+      -artifact_prefix="$out/" ${PLATOON_FUZZ_FLAGS:-} "$out/corpus" "$root/tests/fuzz/corpus/$t" > "$out/fuzz.log" 2>&1 || status=$?
+  if [ "$status" -ne 0 ]; then
     failed=1
-    echo "fuzz: $t: FAILED (log: $out/fuzz.log)" >&2
-    grep -E 'ERROR|SUMMARY|Test unit written' "$out/fuzz.log" | head -n 5 >&2
+    # The exit status says how it ended (>128: killed by signal status-128); the log's tail says why.
+    echo "fuzz: $t: FAILED with exit status $status (log: $out/fuzz.log), its last lines:" >&2
+    tail -n 25 "$out/fuzz.log" | cut -c 1-300 >&2 || true
+    ls "$out"/crash-* "$out"/timeout-* "$out"/oom-* "$out"/leak-* 2>/dev/null >&2 || true
     continue
   fi
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$out/fuzz.log")

@@ -2,11 +2,13 @@ add_library(platoon
   src/control/performance_function.cpp
   src/control/ppc_controller.cpp
   src/control/gain_check.cpp
+  src/control/marker_loss_policy.cpp
+  src/control/follower_controller.cpp
   src/kinematics/unicycle.cpp
   src/kinematics/leader_maneuver.cpp
   src/sim/ideal_sensor.cpp
   src/sim/image_sensor.cpp
-  src/sim/marker_loss_policy.cpp
+  src/sim/follower_fleet.cpp
   src/sim/platoon_simulation.cpp
   src/sim/run_metrics.cpp
   src/sim/accuracy_grid.cpp

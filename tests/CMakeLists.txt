@@ -21,14 +21,15 @@ platoon_add_test(test_core
 platoon_add_test(test_control
   control/performance_function_test.cpp
   control/ppc_controller_test.cpp
-  control/gain_check_test.cpp)
+  control/gain_check_test.cpp
+  control/marker_loss_policy_test.cpp
+  control/follower_controller_test.cpp)
 platoon_add_test(test_kinematics
   kinematics/unicycle_test.cpp
   kinematics/error_dynamics_test.cpp
   kinematics/leader_maneuver_test.cpp)
 platoon_add_test(test_sim
   sim/ideal_sensor_test.cpp
-  sim/marker_loss_policy_test.cpp
   sim/platoon_simulation_test.cpp
   sim/funnel_property_test.cpp
   sim/labelled_dataset_test.cpp)

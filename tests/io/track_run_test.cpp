@@ -22,7 +22,7 @@
 
 #include "platoon/core/config_error.hpp"
 #include "platoon/io/scenario.hpp"
-#include "platoon/sim/marker_loss_policy.hpp"
+#include "platoon/control/marker_loss_policy.hpp"
 #include "test_helpers.hpp"
 #include "temp_dir.hpp"
 

@@ -137,5 +137,6 @@ TEST(Ownership, SimulationSensorAndMetricsControllerMayBeTemporaries) {
   EXPECT_GT(a.steady_state_max_abs_e_d_m, 0.0);
   EXPECT_EQ(a.steady_state_max_abs_e_d_m, b.steady_state_max_abs_e_d_m);
   EXPECT_EQ(a.steady_state_max_abs_e_beta_rad, b.steady_state_max_abs_e_beta_rad);
-  EXPECT_THROW(PlatoonSimulation(sc.sim, makeLeaderManeuver(sc), nullptr), std::invalid_argument);
+  EXPECT_THROW(PlatoonSimulation(sc.sim, makeLeaderManeuver(sc), std::shared_ptr<Sensor>()), std::invalid_argument);
+  EXPECT_THROW(PlatoonSimulation(sc.sim, makeLeaderManeuver(sc), std::unique_ptr<FollowerFleet>()), std::invalid_argument);
 }

@@ -33,20 +33,33 @@ std::unique_ptr<Sensor> makeSensor(const Scenario& sc) {
 ExperimentResult runExperiment(const Scenario& sc, const ExperimentOptions& opt) {
   const std::shared_ptr<Sensor> sensor = makeSensor(sc);
   PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
+  return runExperiment(sc, sim, dynamic_cast<ImageSensor*>(sensor.get()), opt);
+}
+
+ExperimentResult runExperiment(const Scenario& sc, PlatoonSimulation& sim, ImageSensor* camera,
+                               const ExperimentOptions& opt) {
   const PpcController& controller = sim.controller();
   const double ss_from = sc.steady_state_from_s >= 0.0 ? sc.steady_state_from_s : defaultSteadyStateStart(controller);
 
-  auto* camera = dynamic_cast<ImageSensor*>(sensor.get());
   if (!opt.record_dir.empty() && !camera) throw ConfigError("--record", "needs the image sensor (--sensor image)", sc.source);
   // Both directories are checked before either is touched.
   checkOutputDir(opt.output_dir, opt.force);
   if (!opt.record_dir.empty()) FrameRecorder::check(opt.record_dir, opt.force);
   prepareOutputDir(opt.output_dir, opt.force, experimentOutputs());
   std::unique_ptr<FrameRecorder> recorder;
-  if (!opt.record_dir.empty()) {
-    recorder = std::make_unique<FrameRecorder>(opt.record_dir, sc, opt.force, opt.record_format);
-    camera->setFrameHook([&](const ImageSensor::FrameInfo& info, const vpImage<unsigned char>& I) { recorder->record(info, I); });
-  }
+  if (!opt.record_dir.empty()) recorder = std::make_unique<FrameRecorder>(opt.record_dir, sc, opt.force, opt.record_format);
+  if (camera && (recorder || opt.on_frame))
+    camera->setFrameHook([&](const ImageSensor::FrameInfo& info, const vpImage<unsigned char>& I) {
+      if (recorder) recorder->record(info, I);
+      if (opt.on_frame) opt.on_frame(info, I);
+    });
+  // The hook refers to this call's recorder and options: the caller's camera must not keep it.
+  struct HookReset {
+    ImageSensor* camera;
+    ~HookReset() {
+      if (camera) camera->setFrameHook(nullptr);
+    }
+  } hook_reset{camera};
   ExperimentResult res;
   res.log_csv = opt.output_dir + "/log.csv";
   res.summary_json = opt.output_dir + "/summary.json";
@@ -63,6 +76,7 @@ ExperimentResult runExperiment(const Scenario& sc, const ExperimentOptions& opt)
     const PlatoonStep& step = sim.step();
     writer.write(step);
     metrics.add(step);
+    if (opt.on_step) opt.on_step(step);
     if (opt.progress && step.index % every == 0)
       opt.progress(static_cast<double>(step.index) / static_cast<double>(sim.totalSteps()), step.t);
   }

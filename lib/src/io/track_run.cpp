@@ -22,7 +22,7 @@
 #include "platoon/io/output_dir.hpp"
 #include "platoon/io/plots.hpp"
 #include "platoon/io/scenario.hpp"
-#include "platoon/sim/marker_loss_policy.hpp"
+#include "platoon/control/follower_controller.hpp"
 
 namespace fs = std::filesystem;
 
@@ -218,12 +218,10 @@ TrackResult runTrack(const TrackOptions& o) {
   std::map<std::size_t, Truth> truth;
   if (!o.ground_truth_file.empty()) truth = readGroundTruth(o.ground_truth_file);
   std::optional<Scenario> scenario;
-  std::optional<PpcController> ppc;
-  std::optional<MarkerLossPolicy> loss;
+  std::optional<FollowerController> follower;
   if (!o.controller_file.empty()) {
     scenario = loadScenario(o.controller_file);
-    ppc.emplace(scenario->sim.spec, scenario->sim.gains);
-    loss.emplace(scenario->sim.marker_loss);
+    follower.emplace(scenario->sim.spec, scenario->sim.gains, scenario->sim.marker_loss);
   }
   std::unique_ptr<MarkerTracker> tracker;
   try {
@@ -268,7 +266,7 @@ TrackResult runTrack(const TrackOptions& o) {
   std::ofstream csv(res.track_csv);
   if (!csv) throw ConfigError("", "cannot open for writing", res.track_csv);
   csv << "frame,t,file,status,detected,range_m,bearing_rad,quality,e_d,e_beta,v,omega";
-  if (ppc) csv << ",e_d_lower,e_d_upper,e_beta_lower,e_beta_upper";
+  if (follower) csv << ",e_d_lower,e_d_upper,e_beta_lower,e_beta_upper";
   if (!truth.empty()) csv << ",range_true_m,bearing_true_rad,range_err_m,bearing_err_rad";
   csv << "\n" << std::flush;
 
@@ -326,7 +324,7 @@ TrackResult runTrack(const TrackOptions& o) {
     else if (beyondRange(m)) csv << exact(m.range) << ',' << exact(m.bearing) << ",,";
     else csv << ",,,";
     std::string extra;
-    if (ppc) {
+    if (follower) {
       const double tc = t - t0;  // the funnel starts at the first frame
       // The sampled-data guard's period is the footage's frame interval, not the scenario's control
       // rate: this command is applied until the next frame. The last stamped frame takes the
@@ -334,17 +332,19 @@ TrackResult runTrack(const TrackOptions& o) {
       double period = scenario->sim.gains.bearing_step_period_s;
       if (stamps.empty() || stamps.count(f.index + 1)) period = timeOf(f.index + 1) - t;
       else if (!std::isnan(t_prev)) period = t - t_prev;
-      PpcOutput out;
-      if (m.valid()) out = ppc->compute(m.range, m.bearing, tc, period);
-      const bool seen = m.valid() && out.status != ControlStatus::invalid_measurement;
-      const Command cmd = loss->apply(seen, out.command, tc);
+      const FollowerDecision decision =
+          follower->decide(m.valid() ? Measurement{true, m.range, m.bearing} : Measurement{}, tc, period);
+      const PpcOutput& out = decision.ppc;
+      const Command& cmd = decision.command;
+      const bool seen = decision.mode == FollowerMode::tracking;
       controlled = controlled || seen;
       if (seen) csv << num(out.e_d) << ',' << num(out.e_beta) << ',';
       else csv << ",,";
-      csv << num(cmd.v) << ',' << num(cmd.omega) << ',' << num(ppc->funnelD().lower(tc)) << ','
-          << num(ppc->funnelD().upper(tc)) << ',' << num(ppc->funnelBeta().lower(tc)) << ','
-          << num(ppc->funnelBeta().upper(tc));
-      extra = std::string(seen ? toString(out.status) : toString(loss->mode())) + "  v = " + num(cmd.v).substr(0, 6) +
+      const PpcController& law = follower->law();
+      csv << num(cmd.v) << ',' << num(cmd.omega) << ',' << num(law.funnelD().lower(tc)) << ','
+          << num(law.funnelD().upper(tc)) << ',' << num(law.funnelBeta().lower(tc)) << ','
+          << num(law.funnelBeta().upper(tc));
+      extra = std::string(seen ? toString(out.status) : toString(decision.mode)) + "  v = " + num(cmd.v).substr(0, 6) +
               " m/s  omega = " + num(cmd.omega).substr(0, 6) + " rad/s";
     } else {
       csv << ",,,";
@@ -429,7 +429,7 @@ TrackResult runTrack(const TrackOptions& o) {
   writeTextFile(res.summary_json, j.dump(2) + "\n");
   if (o.plots) {
     PlotContent content;
-    content.controller = ppc.has_value();
+    content.controller = follower.has_value();
     content.detected = res.detected > 0;
     content.beyond_range = res.beyond_range > 0;
     content.controlled = controlled;

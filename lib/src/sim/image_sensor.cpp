@@ -27,15 +27,22 @@ ImageSensor::ImageSensor(const ImageSensorConfig& config, std::size_t followers)
   }
 }
 
-Measurement ImageSensor::measure(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
-                                 std::size_t follower, double t) {
+const vpImage<unsigned char>& ImageSensor::render(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
+                                                  std::size_t follower) {
   Camera& cam = cameras_[follower - 1];
   std::vector<VehicleState> ahead;
   for (std::size_t k = 0; k < follower; ++k) ahead.push_back(VehicleState{poses[k], commands[k], static_cast<int>(k)});
-  auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   cam.renderer->render(frame_, VehicleState{poses[follower], commands[follower], static_cast<int>(follower)}, ahead);
   timing_.render_ms.push_back(msSince(t0));
-  t0 = std::chrono::steady_clock::now();
+  return frame_;
+}
+
+Measurement ImageSensor::measure(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
+                                 std::size_t follower, double t) {
+  Camera& cam = cameras_[follower - 1];
+  render(poses, commands, follower);
+  const auto t0 = std::chrono::steady_clock::now();
   const MarkerMeasurement m = cam.tracker->track(frame_);
   timing_.track_ms.push_back(msSince(t0));
   if (hook_) {

@@ -34,16 +34,21 @@ const SimulationConfig& checked(const SimulationConfig& c) {
 
 PlatoonSimulation::PlatoonSimulation(const SimulationConfig& config, LeaderManeuver maneuver,
                                      std::shared_ptr<Sensor> sensor)
+    : PlatoonSimulation(config, std::move(maneuver),
+                        std::make_unique<OnboardFleet>(std::move(sensor), checked(config).followers, config.spec,
+                                                       config.gains, config.marker_loss)) {}
+
+PlatoonSimulation::PlatoonSimulation(const SimulationConfig& config, LeaderManeuver maneuver,
+                                     std::unique_ptr<FollowerFleet> fleet)
     : config_(checked(config)),
       maneuver_(std::move(maneuver)),
-      sensor_(std::move(sensor)),
+      fleet_(std::move(fleet)),
       controller_(config.spec, config.gains),
-      loss_(config.followers, MarkerLossPolicy(config.marker_loss)),
       poses_(initialPoses(config.leader_start, config.initial)),
       commands_(poses_.size()),
       period_(1.0 / config.control_rate_hz),
       steps_(static_cast<std::size_t>(std::llround(config.duration_s * config.control_rate_hz))) {
-  if (!sensor_) throw std::invalid_argument("PlatoonSimulation: no sensor");
+  if (!fleet_) throw std::invalid_argument("PlatoonSimulation: no followers");
   current_.followers.resize(config.followers);
 }
 
@@ -62,12 +67,8 @@ const PlatoonStep& PlatoonSimulation::step() {
     f.follower = i;
     f.pose = poses_[i];
     f.truth = rangeBearing(poses_[i], poses_[i - 1]);
-    f.measured = sensor_->measure(poses_, commands_, i, t);
-    f.ppc = f.measured.visible ? controller_.compute(f.measured.range, f.measured.bearing, t) : PpcOutput{};
-    const bool seen = f.measured.visible && f.ppc.status != ControlStatus::invalid_measurement;
-    f.command = loss_[i - 1].apply(seen, f.ppc.command, t);
-    f.mode = loss_[i - 1].mode();
   }
+  fleet_->decide(poses_, commands_, t, current_.followers);
 
   const double h = period_ / config_.leader_substeps;
   for (int j = 0; j < config_.leader_substeps; ++j)

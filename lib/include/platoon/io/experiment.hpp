@@ -9,6 +9,7 @@
 #include "platoon/io/plots.hpp"
 #include "platoon/io/scenario.hpp"
 #include "platoon/io/summary.hpp"
+#include "platoon/sim/image_sensor.hpp"
 #include "platoon/sim/run_metrics.hpp"
 
 namespace platoon {
@@ -21,6 +22,9 @@ struct ExperimentOptions {
   std::string record_format{"png"};  ///< png or jpg
   /// Called about every simulated second with (fraction done [0, 1], simulated time [s]).
   std::function<void(double, double)> progress;
+  /// Called after every control step (a bag recorder, say), and with every rendered frame (image sensor).
+  std::function<void(const PlatoonStep&)> on_step;
+  ImageSensor::FrameHook on_frame;
 };
 
 struct ExperimentResult {
@@ -40,5 +44,11 @@ std::unique_ptr<Sensor> makeSensor(const Scenario& scenario);
 /// Runs the scenario and writes the results. @throws ConfigError for input/output problems (nothing
 /// half-written is left behind).
 ExperimentResult runExperiment(const Scenario& scenario, const ExperimentOptions& options);
+
+/// The same with a closed loop the caller built from the scenario, whose followers may sense and
+/// decide elsewhere (the ROS simulator node's are nodes). `camera`: the image sensor that renders
+/// the followers' frames, if any (null for the ideal sensor).
+ExperimentResult runExperiment(const Scenario& scenario, PlatoonSimulation& sim, ImageSensor* camera,
+                               const ExperimentOptions& options);
 
 }  // namespace platoon

@@ -35,8 +35,13 @@ class ImageSensor final : public Sensor {
   using FrameHook = std::function<void(const FrameInfo&, const vpImage<unsigned char>&)>;
 
   ImageSensor(const ImageSensorConfig& config, std::size_t followers);
+  /// Renders and tracks follower `follower`'s frame at t (the frame hook sees both).
   Measurement measure(const std::vector<Pose2>& poses, const std::vector<Command>& commands, std::size_t follower,
                       double t) override;
+  /// Only renders it: what follower `follower`'s camera sees at t (valid until the next call), for a
+  /// tracker that runs elsewhere (the ROS simulator node). Same arguments as measure().
+  const vpImage<unsigned char>& render(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
+                                       std::size_t follower);
   std::string name() const override { return "image"; }
 
   void setFrameHook(FrameHook hook) { hook_ = std::move(hook); }

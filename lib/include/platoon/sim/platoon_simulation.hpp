@@ -13,8 +13,8 @@
 
 #include "platoon/control/ppc_controller.hpp"
 #include "platoon/kinematics/leader_maneuver.hpp"
-#include "platoon/sim/marker_loss_policy.hpp"
-#include "platoon/sim/sensor.hpp"
+#include "platoon/control/marker_loss_policy.hpp"
+#include "platoon/sim/follower_fleet.hpp"
 
 namespace platoon {
 
@@ -63,6 +63,9 @@ class PlatoonSimulation {
   ///               timing, its frame hook); never null
   /// @throws ConfigError if the configuration is inconsistent (sizes, rates, PPC spec).
   PlatoonSimulation(const SimulationConfig& config, LeaderManeuver maneuver, std::shared_ptr<Sensor> sensor);
+  /// The same world with followers that sense and decide elsewhere (the ROS simulator node's).
+  /// @param fleet never null
+  PlatoonSimulation(const SimulationConfig& config, LeaderManeuver maneuver, std::unique_ptr<FollowerFleet> fleet);
 
   bool done() const { return k_ >= steps_; }
   /// Measures, controls and logs the step at t_k, then moves everyone to t_{k+1}.
@@ -76,9 +79,8 @@ class PlatoonSimulation {
  private:
   SimulationConfig config_;
   LeaderManeuver maneuver_;
-  std::shared_ptr<Sensor> sensor_;
-  PpcController controller_;  // same law for every follower; each keeps its own loss policy
-  std::vector<MarkerLossPolicy> loss_;
+  std::unique_ptr<FollowerFleet> fleet_;
+  PpcController controller_;  // the followers' law, for the log's funnels
   std::vector<Pose2> poses_;  // [0] leader, [i] follower i
   std::vector<Command> commands_;  // what each applies at t_k (the followers: their last command)
   double period_;

@@ -1,4 +1,4 @@
-#include "platoon/sim/marker_loss_policy.hpp"
+#include "platoon/control/marker_loss_policy.hpp"
 
 namespace platoon {
 

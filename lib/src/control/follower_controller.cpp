@@ -1,0 +1,19 @@
+#include "platoon/control/follower_controller.hpp"
+
+namespace platoon {
+
+FollowerController::FollowerController(const PpcSpec& spec, const PpcGains& gains, const MarkerLossParams& marker_loss)
+    : law_(spec, gains), loss_(marker_loss) {}
+
+FollowerDecision FollowerController::decide(const Measurement& measured, double t, double step_period_s) {
+  FollowerDecision d;
+  if (measured.visible)
+    d.ppc = step_period_s > 0.0 ? law_.compute(measured.range, measured.bearing, t, step_period_s)
+                                : law_.compute(measured.range, measured.bearing, t);
+  const bool seen = measured.visible && d.ppc.status != ControlStatus::invalid_measurement;
+  d.command = loss_.apply(seen, d.ppc.command, t);
+  d.mode = loss_.mode();
+  return d;
+}
+
+}  // namespace platoon

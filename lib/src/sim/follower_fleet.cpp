@@ -1,0 +1,26 @@
+#include "platoon/sim/follower_fleet.hpp"
+
+#include <stdexcept>
+
+#include "platoon/sim/platoon_simulation.hpp"
+
+namespace platoon {
+
+OnboardFleet::OnboardFleet(std::shared_ptr<Sensor> sensor, std::size_t followers, const PpcSpec& spec,
+                           const PpcGains& gains, const MarkerLossParams& marker_loss)
+    : sensor_(std::move(sensor)), controllers_(followers, FollowerController(spec, gains, marker_loss)) {
+  if (!sensor_) throw std::invalid_argument("OnboardFleet: no sensor");
+}
+
+void OnboardFleet::decide(const std::vector<Pose2>& poses, const std::vector<Command>& commands, double t,
+                          std::vector<FollowerStep>& steps) {
+  for (FollowerStep& f : steps) {
+    f.measured = sensor_->measure(poses, commands, f.follower, t);
+    const FollowerDecision d = controllers_[f.follower - 1].decide(f.measured, t);
+    f.ppc = d.ppc;
+    f.mode = d.mode;
+    f.command = d.command;
+  }
+}
+
+}  // namespace platoon

@@ -5,6 +5,8 @@ option(PLATOON_BUILD_TESTS "Build the unit and integration tests" ON)
 option(PLATOON_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(PLATOON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PLATOON_FUZZ "Build the libFuzzer targets in tests/fuzz/ (needs clang; best with PLATOON_SANITIZE)" OFF)
+set(PLATOON_ROS AUTO CACHE STRING "Build the ROS 1 nodes and rosbag support (ros/): AUTO (when ROS is found), ON, OFF")
+set_property(CACHE PLATOON_ROS PROPERTY STRINGS AUTO ON OFF)
 
 # ViSP first and once: its config sets CMAKE_CXX_STANDARD and appends -fopenmp -fPIC to the global
 # flags (CONVENTIONS.md section 3).
@@ -45,6 +47,10 @@ endif()
 
 add_subdirectory(lib)
 add_subdirectory(app)
+set(PLATOON_WITH_ROS OFF)
+if(NOT PLATOON_ROS STREQUAL "OFF")
+  add_subdirectory(ros)  # sets PLATOON_WITH_ROS
+endif()
 
 if(PLATOON_BUILD_TESTS OR PLATOON_FUZZ)
   enable_testing()

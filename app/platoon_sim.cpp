@@ -12,7 +12,13 @@
 #include <sstream>
 
 #include "app_main.hpp"
+#include "platoon/core/config_error.hpp"
 #include "platoon/io/experiment.hpp"
+#include "platoon/io/frame_recorder.hpp"
+#include "platoon/io/output_dir.hpp"
+#ifdef PLATOON_WITH_ROS
+#include "platoon_ros/bag_recorder.hpp"
+#endif
 
 namespace {
 
@@ -41,7 +47,7 @@ int run(int argc, char** argv) {
   double duration = 0.0;
   std::string seed;  // checked by the scenario reader, which refuses what does not fit (CLI11 clamps)
   bool no_plots = false, force = false, quiet = false, strict = false;
-  std::string sensor, marker, record_dir, record_format = "png";
+  std::string sensor, marker, record_dir, record_format = "png", record_bag;
   std::vector<std::string> overrides;
 
   app.add_option("scenario", scenario_file, "Scenario YAML file")->capture_default_str();
@@ -58,6 +64,8 @@ int run(int argc, char** argv) {
   app.add_option("--record", record_dir, "Record every camera frame and its ground truth in DIR (image sensor)");
   app.add_option("--record-format", record_format, "png (lossless) or jpg (quality 80)")
       ->check(CLI::IsMember({"png", "jpg"}))->capture_default_str();
+  app.add_option("--record-bag", record_bag,
+                 "Record the cameras, CameraInfo, ground truth and commands in a rosbag (image sensor; /robotN/... topics)");
   app.add_flag("--no-plots", no_plots, "Do not draw the figures");
   app.add_flag("--force", force, "Replace results already in the output directory");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
@@ -82,6 +90,21 @@ int run(int argc, char** argv) {
   opt.plots = !no_plots;
   opt.record_dir = record_dir;
   opt.record_format = record_format;
+#ifdef PLATOON_WITH_ROS
+  std::unique_ptr<platoon::BagRecorder> bag;
+  if (!record_bag.empty()) {
+    if (sc.sensor != "image") throw platoon::ConfigError("--record-bag", "needs the image sensor (--sensor image)", sc.source);
+    // Every output is checked before any is written.
+    platoon::checkOutputDir(opt.output_dir, force);
+    if (!record_dir.empty()) platoon::FrameRecorder::check(record_dir, force);
+    bag = std::make_unique<platoon::BagRecorder>(record_bag, sc.camera_model, force);
+    opt.on_frame = [&](const platoon::ImageSensor::FrameInfo& info, const vpImage<unsigned char>& I) { bag->frame(info, I); };
+    opt.on_step = [&](const platoon::PlatoonStep& step) { bag->step(step); };
+  }
+#else
+  if (!record_bag.empty())
+    throw platoon::ConfigError("--record-bag", "needs platoon-sim built with ROS (this one was built without ROS)");
+#endif
   const auto start = std::chrono::steady_clock::now();
   if (!quiet) {
     // Only long runs report progress, once a wall-clock second.
@@ -98,6 +121,9 @@ int run(int argc, char** argv) {
                                            1.0 / sc.sim.control_rate_hz),
                  sc);
   const auto res = platoon::runExperiment(sc, opt);
+#ifdef PLATOON_WITH_ROS
+  if (bag) bag->finish();
+#endif
   if (opt.plots && !res.plots.ok) std::cerr << "platoon-sim: warning: " << res.plots.message << "\n";
 
   const auto& m = res.metrics;
@@ -123,7 +149,7 @@ int run(int argc, char** argv) {
               << res.timing.track_ms_median << " ms (medians)\n";
   std::cout
             << "results             " << opt.output_dir << "/ (log.csv, summary.json, scenario.yaml"
-            << (res.plots.ok ? ", fig_*.png" : "") << ")\n";
+            << (res.plots.ok ? ", fig_*.png" : "") << ")" << (record_bag.empty() ? "" : ", " + record_bag) << "\n";
   const bool broken = m.funnel_violations || m.collisions || m.connectivity_breaks || m.nan_commands;
   return strict && broken ? kGuaranteeBroken : 0;
 }

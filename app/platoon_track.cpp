@@ -14,6 +14,9 @@
 #include "platoon/render/textures.hpp"
 #include "platoon/io/image_sequence.hpp"
 #include "platoon/io/track_run.hpp"
+#ifdef PLATOON_WITH_ROS
+#include "platoon_ros/bag_source.hpp"
+#endif
 
 namespace {
 
@@ -30,16 +33,39 @@ void checkTag(const std::string& family, int id) {
                                                std::to_string(id) + ")");
 }
 
+bool isBag(const std::string& input) { return std::filesystem::path(input).extension() == ".bag"; }
+
+// A .bag input: its camera topic as the frame source (ROS builds only).
+void openBag(platoon::TrackOptions& o, const std::string& topic) {
+#ifdef PLATOON_WITH_ROS
+  if (topic.empty()) {
+    std::string list;
+    for (const std::string& t : platoon::bagImageTopics(o.input)) list += (list.empty() ? "" : ", ") + t;
+    throw platoon::ConfigError("--topic", "is required for a rosbag input (" +
+                                              (list.empty() ? std::string("it holds no sensor_msgs/Image topic")
+                                                            : "its image topics: " + list) +
+                                              ")",
+                               o.input);
+  }
+  o.open_source = [input = o.input, topic] { return std::make_unique<platoon::BagFrameSource>(input, topic); };
+#else
+  static_cast<void>(topic);
+  throw platoon::ConfigError("", "a rosbag input needs platoon-track built with ROS (this one was built without ROS)",
+                             o.input);
+#endif
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"Replay a recorded sequence through a marker tracker and the PPC controller"};
   platoon::TrackOptions o;
-  std::string marker = "apriltag";
+  std::string marker = "apriltag", topic;
   bool quiet = false, no_plots = false;
   app.add_option("-i,--input", o.input,
                  "Image pattern (frames/image-%04d.png: every index from the first file to the last, consecutive files at most " +
-                     std::to_string(platoon::kMaxIndexGap) + " apart), directory or video file")
+                     std::to_string(platoon::kMaxIndexGap) + " apart), directory, video file or rosbag (.bag, with --topic)")
       ->required();
-  app.add_option("--camera", o.camera_file, "Camera file: ViSP .xml or OpenCV .yml/.yaml")->required();
+  app.add_option("--topic", topic, "Image topic of a rosbag input, e.g. /robot1/camera/image_raw");
+  app.add_option("--camera", o.camera_file, "Camera file: ViSP .xml or OpenCV .yml/.yaml (a rosbag's own CameraInfo if not given)");
   app.add_option("--camera-name", o.camera_name, "Camera name in a ViSP file (needed only if it holds several)");
   app.add_option("--range", o.range_m, "Camera range gate [m]: a marker beyond it is out_of_range")->capture_default_str();
   app.add_option("--marker", marker, "apriltag or sphere")->check(CLI::IsMember({"apriltag", "sphere"}))->capture_default_str();
@@ -62,6 +88,9 @@ int run(int argc, char** argv) {
   app.add_flag("--force", o.force, "Replace results already in the output directory");
   app.add_flag("-q,--quiet", quiet, "Only errors on stderr");
   if (const auto done = platoon::app::parseCommandLine(app, argc, argv)) return *done;
+  if (isBag(o.input)) openBag(o, topic);
+  else if (!topic.empty()) throw platoon::ConfigError("--topic", "is only for a rosbag input (.bag)", o.input);
+  else if (o.camera_file.empty()) throw CLI::RequiredError("--camera");
   platoon::parseMarkerType(marker, o.marker.type);
   platoon::CameraResponse::parse(o.tracker.response, "--response");
   if (o.marker.type == platoon::MarkerType::apriltag) checkTag(o.marker.tag_family, o.tracker.tag_id);

@@ -35,6 +35,7 @@ add_library(platoon
   src/io/plots.cpp
   src/io/experiment.cpp
   src/io/frame_recorder.cpp
+  src/io/frame_source.cpp
   src/io/image_sequence.cpp
   src/io/track_run.cpp
   src/io/csv_table.cpp

@@ -51,3 +51,10 @@ target_compile_definitions(platoon_follower PRIVATE PLATOON_DATA_DIR="${PROJECT_
 add_executable(platoon_sim src/sim_node.cpp)
 target_link_libraries(platoon_sim PRIVATE platoon_ros platoon_app_main platoon_warnings)
 target_compile_definitions(platoon_sim PRIVATE PLATOON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+# rosbag footage: platoon-track reads a bag's camera topic, platoon-sim --record-bag writes one.
+target_sources(platoon_ros PRIVATE src/bag_source.cpp src/bag_recorder.cpp)
+foreach(app platoon-track platoon-sim)
+  target_link_libraries(${app} PRIVATE platoon_ros)
+  target_compile_definitions(${app} PRIVATE PLATOON_WITH_ROS)
+endforeach()

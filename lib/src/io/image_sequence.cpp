@@ -30,17 +30,6 @@ std::string regexEscape(const std::string& s) {
 
 }  // namespace
 
-const char* toString(FrameStatus s) {
-  switch (s) {
-    case FrameStatus::ok: return "ok";
-    case FrameStatus::unreadable: return "unreadable";
-    case FrameStatus::missing: return "missing";
-    case FrameStatus::wrong_size: return "wrong_size";
-    case FrameStatus::wrong_depth: return "wrong_depth";
-  }
-  return "unknown";
-}
-
 ImageSequence::ImageSequence(const std::string& input, unsigned w, unsigned h) : width_(w), height_(h) {
   std::error_code ec;
   const auto pct = input.find('%');
@@ -162,14 +151,9 @@ bool ImageSequence::next(SequenceFrame& f) {
       return true;
     }
   }
-  if ((width_ && static_cast<unsigned>(img.cols) != width_) || (height_ && static_cast<unsigned>(img.rows) != height_)) {
-    f.status = FrameStatus::wrong_size;
-    f.reason = std::to_string(img.cols) + "x" + std::to_string(img.rows) + " but the camera is " +
-               std::to_string(width_) + "x" + std::to_string(height_);
-    return true;
-  }
   f.status = FrameStatus::ok;
   toVispImage(img, f.image);
+  checkFrameSize(f, width_, height_);
   return true;
 }
 

@@ -207,16 +207,41 @@ TrackResult runTrack(const TrackOptions& o) {
   // Everything that can be wrong with the inputs is found before anything is written.
   if (!(o.range_m > 0.0 && std::isfinite(o.range_m)))
     throw ConfigError("--range", "must be a finite number > 0 [m] (got " + num(o.range_m) + ")");
-  const CameraFile camera = loadCameraFile(o.camera_file, o.camera_name, o.range_m);
-  ImageSequence seq(o.input, camera.pinhole.width, camera.pinhole.height);
+  std::unique_ptr<FrameSource> source;
+  if (o.open_source) source = o.open_source();
+  const std::string stamped = source ? source->timeSource() : std::string();
+  if (!stamped.empty() && o.fps > 0.0) throw ConfigError("--fps", "the frames carry their own stamps (" + stamped + ")", o.input);
+  if (!stamped.empty() && !o.timestamps_file.empty())
+    throw ConfigError("--timestamps", "the frames carry their own stamps (" + stamped + ")", o.input);
+  const CameraFile camera = [&] {
+    if (!o.camera_file.empty() || !source) return loadCameraFile(o.camera_file, o.camera_name, o.range_m);
+    std::optional<CameraFile> carried = source->camera(o.range_m);
+    if (!carried) throw ConfigError("--camera", "is required: the input carries no camera", o.input);
+    return *carried;
+  }();
+  // Image files and videos: the sequence checks the frames' size itself, and knows every file.
+  ImageSequence* files = nullptr;
+  if (!source) {
+    auto sequence = std::make_unique<ImageSequence>(o.input, camera.pinhole.width, camera.pinhole.height);
+    files = sequence.get();
+    source = std::move(sequence);
+  }
+  FrameSource& seq = *source;
+  auto read = [&](SequenceFrame& frame) {
+    if (!seq.next(frame)) return false;
+    if (!files) checkFrameSize(frame, camera.pinhole.width, camera.pinhole.height);
+    return true;
+  };
   std::map<std::size_t, double> stamps;
   if (!o.timestamps_file.empty()) {
     stamps = readTimestamps(o.timestamps_file);
-    for (std::size_t i : seq.indices())
-      if (!stamps.count(i)) throw noTimestamp(o.timestamps_file, i, fs::path(seq.fileOf(i)).filename().string());
+    if (files)
+      for (std::size_t i : files->indices())
+        if (!stamps.count(i)) throw noTimestamp(o.timestamps_file, i, fs::path(files->fileOf(i)).filename().string());
   }
   std::map<std::size_t, Truth> truth;
   if (!o.ground_truth_file.empty()) truth = readGroundTruth(o.ground_truth_file);
+  const bool with_truth = !truth.empty() || seq.hasTruth();  // a ground-truth file wins over the source's
   std::optional<Scenario> scenario;
   std::optional<FollowerController> follower;
   if (!o.controller_file.empty()) {
@@ -238,17 +263,18 @@ TrackResult runTrack(const TrackOptions& o) {
   std::deque<SequenceFrame> pending;
   for (SequenceFrame f; pending.empty() || pending.back().status == FrameStatus::unreadable ||
                         pending.back().status == FrameStatus::missing;) {
-    if (!seq.next(f)) break;
+    if (!read(f)) break;
     pending.push_back(std::move(f));  // a move: ViSP copies an empty vpImage through memcpy(nullptr)
   }
   if (pending.empty()) throw ConfigError("", "holds no frames", o.input);
   if (pending.back().status == FrameStatus::unreadable || pending.back().status == FrameStatus::missing)
-    throw ConfigError("", "no frame decodes (" + std::to_string(pending.size()) + " files, the first " +
-                              pending.front().file + ": " + pending.front().reason + ")",
+    throw ConfigError("", "no frame decodes (" + std::to_string(pending.size()) +
+                              (pending.front().file.empty() ? " frames, the first" : " files, the first " + pending.front().file) +
+                              ": " + pending.front().reason + ")",
                       o.input);
   if (pending.back().status == FrameStatus::wrong_size || pending.back().status == FrameStatus::wrong_depth)
     throw ConfigError("", "first frame: " + pending.back().reason + " (every frame must fit the camera)",
-                      pending.back().file.empty() ? o.input : seq.fileOf(pending.back().index));
+                      pending.back().file.empty() || !files ? o.input : files->fileOf(pending.back().index));
 
   const std::vector<std::string> outputs{"track.csv", "summary.json", "figures.gp", "figures.log",
                                          "fig_range_bearing.png", "fig_funnels.png", "overlay"};
@@ -267,10 +293,10 @@ TrackResult runTrack(const TrackOptions& o) {
   if (!csv) throw ConfigError("", "cannot open for writing", res.track_csv);
   csv << "frame,t,file,status,detected,range_m,bearing_rad,quality,e_d,e_beta,v,omega";
   if (follower) csv << ",e_d_lower,e_d_upper,e_beta_lower,e_beta_upper";
-  if (!truth.empty()) csv << ",range_true_m,bearing_true_rad,range_err_m,bearing_err_rad";
+  if (with_truth) csv << ",range_true_m,bearing_true_rad,range_err_m,bearing_err_rad";
   csv << "\n" << std::flush;
 
-  // Frame time: its timestamp, else index / fps, else the index at 30 Hz.
+  // Frame time: the source's stamp, else its timestamp, else index / fps, else the index at 30 Hz.
   auto timeOf = [&](std::size_t index) {
     const auto it = stamps.find(index);
     return it != stamps.end() ? it->second : static_cast<double>(index) / (o.fps > 0.0 ? o.fps : 30.0);
@@ -281,7 +307,7 @@ TrackResult runTrack(const TrackOptions& o) {
   SequenceFrame f;
   vpImage<unsigned char> image;
   auto next = [&]() {
-    if (pending.empty()) return seq.next(f);
+    if (pending.empty()) return read(f);
     f = std::move(pending.front());
     pending.pop_front();
     return true;
@@ -290,7 +316,7 @@ TrackResult runTrack(const TrackOptions& o) {
   while (next()) {
     ++res.frames;
     if (!o.timestamps_file.empty() && !stamps.count(f.index)) throw noTimestamp(o.timestamps_file, f.index, f.file);  // a video
-    const double t = timeOf(f.index);
+    const double t = f.stamp ? *f.stamp : timeOf(f.index);
     if (std::isnan(t0)) t0 = t;
     MarkerMeasurement m;
     std::string status = toString(f.status);
@@ -330,8 +356,18 @@ TrackResult runTrack(const TrackOptions& o) {
       // rate: this command is applied until the next frame. The last stamped frame takes the
       // interval before it, a single one the scenario's period.
       double period = scenario->sim.gains.bearing_step_period_s;
-      if (stamps.empty() || stamps.count(f.index + 1)) period = timeOf(f.index + 1) - t;
-      else if (!std::isnan(t_prev)) period = t - t_prev;
+      if (f.stamp) {  // the next frame's stamp: read it ahead
+        if (pending.empty()) {
+          SequenceFrame ahead;
+          if (read(ahead)) pending.push_back(std::move(ahead));
+        }
+        if (!pending.empty() && pending.front().stamp && *pending.front().stamp > t) period = *pending.front().stamp - t;
+        else if (!std::isnan(t_prev) && t > t_prev) period = t - t_prev;
+      } else if (stamps.empty() || stamps.count(f.index + 1)) {
+        period = timeOf(f.index + 1) - t;
+      } else if (!std::isnan(t_prev)) {
+        period = t - t_prev;
+      }
       const FollowerDecision decision =
           follower->decide(m.valid() ? Measurement{true, m.range, m.bearing} : Measurement{}, tc, period);
       const PpcOutput& out = decision.ppc;
@@ -349,15 +385,21 @@ TrackResult runTrack(const TrackOptions& o) {
     } else {
       csv << ",,,";
     }
-    if (!truth.empty()) {
-      const auto it = truth.find(f.index);
-      if (it != truth.end()) {
-        csv << ',' << num(it->second.range) << ',' << num(it->second.bearing) << ',';
+    if (with_truth) {
+      std::optional<Truth> true_rb;
+      if (!truth.empty()) {
+        const auto it = truth.find(f.index);
+        if (it != truth.end()) true_rb = it->second;
+      } else if (f.truth) {
+        true_rb = Truth{f.truth->range, f.truth->bearing, true};
+      }
+      if (true_rb) {
+        csv << ',' << num(true_rb->range) << ',' << num(true_rb->bearing) << ',';
         if (m.valid()) {
-          const double re = m.range - it->second.range, be = wrapAngle(m.bearing - it->second.bearing);
+          const double re = m.range - true_rb->range, be = wrapAngle(m.bearing - true_rb->bearing);
           csv << num(re) << ',' << num(be);
-          if (it->second.visible) {
-            range_err_pct.push_back(100.0 * std::abs(re) / it->second.range);
+          if (true_rb->visible) {
+            range_err_pct.push_back(100.0 * std::abs(re) / true_rb->range);
             bearing_err_deg.push_back(rad2deg(std::abs(be)));
           }
         } else {
@@ -393,6 +435,7 @@ TrackResult runTrack(const TrackOptions& o) {
   j["input"] = o.input;
   j["input_kind"] = seq.kind();
   j["camera_file"] = o.camera_file;
+  if (o.camera_file.empty()) j["camera_source"] = seq.kind();  // the input's own camera
   j["camera_format"] = camera.format;
   if (!camera.name.empty()) j["camera_name"] = camera.name;
   j["range_gate_m"] = o.range_m;
@@ -417,8 +460,11 @@ TrackResult runTrack(const TrackOptions& o) {
   j["tracker_ms_median"] = res.tracker_ms_median;
   j["tracker_ms_p95"] = res.tracker_ms_p95;
   j["frames_per_second"] = res.frames_per_second;
-  j["time_source"] = !o.timestamps_file.empty() ? "timestamps" : o.fps > 0.0 ? "fps" : "frame index at 30 Hz";
-  if (!truth.empty()) {
+  j["time_source"] = !stamped.empty()             ? stamped
+                     : !o.timestamps_file.empty() ? "timestamps"
+                     : o.fps > 0.0                ? "fps"
+                                                  : "frame index at 30 Hz";
+  if (with_truth) {
     j["ground_truth_compared"] = res.compared;
     j["range_error_median_pct"] = res.range_error_median_pct;
     j["range_error_max_pct"] = res.range_error_max_pct;

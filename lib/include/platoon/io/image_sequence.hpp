@@ -17,25 +17,16 @@
 #include <string>
 #include <vector>
 
+#include "platoon/io/frame_source.hpp"
+
 namespace platoon {
-
-enum class FrameStatus { ok, unreadable, missing, wrong_size, wrong_depth };
-const char* toString(FrameStatus status);
-
-struct SequenceFrame {
-  std::size_t index{0};       ///< frame number (the pattern's index, or the position in the list)
-  std::string file;           ///< file name (empty for a video)
-  FrameStatus status{FrameStatus::ok};
-  std::string reason;         ///< why not ok
-  vpImage<unsigned char> image;  ///< grey, valid when ok
-};
 
 /// The largest step from one file's index to the next in a pattern (kMaxIndexGap - 1 missing frames).
 constexpr std::size_t kMaxIndexGap = 1000;
 /// The most digits a pattern's index may have.
 constexpr std::size_t kMaxIndexDigits = 9;
 
-class ImageSequence {
+class ImageSequence final : public FrameSource {
  public:
   /// @param expected_width, expected_height frames of another size are `wrong_size` (0 = any)
   /// @throws ConfigError naming INPUT if it matches nothing or cannot be opened, or naming the file
@@ -43,13 +34,13 @@ class ImageSequence {
   ImageSequence(const std::string& input, unsigned expected_width = 0, unsigned expected_height = 0);
 
   /// Next frame; false at the end.
-  bool next(SequenceFrame& frame);
-  std::size_t size() const;     ///< number of frames (0 if unknown, e.g. some videos)
+  bool next(SequenceFrame& frame) override;
+  std::size_t size() const override;  ///< number of frames (0 if unknown, e.g. some videos)
   /// The frame numbers of a pattern or directory, in order (empty for a video: known as it is read).
   std::vector<std::size_t> indices() const;
   /// The file of frame number `index` in a pattern or directory (empty if none).
   std::string fileOf(std::size_t index) const;
-  const std::string& kind() const { return kind_; }  ///< "pattern", "directory" or "video"
+  const std::string& kind() const override { return kind_; }  ///< "pattern", "directory" or "video"
 
  private:
   struct Entry {

@@ -11,22 +11,31 @@
 //                 frames per second, ground-truth errors
 //   overlay/      annotated frames (with overlay)
 //   figures.gp, fig_range_bearing.png (+ fig_funnels.png with a controller)
-// Time: from a timestamps CSV (frame,t: a row for every frame, t strictly increasing with the
+// Frames: from TrackOptions::open_source when set (a rosbag topic: ros/), else an ImageSequence.
+// Time: the source's stamps when it has them (a bag's header stamps, t = 0 at the first frame),
+// else from a timestamps CSV (frame,t: a row for every frame, t strictly increasing with the
 // frame), else frame / fps, else frame / 30 Hz.
+// Camera: the camera file, else the one the source carries (a bag's CameraInfo).
+// Ground truth: the ground-truth file, else the source's (a bag's poses).
 // Controller: the sampled-data guard (bearing_step_limit) caps omega over the footage's own interval
 // to the next frame, whatever the scenario's control_rate_hz.
 
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "platoon/camera/mounting.hpp"
+#include "platoon/io/frame_source.hpp"
 #include "platoon/perception/marker_tracker.hpp"
 
 namespace platoon {
 
 struct TrackOptions {
-  std::string input;                  ///< printf pattern, directory or video
-  std::string camera_file;            ///< ViSP .xml or OpenCV .yml/.yaml
+  std::string input;                  ///< printf pattern, directory or video (or what open_source reads)
+  /// Opens another frame source than image files and videos (a rosbag: ros/), if set; runTrack
+  /// calls it once, before it reads any other input. @throws ConfigError.
+  std::function<std::unique_ptr<FrameSource>()> open_source;
+  std::string camera_file;            ///< ViSP .xml or OpenCV .yml/.yaml (empty: the source's camera)
   std::string camera_name;            ///< camera in a ViSP file (empty: the file's only camera)
   double range_m{2.0};                ///< the camera's range gate D [m], > 0
   MarkerSpec marker;
@@ -55,8 +64,8 @@ struct TrackResult {
   std::string summary_json, track_csv;
 };
 
-/// Runs it. @throws ConfigError (nothing written) on a bad input, camera, range, timestamps, ground
-/// truth or controller file, footage whose first decodable frame does not fit the camera (size,
+/// Runs it. @throws ConfigError (nothing written) on a bad input, camera (none given and none in the
+/// source), range, timestamps, ground truth or controller file, --fps or --timestamps for a stamped source, footage whose first decodable frame does not fit the camera (size,
 /// 8-bit) or in which nothing decodes, or an output directory that is not empty without force;
 /// also for a video frame without a timestamp, found as it is read (the partial outputs removed).
 TrackResult runTrack(const TrackOptions& options);

@@ -119,3 +119,13 @@ foreach(entry IN LISTS platoon_bad_inputs)
 endforeach()
 add_test(NAME app.bad_inputs_documented
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs_documented_test.sh ${PROJECT_SOURCE_DIR}/README.md)
+
+# rosbag footage (ros/): the bag source on bags written in the test, and the round trip through
+# platoon-sim --record-bag and platoon-track.
+if(PLATOON_WITH_ROS)
+  platoon_add_test(test_ros_bag
+    ros/bag_source_test.cpp)
+  target_link_libraries(test_ros_bag PRIVATE platoon_ros)
+  add_test(NAME ros.bag_round_trip
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/bag_round_trip_test.sh $<TARGET_FILE:platoon-sim> $<TARGET_FILE:platoon-track>)
+endif()

@@ -107,6 +107,9 @@ string(REGEX MATCHALL "\nbad_input [a-z0-9_]+" platoon_bad_inputs "${platoon_bad
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs.sh)
 foreach(entry IN LISTS platoon_bad_inputs)
   string(REGEX REPLACE "\nbad_input " "" id "${entry}")
+  if(id MATCHES "^bag_" AND NOT PLATOON_WITH_ROS)
+    continue()  # rosbag footage needs the ROS build
+  endif()
   add_test(NAME app.bad_input.${id}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_input_test.sh ${id} $<TARGET_FILE_DIR:platoon-sim>
             ${PROJECT_SOURCE_DIR}/data)

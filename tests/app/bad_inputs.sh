@@ -454,3 +454,34 @@ bad_input accuracy_truth_range_not_positive platoon-accuracy 'dataset: a true ra
   'set/ground_truth.csv: line 2, range_m: must be > 0 (got 0)' 2 \
   "$acc_set && printf '$acc_header\nf.png,sphere,0,0,0.12,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n' > set/ground_truth.csv" \
   --dataset set
+
+# --- rosbag footage (platoon-track -i run.bag, platoon-sim --record-bag; ROS builds only, ids bag_*) ---
+# A 0.1 s recording of one follower: /robot1/camera/image_raw, camera_info, ground_truth, cmd_vel.
+make_bag='"$bin/platoon-sim" --sensor image --followers 1 --duration 0.1 --no-plots --record-bag run.bag -o sim -q > /dev/null'
+bad_input bag_does_not_open platoon-track 'rosbag: a `.bag` file that is not a bag' \
+  'run.bag: cannot open as a rosbag' 2 'echo "not a bag" > run.bag' \
+  -i run.bag --topic /robot1/camera/image_raw -o out -q
+bad_input bag_no_topic platoon-track 'rosbag: a `.bag` input without `--topic`' \
+  'run.bag: --topic: is required for a rosbag input (its image topics: /robot1/camera/image_raw)' 2 "$make_bag" \
+  -i run.bag -o out -q
+bad_input bag_topic_absent platoon-track 'rosbag: a `--topic` that is not in the bag' \
+  "run.bag: --topic: '/robot2/camera/image_raw' is not in the bag; its image topics: /robot1/camera/image_raw" 2 "$make_bag" \
+  -i run.bag --topic /robot2/camera/image_raw -o out -q
+bad_input bag_topic_not_image platoon-track 'rosbag: a `--topic` that is not a sensor_msgs/Image' \
+  "run.bag: --topic: '/robot1/cmd_vel' is a geometry_msgs/Twist, not a sensor_msgs/Image" 2 "$make_bag" \
+  -i run.bag --topic /robot1/cmd_vel -o out -q
+bad_input bag_with_fps platoon-track 'rosbag: `--fps` with a bag (its frames carry their stamps)' \
+  'run.bag: --fps: the frames carry their own stamps (bag)' 2 "$make_bag" \
+  -i run.bag --topic /robot1/camera/image_raw --fps 30 -o out -q
+bad_input bag_with_timestamps platoon-track 'rosbag: `--timestamps` with a bag' \
+  'run.bag: --timestamps: the frames carry their own stamps (bag)' 2 "$make_bag && printf 'frame,t\n0,0\n' > t.csv" \
+  -i run.bag --topic /robot1/camera/image_raw --timestamps t.csv -o out -q
+bad_input cli_track_topic_without_bag platoon-track '`--topic` with an input that is not a bag' \
+  '--topic: is only for a rosbag input (.bag)' 2 '' \
+  -i "$tag/follower-1/image-%06d.jpg" --camera "$tag/camera.xml" --topic /robot1/camera/image_raw -o out -q
+bad_input bag_record_exists platoon-sim 'output: `--record-bag` onto a file that exists' \
+  'run.bag: --record-bag: exists (use --force to replace it)' 2 'echo x > run.bag' \
+  --sensor image --record-bag run.bag --duration 0.1 -o out -q
+bad_input bag_record_needs_image_sensor platoon-sim 'output: `--record-bag` with the ideal sensor' \
+  '--record-bag: needs the image sensor (--sensor image)' 2 '' \
+  --sensor ideal --record-bag run.bag --duration 0.1 -o out -q

@@ -39,6 +39,13 @@ check "replay: t = the step times" awk 'NR == FNR { t[FNR] = $1; next } { d = $1
 check "replay: truth = the simulator's" awk 'NR == FNR { d[FNR] = $2; b[FNR] = $3; next }
   { e = $2 - d[FNR]; f = $3 - b[FNR]; if (e < 0) e = -e; if (f < 0) f = -f; if (e > 1e-6 || f > 1e-6) bad = 1 } END { exit bad }' \
   sim.rows track.rows
+# The same frames through the same tracker: the replay measures what the simulator's tracker did
+# (log.csv prints 9 digits), so the images and the camera came through the bag unchanged.
+awk -F, 'NR > 1 && $2 == 2 { print $8, $9 }' sim/log.csv > sim.measured
+awk -F, 'NR > 1 { print $6, $7 }' track/track.csv > track.measured
+check "replay: measured as in the simulator" awk 'NR == FNR { d[FNR] = $1; b[FNR] = $2; next }
+  { e = $1 - d[FNR]; f = $2 - b[FNR]; if (e < 0) e = -e; if (f < 0) f = -f; if (e > 1e-8 || f > 1e-8) bad = 1 } END { exit bad }' \
+  sim.measured track.measured
 # Measured: range error median 0.143 %, bearing error median 0.0036 deg (90 frames at 0.88-0.92 m):
 # within 2x of that.
 check "replay: range error median" python3 -c "import json; assert json.load(open('$summary'))['range_error_median_pct'] < 0.29"

@@ -130,5 +130,6 @@ if(PLATOON_WITH_ROS)
     ros/bag_source_test.cpp)
   target_link_libraries(test_ros_bag PRIVATE platoon_ros)
   add_test(NAME ros.bag_round_trip
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/bag_round_trip_test.sh $<TARGET_FILE:platoon-sim> $<TARGET_FILE:platoon-track>)
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/bag_round_trip_test.sh $<TARGET_FILE:platoon-sim> $<TARGET_FILE:platoon-track>
+            ${PROJECT_SOURCE_DIR}/data)
 endif()

@@ -2,10 +2,11 @@
 # The rosbag round trip: platoon-sim --record-bag with the image sensor, then platoon-track on the
 # bag's /robot2/camera/image_raw, with its CameraInfo, stamps and ground truth (no camera file, no
 # timestamps, no ground-truth file).
-# Usage: bag_round_trip_test.sh PLATOON_SIM PLATOON_TRACK
+# Usage: bag_round_trip_test.sh PLATOON_SIM PLATOON_TRACK DATA_DIR
 set -u
 sim=$1
 track=$2
+data=$3
 here=$(cd "$(dirname "$0")/../app" && pwd)
 source "$here/common.sh"
 cd "$tmp" || exit 1
@@ -50,6 +51,18 @@ check "replay: measured as in the simulator" awk 'NR == FNR { d[FNR] = $1; b[FNR
 # within 2x of that.
 check "replay: range error median" python3 -c "import json; assert json.load(open('$summary'))['range_error_median_pct'] < 0.29"
 check "replay: bearing error median" python3 -c "import json; assert json.load(open('$summary'))['bearing_error_median_deg'] < 0.0073"
+
+# The follower's controller on the replay (its guard's period from the stamps) commands what the
+# simulator's follower 2 applied.
+"$track" -i run.bag --topic /robot2/camera/image_raw --marker sphere --camera-forward 0.15 --camera-height 0.2 \
+  --marker-height 0.40 --controller "$data/scenarios/paper.yaml" --no-plots -o control -q > /dev/null 2>&1
+check "controller: exit 0" test $? -eq 0
+awk -F, 'NR > 1 && $2 == 2 { print $16, $17 }' sim/log.csv > sim.commands
+awk -F, 'NR > 1 { print $11, $12 }' control/track.csv > track.commands
+check "controller: one command per step" test "$(wc -l < track.commands)" -eq "$(wc -l < sim.commands)"
+check "controller: the simulator's commands" awk 'NR == FNR { v[FNR] = $1; w[FNR] = $2; next }
+  { e = $1 - v[FNR]; f = $2 - w[FNR]; if (e < 0) e = -e; if (f < 0) f = -f; if (e > 1e-8 || f > 1e-8) bad = 1 } END { exit bad }' \
+  sim.commands track.commands
 
 # --record-bag refuses an existing bag without --force, and with --force replaces it.
 before=$(stat -c %Y run.bag)

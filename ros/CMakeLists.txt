@@ -51,3 +51,7 @@ target_compile_definitions(platoon_follower PRIVATE PLATOON_DATA_DIR="${PROJECT_
 add_executable(platoon_sim src/sim_node.cpp)
 target_link_libraries(platoon_sim PRIVATE platoon_ros platoon_app_main platoon_warnings)
 target_compile_definitions(platoon_sim PRIVATE PLATOON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+# roslaunch finds <node pkg="platoon_ros" type="..."> through ROS_PACKAGE_PATH=<build>/ros (no catkin,
+# no rospack on Debian): a package.xml beside the executables makes that directory the package.
+configure_file(package.xml.in ${CMAKE_CURRENT_BINARY_DIR}/package.xml @ONLY)

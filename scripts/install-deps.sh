@@ -17,7 +17,7 @@ packages=(
   # ROS 1 (Debian's own, roscpp 1.15): the follower and simulator nodes (ros/) and rosbag footage.
   libroscpp-dev librosbag-dev librosbag-storage-dev libsensor-msgs-dev libgeometry-msgs-dev
   libstd-msgs-dev libdiagnostic-msgs-dev libcv-bridge-dev libimage-transport-dev
-  ros-core python3-rosmaster python3-rostopic python3-rosbag python3-roslaunch python3-rosnode
+  ros-core python3-rosmaster python3-rostopic python3-rosbag python3-roslaunch python3-rosnode python3-roslib
   python3-geometry-msgs python3-sensor-msgs python3-diagnostic-msgs
 )
 

@@ -68,6 +68,8 @@ Enum enumNamed(const diagnostic_msgs::DiagnosticStatus& s, const char* key, std:
 
 }  // namespace
 
+::ros::Time simStamp(double t) { return ::ros::Time(kSimClockStart + t); }
+
 void toGrey(const sensor_msgs::Image& msg, vpImage<unsigned char>& grey) {
   const std::string& e = msg.encoding;
   const bool bayer = e == enc::BAYER_RGGB8 || e == enc::BAYER_BGGR8 || e == enc::BAYER_GBRG8 || e == enc::BAYER_GRBG8;

@@ -58,11 +58,13 @@ class FollowerNode {
   }
 
   ~FollowerNode() {
+    // On stdout, not through rosconsole: this runs after ros::shutdown(), when rosconsole is gone.
     if (latency_ms_.empty()) return;
-    std::vector<double> l = latency_ms_, t = track_ms_;
-    ROS_INFO("platoon_follower: %zu frames; image in -> cmd_vel out %.3f ms median, %.3f ms p99; tracker %.3f ms "
-             "median",
-             l.size(), rosmsg::percentile(l, 50.0), rosmsg::percentile(l, 99.0), rosmsg::percentile(t, 50.0));
+    std::printf("platoon_follower: vehicle %zu, %zu frames; image in -> cmd_vel out %.3f ms median, %.3f ms p99; "
+                "tracker %.3f ms median\n",
+                index_, latency_ms_.size(), rosmsg::percentile(latency_ms_, 50.0), rosmsg::percentile(latency_ms_, 99.0),
+                rosmsg::percentile(track_ms_, 50.0));
+    std::fflush(stdout);
   }
 
  private:

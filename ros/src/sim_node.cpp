@@ -1,1 +1,243 @@
-int main() { return 0; }
+// platoon_sim: the platoon's world as a ROS node. The followers are platoon_follower nodes; this
+// node renders what each camera sees, moves every vehicle with the commands it receives, and
+// writes the same log.csv and summary.json as platoon-sim.
+//   out, per follower i: /robotI/camera/image_raw + camera_info (image_transport), and per vehicle
+//        /robotI/ground_truth (geometry_msgs/PoseStamped in "world", i = 0 the leader); /clock
+//   in,  per follower i: /robotI/cmd_vel (geometry_msgs/Twist), /robotI/measurement and
+//        /robotI/funnel (what it measured and decided, for the log)
+// Modes (~lockstep):
+//   true  (default) after publishing frame k it waits for every follower's answer to that frame
+//         (its command, measurement and funnel state) before moving anyone: a run is deterministic
+//   false free running at ~real_time_factor (1 = real time): each vehicle applies the last command
+//         it received, as a real robot would
+// Private parameters: ~scenario, ~output (results directory, default results/ros-<scenario>),
+// ~force, ~plots, ~lockstep, ~real_time_factor, ~reply_timeout_s (lockstep: wall time a follower
+// may take, default 10), ~connect_timeout_s (wall time to wait for every follower to connect,
+// default 30); any other is a scenario key, as for platoon_follower. The sensor is always `image`.
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <geometry_msgs/Twist.h>
+#include <image_transport/image_transport.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app_main.hpp"
+#include "platoon/core/config_error.hpp"
+#include "platoon/io/experiment.hpp"
+#include "platoon/io/output_dir.hpp"
+#include "platoon_ros/conversions.hpp"
+#include "platoon_ros/parameters.hpp"
+
+namespace {
+
+using namespace platoon;
+
+struct ModeOptions {
+  bool lockstep{true};
+  double real_time_factor{1.0};
+  double reply_timeout_s{10.0};
+};
+
+/// The followers as nodes: one camera out, one command (and its report) back per frame.
+class RemoteFleet final : public FollowerFleet {
+ public:
+  RemoteFleet(::ros::NodeHandle& nh, std::shared_ptr<ImageSensor> camera, std::size_t followers, ModeOptions mode)
+      : camera_(std::move(camera)), mode_(mode), it_(nh), links_(followers) {
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 1);
+    for (std::size_t k = 0; k <= followers; ++k)
+      truth_pubs_.push_back(nh.advertise<geometry_msgs::PoseStamped>(robot(k) + "/ground_truth", 10));
+    for (std::size_t i = 1; i <= followers; ++i) {
+      Link& l = links_[i - 1];
+      const std::string ns = robot(i);
+      l.frame_id = ns.substr(1) + "/camera";
+      l.camera_pub = it_.advertiseCamera(ns + "/camera/image_raw", 5);
+      l.cmd_sub = nh.subscribe<geometry_msgs::Twist>(ns + "/cmd_vel", 10, [&l](const geometry_msgs::TwistConstPtr& m) {
+        l.command = rosmsg::fromTwist(*m);
+        ++l.commands;
+      });
+      l.measurement_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+          ns + "/measurement", 10, [&l](const diagnostic_msgs::DiagnosticArrayConstPtr& m) {
+            rosmsg::readMeasurement(*m, l.report);
+            l.measurement_stamp = m->header.stamp;
+          });
+      l.funnel_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+          ns + "/funnel", 10, [&l](const diagnostic_msgs::DiagnosticArrayConstPtr& m) {
+            rosmsg::readFunnel(*m, l.report);
+            l.funnel_stamp = m->header.stamp;
+          });
+    }
+  }
+
+  /// Waits until every follower listens to its camera and publishes its answers.
+  void waitForFollowers(double timeout_s) {
+    const ::ros::WallTime until = ::ros::WallTime::now() + ::ros::WallDuration(timeout_s);
+    for (;;) {
+      std::size_t ready = 0;
+      for (const Link& l : links_)
+        ready += l.camera_pub.getNumSubscribers() > 0 && l.cmd_sub.getNumPublishers() > 0 &&
+                 l.measurement_sub.getNumPublishers() > 0 && l.funnel_sub.getNumPublishers() > 0;
+      if (ready == links_.size()) return;
+      if (!::ros::ok()) throw std::runtime_error("interrupted while waiting for the followers");
+      if (::ros::WallTime::now() > until)
+        throw ConfigError("~connect_timeout_s", std::to_string(links_.size() - ready) + " of " +
+                                                    std::to_string(links_.size()) + " followers not connected after " +
+                                                    std::to_string(timeout_s) + " s (start one platoon_follower per /robotN)");
+      ::ros::spinOnce();
+      ::ros::WallDuration(0.01).sleep();
+    }
+  }
+
+  void decide(const std::vector<Pose2>& poses, const std::vector<Command>& commands, double t,
+              std::vector<FollowerStep>& steps) override {
+    if (!mode_.lockstep) pace(t);
+    std_msgs::Header header;
+    header.stamp = rosmsg::simStamp(t);
+    rosgraph_msgs::Clock clock;
+    clock.clock = header.stamp;
+    clock_pub_.publish(clock);
+    header.frame_id = "world";
+    for (std::size_t k = 0; k < poses.size(); ++k) truth_pubs_[k].publish(rosmsg::toPoseMsg(poses[k], header));
+    for (FollowerStep& f : steps) {
+      Link& l = links_[f.follower - 1];
+      std_msgs::Header h = header;
+      h.frame_id = l.frame_id;
+      const vpImage<unsigned char>& I = camera_->render(poses, commands, f.follower);
+      l.commands_before = l.commands;
+      l.camera_pub.publish(rosmsg::toImageMsg(I, h), rosmsg::toCameraInfo(camera_->config().camera, h));
+    }
+    if (mode_.lockstep) waitForAnswers(header.stamp, t);
+    else ::ros::spinOnce();
+    for (FollowerStep& f : steps) {
+      const Link& l = links_[f.follower - 1];
+      f.measured = l.report.measured;
+      f.ppc = l.report.decision.ppc;
+      f.mode = l.report.decision.mode;
+      f.command = l.command;  // what the vehicle received and applies, not what it reported
+    }
+  }
+
+ private:
+  struct Link {
+    std::string frame_id;
+    image_transport::CameraPublisher camera_pub;
+    ::ros::Subscriber cmd_sub, measurement_sub, funnel_sub;
+    Command command{};  // the last cmd_vel (zero before the first)
+    std::size_t commands{0}, commands_before{0};
+    rosmsg::ReportedStep report;  // from the last measurement and funnel messages
+    ::ros::Time measurement_stamp, funnel_stamp;
+  };
+
+  static std::string robot(std::size_t k) { return "/robot" + std::to_string(k); }
+
+  void waitForAnswers(const ::ros::Time& stamp, double t) {
+    const ::ros::WallTime until = ::ros::WallTime::now() + ::ros::WallDuration(mode_.reply_timeout_s);
+    for (;;) {
+      ::ros::spinOnce();
+      std::size_t answered = 0;
+      for (const Link& l : links_)
+        answered += l.commands > l.commands_before && l.measurement_stamp == stamp && l.funnel_stamp == stamp;
+      if (answered == links_.size()) return;
+      if (!::ros::ok()) throw std::runtime_error("interrupted");
+      if (::ros::WallTime::now() > until) {
+        std::string missing;
+        for (std::size_t i = 0; i < links_.size(); ++i) {
+          const Link& l = links_[i];
+          if (!(l.commands > l.commands_before && l.measurement_stamp == stamp && l.funnel_stamp == stamp))
+            missing += (missing.empty() ? "" : ", ") + robot(i + 1);
+        }
+        throw std::runtime_error("lockstep: no answer to the frame at t = " + std::to_string(t) + " s within " +
+                                 std::to_string(mode_.reply_timeout_s) + " s from " + missing);
+      }
+      ::ros::WallDuration(0.0002).sleep();
+    }
+  }
+
+  // Free running: frame k goes out at wall time start + t_k / real_time_factor.
+  void pace(double t) {
+    if (start_.isZero()) start_ = ::ros::WallTime::now();
+    const ::ros::WallTime due = start_ + ::ros::WallDuration(t / mode_.real_time_factor);
+    while (::ros::WallTime::now() < due && ::ros::ok()) {
+      ::ros::spinOnce();
+      ::ros::WallDuration(std::min(0.001, (due - ::ros::WallTime::now()).toSec() + 1e-6)).sleep();
+    }
+  }
+
+  std::shared_ptr<ImageSensor> camera_;
+  ModeOptions mode_;
+  image_transport::ImageTransport it_;
+  ::ros::Publisher clock_pub_;
+  std::vector<::ros::Publisher> truth_pubs_;
+  std::vector<Link> links_;  // [i - 1] for follower i; never resized, the callbacks hold references
+  ::ros::WallTime start_;
+};
+
+int run() {
+  ::ros::NodeHandle nh, pnh("~");
+  static const std::vector<std::string> own{"scenario", "output", "force", "plots", "lockstep", "real_time_factor",
+                                            "reply_timeout_s", "connect_timeout_s"};
+  std::vector<std::string> overrides = rosmsg::parameterOverrides(pnh, own);
+  overrides.push_back("sensor=image");
+  std::string scenario_file;
+  pnh.param<std::string>("scenario", scenario_file, std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml");
+  const Scenario sc = loadScenario(scenario_file, overrides);
+
+  ModeOptions mode;
+  pnh.param("lockstep", mode.lockstep, true);
+  pnh.param("real_time_factor", mode.real_time_factor, 1.0);
+  pnh.param("reply_timeout_s", mode.reply_timeout_s, 10.0);
+  double connect_timeout_s = 30.0;
+  pnh.param("connect_timeout_s", connect_timeout_s, 30.0);
+  if (!(mode.real_time_factor > 0.0 && std::isfinite(mode.real_time_factor)))
+    throw ConfigError("~real_time_factor", "must be a finite number > 0");
+  if (!(mode.reply_timeout_s > 0.0 && std::isfinite(mode.reply_timeout_s)))
+    throw ConfigError("~reply_timeout_s", "must be a finite number > 0 [s]");
+
+  ExperimentOptions opt;
+  pnh.param<std::string>("output", opt.output_dir,
+                         "results/ros-" + std::filesystem::path(scenario_file).stem().string());
+  pnh.param("force", opt.force, false);
+  pnh.param("plots", opt.plots, false);
+  ::ros::WallTime last_report = ::ros::WallTime::now();
+  opt.progress = [&](double fraction, double t) {  // about once a simulated second; reported every 5 s
+    if ((::ros::WallTime::now() - last_report).toSec() < 5.0 && fraction < 1.0) return;
+    last_report = ::ros::WallTime::now();
+    ROS_INFO("platoon_sim: %5.1f%%  t = %.1f / %.1f s", 100.0 * fraction, t, sc.sim.duration_s);
+  };
+
+  auto camera = std::dynamic_pointer_cast<ImageSensor>(std::shared_ptr<Sensor>(makeSensor(sc)));
+  auto fleet = std::make_unique<RemoteFleet>(nh, camera, sc.sim.followers, mode);
+  RemoteFleet& remote = *fleet;
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), std::move(fleet));
+  checkOutputDir(opt.output_dir, opt.force);  // before waiting for anyone
+  ROS_INFO("platoon_sim: %zu followers, %.1f s, %s; waiting for the followers", sc.sim.followers, sc.sim.duration_s,
+           mode.lockstep ? "lockstep" : "free running");
+  remote.waitForFollowers(connect_timeout_s);
+  ROS_INFO("platoon_sim: all %zu followers connected, running", sc.sim.followers);
+  const ExperimentResult res = runExperiment(sc, sim, camera.get(), opt);
+
+  const RunMetrics& m = res.metrics;
+  std::cout << "followers           " << sc.sim.followers << ", " << sc.sim.duration_s << " s at "
+            << sc.sim.control_rate_hz << " Hz over ROS (" << (mode.lockstep ? "lockstep" : "free running") << ")\n"
+            << "funnel violations   " << m.funnel_violations << "\n"
+            << "collisions          " << m.collisions << "\n"
+            << "connectivity breaks " << m.connectivity_breaks << "\n"
+            << "nan commands        " << m.nan_commands << "\n"
+            << "frames lost         " << m.frames_marker_lost << " of " << m.follower_steps << "\n"
+            << "real-time factor    " << res.timing.real_time_factor << "\n"
+            << "results             " << opt.output_dir << "/ (log.csv, summary.json, scenario.yaml)\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::ros::init(argc, argv, "platoon_sim");
+  return platoon::app::runMain("platoon_sim", run);
+}

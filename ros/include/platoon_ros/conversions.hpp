@@ -23,6 +23,10 @@
 
 namespace platoon::rosmsg {
 
+/// ROS time of simulated time t: t = 0 is 1 s, because ROS reads a zero stamp or clock as "unset".
+constexpr double kSimClockStart = 1.0;  ///< [s]
+::ros::Time simStamp(double t);
+
 /// @throws ConfigError naming the field ("encoding", "step", "data") if the image cannot be read.
 void toGrey(const sensor_msgs::Image& msg, vpImage<unsigned char>& grey);
 sensor_msgs::Image toImageMsg(const vpImage<unsigned char>& grey, const std_msgs::Header& header);

@@ -119,3 +119,16 @@ foreach(entry IN LISTS platoon_bad_inputs)
 endforeach()
 add_test(NAME app.bad_inputs_documented
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs_documented_test.sh ${PROJECT_SOURCE_DIR}/README.md)
+
+# ROS 1 (built when ROS is found, ros/): the message conversions, and the platoon over ROS end to end
+# (a master, the simulator node and 3 follower nodes as processes, 20 s of simulated time in lockstep).
+if(PLATOON_WITH_ROS)
+  platoon_add_test(test_ros
+    ros/conversions_test.cpp)
+  target_link_libraries(test_ros PRIVATE platoon_ros)
+  add_test(NAME ros.platoon_over_ros
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros/platoon_over_ros.py
+                   --bin $<TARGET_FILE_DIR:platoon_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/ros-e2e
+                   --followers 3 --duration 20)
+  set_tests_properties(ros.platoon_over_ros PROPERTIES LABELS ros TIMEOUT 1200)
+endif()

@@ -77,6 +77,15 @@ void toGrey(const sensor_msgs::Image& msg, vpImage<unsigned char>& grey) {
     throw ConfigError("encoding", "'" + e + "' is not handled (mono8, bgr8, rgb8, bgra8, rgba8, bayer_*8)");
   if (msg.width == 0 || msg.height == 0 || msg.width > kMaxImageSide || msg.height > kMaxImageSide)
     throw ConfigError("width", "image of " + std::to_string(msg.width) + "x" + std::to_string(msg.height) + " px");
+  // cv_bridge trusts step and the data's size: a truncated message must not be read past its end.
+  const std::size_t channels = (e == enc::BGR8 || e == enc::RGB8) ? 3 : (e == enc::BGRA8 || e == enc::RGBA8) ? 4 : 1;
+  if (msg.step < msg.width * channels)
+    throw ConfigError("step", std::to_string(msg.step) + " bytes per row, " + e + " needs " +
+                                  std::to_string(msg.width * channels));
+  if (msg.data.size() < static_cast<std::size_t>(msg.step) * msg.height)
+    throw ConfigError("data", std::to_string(msg.data.size()) + " bytes, " + std::to_string(msg.height) + " rows of " +
+                                  std::to_string(msg.step) + " need " +
+                                  std::to_string(static_cast<std::size_t>(msg.step) * msg.height));
   cv_bridge::CvImageConstPtr cv;
   try {
     cv = cv_bridge::toCvShare(msg, nullptr, enc::MONO8);  // Debayers and converts colour to grey

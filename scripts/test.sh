@@ -13,9 +13,10 @@ source "$(dirname "$0")/common.sh"
 exclude=targets
 start=$SECONDS
 if [ "${PLATOON_SANITIZE:-OFF}" = "ON" ]; then
-  # The closed loops through images (label image_loop) take some 15 minutes each there: they run
-  # in the Release build; their parts (renderer, trackers, simulation) run here in their own tests.
-  exclude="targets|image_loop"
+  # The closed loops through images (label image_loop) take some 15 minutes each there, and the
+  # platoon over ROS (label ros, five processes) several: they run in the Release build; their parts
+  # (renderer, trackers, simulation, message conversions) run here in their own tests.
+  exclude="targets|image_loop|ros"
   dir="$sanitized_dir"
   build "$dir" "${sanitized_options[@]}"
 else

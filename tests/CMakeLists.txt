@@ -130,5 +130,9 @@ if(PLATOON_WITH_ROS)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros/platoon_over_ros.py
                    --bin $<TARGET_FILE_DIR:platoon_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/ros-e2e
                    --followers 3 --duration 20)
-  set_tests_properties(ros.platoon_over_ros PROPERTIES LABELS ros TIMEOUT 1200)
+  add_test(NAME ros.follower_watchdog
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros/platoon_over_ros.py
+                   --bin $<TARGET_FILE_DIR:platoon_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/ros-watchdog
+                   --followers 2 --duration 8 --outage 2:3.0:4.5)
+  set_tests_properties(ros.platoon_over_ros ros.follower_watchdog PROPERTIES LABELS ros TIMEOUT 1200)
 endif()

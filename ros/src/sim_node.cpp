@@ -13,7 +13,8 @@
 // Private parameters: ~scenario, ~output (results directory, default results/ros-<scenario>),
 // ~force, ~plots, ~lockstep, ~real_time_factor, ~reply_timeout_s (lockstep: wall time a follower
 // may take, default 10), ~connect_timeout_s (wall time to wait for every follower to connect,
-// default 30); any other is a scenario key, as for platoon_follower. The sensor is always `image`.
+// default 30), ~outage_follower with ~outage_from_s and ~outage_to_s (a camera outage [s], see
+// ModeOptions); any other is a scenario key, as for platoon_follower. The sensor is always `image`.
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/Twist.h>
@@ -21,6 +22,7 @@
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -43,6 +45,13 @@ struct ModeOptions {
   bool lockstep{true};
   double real_time_factor{1.0};
   double reply_timeout_s{10.0};
+  /// A camera outage, to see a follower's watchdog at work: follower outage_follower's images are
+  /// not published for outage_from_s <= t < outage_to_s (0 = none), nor waited for in lockstep.
+  std::size_t outage_follower{0};
+  double outage_from_s{0.0}, outage_to_s{0.0};
+  bool dark(std::size_t follower, double t) const {
+    return follower == outage_follower && t >= outage_from_s && t < outage_to_s;
+  }
 };
 
 /// The followers as nodes: one camera out, one command (and its report) back per frame.
@@ -106,6 +115,8 @@ class RemoteFleet final : public FollowerFleet {
     for (std::size_t k = 0; k < poses.size(); ++k) truth_pubs_[k].publish(rosmsg::toPoseMsg(poses[k], header));
     for (FollowerStep& f : steps) {
       Link& l = links_[f.follower - 1];
+      l.waited = !mode_.dark(f.follower, t);
+      if (!l.waited) continue;
       std_msgs::Header h = header;
       h.frame_id = l.frame_id;
       const vpImage<unsigned char>& I = camera_->render(poses, commands, f.follower);
@@ -128,6 +139,7 @@ class RemoteFleet final : public FollowerFleet {
     std::string frame_id;
     image_transport::CameraPublisher camera_pub;
     ::ros::Subscriber cmd_sub, measurement_sub, funnel_sub;
+    bool waited{true};  // this frame was published: lockstep waits for its answer
     Command command{};  // the last cmd_vel (zero before the first)
     std::size_t commands{0}, commands_before{0};
     rosmsg::ReportedStep report;  // from the last measurement and funnel messages
@@ -136,22 +148,20 @@ class RemoteFleet final : public FollowerFleet {
 
   static std::string robot(std::size_t k) { return "/robot" + std::to_string(k); }
 
+  static bool answered(const Link& l, const ::ros::Time& stamp) {
+    return !l.waited || (l.commands > l.commands_before && l.measurement_stamp == stamp && l.funnel_stamp == stamp);
+  }
+
   void waitForAnswers(const ::ros::Time& stamp, double t) {
     const ::ros::WallTime until = ::ros::WallTime::now() + ::ros::WallDuration(mode_.reply_timeout_s);
     for (;;) {
       ::ros::spinOnce();
-      std::size_t answered = 0;
-      for (const Link& l : links_)
-        answered += l.commands > l.commands_before && l.measurement_stamp == stamp && l.funnel_stamp == stamp;
-      if (answered == links_.size()) return;
+      if (std::all_of(links_.begin(), links_.end(), [&](const Link& l) { return answered(l, stamp); })) return;
       if (!::ros::ok()) throw std::runtime_error("interrupted");
       if (::ros::WallTime::now() > until) {
         std::string missing;
-        for (std::size_t i = 0; i < links_.size(); ++i) {
-          const Link& l = links_[i];
-          if (!(l.commands > l.commands_before && l.measurement_stamp == stamp && l.funnel_stamp == stamp))
-            missing += (missing.empty() ? "" : ", ") + robot(i + 1);
-        }
+        for (std::size_t i = 0; i < links_.size(); ++i)
+          if (!answered(links_[i], stamp)) missing += (missing.empty() ? "" : ", ") + robot(i + 1);
         throw std::runtime_error("lockstep: no answer to the frame at t = " + std::to_string(t) + " s within " +
                                  std::to_string(mode_.reply_timeout_s) + " s from " + missing);
       }
@@ -180,8 +190,10 @@ class RemoteFleet final : public FollowerFleet {
 
 int run() {
   ::ros::NodeHandle nh, pnh("~");
-  static const std::vector<std::string> own{"scenario", "output", "force", "plots", "lockstep", "real_time_factor",
-                                            "reply_timeout_s", "connect_timeout_s"};
+  static const std::vector<std::string> own{"scenario",        "output",          "force",
+                                            "plots",           "lockstep",        "real_time_factor",
+                                            "reply_timeout_s", "connect_timeout_s", "outage_follower",
+                                            "outage_from_s",   "outage_to_s"};
   std::vector<std::string> overrides = rosmsg::parameterOverrides(pnh, own);
   overrides.push_back("sensor=image");
   std::string scenario_file;
@@ -192,6 +204,13 @@ int run() {
   pnh.param("lockstep", mode.lockstep, true);
   pnh.param("real_time_factor", mode.real_time_factor, 1.0);
   pnh.param("reply_timeout_s", mode.reply_timeout_s, 10.0);
+  int outage_follower = 0;
+  pnh.param("outage_follower", outage_follower, 0);
+  pnh.param("outage_from_s", mode.outage_from_s, 0.0);
+  pnh.param("outage_to_s", mode.outage_to_s, 0.0);
+  if (outage_follower < 0 || static_cast<std::size_t>(outage_follower) > sc.sim.followers)
+    throw ConfigError("~outage_follower", "must be a follower 1.." + std::to_string(sc.sim.followers) + " (0: none)");
+  mode.outage_follower = static_cast<std::size_t>(outage_follower);
   double connect_timeout_s = 30.0;
   pnh.param("connect_timeout_s", connect_timeout_s, 30.0);
   if (!(mode.real_time_factor > 0.0 && std::isfinite(mode.real_time_factor)))

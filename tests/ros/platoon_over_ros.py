@@ -7,9 +7,14 @@ node per vehicle as separate processes, a lockstep run in simulated time, then
     master's topic graph shows;
   - each follower's image-in -> cmd_vel-out latency (median, p99) against its tracker's time.
 
+With --outage I:FROM:TO the simulator withholds follower I's images for FROM <= t < TO [s]: then
+the run checks the follower's watchdog instead of the guarantees (a stopped follower leaves its
+funnel): zero commands from hold_s after the last image until the images resume, and tracking again
+after they do.
+
 Every process is stopped by its PID. ROS_HOME and ROS_LOG_DIR are in the work directory.
   platoon_over_ros.py --bin BUILD/ros --work DIR [--followers 3] [--duration 20] [--scenario FILE]
-                      [--set key=value ...] [--free-running]
+                      [--set key=value ...] [--free-running] [--outage I:FROM:TO]
 """
 import argparse
 import json
@@ -54,6 +59,28 @@ def stop(proc, name, seconds=15.0):
             proc.wait()
 
 
+def check_watchdog(results, outage):
+    """Follower I's log rows during and after its camera outage."""
+    import csv
+    i, t0, t1 = outage.split(":")
+    t0, t1 = float(t0), float(t1)
+    with open(os.path.join(results, "scenario.yaml")) as f:
+        hold = float(re.search(r"hold_s:\s*([0-9.eE+-]+)", f.read()).group(1))
+    rows = [r for r in csv.DictReader(open(os.path.join(results, "log.csv"))) if r["follower"] == i]
+    # The watchdog checks every 0.1 s and its command reaches the simulator a frame later.
+    stopped = [r for r in rows if t0 + hold + 0.2 <= float(r["t"]) < t1]
+    after = [r for r in rows if float(r["t"]) >= t1 + 0.5]
+    failures = []
+    moving = [r["t"] for r in stopped if float(r["v"]) != 0.0 or float(r["omega"]) != 0.0]
+    if not stopped or moving:
+        failures.append(f"robot{i}: not stopped during its outage (moving at t = {moving[:3]})")
+    if not after or after[0]["status"] in ("lost_hold", "lost_stop"):
+        failures.append(f"robot{i}: did not recover after its outage")
+    print(f"watchdog robot{i}: stopped in all {len(stopped)} steps from {t0 + hold + 0.2:.2f} s to {t1} s, "
+          f"status '{after[0]['status'] if after else '?'}' at {t1 + 0.5} s")
+    return failures
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--bin", required=True, help="directory with platoon_sim and platoon_follower")
@@ -63,6 +90,7 @@ def main():
     ap.add_argument("--scenario", default=None)
     ap.add_argument("--set", action="append", default=[], help="scenario override for every node")
     ap.add_argument("--free-running", action="store_true", help="real time instead of lockstep")
+    ap.add_argument("--outage", default=None, help="I:FROM:TO, a camera outage of follower I [s]")
     ap.add_argument("--timeout", type=float, default=900.0, help="wall-clock limit of the run [s]")
     a = ap.parse_args()
 
@@ -92,8 +120,12 @@ def main():
             key, _, value = kv.partition("=")
             common.append(f"_{key.replace('.', '/')}:={value}")
         results = os.path.join(a.work, "results")
+        outage = []
+        if a.outage:
+            i, t0, t1 = a.outage.split(":")
+            outage = [f"_outage_follower:={int(i)}", f"_outage_from_s:={float(t0)}", f"_outage_to_s:={float(t1)}"]
         sim = start("platoon_sim", [os.path.join(a.bin, "platoon_sim"), f"_output:={results}", "_force:=true",
-                                    f"_lockstep:={'false' if a.free_running else 'true'}"] + common)
+                                    f"_lockstep:={'false' if a.free_running else 'true'}"] + outage + common)
         followers = []
         for i in range(1, a.followers + 1):
             followers.append(start(f"robot{i}", [os.path.join(a.bin, "platoon_follower"), f"__ns:=/robot{i}"]
@@ -149,7 +181,10 @@ def main():
               f"funnel violations {s['funnel_violations']}, collisions {s['collisions']}, "
               f"connectivity breaks {s['connectivity_breaks']}, nan commands {s['nan_commands']}, "
               f"frames lost {s['frames_marker_lost']} of {s['follower_steps']}")
-        for key in ("funnel_violations", "collisions", "connectivity_breaks", "nan_commands"):
+        if a.outage:
+            failures += check_watchdog(os.path.join(a.work, "results"), a.outage)
+        for key in ("nan_commands",) if a.outage else ("funnel_violations", "collisions", "connectivity_breaks",
+                                                         "nan_commands"):
             if s[key] != 0:
                 failures.append(f"summary.json: {key} = {s[key]}")
         if s["steps"] != steps or s["follower_steps"] != steps * a.followers:

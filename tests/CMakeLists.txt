@@ -123,9 +123,24 @@ endforeach()
 add_test(NAME app.bad_inputs_documented
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs_documented_test.sh ${PROJECT_SOURCE_DIR}/README.md)
 
-# rosbag footage (ros/): the bag source on bags written in the test, and the round trip through
-# platoon-sim --record-bag and platoon-track.
+# ROS 1 (built when ROS is found, ros/): the message conversions, and the platoon over ROS end to end
+# (a master, the simulator node and 3 follower nodes as processes, 20 s of simulated time in lockstep).
 if(PLATOON_WITH_ROS)
+  platoon_add_test(test_ros
+    ros/conversions_test.cpp)
+  target_link_libraries(test_ros PRIVATE platoon_ros)
+  add_test(NAME ros.platoon_over_ros
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros/platoon_over_ros.py
+                   --bin $<TARGET_FILE_DIR:platoon_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/ros-e2e
+                   --followers 3 --duration 20)
+  add_test(NAME ros.follower_watchdog
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros/platoon_over_ros.py
+                   --bin $<TARGET_FILE_DIR:platoon_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/ros-watchdog
+                   --followers 2 --duration 8 --outage 2:3.0:4.5)
+  set_tests_properties(ros.platoon_over_ros ros.follower_watchdog PROPERTIES LABELS ros TIMEOUT 1200)
+
+  # rosbag footage (ros/): the bag source on bags written in the test, and the round trip through
+  # platoon-sim --record-bag and platoon-track.
   platoon_add_test(test_ros_bag
     ros/bag_source_test.cpp)
   target_link_libraries(test_ros_bag PRIVATE platoon_ros)

@@ -147,4 +147,12 @@ if(PLATOON_WITH_ROS)
   add_test(NAME ros.bag_round_trip
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/bag_round_trip_test.sh $<TARGET_FILE:platoon-sim> $<TARGET_FILE:platoon-track>
             ${PROJECT_SOURCE_DIR}/data)
+else()
+  # Without ROS a .bag input is refused by name (the run fails before it looks for the file).
+  add_test(NAME app.track_bag_without_ros COMMAND platoon-track -i run.bag --topic /robot1/camera/image_raw -o out -q)
+  set_tests_properties(app.track_bag_without_ros PROPERTIES
+    PASS_REGULAR_EXPRESSION "run.bag: a rosbag input needs platoon-track built with ROS \\(this one was built without ROS\\)")
+  add_test(NAME app.sim_record_bag_without_ros COMMAND platoon-sim --sensor image --record-bag run.bag -o out -q)
+  set_tests_properties(app.sim_record_bag_without_ros PROPERTIES
+    PASS_REGULAR_EXPRESSION "--record-bag: needs platoon-sim built with ROS")
 endif()

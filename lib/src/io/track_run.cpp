@@ -296,7 +296,7 @@ TrackResult runTrack(const TrackOptions& o) {
   if (with_truth) csv << ",range_true_m,bearing_true_rad,range_err_m,bearing_err_rad";
   csv << "\n" << std::flush;
 
-  // Frame time: the source's stamp, else its timestamp, else index / fps, else the index at 30 Hz.
+  // Frame time: the source's own stamp (below), else its timestamp, else index / fps, else the index at 30 Hz.
   auto timeOf = [&](std::size_t index) {
     const auto it = stamps.find(index);
     return it != stamps.end() ? it->second : static_cast<double>(index) / (o.fps > 0.0 ? o.fps : 30.0);

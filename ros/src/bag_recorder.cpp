@@ -18,7 +18,7 @@ std::string robot(std::size_t i) { return "/robot" + std::to_string(i); }
 
 std_msgs::Header header(double t, const std::string& frame_id, std::size_t seq) {
   std_msgs::Header h;
-  h.stamp = ros::Time(kBagStart + t);
+  h.stamp = rosmsg::simStamp(t);
   h.frame_id = frame_id;
   h.seq = static_cast<std::uint32_t>(seq);
   return h;

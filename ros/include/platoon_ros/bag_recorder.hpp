@@ -5,8 +5,8 @@
 //   /robotI/camera/camera_info  sensor_msgs/CameraInfo, with each frame
 //   /robotI/ground_truth        geometry_msgs/PoseStamped (frame "world") at every control step
 //   /robotI/cmd_vel             geometry_msgs/Twist, the command applied from that step
-// and /robot0/ground_truth for the leader. Stamps (and record times) are ros::Time(kBagStart + t)
-// for simulated time t: ROS reads a stamp of 0 as "unset", so the bag starts at kBagStart.
+// and /robot0/ground_truth for the leader. Stamps (and record times) are rosmsg::simStamp(t), the
+// simulator node's clock: ROS time 1 s + t, since ROS reads a stamp of 0 as "unset".
 // The bag is written to "<path>.part" and renamed on finish(); without finish() it is removed.
 
 #include <rosbag/bag.h>
@@ -18,9 +18,6 @@
 #include "platoon/sim/platoon_simulation.hpp"
 
 namespace platoon {
-
-/// The bag time of simulated time 0 [s].
-constexpr double kBagStart = 1.0;
 
 class BagRecorder {
  public:

@@ -27,6 +27,11 @@ for t in "${targets[@]}"; do
   mkdir -p "$out/corpus"
   # shellcheck disable=SC2086  # PLATOON_FUZZ_FLAGS holds several flags
   status=0
+  rm -f "$out"/sanitizer.*
+  # The sanitizers' reports go to files too: a crash while the code under test has silenced stderr
+  # (OpenCV's decoders run that way) would otherwise leave no trace in the log.
+  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}log_path=$out/sanitizer" \
+  UBSAN_OPTIONS="${UBSAN_OPTIONS:+$UBSAN_OPTIONS:}log_path=$out/sanitizer" \
   "$sanitized_dir/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=25 -rss_limit_mb=4096 -print_final_stats=1 \
       -artifact_prefix="$out/" ${PLATOON_FUZZ_FLAGS:-} "$out/corpus" "$root/tests/fuzz/corpus/$t" > "$out/fuzz.log" 2>&1 || status=$?
   if [ "$status" -ne 0 ]; then
@@ -34,6 +39,7 @@ for t in "${targets[@]}"; do
     # The exit status says how it ended (>128: killed by signal status-128); the log's tail says why.
     echo "fuzz: $t: FAILED with exit status $status (log: $out/fuzz.log), its last lines:" >&2
     tail -n 25 "$out/fuzz.log" | cut -c 1-300 >&2 || true
+    for f in "$out"/sanitizer.*; do [ -e "$f" ] && { echo "$f:"; head -n 30 "$f" | cut -c 1-300; } >&2; done
     ls "$out"/crash-* "$out"/timeout-* "$out"/oom-* "$out"/leak-* 2>/dev/null >&2 || true
     continue
   fi

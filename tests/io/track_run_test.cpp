@@ -660,3 +660,21 @@ TEST(GreyImage, CmykJpegDecodesToItsGreyLevelsAndSixteenBitIsRefused) {
   EXPECT_TRUE(readGreyImage((fixtures / "README.txt").string(), fault).empty());
   EXPECT_EQ(fault, ImageFault::undecodable);
 }
+
+TEST(GreyImage, AHeaderAnnouncingAHugeImageIsUndecodableNotAnException) {
+  // A valid 4 x 2 BMP whose header then claims a width of 2^22 px: OpenCV's imread throws for more
+  // than 2^20 (found by fuzz_decode_track; a sequence must skip such a file, not stop).
+  const fs::path dir = fs::temp_directory_path() / "platoon_huge_bmp";
+  fs::create_directories(dir);
+  const fs::path bmp = dir / "huge.bmp";
+  ASSERT_TRUE(cv::imwrite(bmp.string(), cv::Mat(2, 4, CV_8UC1, cv::Scalar(90))));
+  std::fstream f(bmp, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(18);  // BITMAPINFOHEADER biWidth, little-endian int32
+  const char width[4] = {0, 0, 0x40, 0};
+  f.write(width, 4);
+  f.close();
+  ImageFault fault = ImageFault::none;
+  EXPECT_TRUE(readGreyImage(bmp.string(), fault).empty());
+  EXPECT_EQ(fault, ImageFault::undecodable);
+  fs::remove_all(dir);
+}

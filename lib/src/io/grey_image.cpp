@@ -15,9 +15,13 @@ namespace platoon {
 
 cv::Mat readGreyImage(const std::string& path, ImageFault& fault) {
   cv::Mat img;
-  {
+  try {
     const SilencedOutput quiet(StdStream::err);
     img = cv::imread(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_ANYDEPTH);  // ANYDEPTH: a 16-bit file stays 16-bit
+  } catch (const cv::Exception&) {
+    // OpenCV 4.6 checks a header's size (at most 2^20 px a side) outside its decoders' try blocks:
+    // a file announcing a larger image throws from imread. It is one undecodable file like any other.
+    img.release();
   }
   fault = img.empty() ? ImageFault::undecodable : img.depth() != CV_8U ? ImageFault::not_8_bit : ImageFault::none;
   return fault == ImageFault::none ? img : cv::Mat();

@@ -11,7 +11,7 @@ namespace platoon {
 /// Why readGreyImage returned no image.
 enum class ImageFault {
   none,
-  undecodable,  ///< missing, empty, truncated or not an image format OpenCV reads
+  undecodable,  ///< missing, empty, truncated, not an image format OpenCV reads, or announcing a larger image than it allows
   not_8_bit,    ///< decodes, but with 16-bit (or float) samples: converting would guess a scale
 };
 

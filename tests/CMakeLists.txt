@@ -137,7 +137,15 @@ if(PLATOON_WITH_ROS)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros/platoon_over_ros.py
                    --bin $<TARGET_FILE_DIR:platoon_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/ros-watchdog
                    --followers 2 --duration 8 --outage 2:3.0:4.5)
-  set_tests_properties(ros.platoon_over_ros ros.follower_watchdog PROPERTIES LABELS ros TIMEOUT 1200)
+  add_test(NAME ros.lockstep_deterministic
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros/platoon_over_ros.py
+                   --bin $<TARGET_FILE_DIR:platoon_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/ros-twice
+                   --followers 2 --duration 4 --set render.scene=void --twice)
+  add_test(NAME ros.launch_demo
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/launch_smoke_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/ros-launch)
+  set_tests_properties(ros.platoon_over_ros ros.follower_watchdog ros.lockstep_deterministic ros.launch_demo
+                       PROPERTIES LABELS ros TIMEOUT 1200)
 
   # rosbag footage (ros/): the bag source on bags written in the test, and the round trip through
   # platoon-sim --record-bag and platoon-track.

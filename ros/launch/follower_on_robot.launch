@@ -13,11 +13,13 @@
   <arg name="camera_file" default=""/>
   <arg name="camera_name" default=""/>
   <arg name="clock" default="false"/>         <!-- true: follow /clock (rosbag play -(-)clock) -->
+  <arg name="rectified" default="false"/>     <!-- true for an image_rect topic: the CameraInfo's P, no undistortion -->
 
-  <param name="/use_sim_time" value="$(arg clock)"/>
+  <param name="/use_sim_time" value="true" if="$(arg clock)"/>  <!-- untouched otherwise: the robot's master is shared -->
   <group ns="$(arg robot)">
     <node pkg="platoon_ros" type="platoon_follower" name="platoon_follower" output="screen">
       <param name="index" value="$(arg index)"/>
+      <param name="rectified" value="$(arg rectified)"/>
       <param name="scenario" value="$(arg scenario)"/>
       <param name="camera_file" value="$(arg camera_file)" if="$(eval arg('camera_file') != '')"/>
       <param name="camera_name" value="$(arg camera_name)" if="$(eval arg('camera_name') != '')"/>

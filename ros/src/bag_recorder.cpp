@@ -14,7 +14,6 @@ namespace fs = std::filesystem;
 namespace platoon {
 namespace {
 
-std::string robot(std::size_t i) { return "/robot" + std::to_string(i); }
 
 std_msgs::Header header(double t, const std::string& frame_id, std::size_t seq) {
   std_msgs::Header h;
@@ -37,9 +36,7 @@ void BagRecorder::check(const std::string& path, bool force) {
 BagRecorder::BagRecorder(const std::string& path, const CameraModel& camera, bool force)
     : path_(path), part_(path + ".part"), camera_(camera) {
   check(path, force);
-  const vpCameraParameters& cam = camera.cam;
-  if (cam.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion && (cam.get_kud() != 0.0 || cam.get_kdu() != 0.0))
-    throw ConfigError("--record-bag", "the camera's kud/kdu distortion has no sensor_msgs/CameraInfo model: record without it");
+  rosmsg::toCameraInfo(camera, std_msgs::Header{});  // refuses a camera CameraInfo cannot describe, before writing
   try {
     bag_.open(part_, rosbag::bagmode::Write);
     bag_.setCompression(rosbag::compression::LZ4);
@@ -67,18 +64,18 @@ void BagRecorder::write(const std::string& topic, const ros::Time& t, const Mess
 }
 
 void BagRecorder::frame(const ImageSensor::FrameInfo& info, const vpImage<unsigned char>& I) {
-  const std_msgs::Header h = header(info.t, robot(info.follower).substr(1) + "/camera", info.frame);
-  const std::string ns = robot(info.follower) + "/camera/";
+  const std_msgs::Header h = header(info.t, rosmsg::cameraFrameId(info.follower), info.frame);
+  const std::string ns = rosmsg::robotNamespace(info.follower) + "/camera/";
   write(ns + "image_raw", h.stamp, rosmsg::toImageMsg(I, h));
   write(ns + "camera_info", h.stamp, rosmsg::toCameraInfo(camera_, h));
 }
 
 void BagRecorder::step(const PlatoonStep& step) {
   const std_msgs::Header h = header(step.t, "world", step.index);
-  write(robot(0) + "/ground_truth", h.stamp, rosmsg::toPoseMsg(step.leader, h));
+  write(rosmsg::robotNamespace(0) + "/ground_truth", h.stamp, rosmsg::toPoseMsg(step.leader, h));
   for (const FollowerStep& f : step.followers) {
-    write(robot(f.follower) + "/ground_truth", h.stamp, rosmsg::toPoseMsg(f.pose, h));
-    write(robot(f.follower) + "/cmd_vel", h.stamp, rosmsg::toTwist(f.command));
+    write(rosmsg::robotNamespace(f.follower) + "/ground_truth", h.stamp, rosmsg::toPoseMsg(f.pose, h));
+    write(rosmsg::robotNamespace(f.follower) + "/cmd_vel", h.stamp, rosmsg::toTwist(f.command));
   }
 }
 

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
-#include <regex>
 
 #include "platoon/core/config_error.hpp"
 #include "platoon/kinematics/unicycle.hpp"
@@ -97,12 +96,11 @@ BagFrameSource::BagFrameSource(const std::string& bag_file, const std::string& i
   }
 
   // Ground truth: the robotI namespace's and robot(I-1)'s poses.
-  static const std::regex robot(R"(^/?robot(\d{1,9})/)");
-  std::smatch match;
-  if (!std::regex_search(image_topic, match, robot) || std::stoul(match[1].str()) == 0) return;
-  const unsigned long i = std::stoul(match[1].str());
-  const std::string own = "/robot" + std::to_string(i) + "/ground_truth";
-  const std::string ahead = "/robot" + std::to_string(i - 1) + "/ground_truth";
+  const std::optional<std::size_t> index = rosmsg::robotIndexOf(image_topic);
+  if (!index || *index == 0) return;
+  const std::size_t i = *index;
+  const std::string own = rosmsg::robotNamespace(i) + "/ground_truth";
+  const std::string ahead = rosmsg::robotNamespace(i - 1) + "/ground_truth";
   auto isPose = [&](const std::string& topic) {
     const auto t = types.find(topic);
     return t != types.end() && t->second == "geometry_msgs/PoseStamped";

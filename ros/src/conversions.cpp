@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <initializer_list>
+#include <regex>
 
 #include "platoon/core/config_error.hpp"
 
@@ -70,6 +71,17 @@ Enum enumNamed(const diagnostic_msgs::DiagnosticStatus& s, const char* key, std:
 
 ::ros::Time simStamp(double t) { return ::ros::Time(kSimClockStart + t); }
 
+std::string robotNamespace(std::size_t i) { return "/robot" + std::to_string(i); }
+
+std::string cameraFrameId(std::size_t i) { return robotNamespace(i).substr(1) + "/camera"; }
+
+std::optional<std::size_t> robotIndexOf(const std::string& name) {
+  static const std::regex robot("(^|/)robot([0-9]{1,9})(/|$)");
+  std::smatch m;
+  if (!std::regex_search(name, m, robot)) return std::nullopt;
+  return static_cast<std::size_t>(std::stoul(m[2].str()));
+}
+
 void toGrey(const sensor_msgs::Image& msg, vpImage<unsigned char>& grey) {
   const std::string& e = msg.encoding;
   const bool bayer = e == enc::BAYER_RGGB8 || e == enc::BAYER_BGGR8 || e == enc::BAYER_GBRG8 || e == enc::BAYER_GRBG8;
@@ -110,13 +122,16 @@ sensor_msgs::Image toImageMsg(const vpImage<unsigned char>& grey, const std_msgs
   return msg;
 }
 
-CameraFile fromCameraInfo(const sensor_msgs::CameraInfo& info, double range_m) {
+CameraFile fromCameraInfo(const sensor_msgs::CameraInfo& info, double range_m, bool rectified) {
   if (info.width == 0 || info.height == 0 || info.width > kMaxImageSide || info.height > kMaxImageSide)
     throw ConfigError("width", "CameraInfo of " + std::to_string(info.width) + "x" + std::to_string(info.height) + " px");
-  const double fx = info.K[0], fy = info.K[4], cx = info.K[2], cy = info.K[5];
-  for (double v : info.K)
-    if (!std::isfinite(v)) throw ConfigError("K", "holds a value that is not finite");
-  if (!(fx > 0.0 && fy > 0.0)) throw ConfigError("K", "needs fx > 0 and fy > 0 (got " + exact(fx) + ", " + exact(fy) + ")");
+  const char* matrix = rectified ? "P" : "K";
+  const double fx = rectified ? info.P[0] : info.K[0], fy = rectified ? info.P[5] : info.K[4];
+  const double cx = rectified ? info.P[2] : info.K[2], cy = rectified ? info.P[6] : info.K[5];
+  for (double v : {fx, fy, cx, cy})
+    if (!std::isfinite(v)) throw ConfigError(matrix, "holds a value that is not finite");
+  if (!(fx > 0.0 && fy > 0.0))
+    throw ConfigError(matrix, "needs fx > 0 and fy > 0 (got " + exact(fx) + ", " + exact(fy) + ")");
   CameraFile c;
   c.format = "opencv-yaml";  // K and D in OpenCV's model: undistorted as an OpenCV file is
   c.pinhole.width = info.width;
@@ -124,6 +139,7 @@ CameraFile fromCameraInfo(const sensor_msgs::CameraInfo& info, double range_m) {
   c.pinhole.range_m = range_m;
   c.pinhole.cam.initPersProjWithoutDistortion(fx, fy, cx, cy);
   c.K = (cv::Mat_<double>(3, 3) << fx, 0.0, cx, 0.0, fy, cy, 0.0, 0.0, 1.0);
+  if (rectified) return c;  // P describes the rectified image: nothing to undo
   bool any = false;
   for (double v : info.D) {
     if (!std::isfinite(v)) throw ConfigError("D", "holds a value that is not finite");
@@ -139,6 +155,11 @@ CameraFile fromCameraInfo(const sensor_msgs::CameraInfo& info, double range_m) {
 }
 
 sensor_msgs::CameraInfo toCameraInfo(const CameraModel& camera, const std_msgs::Header& header) {
+  const vpCameraParameters& cam = camera.cam;
+  if (cam.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion &&
+      (cam.get_kud() != 0.0 || cam.get_kdu() != 0.0))
+    throw ConfigError("camera.distortion", "ViSP's kud/kdu distortion has no sensor_msgs/CameraInfo model: "
+                                           "use the camera without it");
   sensor_msgs::CameraInfo info;
   info.header = header;
   info.width = camera.width;

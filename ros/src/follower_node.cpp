@@ -9,9 +9,12 @@
 //   ~index        this vehicle's place i >= 1 (default: N of a robotN namespace); an AprilTag
 //                 tracker looks for tag id i - 1, its predecessor's
 //   ~camera_file  ViSP .xml or OpenCV .yml camera file instead of the CameraInfo; ~camera_name
+//   ~rectified    the images are rectified (an image_rect topic): the CameraInfo's P, no undistortion
 //   ~set          list of "key=value" scenario overrides, as platoon-sim --set
 //   any other     a scenario key: ~k_d, ~tracker/quad_decimate (tracker.quad_decimate), ...
 // Watchdog: no image for marker_loss.hold_s stops the vehicle (zero Twist) until images resume.
+// It starts with the first image (before it, the vehicle has never been commanded). On SIGINT the
+// node publishes a zero Twist before it leaves, so a base without a timeout of its own stops.
 // Time is ros::Time, so /use_sim_time makes it follow the simulator's or a bag's /clock.
 
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -20,6 +23,7 @@
 #include <ros/ros.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -39,19 +43,18 @@ using namespace platoon;
 class FollowerNode {
  public:
   FollowerNode(::ros::NodeHandle& nh, ::ros::NodeHandle& pnh)
-      : scenario_(rosmsg::loadScenarioFromParameters(pnh, {"scenario", "index", "camera_file", "camera_name"})), index_(rosmsg::vehicleIndex(pnh)),
+      : scenario_(rosmsg::loadScenarioFromParameters(pnh, {"scenario", "index", "camera_file", "camera_name", "rectified"})), index_(rosmsg::vehicleIndex(pnh)),
         follower_(scenario_.sim.spec, scenario_.sim.gains, scenario_.sim.marker_loss), it_(nh) {
     std::string camera_file, camera_name;
     pnh.param<std::string>("camera_file", camera_file, "");
     pnh.param<std::string>("camera_name", camera_name, "");
-    if (!camera_file.empty()) {
-      camera_.emplace(loadCameraFile(camera_file, camera_name, scenario_.camera.range_m));
-      makeTracker();
-    }
+    pnh.param("rectified", rectified_, false);
+    if (!camera_file.empty()) useCamera(loadCameraFile(camera_file, camera_name, scenario_.camera.range_m));
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     measurement_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("measurement", 10);
     funnel_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("funnel", 10);
-    camera_sub_ = it_.subscribeCamera("camera/image_raw", 5, &FollowerNode::onImage, this);
+    // Queue of 1: a controller acts on the newest frame; lockstep sends one frame at a time anyway.
+    camera_sub_ = it_.subscribeCamera("camera/image_raw", 1, &FollowerNode::onImage, this);
     watchdog_ = nh.createTimer(::ros::Duration(0.1), &FollowerNode::onWatchdog, this);
     ROS_INFO("platoon_follower: vehicle %zu, %s tracker, scenario %s", index_, toString(scenario_.marker.type),
              scenario_.source.c_str());
@@ -67,36 +70,44 @@ class FollowerNode {
     std::fflush(stdout);
   }
 
+  /// Stops the vehicle: a zero Twist (on SIGINT, before the node leaves).
+  void stop() { cmd_pub_.publish(rosmsg::toTwist(Command{})); }
+
  private:
-  void makeTracker() {
+  static constexpr std::size_t kMaxSamples = 1000000;  // latency samples kept (8 MB each series)
+
+  // All or nothing: a camera the tracker refuses leaves the node as it was.
+  void useCamera(const CameraFile& camera) {
     TrackerOptions options = scenario_.tracker;
     options.tag_id = static_cast<int>(index_ - 1);
-    tracker_ = platoon::makeTracker(camera_->pinhole, scenario_.camera_mount, scenario_.marker, options);
-    undistort_.emplace(*camera_);
+    std::unique_ptr<MarkerTracker> tracker =
+        platoon::makeTracker(camera.pinhole, scenario_.camera_mount, scenario_.marker, options);
+    undistort_.emplace(camera);
+    tracker_ = std::move(tracker);
+    camera_.emplace(camera);
   }
 
   void onImage(const sensor_msgs::ImageConstPtr& image, const sensor_msgs::CameraInfoConstPtr& info) {
     const auto received = std::chrono::steady_clock::now();
     const ::ros::Time stamp = image->header.stamp;
+    MarkerMeasurement m;
+    std::chrono::steady_clock::time_point tracked_from, tracked;
     try {
-      if (!camera_) {
-        camera_.emplace(rosmsg::fromCameraInfo(*info, scenario_.camera.range_m));
-        makeTracker();
-      }
+      if (!camera_) useCamera(rosmsg::fromCameraInfo(*info, scenario_.camera.range_m, rectified_));
       rosmsg::toGrey(*image, raw_);
       if (raw_.getWidth() != camera_->pinhole.width || raw_.getHeight() != camera_->pinhole.height)
         throw ConfigError("image", std::to_string(raw_.getWidth()) + "x" + std::to_string(raw_.getHeight()) +
                                        " px, the camera is " + std::to_string(camera_->pinhole.width) + "x" +
                                        std::to_string(camera_->pinhole.height));
-    } catch (const ConfigError& e) {
+      undistort_->apply(raw_, frame_);
+      tracked_from = std::chrono::steady_clock::now();
+      m = tracker_->track(frame_);
+      tracked = std::chrono::steady_clock::now();
+    } catch (const std::exception& e) {
       // One bad frame is logged and skipped; the watchdog stops the vehicle if none is good.
       ROS_WARN_THROTTLE(1.0, "platoon_follower: frame at %.3f s skipped: %s", stamp.toSec(), e.what());
       return;
     }
-    undistort_->apply(raw_, frame_);
-    const auto tracked_from = std::chrono::steady_clock::now();
-    const MarkerMeasurement m = tracker_->track(frame_);
-    const auto tracked = std::chrono::steady_clock::now();
 
     if (!first_stamp_) first_stamp_ = stamp;
     const double t = (stamp - *first_stamp_).toSec();  // the funnel starts at the first frame
@@ -108,8 +119,10 @@ class FollowerNode {
     const FollowerDecision d = follower_.decide(m.valid() ? Measurement{true, m.range, m.bearing} : Measurement{}, t,
                                                 period);
     publish(d, m, image->header, t);
-    latency_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - received).count());
-    track_ms_.push_back(std::chrono::duration<double, std::milli>(tracked - tracked_from).count());
+    if (latency_ms_.size() < kMaxSamples) {
+      latency_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - received).count());
+      track_ms_.push_back(std::chrono::duration<double, std::milli>(tracked - tracked_from).count());
+    }
   }
 
   void publish(const FollowerDecision& d, const MarkerMeasurement& m, const std_msgs::Header& header, double t) {
@@ -134,6 +147,7 @@ class FollowerNode {
 
   Scenario scenario_;
   std::size_t index_;
+  bool rectified_{false};
   FollowerController follower_;
   std::optional<CameraFile> camera_;
   std::optional<Undistorter> undistort_;
@@ -150,14 +164,25 @@ class FollowerNode {
   ::ros::Timer watchdog_;
 };
 
+volatile std::sig_atomic_t g_interrupted = 0;
+void onSigint(int) { g_interrupted = 1; }
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  ::ros::init(argc, argv, "platoon_follower");
+  // Our own SIGINT handling: the node stops its vehicle before roscpp shuts down.
+  ::ros::init(argc, argv, "platoon_follower", ::ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, onSigint);
   return platoon::app::runMain("platoon_follower", [] {
     ::ros::NodeHandle nh, pnh("~");
     FollowerNode node(nh, pnh);
-    ::ros::spin();
+    ::ros::AsyncSpinner spinner(1);  // one thread: the callbacks never run concurrently
+    spinner.start();
+    while (::ros::ok() && !g_interrupted) ::ros::WallDuration(0.05).sleep();
+    spinner.stop();
+    node.stop();
+    ::ros::WallDuration(0.2).sleep();  // for the zero Twist to leave before the connections close
+    ::ros::shutdown();
     return 0;
   });
 }

@@ -6,9 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <regex>
+#include <optional>
 
 #include "platoon/core/config_error.hpp"
+#include "platoon_ros/conversions.hpp"
 
 namespace platoon::rosmsg {
 
@@ -66,10 +67,13 @@ std::vector<std::string> parameterOverrides(const ::ros::NodeHandle& pnh, const 
   return overrides;
 }
 
-Scenario loadScenarioFromParameters(const ::ros::NodeHandle& pnh, const std::vector<std::string>& own) {
+Scenario loadScenarioFromParameters(const ::ros::NodeHandle& pnh, const std::vector<std::string>& own,
+                                    const std::vector<std::string>& extra) {
   std::string path;
   pnh.param<std::string>("scenario", path, std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml");
-  return loadScenario(path, parameterOverrides(pnh, own));
+  std::vector<std::string> overrides = parameterOverrides(pnh, own);
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  return loadScenario(path, overrides);
 }
 
 std::size_t vehicleIndex(const ::ros::NodeHandle& pnh) {
@@ -79,10 +83,9 @@ std::size_t vehicleIndex(const ::ros::NodeHandle& pnh) {
     return static_cast<std::size_t>(index);
   }
   // The vehicle's namespace: /robot3/platoon_follower is vehicle 3.
-  static const std::regex robot("/robot([0-9]{1,6})(/|$)");
-  std::smatch m;
   const std::string ns = ::ros::this_node::getNamespace();
-  if (std::regex_search(ns, m, robot) && std::stoul(m[1]) >= 1) return std::stoul(m[1]);
+  const std::optional<std::size_t> i = robotIndexOf(ns);
+  if (i && *i >= 1) return *i;
   throw ConfigError("~index", "not set, and the namespace '" + ns + "' is not /robotN (N >= 1)");
 }
 

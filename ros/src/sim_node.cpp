@@ -61,28 +61,49 @@ class RemoteFleet final : public FollowerFleet {
       : camera_(std::move(camera)), mode_(mode), it_(nh), links_(followers) {
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 1);
     for (std::size_t k = 0; k <= followers; ++k)
-      truth_pubs_.push_back(nh.advertise<geometry_msgs::PoseStamped>(robot(k) + "/ground_truth", 10));
+      truth_pubs_.push_back(nh.advertise<geometry_msgs::PoseStamped>(rosmsg::robotNamespace(k) + "/ground_truth", 10));
     for (std::size_t i = 1; i <= followers; ++i) {
       Link& l = links_[i - 1];
-      const std::string ns = robot(i);
-      l.frame_id = ns.substr(1) + "/camera";
-      l.camera_pub = it_.advertiseCamera(ns + "/camera/image_raw", 5);
-      l.cmd_sub = nh.subscribe<geometry_msgs::Twist>(ns + "/cmd_vel", 10, [&l](const geometry_msgs::TwistConstPtr& m) {
-        l.command = rosmsg::fromTwist(*m);
-        ++l.commands;
+      const std::string ns = rosmsg::robotNamespace(i);
+      l.frame_id = rosmsg::cameraFrameId(i);
+      // The image and its camera_info apart (not one CameraPublisher): the follower's exact-time
+      // sync needs both connected before frame 0, and only separate publishers can tell.
+      l.image_pub = it_.advertise(ns + "/camera/image_raw", 5);
+      l.info_pub = nh.advertise<sensor_msgs::CameraInfo>(ns + "/camera/camera_info", 5);
+      // A malformed message is reported and dropped: one bad publisher does not end the run.
+      l.cmd_sub = nh.subscribe<geometry_msgs::Twist>(ns + "/cmd_vel", 10, [&l, ns](const geometry_msgs::TwistConstPtr& m) {
+        try {
+          l.command = rosmsg::fromTwist(*m);
+          ++l.commands;
+        } catch (const ConfigError& e) {
+          ROS_WARN_THROTTLE(1.0, "platoon_sim: %s/cmd_vel dropped: %s", ns.c_str(), e.what());
+        }
       });
       l.measurement_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
-          ns + "/measurement", 10, [&l](const diagnostic_msgs::DiagnosticArrayConstPtr& m) {
-            rosmsg::readMeasurement(*m, l.report);
-            l.measurement_stamp = m->header.stamp;
+          ns + "/measurement", 10, [&l, ns](const diagnostic_msgs::DiagnosticArrayConstPtr& m) {
+            try {
+              rosmsg::readMeasurement(*m, l.report);
+              l.measurement_stamp = m->header.stamp;
+              l.measurement_frame = m->header.frame_id;
+            } catch (const ConfigError& e) {
+              ROS_WARN_THROTTLE(1.0, "platoon_sim: %s/measurement dropped: %s", ns.c_str(), e.what());
+            }
           });
       l.funnel_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
-          ns + "/funnel", 10, [&l](const diagnostic_msgs::DiagnosticArrayConstPtr& m) {
-            rosmsg::readFunnel(*m, l.report);
-            l.funnel_stamp = m->header.stamp;
+          ns + "/funnel", 10, [&l, ns](const diagnostic_msgs::DiagnosticArrayConstPtr& m) {
+            try {
+              rosmsg::readFunnel(*m, l.report);
+              l.funnel_stamp = m->header.stamp;
+              l.funnel_frame = m->header.frame_id;
+            } catch (const ConfigError& e) {
+              ROS_WARN_THROTTLE(1.0, "platoon_sim: %s/funnel dropped: %s", ns.c_str(), e.what());
+            }
           });
     }
   }
+
+  /// Lockstep: wall time from a step's frames out to every follower's answer in [ms], per step.
+  std::vector<double>& roundTripMs() { return round_trip_ms_; }
 
   /// Waits until every follower listens to its camera and publishes its answers.
   void waitForFollowers(double timeout_s) {
@@ -90,7 +111,7 @@ class RemoteFleet final : public FollowerFleet {
     for (;;) {
       std::size_t ready = 0;
       for (const Link& l : links_)
-        ready += l.camera_pub.getNumSubscribers() > 0 && l.cmd_sub.getNumPublishers() > 0 &&
+        ready += l.image_pub.getNumSubscribers() > 0 && l.info_pub.getNumSubscribers() > 0 && l.cmd_sub.getNumPublishers() > 0 &&
                  l.measurement_sub.getNumPublishers() > 0 && l.funnel_sub.getNumPublishers() > 0;
       if (ready == links_.size()) return;
       if (!::ros::ok()) throw std::runtime_error("interrupted while waiting for the followers");
@@ -121,13 +142,19 @@ class RemoteFleet final : public FollowerFleet {
       h.frame_id = l.frame_id;
       const vpImage<unsigned char>& I = camera_->render(poses, commands, f.follower);
       l.commands_before = l.commands;
-      l.camera_pub.publish(rosmsg::toImageMsg(I, h), rosmsg::toCameraInfo(camera_->config().camera, h));
+      l.info_pub.publish(rosmsg::toCameraInfo(camera_->config().camera, h));
+      l.image_pub.publish(rosmsg::toImageMsg(I, h));
     }
-    if (mode_.lockstep) waitForAnswers(header.stamp, t);
-    else ::ros::spinOnce();
+    if (mode_.lockstep) {
+      const ::ros::WallTime sent = ::ros::WallTime::now();
+      waitForAnswers(header.stamp, t);
+      round_trip_ms_.push_back((::ros::WallTime::now() - sent).toSec() * 1e3);
+    } else {
+      ::ros::spinOnce();
+    }
     for (FollowerStep& f : steps) {
       const Link& l = links_[f.follower - 1];
-      f.measured = l.report.measured;
+      f.measured = l.waited ? l.report.measured : Measurement{};  // a dark camera measured nothing
       f.ppc = l.report.decision.ppc;
       f.mode = l.report.decision.mode;
       f.command = l.command;  // what the vehicle received and applies, not what it reported
@@ -137,19 +164,26 @@ class RemoteFleet final : public FollowerFleet {
  private:
   struct Link {
     std::string frame_id;
-    image_transport::CameraPublisher camera_pub;
+    image_transport::Publisher image_pub;
+    ::ros::Publisher info_pub;
     ::ros::Subscriber cmd_sub, measurement_sub, funnel_sub;
     bool waited{true};  // this frame was published: lockstep waits for its answer
     Command command{};  // the last cmd_vel (zero before the first)
     std::size_t commands{0}, commands_before{0};
     rosmsg::ReportedStep report;  // from the last measurement and funnel messages
     ::ros::Time measurement_stamp, funnel_stamp;
+    std::string measurement_frame, funnel_frame;
   };
 
-  static std::string robot(std::size_t k) { return "/robot" + std::to_string(k); }
-
+  // The follower's answer to this frame: its measurement and funnel state carry the frame's stamp
+  // and camera frame_id (the watchdog's carry no frame_id), and the last cmd_vel is the command the
+  // funnel state reports, bit for bit (cmd_vel has no stamp to match).
   static bool answered(const Link& l, const ::ros::Time& stamp) {
-    return !l.waited || (l.commands > l.commands_before && l.measurement_stamp == stamp && l.funnel_stamp == stamp);
+    if (!l.waited) return true;
+    const Command& reported = l.report.decision.command;
+    return l.commands > l.commands_before && l.measurement_stamp == stamp && l.funnel_stamp == stamp &&
+           l.measurement_frame == l.frame_id && l.funnel_frame == l.frame_id && l.command.v == reported.v &&
+           l.command.omega == reported.omega;
   }
 
   void waitForAnswers(const ::ros::Time& stamp, double t) {
@@ -161,7 +195,7 @@ class RemoteFleet final : public FollowerFleet {
       if (::ros::WallTime::now() > until) {
         std::string missing;
         for (std::size_t i = 0; i < links_.size(); ++i)
-          if (!answered(links_[i], stamp)) missing += (missing.empty() ? "" : ", ") + robot(i + 1);
+          if (!answered(links_[i], stamp)) missing += (missing.empty() ? "" : ", ") + rosmsg::robotNamespace(i + 1);
         throw std::runtime_error("lockstep: no answer to the frame at t = " + std::to_string(t) + " s within " +
                                  std::to_string(mode_.reply_timeout_s) + " s from " + missing);
       }
@@ -186,6 +220,7 @@ class RemoteFleet final : public FollowerFleet {
   std::vector<::ros::Publisher> truth_pubs_;
   std::vector<Link> links_;  // [i - 1] for follower i; never resized, the callbacks hold references
   ::ros::WallTime start_;
+  std::vector<double> round_trip_ms_;
 };
 
 int run() {
@@ -194,11 +229,8 @@ int run() {
                                             "plots",           "lockstep",        "real_time_factor",
                                             "reply_timeout_s", "connect_timeout_s", "outage_follower",
                                             "outage_from_s",   "outage_to_s"};
-  std::vector<std::string> overrides = rosmsg::parameterOverrides(pnh, own);
-  overrides.push_back("sensor=image");
-  std::string scenario_file;
-  pnh.param<std::string>("scenario", scenario_file, std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml");
-  const Scenario sc = loadScenario(scenario_file, overrides);
+  const Scenario sc = rosmsg::loadScenarioFromParameters(pnh, own, {"sensor=image"});
+  const std::string& scenario_file = sc.source;
 
   ModeOptions mode;
   pnh.param("lockstep", mode.lockstep, true);
@@ -249,7 +281,12 @@ int run() {
             << "connectivity breaks " << m.connectivity_breaks << "\n"
             << "nan commands        " << m.nan_commands << "\n"
             << "frames lost         " << m.frames_marker_lost << " of " << m.follower_steps << "\n"
-            << "real-time factor    " << res.timing.real_time_factor << "\n"
+            << "real-time factor    " << res.timing.real_time_factor << "\n";
+  if (mode.lockstep)
+    std::cout << "lockstep round trip " << rosmsg::percentile(remote.roundTripMs(), 50.0) << " ms median, "
+              << rosmsg::percentile(remote.roundTripMs(), 99.0)
+              << " ms p99 (frames out -> every follower's answer in, per step)\n";
+  std::cout
             << "results             " << opt.output_dir << "/ (log.csv, summary.json, scenario.yaml)\n";
   return 0;
 }

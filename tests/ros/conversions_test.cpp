@@ -169,3 +169,36 @@ TEST(RosDiagnostics, MalformedValuesNameTheKey) {
     EXPECT_EQ(e.field(), "range_m");
   }
 }
+
+TEST(RosCameraInfo, RectifiedImagesTakeP) {
+  sensor_msgs::CameraInfo info = toCameraInfo(defaultCamera(), std_msgs::Header{});
+  info.D = {-0.2, 0.05, 0.0, 0.0, 0.0};
+  info.P = {300.0, 0.0, 310.0, 0.0, 0.0, 305.0, 235.0, 0.0, 0.0, 0.0, 1.0, 0.0};
+  const CameraFile rect = fromCameraInfo(info, 2.0, true);
+  EXPECT_FALSE(rect.distorted);  // already undistorted: D is not applied again
+  EXPECT_DOUBLE_EQ(rect.pinhole.cam.get_px(), 300.0);
+  EXPECT_DOUBLE_EQ(rect.pinhole.cam.get_py(), 305.0);
+  EXPECT_DOUBLE_EQ(rect.pinhole.cam.get_u0(), 310.0);
+  EXPECT_DOUBLE_EQ(rect.pinhole.cam.get_v0(), 235.0);
+}
+
+TEST(RosCameraInfo, VispDistortionCannotBeSent) {
+  CameraModel cam = defaultCamera();
+  cam.cam.initPersProjWithDistortion(320.0, 320.0, 319.5, 239.5, -0.1, 0.1);
+  try {
+    toCameraInfo(cam, std_msgs::Header{});
+    FAIL() << "kud/kdu sent as if undistorted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "camera.distortion");
+  }
+}
+
+TEST(RosNames, RobotNamespaces) {
+  EXPECT_EQ(robotNamespace(3), "/robot3");
+  EXPECT_EQ(cameraFrameId(3), "robot3/camera");
+  EXPECT_EQ(robotIndexOf("/robot12/camera/image_raw"), std::optional<std::size_t>(12));
+  EXPECT_EQ(robotIndexOf("/robot2"), std::optional<std::size_t>(2));
+  EXPECT_EQ(robotIndexOf("robot0/ground_truth"), std::optional<std::size_t>(0));
+  EXPECT_FALSE(robotIndexOf("/myrobot3/camera"));
+  EXPECT_FALSE(robotIndexOf("/robot/camera"));
+}

@@ -14,7 +14,7 @@ after they do.
 
 Every process is stopped by its PID. ROS_HOME and ROS_LOG_DIR are in the work directory.
   platoon_over_ros.py --bin BUILD/ros --work DIR [--followers 3] [--duration 20] [--scenario FILE]
-                      [--set key=value ...] [--free-running] [--outage I:FROM:TO]
+                      [--set key=value ...] [--free-running] [--outage I:FROM:TO] [--twice]
 """
 import argparse
 import json
@@ -92,18 +92,37 @@ def main():
     ap.add_argument("--free-running", action="store_true", help="real time instead of lockstep")
     ap.add_argument("--outage", default=None, help="I:FROM:TO, a camera outage of follower I [s]")
     ap.add_argument("--timeout", type=float, default=900.0, help="wall-clock limit of the run [s]")
+    ap.add_argument("--twice", action="store_true",
+                    help="run it twice (lockstep) and require byte-identical log.csv files")
     a = ap.parse_args()
+    if not a.twice:
+        failures = run(a, a.work)
+    else:
+        failures = run(a, os.path.join(a.work, "1")) + run(a, os.path.join(a.work, "2"))
+        logs = [open(os.path.join(a.work, k, "results", "log.csv"), "rb").read() for k in ("1", "2")]
+        if logs[0] != logs[1]:
+            failures.append("the two lockstep runs logged different log.csv files")
+        else:
+            print(f"deterministic: the two runs' log.csv are identical ({len(logs[0])} bytes)")
+    for f in failures:
+        print("FAILED: " + f, file=sys.stderr)
+    if failures:
+        print(f"(logs in {a.work})", file=sys.stderr)
+    return 1 if failures else 0
 
-    os.makedirs(a.work, exist_ok=True)
+
+def run(a, work):
+    """One run in `work`; returns the failures."""
+    os.makedirs(work, exist_ok=True)
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}", ROS_HOSTNAME="localhost",
-               ROS_HOME=os.path.join(a.work, "ros_home"), ROS_LOG_DIR=os.path.join(a.work, "ros_log"),
+               ROS_HOME=os.path.join(work, "ros_home"), ROS_LOG_DIR=os.path.join(work, "ros_log"),
                ROSCONSOLE_STDOUT_LINE_BUFFERED="1")
     logs = {}
     procs = []
 
     def start(name, cmd):
-        logs[name] = open(os.path.join(a.work, name.replace("/", "_") + ".log"), "w")
+        logs[name] = open(os.path.join(work, name.replace("/", "_") + ".log"), "w")
         p = subprocess.Popen(cmd, env=env, stdout=logs[name], stderr=subprocess.STDOUT)
         procs.append((name, p))
         return p
@@ -119,7 +138,7 @@ def main():
         for kv in a.set:  # roscpp reads _name:=value as one scalar: one parameter per key
             key, _, value = kv.partition("=")
             common.append(f"_{key.replace('.', '/')}:={value}")
-        results = os.path.join(a.work, "results")
+        results = os.path.join(work, "results")
         outage = []
         if a.outage:
             i, t0, t1 = a.outage.split(":")
@@ -147,33 +166,47 @@ def main():
 
         # Decentralization: the master's graph while the followers are still up.
         _, _, (pubs, subs, _) = master.getSystemState("/platoon_over_ros")
-        subscribed = {}
-        for topic, nodes in subs:
-            for n in nodes:
-                subscribed.setdefault(n, set()).add(topic)
+
+        def by_node(graph):
+            nodes_topics = {}
+            for topic, nodes in graph:
+                for n in nodes:
+                    nodes_topics.setdefault(n, set()).add(topic)
+            return nodes_topics
+
+        subscribed, published = by_node(subs), by_node(pubs)
         for i in range(1, a.followers + 1):
             node = f"/robot{i}/platoon_follower"
-            own = {f"/robot{i}/camera/image_raw", f"/robot{i}/camera/camera_info", "/clock"}
-            got = subscribed.get(node, set())
-            if got != own:
-                failures.append(f"{node} subscribes to {sorted(got)}, expected {sorted(own)}")
+            own_in = {f"/robot{i}/camera/image_raw", f"/robot{i}/camera/camera_info", "/clock"}
+            own_out = {f"/robot{i}/cmd_vel", f"/robot{i}/measurement", f"/robot{i}/funnel", "/rosout"}
+            got_in, got_out = subscribed.get(node, set()), published.get(node, set())
+            if got_in != own_in:
+                failures.append(f"{node} subscribes to {sorted(got_in)}, expected {sorted(own_in)}")
+            elif got_out != own_out:
+                failures.append(f"{node} publishes {sorted(got_out)}, expected {sorted(own_out)}")
             else:
-                print(f"decentralized: {node} subscribes to {', '.join(sorted(got))}")
+                print(f"decentralized: {node} subscribes to {', '.join(sorted(got_in))} only, "
+                      f"publishes under /robot{i} only")
     finally:
         for name, p in reversed(procs):
             stop(p, name)
         for f in logs.values():
             f.close()
 
+    m = re.search(r"lockstep round trip ([0-9.e+-]+) ms median, ([0-9.e+-]+) ms p99", 
+                  open(os.path.join(work, "platoon_sim.log")).read())
+    if m:
+        print(f"lockstep round trip (frames out -> every answer in): {float(m.group(1)):.2f} ms median, "
+              f"{float(m.group(2)):.2f} ms p99")
     for i in range(1, a.followers + 1):
-        text = open(os.path.join(a.work, f"robot{i}.log")).read()
+        text = open(os.path.join(work, f"robot{i}.log")).read()
         m = re.search(r"image in -> cmd_vel out ([0-9.]+) ms median, ([0-9.]+) ms p99; tracker ([0-9.]+) ms", text)
         if m:
             print(f"latency robot{i}: image in -> cmd_vel out {m.group(1)} ms median, {m.group(2)} ms p99 "
                   f"(tracker alone {m.group(3)} ms median)")
         else:
             failures.append(f"robot{i}: no latency report in its log")
-    summary_path = os.path.join(a.work, "results", "summary.json")
+    summary_path = os.path.join(work, "results", "summary.json")
     if os.path.exists(summary_path):
         s = json.load(open(summary_path))
         steps = round(a.duration * s["control_rate_hz"])
@@ -182,7 +215,7 @@ def main():
               f"connectivity breaks {s['connectivity_breaks']}, nan commands {s['nan_commands']}, "
               f"frames lost {s['frames_marker_lost']} of {s['follower_steps']}")
         if a.outage:
-            failures += check_watchdog(os.path.join(a.work, "results"), a.outage)
+            failures += check_watchdog(os.path.join(work, "results"), a.outage)
         for key in ("nan_commands",) if a.outage else ("funnel_violations", "collisions", "connectivity_breaks",
                                                          "nan_commands"):
             if s[key] != 0:
@@ -192,11 +225,7 @@ def main():
                             f"expected {steps} and {steps * a.followers}")
     else:
         failures.append("no summary.json from platoon_sim")
-    for f in failures:
-        print("FAILED: " + f, file=sys.stderr)
-    if failures:
-        print(f"(logs in {a.work})", file=sys.stderr)
-    return 1 if failures else 0
+    return failures
 
 
 if __name__ == "__main__":

@@ -15,6 +15,7 @@
 #include <sensor_msgs/Image.h>
 #include <visp3/core/vpImage.h>
 
+#include <optional>
 #include <string>
 
 #include "platoon/camera/camera_file.hpp"
@@ -27,12 +28,21 @@ namespace platoon::rosmsg {
 constexpr double kSimClockStart = 1.0;  ///< [s]
 ::ros::Time simStamp(double t);
 
+/// Vehicle i's namespace, "/robotI" (i = 0 the leader), and its camera's frame_id, "robotI/camera".
+std::string robotNamespace(std::size_t i);
+std::string cameraFrameId(std::size_t i);
+/// I of a name in a robotI namespace ("/robot3/camera/image_raw", "/robot3/platoon_follower"), if any.
+std::optional<std::size_t> robotIndexOf(const std::string& name);
+
 /// @throws ConfigError naming the field ("encoding", "step", "data") if the image cannot be read.
 void toGrey(const sensor_msgs::Image& msg, vpImage<unsigned char>& grey);
 sensor_msgs::Image toImageMsg(const vpImage<unsigned char>& grey, const std_msgs::Header& header);
 
-/// @throws ConfigError naming the field (K, D, width, distortion_model) of an unusable CameraInfo.
-CameraFile fromCameraInfo(const sensor_msgs::CameraInfo& info, double range_m);
+/// @param rectified the images are already rectified (an image_rect topic): the camera is P's
+/// pinhole and D is ignored; otherwise K's, with D undone on every frame.
+/// @throws ConfigError naming the field (K, P, D, width, distortion_model) of an unusable CameraInfo.
+CameraFile fromCameraInfo(const sensor_msgs::CameraInfo& info, double range_m, bool rectified = false);
+/// @throws ConfigError for a camera with ViSP's kud/kdu distortion, which CameraInfo cannot carry.
 sensor_msgs::CameraInfo toCameraInfo(const CameraModel& camera, const std_msgs::Header& header);
 
 geometry_msgs::PoseStamped toPoseMsg(const Pose2& pose, const std_msgs::Header& header);

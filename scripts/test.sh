@@ -21,7 +21,9 @@ if [ "${PLATOON_SANITIZE:-OFF}" = "ON" ]; then
   build "$dir" "${sanitized_options[@]}"
 else
   dir="$root/build"
-  build "$dir" -DCMAKE_BUILD_TYPE=Release -DPLATOON_BUILD_TESTS=ON -DPLATOON_BUILD_BENCHMARKS=ON
+  # PLATOON_ROS=ON: install-deps.sh installed ROS, so a ROS that is not found is an error, not
+  # a suite without its ROS tests.
+  build "$dir" -DCMAKE_BUILD_TYPE=Release -DPLATOON_BUILD_TESTS=ON -DPLATOON_BUILD_BENCHMARKS=ON -DPLATOON_ROS=ON
 fi
 built=$SECONDS
 cd "$dir"

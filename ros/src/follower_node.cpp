@@ -43,7 +43,9 @@ using namespace platoon;
 class FollowerNode {
  public:
   FollowerNode(::ros::NodeHandle& nh, ::ros::NodeHandle& pnh)
-      : scenario_(rosmsg::loadScenarioFromParameters(pnh, {"scenario", "index", "camera_file", "camera_name", "rectified"})), index_(rosmsg::vehicleIndex(pnh)),
+      : scenario_(rosmsg::loadScenarioFromParameters(pnh, {"scenario", "index", "camera_file", "camera_name",
+                                                           "rectified"})),
+        index_(rosmsg::vehicleIndex(pnh)),
         follower_(scenario_.sim.spec, scenario_.sim.gains, scenario_.sim.marker_loss), it_(nh) {
     std::string camera_file, camera_name;
     pnh.param<std::string>("camera_file", camera_file, "");

@@ -70,34 +70,19 @@ class RemoteFleet final : public FollowerFleet {
       // sync needs both connected before frame 0, and only separate publishers can tell.
       l.image_pub = it_.advertise(ns + "/camera/image_raw", 5);
       l.info_pub = nh.advertise<sensor_msgs::CameraInfo>(ns + "/camera/camera_info", 5);
-      // A malformed message is reported and dropped: one bad publisher does not end the run.
-      l.cmd_sub = nh.subscribe<geometry_msgs::Twist>(ns + "/cmd_vel", 10, [&l, ns](const geometry_msgs::TwistConstPtr& m) {
-        try {
-          l.command = rosmsg::fromTwist(*m);
-          ++l.commands;
-        } catch (const ConfigError& e) {
-          ROS_WARN_THROTTLE(1.0, "platoon_sim: %s/cmd_vel dropped: %s", ns.c_str(), e.what());
-        }
+      l.cmd_sub = subscribeDropping<geometry_msgs::Twist>(nh, ns + "/cmd_vel", [&l](const geometry_msgs::Twist& m) {
+        l.command = rosmsg::fromTwist(m);
+        ++l.commands;
       });
-      l.measurement_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
-          ns + "/measurement", 10, [&l, ns](const diagnostic_msgs::DiagnosticArrayConstPtr& m) {
-            try {
-              rosmsg::readMeasurement(*m, l.report);
-              l.measurement_stamp = m->header.stamp;
-              l.measurement_frame = m->header.frame_id;
-            } catch (const ConfigError& e) {
-              ROS_WARN_THROTTLE(1.0, "platoon_sim: %s/measurement dropped: %s", ns.c_str(), e.what());
-            }
+      l.measurement_sub = subscribeDropping<diagnostic_msgs::DiagnosticArray>(
+          nh, ns + "/measurement", [&l](const diagnostic_msgs::DiagnosticArray& m) {
+            rosmsg::readMeasurement(m, l.report);
+            l.measurement = m.header;
           });
-      l.funnel_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
-          ns + "/funnel", 10, [&l, ns](const diagnostic_msgs::DiagnosticArrayConstPtr& m) {
-            try {
-              rosmsg::readFunnel(*m, l.report);
-              l.funnel_stamp = m->header.stamp;
-              l.funnel_frame = m->header.frame_id;
-            } catch (const ConfigError& e) {
-              ROS_WARN_THROTTLE(1.0, "platoon_sim: %s/funnel dropped: %s", ns.c_str(), e.what());
-            }
+      l.funnel_sub = subscribeDropping<diagnostic_msgs::DiagnosticArray>(
+          nh, ns + "/funnel", [&l](const diagnostic_msgs::DiagnosticArray& m) {
+            rosmsg::readFunnel(m, l.report);
+            l.funnel = m.header;
           });
     }
   }
@@ -171,9 +156,20 @@ class RemoteFleet final : public FollowerFleet {
     Command command{};  // the last cmd_vel (zero before the first)
     std::size_t commands{0}, commands_before{0};
     rosmsg::ReportedStep report;  // from the last measurement and funnel messages
-    ::ros::Time measurement_stamp, funnel_stamp;
-    std::string measurement_frame, funnel_frame;
+    std_msgs::Header measurement, funnel;  // of the last measurement and funnel messages
   };
+
+  // A malformed message is reported and dropped: one bad publisher does not end the run.
+  template <typename Msg, typename OnMessage>
+  static ::ros::Subscriber subscribeDropping(::ros::NodeHandle& nh, const std::string& topic, OnMessage on_message) {
+    return nh.subscribe<Msg>(topic, 10, [topic, on_message](const boost::shared_ptr<const Msg>& m) {
+      try {
+        on_message(*m);
+      } catch (const ConfigError& e) {
+        ROS_WARN_THROTTLE(1.0, "platoon_sim: %s: message dropped: %s", topic.c_str(), e.what());
+      }
+    });
+  }
 
   // The follower's answer to this frame: its measurement and funnel state carry the frame's stamp
   // and camera frame_id (the watchdog's carry no frame_id), and the last cmd_vel is the command the
@@ -181,8 +177,8 @@ class RemoteFleet final : public FollowerFleet {
   static bool answered(const Link& l, const ::ros::Time& stamp) {
     if (!l.waited) return true;
     const Command& reported = l.report.decision.command;
-    return l.commands > l.commands_before && l.measurement_stamp == stamp && l.funnel_stamp == stamp &&
-           l.measurement_frame == l.frame_id && l.funnel_frame == l.frame_id && l.command.v == reported.v &&
+    return l.commands > l.commands_before && l.measurement.stamp == stamp && l.funnel.stamp == stamp &&
+           l.measurement.frame_id == l.frame_id && l.funnel.frame_id == l.frame_id && l.command.v == reported.v &&
            l.command.omega == reported.omega;
   }
 

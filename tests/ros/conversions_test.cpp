@@ -4,6 +4,7 @@
 #include <sensor_msgs/image_encodings.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "platoon/core/config_error.hpp"
@@ -13,6 +14,16 @@ using namespace platoon::rosmsg;
 namespace enc = sensor_msgs::image_encodings;
 
 namespace {
+// The field a ConfigError from `f` names, or "(no error)".
+std::string errorField(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.field();
+  }
+  return "(no error)";
+}
+
 sensor_msgs::Image image(const std::string& encoding, unsigned width, unsigned height, unsigned channels,
                          std::vector<std::uint8_t> data) {
   sensor_msgs::Image m;
@@ -53,26 +64,11 @@ TEST(RosImage, UniformBayerDebayersToItsLevel) {
 
 TEST(RosImage, RefusesWhatItCannotRead) {
   vpImage<unsigned char> I;
-  try {
-    toGrey(image(enc::MONO16, 2, 1, 2, {0, 0, 0, 0}), I);
-    FAIL() << "16-bit accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.field(), "encoding");
-  }
+  EXPECT_EQ(errorField([&] { toGrey(image(enc::MONO16, 2, 1, 2, {0, 0, 0, 0}), I); }), "encoding");
   sensor_msgs::Image truncated = image(enc::BGR8, 4, 4, 3, std::vector<std::uint8_t>(40));
-  try {
-    toGrey(truncated, I);
-    FAIL() << "truncated data accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.field(), "data");
-  }
+  EXPECT_EQ(errorField([&] { toGrey(truncated, I); }), "data");
   truncated.step = 8;  // fewer bytes per row than 4 bgr8 pixels
-  try {
-    toGrey(truncated, I);
-    FAIL() << "short rows accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.field(), "step");
-  }
+  EXPECT_EQ(errorField([&] { toGrey(truncated, I); }), "step");
 }
 
 TEST(RosCameraInfo, RoundTripsTheDefaultCamera) {
@@ -94,19 +90,9 @@ TEST(RosCameraInfo, PlumbBobIsUndistortedUnknownModelsAreRefused) {
   EXPECT_TRUE(c.distorted);
   EXPECT_DOUBLE_EQ(c.D.at<double>(0, 0), -0.2);
   info.distortion_model = "equidistant";
-  try {
-    fromCameraInfo(info, 2.0);
-    FAIL() << "equidistant accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.field(), "distortion_model");
-  }
+  EXPECT_EQ(errorField([&] { fromCameraInfo(info, 2.0); }), "distortion_model");
   info.K[0] = 0.0;
-  try {
-    fromCameraInfo(info, 2.0);
-    FAIL() << "fx = 0 accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.field(), "K");
-  }
+  EXPECT_EQ(errorField([&] { fromCameraInfo(info, 2.0); }), "K");
 }
 
 TEST(RosPose, HeadingRoundTrips) {
@@ -162,12 +148,7 @@ TEST(RosDiagnostics, MalformedValuesNameTheKey) {
   for (auto& kv : msg.status[0].values)
     if (kv.key == "range_m") kv.value = "nan";
   ReportedStep r;
-  try {
-    readMeasurement(msg, r);
-    FAIL() << "nan range accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.field(), "range_m");
-  }
+  EXPECT_EQ(errorField([&] { readMeasurement(msg, r); }), "range_m");
 }
 
 TEST(RosCameraInfo, RectifiedImagesTakeP) {
@@ -185,12 +166,7 @@ TEST(RosCameraInfo, RectifiedImagesTakeP) {
 TEST(RosCameraInfo, VispDistortionCannotBeSent) {
   CameraModel cam = defaultCamera();
   cam.cam.initPersProjWithDistortion(320.0, 320.0, 319.5, 239.5, -0.1, 0.1);
-  try {
-    toCameraInfo(cam, std_msgs::Header{});
-    FAIL() << "kud/kdu sent as if undistorted";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.field(), "camera.distortion");
-  }
+  EXPECT_EQ(errorField([&] { toCameraInfo(cam, std_msgs::Header{}); }), "camera.distortion");
 }
 
 TEST(RosNames, RobotNamespaces) {

@@ -13,6 +13,7 @@
 
 #include "app_main.hpp"
 #include "platoon/core/config_error.hpp"
+#include "platoon/core/thread_pool.hpp"
 #include "platoon/io/experiment.hpp"
 #include "platoon/io/frame_recorder.hpp"
 #include "platoon/io/output_dir.hpp"
@@ -66,6 +67,11 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"png", "jpg"}))->capture_default_str();
   app.add_option("--record-bag", record_bag,
                  "Record the cameras, CameraInfo, ground truth and commands in a rosbag (image sensor; /robotN/... topics)");
+  unsigned threads = platoon::ThreadPool::hardwareThreads();
+  app.add_option("--threads", threads,
+                 "Image sensor: threads rendering and tracking the followers (default: the cores available; "
+                 "the results do not depend on it)")
+      ->check(CLI::Range(1u, 256u))->capture_default_str();
   app.add_flag("--no-plots", no_plots, "Do not draw the figures");
   app.add_flag("--force", force, "Replace results already in the output directory");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
@@ -90,6 +96,7 @@ int run(int argc, char** argv) {
   opt.plots = !no_plots;
   opt.record_dir = record_dir;
   opt.record_format = record_format;
+  opt.threads = threads;
 #ifdef PLATOON_WITH_ROS
   std::unique_ptr<platoon::BagRecorder> bag;
   if (!record_bag.empty()) {

@@ -91,7 +91,7 @@ void BM_ImageLoopRealTimeFactor(benchmark::State& state) {
   const char* type = state.range(0) == 0 ? "sphere" : "apriltag";
   const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
                                    {"sensor=image", std::string("marker.type=") + type, "duration_s=10"});
-  double simulated = 0.0;
+  double simulated = 0.0, pixels = 0.0, lost = 0.0;
   for (auto _ : state) {
     auto sensor = std::make_shared<ImageSensor>(
         ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker}, sc.sim.followers);
@@ -100,8 +100,12 @@ void BM_ImageLoopRealTimeFactor(benchmark::State& state) {
     while (!sim.done()) acc.add(sim.step());
     benchmark::DoNotOptimize(acc.metrics().funnel_violations);
     simulated += sc.sim.duration_s;
+    pixels = sensor->meanPixelsRendered();
+    lost = static_cast<double>(acc.metrics().frames_marker_lost);
   }
   state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.counters["pixels_per_frame"] = pixels;
+  state.counters["frames_lost"] = lost;
   state.SetLabel(std::string(type) + ", 7 followers");
 }
 BENCHMARK(BM_ImageLoopRealTimeFactor)->Arg(0)->Arg(1)->ArgName("marker")->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -14,6 +14,7 @@ add_library(platoon
   src/sim/accuracy_grid.cpp
   src/sim/labelled_dataset.cpp
   src/core/silenced_output.cpp
+  src/core/thread_pool.cpp
   src/camera/camera_model.cpp
   src/camera/mounting.cpp
   src/camera/camera_file.cpp
@@ -52,7 +53,7 @@ target_compile_features(platoon PUBLIC cxx_std_17)
 # perception headers. control/ and kinematics/ include none of them.
 target_link_libraries(platoon
   PUBLIC nlohmann_json::nlohmann_json visp_core visp_io visp_detection visp_robot ${OpenCV_LIBS}
-  PRIVATE yaml-cpp apriltag::apriltag apriltag::apriltag-utils platoon_warnings)
+  PRIVATE yaml-cpp apriltag::apriltag apriltag::apriltag-utils Threads::Threads platoon_warnings)
 
 if(PLATOON_FUZZ)
   # Comparison tracing (how libFuzzer learns the values an input is compared with) makes the sphere

@@ -17,7 +17,8 @@ function(platoon_add_test name)
 endfunction()
 
 platoon_add_test(test_core
-  core/silenced_output_test.cpp)
+  core/silenced_output_test.cpp
+  core/thread_pool_test.cpp)
 platoon_add_test(test_control
   control/performance_function_test.cpp
   control/ppc_controller_test.cpp
@@ -32,7 +33,8 @@ platoon_add_test(test_sim
   sim/ideal_sensor_test.cpp
   sim/platoon_simulation_test.cpp
   sim/funnel_property_test.cpp
-  sim/labelled_dataset_test.cpp)
+  sim/labelled_dataset_test.cpp
+  sim/image_sensor_test.cpp)
 # The closed loops through images (label `image_loop`): some 15 minutes each under the sanitizers,
 # so the sanitizer build leaves them to the Release build (scripts/test.sh).
 platoon_add_test(test_sim_image_loop LABEL image_loop

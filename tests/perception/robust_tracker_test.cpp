@@ -13,6 +13,7 @@
 #include "platoon/camera/camera_response.hpp"
 #include "platoon/core/config_error.hpp"
 #include "platoon/core/stats.hpp"
+#include "platoon/io/scenario.hpp"
 #include "platoon/kinematics/unicycle.hpp"
 #include "platoon/perception/apriltag_tracker.hpp"
 #include "platoon/perception/sphere_tracker.hpp"
@@ -257,3 +258,56 @@ TEST(Trackers, ReportNothingOnRealFootageWithoutMarkers) {
   if (read == 0) GTEST_SKIP() << "visp-images-data is not installed";
   EXPECT_GE(read, 20u);
 }
+
+// The tracking window is a contract: trackWindow() reads no pixel outside window(), so a camera may
+// read out the window alone. A tracker fed frames whose outside is scrambled measures exactly what
+// one fed the whole frames measures, on the room's frames of a predecessor driving off to the side.
+class TrackingWindow : public ::testing::TestWithParam<MarkerType> {};
+
+TEST_P(TrackingWindow, TheTrackerReadsNothingOutsideIt) {
+  const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
+                                   {std::string("marker.type=") + toString(GetParam())});
+  SceneRenderer renderer(sc.camera_model, sc.render, sc.camera_mount, sc.marker);
+  TrackerOptions opt = sc.tracker;
+  opt.response = sc.render.response.curve.spec();
+  opt.tag_id = 0;
+  auto whole = makeTracker(sc.camera_model, sc.camera_mount, sc.marker, opt);
+  auto windowed = makeTracker(sc.camera_model, sc.camera_mount, sc.marker, opt);
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> grey(0, 255);
+  int from_window = 0;
+  const int frames = 24;
+  for (int k = 0; k < frames; ++k) {
+    const double s = k / (frames - 1.0);
+    const Pose2 pred{0.8 + 0.7 * s, 0.25 * s * (1.0 - 0.5 * s), 0.2 * s};
+    vpImage<unsigned char> I;
+    renderer.render(I, VehicleState{Pose2{}, Command{}, 1}, {VehicleState{pred, Command{}, 0}});
+    const MarkerMeasurement a = whole->track(I);
+    const PixelWindow w = windowed->window();
+    std::optional<MarkerMeasurement> b;
+    if (!w.empty()) {
+      // Outside the window: noise, and a decoy, the window's content again (the same marker) half an
+      // image to the side.
+      ASSERT_LT(w.right - w.left, 320);
+      const int shift = w.left + w.right < 640 ? 320 : -320;  // decoy at u = window + shift
+      auto inWindow = [&](int u, int v) { return u >= w.left && u < w.right && v >= w.top && v < w.bottom; };
+      vpImage<unsigned char> scrambled = I;
+      for (int v = 0; v < 480; ++v)
+        for (int u = 0; u < 640; ++u)
+          if (!inWindow(u, v))
+            scrambled[v][u] = inWindow(u - shift, v) ? I[v][u - shift] : static_cast<unsigned char>(grey(rng));
+      b = windowed->trackWindow(scrambled);
+      from_window += b.has_value();
+      EXPECT_LT(w.area(), 640 * 480 / 4);
+    }
+    if (!b) b = windowed->acquire(I);
+    ASSERT_EQ(a.status, b->status) << "frame " << k;
+    EXPECT_EQ(a.range, b->range) << "frame " << k;
+    EXPECT_EQ(a.bearing, b->bearing) << "frame " << k;
+    EXPECT_TRUE(a.valid()) << "frame " << k << ": " << toString(a.status);
+  }
+  EXPECT_GE(from_window, frames - 2);  // the window path is what ran
+}
+
+INSTANTIATE_TEST_SUITE_P(Markers, TrackingWindow, ::testing::Values(MarkerType::sphere, MarkerType::apriltag),
+                         [](const ::testing::TestParamInfo<MarkerType>& p) { return std::string(toString(p.param)); });

@@ -8,9 +8,11 @@
 #include <visp3/core/vpPixelMeterConversion.h>
 #include <visp3/core/vpSphere.h>
 
+#include <cstring>
 #include <type_traits>
 
 #include "platoon/core/config_error.hpp"
+#include "platoon/io/scenario.hpp"
 #include "platoon/kinematics/unicycle.hpp"
 #include "test_helpers.hpp"
 
@@ -393,3 +395,44 @@ static_assert(std::is_constructible_v<Scene, const SceneSpec&, const SceneTextur
 static_assert(!std::is_constructible_v<Scene, const SceneSpec&, SceneTextures&&, const CameraModel&, const MarkerSpec&,
                                        const vpHomogeneousMatrix&, const std::vector<VehicleInWorld>&,
                                        const std::vector<MarkerInView>&>);
+
+// ROI readout: a window of a frame holds exactly the whole frame's pixels there (room, sRGB,
+// vignetting, noise, motion blur: the shipped scenario's camera), and nothing outside it is touched.
+class RoiReadout : public ::testing::TestWithParam<MarkerType> {};
+
+TEST_P(RoiReadout, WindowPixelsEqualTheWholeFrame) {
+  const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
+                                   {std::string("marker.type=") + toString(GetParam())});
+  ASSERT_GT(sc.render.response.noise_sigma, 0.0);
+  ASSERT_GT(sc.render.exposure_s, 0.0);
+  const Command moving{0.3, 0.2};
+  const VehicleState self{Pose2{0.0, 0.0, 0.0}, moving, 2};
+  const std::vector<VehicleState> ahead{{Pose2{1.5, 0.05, 0.0}, moving, 0}, {Pose2{0.75, 0.02, 0.05}, moving, 1}};
+  SceneRenderer whole(sc.camera_model, sc.render, sc.camera_mount, sc.marker);
+  SceneRenderer part(sc.camera_model, sc.render, sc.camera_mount, sc.marker);  // same seed
+  vpImage<unsigned char> A, B(480, 640, 7);
+  // Windows off the 16 px tiles, at the image border, and across the marker.
+  const std::vector<PixelWindow> windows{{300, 180, 353, 261}, {0, 0, 37, 21}, {600, 440, 700, 500}, {1, 2, 639, 479}};
+  for (const PixelWindow& w : windows) {
+    whole.render(A, self, ahead);  // a new frame for both
+    part.beginFrame();
+    B = 7;
+    part.renderWindow(B, self, ahead, w);
+    ASSERT_GT(whole.lastSubframes(), 1);
+    std::size_t mismatches = 0, touched_outside = 0;
+    for (int v = 0; v < 480; ++v)
+      for (int u = 0; u < 640; ++u) {
+        const bool in = u >= w.left && u < w.right && v >= w.top && v < w.bottom;
+        if (in) mismatches += A[v][u] != B[v][u];
+        else touched_outside += B[v][u] != 7;
+      }
+    EXPECT_EQ(mismatches, 0u) << "window " << w.left << "," << w.top << " - " << w.right << "," << w.bottom;
+    EXPECT_EQ(touched_outside, 0u);
+    // The rest of the same frame afterwards: the whole frame again, same noise.
+    part.renderWindow(B, self, ahead, {});
+    EXPECT_EQ(std::memcmp(A.bitmap, B.bitmap, A.getSize()), 0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Markers, RoiReadout, ::testing::Values(MarkerType::sphere, MarkerType::apriltag),
+                         [](const ::testing::TestParamInfo<MarkerType>& p) { return std::string(toString(p.param)); });

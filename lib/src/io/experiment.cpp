@@ -21,17 +21,18 @@ const std::vector<std::string>& experimentOutputs() {
   return files;
 }
 
-std::unique_ptr<Sensor> makeSensor(const Scenario& sc) {
+std::unique_ptr<Sensor> makeSensor(const Scenario& sc, unsigned threads) {
   if (sc.sensor == "ideal") return std::make_unique<IdealSensor>(sc.camera, sc.sensor_noise, sc.seed);
   if (sc.sensor == "image")
     return std::make_unique<ImageSensor>(
-        ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker}, sc.sim.followers);
+        ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker, true, threads},
+        sc.sim.followers);
   throw ConfigError("sensor", "unknown sensor '" + sc.sensor + "'", sc.source);
 }
 
 
 ExperimentResult runExperiment(const Scenario& sc, const ExperimentOptions& opt) {
-  const std::shared_ptr<Sensor> sensor = makeSensor(sc);
+  const std::shared_ptr<Sensor> sensor = makeSensor(sc, opt.threads);
   PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
   return runExperiment(sc, sim, dynamic_cast<ImageSensor*>(sensor.get()), opt);
 }

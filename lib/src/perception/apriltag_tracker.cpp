@@ -108,28 +108,40 @@ AprilTagTracker::AprilTagTracker(const CameraModel& camera, const CameraMount& m
   detector_cam_ = shifted(camera.cam, 0.5, 0.5);  // AprilTag's pixel centres are at +0.5
 }
 
-MarkerMeasurement AprilTagTracker::track(const vpImage<unsigned char>& I) {
-  const int W = static_cast<int>(I.getWidth()), H = static_cast<int>(I.getHeight());
-  MarkerMeasurement m;
-  if (have_last_) {
-    const double grow = std::max(24.0, 0.5 * std::max(last_right_ - last_left_, last_bottom_ - last_top_));
-    m = trackIn(I, std::max(0, static_cast<int>(last_left_ - grow)), std::max(0, static_cast<int>(last_top_ - grow)),
-                std::min(W, static_cast<int>(last_right_ + grow) + 1), std::min(H, static_cast<int>(last_bottom_ + grow) + 1));
-  }
-  if (!m.valid()) m = trackIn(I, 0, 0, W, H);
+PixelWindow AprilTagTracker::window() const {
+  if (!have_last_) return {};
+  const double grow = std::max(24.0, 0.5 * std::max(last_right_ - last_left_, last_bottom_ - last_top_));
+  const int W = static_cast<int>(camera_.width), H = static_cast<int>(camera_.height);
+  return PixelWindow{std::max(0, static_cast<int>(last_left_ - grow)), std::max(0, static_cast<int>(last_top_ - grow)),
+                     std::min(W, static_cast<int>(last_right_ + grow) + 1),
+                     std::min(H, static_cast<int>(last_bottom_ + grow) + 1)};
+}
+
+std::optional<MarkerMeasurement> AprilTagTracker::trackWindow(const vpImage<unsigned char>& I) {
+  if (!have_last_) return std::nullopt;
+  const MarkerMeasurement m = trackIn(I, window());
+  if (!m.valid()) return std::nullopt;
+  return m;
+}
+
+MarkerMeasurement AprilTagTracker::acquire(const vpImage<unsigned char>& I) {
+  const PixelWindow whole{0, 0, static_cast<int>(I.getWidth()), static_cast<int>(I.getHeight())};
+  MarkerMeasurement m = trackIn(I, whole);
   if (m.status == TrackStatus::not_found && opt_.quad_decimate > 1.0) {
     // A far or steeply yawed tag can be too small for the decimated quad search: look once more at
     // full resolution (slower, so only when nothing was found).
     detector_.setAprilTagQuadDecimate(1.0f);
-    m = trackIn(I, 0, 0, W, H);
+    m = trackIn(I, whole);
     detector_.setAprilTagQuadDecimate(static_cast<float>(opt_.quad_decimate));
   }
   have_last_ = m.valid();
   return m;
 }
 
-MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, int left, int top, int right, int bottom) {
+MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, const PixelWindow& w) {
   MarkerMeasurement out;
+  const int left = std::max(0, w.left), top = std::max(0, w.top);
+  const int right = std::min(static_cast<int>(I.getWidth()), w.right), bottom = std::min(static_cast<int>(I.getHeight()), w.bottom);
   // No tag fits in fewer pixels than its modules with the white ring (8 across for 16h5, more for
   // the others); and ViSP 3.5's AprilTag reads out of bounds on images of fewer than 5 rows.
   if (right - left < 8 || bottom - top < 8) return out;
@@ -170,7 +182,7 @@ MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, int 
     double e1 = err[i], e2 = i < err2.size() ? err2[i] : INFINITY;
     const bool have_alt = std::isfinite(e2) && i < poses2.size();
     if (have_alt) alt_visp = poses2[i];
-    if (border_modules_ > 0 && refineCorners(I, c) && !cutOf(c)) {
+    if (border_modules_ > 0 && refineCorners(I, PixelWindow{left, top, right, bottom}, c) && !cutOf(c)) {
       // Which tag corner each image corner is: project the detector's pose (its camera has the
       // +0.5 px principal point, as its corners).
       vpPose pose;
@@ -224,8 +236,9 @@ MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, int 
   return out;  // not_found
 }
 
-bool AprilTagTracker::refineCorners(const vpImage<unsigned char>& I, std::array<vpImagePoint, 4>& c) const {
-  const LinearImage L{I, response_.table()};
+bool AprilTagTracker::refineCorners(const vpImage<unsigned char>& I, const PixelWindow& bounds,
+                                    std::array<vpImagePoint, 4>& c) const {
+  const LinearImage L{I, response_.table(), bounds};
   const double cu = 0.25 * (c[0].get_u() + c[1].get_u() + c[2].get_u() + c[3].get_u());
   const double cv = 0.25 * (c[0].get_v() + c[1].get_v() + c[2].get_v() + c[3].get_v());
   struct Edge {

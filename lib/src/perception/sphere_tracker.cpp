@@ -352,48 +352,68 @@ bool SphereTracker::consistentWithTrack(const MarkerMeasurement& m) const {
          std::abs(m.bearing - track_bearing_) <= deg2rad(2.0) + deg2rad(8.0) * n;
 }
 
-MarkerMeasurement SphereTracker::track(const vpImage<unsigned char>& I) {
-  auto measured = [](const MarkerMeasurement& m) {
-    return m.status == TrackStatus::ok || m.status == TrackStatus::out_of_range;
-  };
+namespace {
+bool measured(const MarkerMeasurement& m) { return m.status == TrackStatus::ok || m.status == TrackStatus::out_of_range; }
+}  // namespace
+
+PixelWindow SphereTracker::window() const {
+  if (!have_last_) return {};
+  // The tracked outline's rays reach 1.25 a + 6.5 px from a centre that may move between passes
+  // and frames: 2 a + 16 px holds both.
+  const double h = 2.0 * last_.radius + 16.0;
+  return PixelWindow{std::max(0, static_cast<int>(std::floor(last_.u - h))),
+                     std::max(0, static_cast<int>(std::floor(last_.v - h))),
+                     std::min(static_cast<int>(camera_.width), static_cast<int>(std::ceil(last_.u + h)) + 1),
+                     std::min(static_cast<int>(camera_.height), static_cast<int>(std::ceil(last_.v + h)) + 1)};
+}
+
+void SphereTracker::follow(const MarkerMeasurement& m, const Candidate& fitted) {
+  have_last_ = true, last_ = fitted;
+  track_range_ = m.range, track_bearing_ = m.bearing, lost_frames_ = 0;
+}
+
+std::optional<MarkerMeasurement> SphereTracker::trackWindow(const vpImage<unsigned char>& I) {
+  if (!have_last_) return std::nullopt;
   Candidate fitted;
+  const MarkerMeasurement m = verify(I, last_, fitted, window());
+  if (!measured(m) || !consistentWithTrack(m)) return std::nullopt;
+  follow(m, fitted);
+  return m;
+}
+
+MarkerMeasurement SphereTracker::acquire(const vpImage<unsigned char>& I) {
+  // Whole frame: the largest verified sphere is the nearest, the predecessor; while a track is
+  // recent, the largest one where the track says the predecessor can be (another vehicle's
+  // sphere, or clutter that passes for a sphere, is no measurement of it).
   MarkerMeasurement m;
-  if (have_last_) m = verify(I, last_, fitted);
-  if (!measured(m) || !consistentWithTrack(m)) {
-    // Whole frame: the largest verified sphere is the nearest, the predecessor; while a track is
-    // recent, the largest one where the track says the predecessor can be (another vehicle's
-    // sphere, or clutter that passes for a sphere, is no measurement of it).
-    m = MarkerMeasurement{};
-    fitted = Candidate{};
-    bool outline_seen = false, elsewhere = false;
-    std::vector<Candidate> verified;
-    for (const Candidate& c : candidates(I)) {
-      // The same sphere again, at another scale or position, or a blob around it; or one too
-      // small to be nearer than the largest sphere verified so far.
-      bool seen = c.radius < 0.6 * fitted.radius;
-      for (const Candidate& v : verified) seen = seen || std::hypot(c.u - v.u, c.v - v.v) < std::max(v.radius, c.radius);
-      if (seen) continue;
-      Candidate f;
-      const MarkerMeasurement r = verify(I, c, f);
-      // Beyond the gate a sphere is small and clutter imitates it (knuckles, far specks in real
-      // footage): a sphere is reported out_of_range only when it was tracked there from inside.
-      if (r.status == TrackStatus::out_of_range) continue;
-      if (measured(r) && !consistentWithTrack(r)) {
-        elsewhere = true;
-        continue;
-      }
-      if (measured(r) || r.status == TrackStatus::cut_by_border) {
-        verified.push_back(f);
-        if (f.radius > fitted.radius) fitted = f, m = r;
-      } else if (fitted.radius == 0.0 && r.status == TrackStatus::implausible_shape && !outline_seen) {
-        outline_seen = true, m = r;
-      }
+  Candidate fitted;
+  bool outline_seen = false, elsewhere = false;
+  std::vector<Candidate> verified;
+  for (const Candidate& c : candidates(I)) {
+    // The same sphere again, at another scale or position, or a blob around it; or one too
+    // small to be nearer than the largest sphere verified so far.
+    bool seen = c.radius < 0.6 * fitted.radius;
+    for (const Candidate& v : verified) seen = seen || std::hypot(c.u - v.u, c.v - v.v) < std::max(v.radius, c.radius);
+    if (seen) continue;
+    Candidate f;
+    const MarkerMeasurement r = verify(I, c, f);
+    // Beyond the gate a sphere is small and clutter imitates it (knuckles, far specks in real
+    // footage): a sphere is reported out_of_range only when it was tracked there from inside.
+    if (r.status == TrackStatus::out_of_range) continue;
+    if (measured(r) && !consistentWithTrack(r)) {
+      elsewhere = true;
+      continue;
     }
-    if (elsewhere && !measured(m)) m = MarkerMeasurement{};  // not_found: a sphere, but not where the track is
+    if (measured(r) || r.status == TrackStatus::cut_by_border) {
+      verified.push_back(f);
+      if (f.radius > fitted.radius) fitted = f, m = r;
+    } else if (fitted.radius == 0.0 && r.status == TrackStatus::implausible_shape && !outline_seen) {
+      outline_seen = true, m = r;
+    }
   }
+  if (elsewhere && !measured(m)) m = MarkerMeasurement{};  // not_found: a sphere, but not where the track is
   if (measured(m)) {
-    have_last_ = true, last_ = fitted;
-    track_range_ = m.range, track_bearing_ = m.bearing, lost_frames_ = 0;
+    follow(m, fitted);
   } else {
     // Keep looking where the track was, for as long as it gates the search.
     lost_frames_ = std::min(lost_frames_ + 1, kGateFrames);
@@ -589,11 +609,12 @@ double SphereTracker::markerRow(double radius, double& slack) const {
   return camera_.cam.get_v0() + offset;
 }
 
-MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const Candidate& c, Candidate& fitted) const {
+MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const Candidate& c, Candidate& fitted,
+                                       const PixelWindow& bounds) const {
   MarkerMeasurement out;
   out.u = c.u, out.v = c.v;
   fitted = Candidate{};
-  const LinearImage L{I, response_.table()};
+  const LinearImage L{I, response_.table(), bounds};
   const int W = static_cast<int>(I.getWidth()), H = static_cast<int>(I.getHeight());
 
   // Steps 2 and 3, up to three times: the candidate centre is coarse; the next pass starts at the

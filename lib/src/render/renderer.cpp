@@ -79,8 +79,14 @@ int SceneRenderer::subframes(const VehicleState& self, const std::vector<Vehicle
   return std::clamp(static_cast<int>(std::ceil(worst)), 1, 64);
 }
 
-void SceneRenderer::render(vpImage<unsigned char>& I, const VehicleState& self, const std::vector<VehicleState>& ahead) {
-  std::fill(radiance_.begin(), radiance_.end(), 0.0f);
+void SceneRenderer::renderWindow(vpImage<unsigned char>& I, const VehicleState& self,
+                                 const std::vector<VehicleState>& ahead, const PixelWindow& window) {
+  const int W = static_cast<int>(camera_.width), H = static_cast<int>(camera_.height);
+  const PixelWindow w = window.empty() || opt_.blur_sigma > 0.0 ? PixelWindow{0, 0, W, H} : window;
+  for (int v = std::max(0, w.top); v < std::min(H, w.bottom); ++v) {
+    float* row = radiance_.data() + static_cast<std::size_t>(v) * W;
+    std::fill(row + std::max(0, w.left), row + std::min(W, w.right), 0.0f);
+  }
   const int n = subframes(self, ahead);
   std::vector<VehicleInWorld> vehicles(ahead.size());
   for (int j = 0; j < n; ++j) {
@@ -90,10 +96,10 @@ void SceneRenderer::render(vpImage<unsigned char>& I, const VehicleState& self, 
                                    ahead[k].tag_id};
     const Pose2 me = n == 1 ? self.pose : integrateUnicycle(self.pose, self.command, tau);
     const Scene scene(opt_.scene, textures_, camera_, marker_, wMb(me) * bMc(mount_), vehicles, {});
-    scene.cast(pattern_, 1.0f / static_cast<float>(n), radiance_.data());
+    scene.cast(pattern_, 1.0f / static_cast<float>(n), radiance_.data(), w);
   }
   last_subframes_ = n;
-  finish(I);
+  finish(I, w);
 }
 
 void SceneRenderer::render(vpImage<unsigned char>& I, const std::vector<MarkerInView>& markers) {
@@ -101,15 +107,16 @@ void SceneRenderer::render(vpImage<unsigned char>& I, const std::vector<MarkerIn
   const Scene scene(opt_.scene, textures_, camera_, marker_, wMb(Pose2{}) * bMc(mount_), {}, markers);
   scene.cast(pattern_, 1.0f, radiance_.data());
   last_subframes_ = 1;
-  finish(I);
+  beginFrame();
+  finish(I, {});
 }
 
-void SceneRenderer::finish(vpImage<unsigned char>& I) {
+void SceneRenderer::finish(vpImage<unsigned char>& I, const PixelWindow& window) {
   if (opt_.blur_sigma > 0.0) {
     cv::Mat view(static_cast<int>(camera_.height), static_cast<int>(camera_.width), CV_32FC1, radiance_.data());
     cv::GaussianBlur(view, view, cv::Size(0, 0), opt_.blur_sigma);
   }
-  response_.apply(radiance_, I);
+  response_.apply(radiance_, I, window);
 }
 
 }  // namespace platoon

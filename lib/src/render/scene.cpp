@@ -477,17 +477,24 @@ void Scene::markPanelCorners() {
   }
 }
 
-void Scene::cast(const std::vector<std::pair<double, double>>& pattern, float weight, float* radiance) const {
+void Scene::cast(const std::vector<std::pair<double, double>>& pattern, float weight, float* radiance,
+                 const PixelWindow& window) const {
   const int W = width_, H = height_;
+  // Only the tiles the window meets, and in them only its pixels: every decision below is taken per
+  // tile or per pixel from the geometry alone, so a pixel gets the same value whatever the window.
+  const PixelWindow win = window.empty() ? PixelWindow{0, 0, W, H} : window;
+  const int wl = std::max(0, win.left), wt = std::max(0, win.top), wr = std::min(W, win.right), wb = std::min(H, win.bottom);
   auto ray = [&](double u, double v, double& x, double& y) {
     if (distorted_) vpPixelMeterConversion::convertPoint(camera_.cam, u, v, x, y);
     else x = (u - u0_) * inv_px_, y = (v - v0_) * inv_py_;
   };
   const float inv_n = 1.0f / static_cast<float>(pattern.size());
   std::vector<RayHit> grid((kTile + 1) * (kTile + 1));
-  for (int tv = 0; tv * kTile < H; ++tv)
-    for (int tu = 0; tu * kTile < W; ++tu) {
+  for (int tv = wt / kTile; tv * kTile < wb; ++tv)
+    for (int tu = wl / kTile; tu * kTile < wr; ++tu) {
       const int left = tu * kTile, top = tv * kTile, right = std::min(W, left + kTile), bottom = std::min(H, top + kTile);
+      // This tile's pixels in the window.
+      const int u0 = std::max(left, wl), u1 = std::min(right, wr), v0 = std::max(top, wt), v1 = std::min(bottom, wb);
       const Tile& tile = tiles_[tv * tiles_u_ + tu];
       auto hitAt = [&](double u, double v) {
         double x = 0, y = 0;
@@ -499,10 +506,10 @@ void Scene::cast(const std::vector<std::pair<double, double>>& pattern, float we
         const RayHit c0 = hitAt(left - 0.5, top - 0.5);
         if (c0.id == hitAt(right - 0.5, top - 0.5).id && c0.id == hitAt(left - 0.5, bottom - 0.5).id &&
             c0.id == hitAt(right - 0.5, bottom - 0.5).id) {
-          for (int v = top; v < bottom; ++v) {
+          for (int v = v0; v < v1; ++v) {
             float* row = radiance + static_cast<std::size_t>(v) * W;
             if (!(c0.id & kSmooth))
-              for (int u = left; u < right; ++u) row[u] += weight * c0.radiance;  // flat-shaded, untextured
+              for (int u = u0; u < u1; ++u) row[u] += weight * c0.radiance;  // flat-shaded, untextured
           }
           if (c0.id & kSmooth) {
             // A bilinear texture: its coordinates at the pixel centres, interpolated from the tile's
@@ -514,12 +521,12 @@ void Scene::cast(const std::vector<std::pair<double, double>>& pattern, float we
               traceRoom(x, y, &p[k]);
             }
             const double iw = 1.0 / (right - left), ih = 1.0 / (bottom - top);
-            for (int v = top; v < bottom; ++v) {
+            for (int v = v0; v < v1; ++v) {
               float* row = radiance + static_cast<std::size_t>(v) * W;
               const double b = (v - top + 0.5) * ih;
               const double sl = (1 - b) * p[0].s + b * p[2].s, tl = (1 - b) * p[0].t + b * p[2].t;
               const double sr = (1 - b) * p[1].s + b * p[3].s, tr = (1 - b) * p[1].t + b * p[3].t;
-              for (int u = left; u < right; ++u) {
+              for (int u = u0; u < u1; ++u) {
                 const double a = (u - left + 0.5) * iw;
                 row[u] += weight * p[0].scale * p[0].texture->tiled((1 - a) * sl + a * sr, (1 - a) * tl + a * tr);
               }
@@ -528,17 +535,17 @@ void Scene::cast(const std::vector<std::pair<double, double>>& pattern, float we
           continue;
         }
       }
-      // Hits at the tile's pixel corners, each traced once for the four pixels that share it.
-      const int cols = right - left + 1;
-      for (int v = top; v <= bottom; ++v)
-        for (int u = left; u <= right; ++u) grid[(v - top) * cols + (u - left)] = hitAt(u - 0.5, v - 0.5);
-      for (int v = top; v < bottom; ++v) {
+      // Hits at the pixel corners, each traced once for the four pixels that share it.
+      const int cols = u1 - u0 + 1;
+      for (int v = v0; v <= v1; ++v)
+        for (int u = u0; u <= u1; ++u) grid[(v - v0) * cols + (u - u0)] = hitAt(u - 0.5, v - 0.5);
+      for (int v = v0; v < v1; ++v) {
         float* row = radiance + static_cast<std::size_t>(v) * W;
         const std::uint8_t* thin = thin_.data() + static_cast<std::size_t>(v) * W;
-        const RayHit* a = &grid[(v - top) * cols];
+        const RayHit* a = &grid[(v - v0) * cols];
         const RayHit* b = a + cols;
-        for (int u = left; u < right; ++u) {
-          const int k = u - left;
+        for (int u = u0; u < u1; ++u) {
+          const int k = u - u0;
           const std::uint32_t id = a[k].id;
           float value;
           if (id == a[k + 1].id && id == b[k].id && id == b[k + 1].id && !thin[u]) {

@@ -53,31 +53,30 @@ double SensorResponse::encode(double x) const {
   return spec_.curve.encode(255.0 * x) / 255.0;
 }
 
-void SensorResponse::apply(const std::vector<float>& radiance, vpImage<unsigned char>& I) {
-  I.resize(height_, width_);
-  const std::size_t n = gain_.size();
-  unsigned char* out = I.bitmap;
-  const float* g = gain_.data();
-  const float* L = radiance.data();
-  if (!noise_) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const int q = static_cast<int>(L[i] * g[i] + 0.5f);
-      out[i] = encode_[q < 0 ? 0 : (q > kFull ? kFull : q)];
+void SensorResponse::beginFrame() {
+  if (noise_) noise_offset_ = static_cast<std::size_t>(rng_()) & (noise_->size() - 1);
+}
+
+void SensorResponse::apply(const std::vector<float>& radiance, vpImage<unsigned char>& I,
+                           const PixelWindow& window) const {
+  I.resize(height_, width_);  // keeps the pixels when the size is the same
+  const int W = static_cast<int>(width_), H = static_cast<int>(height_);
+  const PixelWindow w = window.empty() ? PixelWindow{0, 0, W, H} : window;
+  const int left = std::max(0, w.left), right = std::min(W, w.right);
+  // Pre-drawn samples read from the frame's random offset (pixel i gets sample offset + i, modulo
+  // the table): the same distribution at memcpy speed, and the same value in any window.
+  const std::size_t mask = noise_ ? noise_->size() - 1 : 0;
+  const std::int16_t* z = noise_ ? noise_->data() : nullptr;
+  for (int v = std::max(0, w.top); v < std::min(H, w.bottom); ++v) {
+    const std::size_t row = static_cast<std::size_t>(v) * width_;
+    unsigned char* out = I.bitmap + row;
+    const float* g = gain_.data() + row;
+    const float* L = radiance.data() + row;
+    for (int u = left; u < right; ++u) {
+      int q = static_cast<int>(L[u] * g[u] + 0.5f);
+      if (z) q += z[(noise_offset_ + row + static_cast<std::size_t>(u)) & mask];
+      out[u] = encode_[q < 0 ? 0 : (q > kFull ? kFull : q)];
     }
-    return;
-  }
-  // Pre-drawn samples from a random offset each frame: the same distribution, at memcpy speed.
-  const std::vector<std::int16_t>& noise = *noise_;
-  std::size_t k = static_cast<std::size_t>(rng_()) & (noise.size() - 1);
-  for (std::size_t i = 0; i < n;) {
-    const std::size_t chunk = std::min(n - i, noise.size() - k);
-    const std::int16_t* z = noise.data() + k;
-    for (std::size_t j = 0; j < chunk; ++j) {
-      const int q = static_cast<int>(L[i + j] * g[i + j] + 0.5f) + z[j];
-      out[i + j] = encode_[q < 0 ? 0 : (q > kFull ? kFull : q)];
-    }
-    i += chunk;
-    k = 0;
   }
 }
 

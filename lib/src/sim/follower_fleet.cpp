@@ -14,8 +14,9 @@ OnboardFleet::OnboardFleet(std::shared_ptr<Sensor> sensor, std::size_t followers
 
 void OnboardFleet::decide(const std::vector<Pose2>& poses, const std::vector<Command>& commands, double t,
                           std::vector<FollowerStep>& steps) {
+  sensor_->measureAll(poses, commands, t, measured_);
   for (FollowerStep& f : steps) {
-    f.measured = sensor_->measure(poses, commands, f.follower, t);
+    f.measured = measured_[f.follower - 1];
     const FollowerDecision d = controllers_[f.follower - 1].decide(f.measured, t);
     f.ppc = d.ppc;
     f.mode = d.mode;

@@ -1,6 +1,10 @@
 #include "platoon/sim/image_sensor.hpp"
 
+#include <visp3/core/vpPixelMeterConversion.h>
+
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "platoon/kinematics/unicycle.hpp"
 #include "platoon/sim/accuracy_grid.hpp"
@@ -11,49 +15,168 @@ namespace {
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
+
+Measurement measurementOf(const MarkerMeasurement& m) {
+  return m.valid() ? Measurement{true, m.range, m.bearing} : Measurement{};
+}
 }  // namespace
 
-ImageSensor::ImageSensor(const ImageSensorConfig& config, std::size_t followers) : config_(config) {
+ImageSensor::ImageSensor(const ImageSensorConfig& config, std::size_t followers)
+    : config_(config), cameras_(followers), pool_(config.threads) {
+  // The bounding sphere: the body box with its wheels, the mast and the marker (a tag plate's
+  // half-diagonal), 5 cm wider for the motion during an exposure.
+  const BodySpec& body = config.render.scene.bodies;
+  const MarkerSpec& marker = config.marker;
+  const double e = marker.type == MarkerType::sphere ? marker.sphere_radius_m
+                                                     : 0.75 * marker.tag_size_m * aprilTagPlateRatio(marker.tag_family);
+  culling_.z = 0.5 * std::max(body.clearance_m + body.height_m, marker.height_m + e);
+  const double dx = std::max(0.5 * body.length_m, std::abs(marker.forward_m) + e);
+  const double dy = std::max(0.5 * body.width_m + body.wheel_width_m, e);
+  culling_.radius = std::sqrt(dx * dx + dy * dy + culling_.z * culling_.z) + 0.05;
+  // The view: normalized coordinates of the image border (through the lens distortion, if any),
+  // widened by 5 %.
+  culling_.x_min = culling_.y_min = INFINITY, culling_.x_max = culling_.y_max = -INFINITY;
+  const double W = config.camera.width - 0.5, H = config.camera.height - 0.5;
+  auto add = [&](double u, double v) {
+    double x = 0, y = 0;
+    vpPixelMeterConversion::convertPoint(config.camera.cam, u, v, x, y);
+    culling_.x_min = std::min(culling_.x_min, x), culling_.x_max = std::max(culling_.x_max, x);
+    culling_.y_min = std::min(culling_.y_min, y), culling_.y_max = std::max(culling_.y_max, y);
+  };
+  for (int k = 0; k <= 32; ++k) {
+    const double s = k / 32.0;
+    add(-0.5 + s * (W + 0.5), -0.5), add(-0.5 + s * (W + 0.5), H);
+    add(-0.5, -0.5 + s * (H + 0.5)), add(W, -0.5 + s * (H + 0.5));
+  }
+  const double wx = 0.05 * (culling_.x_max - culling_.x_min), wy = 0.05 * (culling_.y_max - culling_.y_min);
+  culling_.x_min -= wx, culling_.x_max += wx, culling_.y_min -= wy, culling_.y_max += wy;
+
   for (std::size_t i = 1; i <= followers; ++i) {
     RenderOptions r = config.render;
     r.seed = config.render.seed + 7919 * i;  // independent noise per camera
     TrackerOptions t = config.tracker;
     t.tag_id = static_cast<int>(i - 1);
     t.response = r.response.curve.spec();  // the simulated camera's response is known
-    Camera c;
+    Camera& c = cameras_[i - 1];
     c.renderer = std::make_unique<SceneRenderer>(config.camera, r, config.mount, config.marker);
     c.tracker = makeTracker(config.camera, config.mount, config.marker, t);
-    cameras_.push_back(std::move(c));
+    c.frame.resize(config.camera.height, config.camera.width, 0);
   }
+}
+
+void ImageSensor::cull(const std::vector<Pose2>& poses, const std::vector<Command>& commands, std::size_t follower) {
+  Camera& cam = cameras_[follower - 1];
+  cam.ahead.clear();
+  const SceneSpec& scene = config_.render.scene;
+  const Culling& c = culling_;
+  const vpHomogeneousMatrix wMc = wMb(poses[follower]) * bMc(config_.mount);
+  const vpHomogeneousMatrix cMw = wMc.inverse();
+  // Distance of a point in the camera frame to a side plane x = s z of the view (positive inside).
+  auto inside = [](double x, double z, double s, double sign) { return sign * (s * z - x) / std::sqrt(1.0 + s * s); };
+  for (std::size_t k = 0; k < follower; ++k) {
+    const Pose2& p = poses[k];
+    // Wholly behind one of the room's walls, which stand distance_m from the camera along world x and y.
+    if (scene.type == SceneType::room && (std::abs(p.x - wMc[0][3]) - c.radius > scene.walls.distance_m ||
+                                          std::abs(p.y - wMc[1][3]) - c.radius > scene.walls.distance_m))
+      continue;
+    // Wholly outside the view pyramid.
+    const double X = cMw[0][0] * p.x + cMw[0][1] * p.y + cMw[0][2] * c.z + cMw[0][3];
+    const double Y = cMw[1][0] * p.x + cMw[1][1] * p.y + cMw[1][2] * c.z + cMw[1][3];
+    const double Z = cMw[2][0] * p.x + cMw[2][1] * p.y + cMw[2][2] * c.z + cMw[2][3];
+    if (Z < -c.radius || inside(X, Z, c.x_min, -1.0) < -c.radius || inside(X, Z, c.x_max, 1.0) < -c.radius ||
+        inside(Y, Z, c.y_min, -1.0) < -c.radius || inside(Y, Z, c.y_max, 1.0) < -c.radius)
+      continue;
+    cam.ahead.push_back(VehicleState{p, commands[k], static_cast<int>(k)});
+  }
+}
+
+void ImageSensor::renderWindow(Camera& cam, const std::vector<Pose2>& poses, const std::vector<Command>& commands,
+                               std::size_t follower, const PixelWindow& window) {
+  cam.renderer->renderWindow(cam.frame, VehicleState{poses[follower], commands[follower], static_cast<int>(follower)},
+                             cam.ahead, window);
+  cam.pixels += static_cast<double>(window.empty() ? static_cast<long>(config_.camera.width) * config_.camera.height
+                                                   : window.area());
 }
 
 const vpImage<unsigned char>& ImageSensor::render(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
                                                   std::size_t follower) {
   Camera& cam = cameras_[follower - 1];
-  std::vector<VehicleState> ahead;
-  for (std::size_t k = 0; k < follower; ++k) ahead.push_back(VehicleState{poses[k], commands[k], static_cast<int>(k)});
   const auto t0 = std::chrono::steady_clock::now();
-  cam.renderer->render(frame_, VehicleState{poses[follower], commands[follower], static_cast<int>(follower)}, ahead);
-  timing_.render_ms.push_back(msSince(t0));
-  return frame_;
+  cull(poses, commands, follower);
+  cam.renderer->beginFrame();
+  renderWindow(cam, poses, commands, follower, {});
+  cam.timing.render_ms.push_back(msSince(t0));
+  ++cam.frames;
+  return cam.frame;
+}
+
+MarkerMeasurement ImageSensor::see(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
+                                   std::size_t follower) {
+  Camera& cam = cameras_[follower - 1];
+  double render_ms = 0.0, track_ms = 0.0;
+  auto t0 = std::chrono::steady_clock::now();
+  cull(poses, commands, follower);
+  cam.renderer->beginFrame();
+  // ROI readout while tracking: the window first, the whole frame only if the marker is not there.
+  const PixelWindow window = config_.roi_readout && !hook_ ? cam.tracker->window() : PixelWindow{};
+  std::optional<MarkerMeasurement> m;
+  if (!window.empty()) {
+    renderWindow(cam, poses, commands, follower, window);
+    render_ms += msSince(t0);
+    t0 = std::chrono::steady_clock::now();
+    m = cam.tracker->trackWindow(cam.frame);
+    track_ms += msSince(t0);
+    t0 = std::chrono::steady_clock::now();
+  }
+  if (!m) {
+    renderWindow(cam, poses, commands, follower, {});
+    render_ms += msSince(t0);
+    t0 = std::chrono::steady_clock::now();
+    m = window.empty() ? cam.tracker->track(cam.frame) : cam.tracker->acquire(cam.frame);
+    track_ms += msSince(t0);
+  }
+  cam.timing.render_ms.push_back(render_ms);
+  cam.timing.track_ms.push_back(track_ms);
+  ++cam.frames;
+  return *m;
 }
 
 Measurement ImageSensor::measure(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
                                  std::size_t follower, double t) {
-  Camera& cam = cameras_[follower - 1];
-  render(poses, commands, follower);
-  const auto t0 = std::chrono::steady_clock::now();
-  const MarkerMeasurement m = cam.tracker->track(frame_);
-  timing_.track_ms.push_back(msSince(t0));
+  const MarkerMeasurement m = see(poses, commands, follower);
   if (hook_) {
+    const Camera& cam = cameras_[follower - 1];
     const vpHomogeneousMatrix cMo = markerInCamera(poses[follower], poses[follower - 1], config_.mount, config_.marker);
-    hook_(FrameInfo{follower, cam.frames, t, rangeBearing(poses[follower], poses[follower - 1]),
+    hook_(FrameInfo{follower, cam.frames - 1, t, rangeBearing(poses[follower], poses[follower - 1]),
                     markerFullyInView(config_.camera, cMo, config_.marker), m},
-          frame_);
+          cam.frame);
   }
-  ++cam.frames;
-  if (!m.valid()) return Measurement{};
-  return Measurement{true, m.range, m.bearing};
+  return measurementOf(m);
+}
+
+void ImageSensor::measureAll(const std::vector<Pose2>& poses, const std::vector<Command>& commands, double t,
+                             std::vector<Measurement>& out) {
+  out.resize(poses.size() - 1);
+  if (hook_) {  // the hook runs on this thread, follower by follower
+    Sensor::measureAll(poses, commands, t, out);
+    return;
+  }
+  pool_.run(out.size(), [&](std::size_t k) { out[k] = measurementOf(see(poses, commands, k + 1)); });
+}
+
+SensorTiming ImageSensor::timing() const {
+  SensorTiming all;
+  for (const Camera& cam : cameras_) {
+    all.render_ms.insert(all.render_ms.end(), cam.timing.render_ms.begin(), cam.timing.render_ms.end());
+    all.track_ms.insert(all.track_ms.end(), cam.timing.track_ms.begin(), cam.timing.track_ms.end());
+  }
+  return all;
+}
+
+double ImageSensor::meanPixelsRendered() const {
+  double pixels = 0.0, frames = 0.0;
+  for (const Camera& cam : cameras_) pixels += cam.pixels, frames += static_cast<double>(cam.frames);
+  return frames > 0.0 ? pixels / frames : 0.0;
 }
 
 }  // namespace platoon

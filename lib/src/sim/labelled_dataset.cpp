@@ -32,7 +32,7 @@ class VispDefaultTagTracker final : public MarkerTracker {
     if (marker.tag_family != "36h11")
       throw ConfigError("tag_family", "the vpDetectorAprilTag baseline runs on 36h11 only, not '" + marker.tag_family + "'");
   }
-  MarkerMeasurement track(const vpImage<unsigned char>& I) override {
+  MarkerMeasurement acquire(const vpImage<unsigned char>& I) override {
     vpDetectorAprilTag detector;  // TAG_36h11, HOMOGRAPHY_VIRTUAL_VS, default decimation and blur
     std::vector<vpHomogeneousMatrix> poses;
     detector.detect(I, marker_.tag_size_m, camera_.cam, poses);

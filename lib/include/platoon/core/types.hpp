@@ -33,6 +33,15 @@ struct Measurement {
   double bearing{0.0};   ///< beta [rad]; meaningful only when visible
 };
 
+/// A rectangle of image pixels, columns [left, right) and rows [top, bottom) (the pixel (u, v) has
+/// its centre at (u, v), ViSP's convention). A camera reads out only such a window while its
+/// tracker follows a marker (ROI readout).
+struct PixelWindow {
+  int left{0}, top{0}, right{0}, bottom{0};
+  bool empty() const { return right <= left || bottom <= top; }
+  long area() const { return empty() ? 0 : static_cast<long>(right - left) * (bottom - top); }
+};
+
 constexpr double kPi = 3.14159265358979323846;
 
 constexpr double deg2rad(double deg) { return deg * kPi / 180.0; }

@@ -25,6 +25,9 @@ struct ExperimentOptions {
   /// Called after every control step (a bag recorder, say), and with every rendered frame (image sensor).
   std::function<void(const PlatoonStep&)> on_step;
   ImageSensor::FrameHook on_frame;
+  /// Image sensor: threads rendering and tracking the followers (0: the cores available). With
+  /// --record or on_frame the frames are made one after another, in order.
+  unsigned threads{0};
 };
 
 struct ExperimentResult {
@@ -38,8 +41,9 @@ struct ExperimentResult {
 /// The files a run writes (what --force replaces).
 const std::vector<std::string>& experimentOutputs();
 
-/// Makes the sensor named by the scenario. @throws ConfigError for an unknown sensor.
-std::unique_ptr<Sensor> makeSensor(const Scenario& scenario);
+/// Makes the sensor named by the scenario; an image sensor renders and tracks on `threads` threads
+/// (0: the cores available; the results do not depend on it). @throws ConfigError for an unknown sensor.
+std::unique_ptr<Sensor> makeSensor(const Scenario& scenario, unsigned threads = 1);
 
 /// Runs the scenario and writes the results. @throws ConfigError for input/output problems (nothing
 /// half-written is left behind).

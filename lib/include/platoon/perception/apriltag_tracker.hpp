@@ -4,9 +4,9 @@
 //     pixel off ViSP's; the pose is computed with the principal point moved by +0.5 px to match;
 //   - its tag frame has y up and z towards the viewer; ours (mounting.hpp) has y down and z into the
 //     plate, so cMo = cMo_visp Rx(pi).
-// Speed: after a detection, the next frame is searched in a window around the last corners (the
-// whole frame again if the tag is not there, and at full resolution if the decimated search of the
-// whole frame found nothing).
+// Speed: after a detection, the next frame is searched in a window around the last corners, grown
+// by half the tag's image size and at least 24 px (trackWindow); the whole frame if the tag is not
+// there, and at full resolution if the decimated search of the whole frame found nothing (acquire).
 // Corners: gamma encoding, blur and uneven light move the detector's corners (on encoded values a
 // blurred edge shifts towards its dark side: the black square shrinks, the tag reads too far). So
 // each of the 4 black-square edges is located again: profiles across it, in linear intensity (the
@@ -32,16 +32,20 @@ class AprilTagTracker final : public MarkerTracker {
  public:
   AprilTagTracker(const CameraModel& camera, const CameraMount& mount, const MarkerSpec& marker,
                   const TrackerOptions& options);
-  MarkerMeasurement track(const vpImage<unsigned char>& I) override;
+  PixelWindow window() const override;
+  std::optional<MarkerMeasurement> trackWindow(const vpImage<unsigned char>& I) override;
+  MarkerMeasurement acquire(const vpImage<unsigned char>& I) override;
   void reset() override { have_last_ = false; }
   std::string name() const override { return "apriltag"; }
 
  private:
-  /// Detects in the window [left, right) x [top, bottom) of I; corners in full-image coordinates.
-  MarkerMeasurement trackIn(const vpImage<unsigned char>& I, int left, int top, int right, int bottom);
+  /// Detects in window w of I, reading nothing outside it; corners in full-image coordinates.
+  MarkerMeasurement trackIn(const vpImage<unsigned char>& I, const PixelWindow& w);
 
-  /// Refines `corners` (ViSP convention, full image) in place; false if an edge cannot be located.
-  bool refineCorners(const vpImage<unsigned char>& I, std::array<vpImagePoint, 4>& corners) const;
+  /// Refines `corners` (ViSP convention, full image) in place from the pixels of `bounds`; false if
+  /// an edge cannot be located.
+  bool refineCorners(const vpImage<unsigned char>& I, const PixelWindow& bounds,
+                     std::array<vpImagePoint, 4>& corners) const;
 
   CameraModel camera_;
   CameraResponse response_;

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "platoon/camera/camera_model.hpp"
@@ -37,10 +38,27 @@ struct MarkerMeasurement {
   bool valid() const { return status == TrackStatus::ok; }
 };
 
+/// Tracking a marker from frame to frame: after a detection, the next frame is searched first in a
+/// window around it (window(), trackWindow()); where that fails, or without a track, the whole frame
+/// is searched (acquire()). track() does both on a whole frame. A camera with ROI readout renders
+/// the window alone for trackWindow(), and the whole frame only when acquire() needs it: the
+/// measurement is the same as track()'s, as trackWindow() reads no pixel outside window().
 class MarkerTracker {
  public:
   virtual ~MarkerTracker() = default;
-  virtual MarkerMeasurement track(const vpImage<unsigned char>& I) = 0;
+  /// The measurement in a whole frame I.
+  MarkerMeasurement track(const vpImage<unsigned char>& I) {
+    if (const std::optional<MarkerMeasurement> m = trackWindow(I)) return *m;
+    return acquire(I);
+  }
+  /// The pixels trackWindow() reads in the next frame (within the camera's image); empty when
+  /// there is no track to follow.
+  virtual PixelWindow window() const { return {}; }
+  /// The tracking step alone, reading window() of I only. nullopt: the marker was not found there
+  /// (or there is no track), the same frame must be searched whole with acquire().
+  virtual std::optional<MarkerMeasurement> trackWindow(const vpImage<unsigned char>& /*I*/) { return std::nullopt; }
+  /// Searches the whole frame I, after trackWindow() returned nullopt on it.
+  virtual MarkerMeasurement acquire(const vpImage<unsigned char>& I) = 0;
   /// Forgets what earlier frames taught it (a tracking window), as after a cut in the footage.
   virtual void reset() {}
   virtual std::string name() const = 0;

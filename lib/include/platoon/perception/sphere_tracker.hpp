@@ -12,7 +12,8 @@
 //      Sobel gradient (either sign) within the range gate, 4 x max_candidates (a sphere in front of
 //      a door or a wall as bright as it has an outline but no brightness step). All get a cheap
 //      16-ray outline, and the roundest 20 x max_candidates are verified.
-//      When tracking, the last detection is the only candidate (the whole frame if it fails);
+//      When tracking, the last detection is the only candidate, searched within a window of twice
+//      its semi-major axis plus 16 px around it (the whole frame if it fails);
 //   2. outline: along rays from the candidate centre, on linearized intensities (the camera
 //      response inverted), edges of either sign (a shaded limb may be darker than a white wall
 //      behind it): from a coarse centre the first of at least half the ray's strongest step; from
@@ -55,7 +56,9 @@ class SphereTracker final : public MarkerTracker {
   /// @throws ConfigError for a bad tracker.response or tracker.min_range_m.
   SphereTracker(const CameraModel& camera, const CameraMount& mount, const MarkerSpec& marker,
                 const TrackerOptions& options);
-  MarkerMeasurement track(const vpImage<unsigned char>& I) override;
+  PixelWindow window() const override;
+  std::optional<MarkerMeasurement> trackWindow(const vpImage<unsigned char>& I) override;
+  MarkerMeasurement acquire(const vpImage<unsigned char>& I) override;
   void reset() override {
     have_last_ = false;
     lost_frames_ = kGateFrames;
@@ -72,8 +75,10 @@ class SphereTracker final : public MarkerTracker {
   };
   /// Step 1 on the whole frame: the strongest blobs, roundest first (at most 20 x tracker.max_candidates).
   std::vector<Candidate> candidates(const vpImage<unsigned char>& I);
-  /// Steps 2-4 for one candidate; `fitted` receives the verified outline (radius 0 if none).
-  MarkerMeasurement verify(const vpImage<unsigned char>& I, const Candidate& c, Candidate& fitted) const;
+  /// Steps 2-4 for one candidate, reading the pixels of `bounds` only (empty: the whole image);
+  /// `fitted` receives the verified outline (radius 0 if none).
+  MarkerMeasurement verify(const vpImage<unsigned char>& I, const Candidate& c, Candidate& fitted,
+                           const PixelWindow& bounds = {}) const;
 
  private:
   /// Circles of radial gradient on the rows a sphere can lie on, most complete first.
@@ -95,6 +100,9 @@ class SphereTracker final : public MarkerTracker {
   /// A measurement agrees with the track: within the range and bearing the predecessor can have
   /// moved since it was last measured (always, once the track is kGateFrames old).
   bool consistentWithTrack(const MarkerMeasurement& m) const;
+
+  /// Starts a track at the measurement (status ok or out_of_range) of the outline `fitted`.
+  void follow(const MarkerMeasurement& m, const Candidate& fitted);
 
   /// Frames after which a lost track no longer gates the search (1 s at 30 Hz).
   static constexpr int kGateFrames = 30;

@@ -53,9 +53,19 @@ class SceneRenderer {
   /// @throws ConfigError if a texture of the scene cannot be read.
   SceneRenderer(const CameraModel& camera, const RenderOptions& options, const CameraMount& mount = {},
                 const MarkerSpec& marker = {});
-  /// The frame of the camera on `self`, with the vehicles ahead (their bodies and `marker`s); the
+  /// A new frame of the camera on `self`, with the vehicles ahead (their bodies and `marker`s); the
   /// exposure is centred on the current time.
-  void render(vpImage<unsigned char>& I, const VehicleState& self, const std::vector<VehicleState>& ahead);
+  void render(vpImage<unsigned char>& I, const VehicleState& self, const std::vector<VehicleState>& ahead) {
+    beginFrame();
+    renderWindow(I, self, ahead, {});
+  }
+  /// Starts a new frame (draws its sensor noise) for renderWindow().
+  void beginFrame() { response_.beginFrame(); }
+  /// ROI readout: the pixels of `window` (empty: all) of the current frame, each as render() gives
+  /// it; the rest of I is left as it was. Optical blur needs every pixel's neighbours, so with
+  /// blur_sigma > 0 the whole frame is rendered.
+  void renderWindow(vpImage<unsigned char>& I, const VehicleState& self, const std::vector<VehicleState>& ahead,
+                    const PixelWindow& window);
   /// Markers given in the camera frame, the camera on its mount at the world origin facing world x,
   /// nothing moving.
   void render(vpImage<unsigned char>& I, const std::vector<MarkerInView>& markers);
@@ -66,7 +76,7 @@ class SceneRenderer {
 
  private:
   int subframes(const VehicleState& self, const std::vector<VehicleState>& ahead) const;
-  void finish(vpImage<unsigned char>& I);
+  void finish(vpImage<unsigned char>& I, const PixelWindow& window);
 
   CameraModel camera_;
   RenderOptions opt_;

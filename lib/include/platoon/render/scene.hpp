@@ -152,8 +152,10 @@ class Scene {
   /// (an edge, or a primitive too thin for the corner test) the mean of its `pattern` samples
   /// (offsets from its centre [px]). A tile that only the room covers, with its four corners on the
   /// same convex patch, holds no edge at all: it is filled (flat shading) or sampled at pixel
-  /// centres (smooth texture) without the corner test.
-  void cast(const std::vector<std::pair<double, double>>& pattern, float weight, float* radiance) const;
+  /// centres (smooth texture) without the corner test. Only the pixels of `window` (empty: all) are
+  /// cast, each to the value it has in the whole frame.
+  void cast(const std::vector<std::pair<double, double>>& pattern, float weight, float* radiance,
+            const PixelWindow& window = {}) const;
 
  private:
   const Tile& tileAt(int u, int v) const { return tiles_[(v / kTile) * tiles_u_ + u / kTile]; }

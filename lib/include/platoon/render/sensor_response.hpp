@@ -15,6 +15,7 @@
 
 #include "platoon/camera/camera_model.hpp"
 #include "platoon/camera/camera_response.hpp"
+#include "platoon/core/types.hpp"
 
 namespace platoon {
 
@@ -28,8 +29,16 @@ struct SensorResponseSpec {
 class SensorResponse {
  public:
   SensorResponse(const SensorResponseSpec& spec, const CameraModel& camera, unsigned long long seed);
-  /// `radiance`: width x height linear values, row-major. Draws fresh noise on every call.
-  void apply(const std::vector<float>& radiance, vpImage<unsigned char>& I);
+  /// `radiance`: width x height linear values, row-major. A new frame: fresh noise.
+  void apply(const std::vector<float>& radiance, vpImage<unsigned char>& I) {
+    beginFrame();
+    apply(radiance, I, {});
+  }
+  /// Draws the noise of a new frame.
+  void beginFrame();
+  /// The pixels of `window` of the current frame only (empty: all of them); the rest of I is left
+  /// as it was (I is sized to the camera). Every pixel gets the same value whatever the window.
+  void apply(const std::vector<float>& radiance, vpImage<unsigned char>& I, const PixelWindow& window) const;
   /// The encoding curve on its own: linear level in [0, 1] -> encoded level in [0, 1].
   double encode(double linear) const;
   const SensorResponseSpec& spec() const { return spec_; }
@@ -41,6 +50,7 @@ class SensorResponse {
   std::vector<std::uint8_t> encode_;   // linear sixteenths of a grey level -> 8-bit output
   std::shared_ptr<const std::vector<std::int16_t>> noise_;  // N(0, 16 sigma) samples, shared by all cameras
   std::mt19937_64 rng_;
+  std::size_t noise_offset_{0};        // where the current frame starts reading the noise table
 };
 
 }  // namespace platoon

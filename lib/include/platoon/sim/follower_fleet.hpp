@@ -24,7 +24,8 @@ class FollowerFleet {
                       std::vector<FollowerStep>& steps) = 0;
 };
 
-/// Every follower with its own sensor view and its own FollowerController, one after another.
+/// Every follower with its own sensor view (all of them measured first, concurrently if the sensor
+/// can) and its own FollowerController.
 class OnboardFleet final : public FollowerFleet {
  public:
   /// @param sensor never null; @throws ConfigError for an inconsistent PPC specification
@@ -36,6 +37,7 @@ class OnboardFleet final : public FollowerFleet {
  private:
   std::shared_ptr<Sensor> sensor_;
   std::vector<FollowerController> controllers_;  // [i - 1] for follower i
+  std::vector<Measurement> measured_;            // [i - 1] for follower i, this step
 };
 
 }  // namespace platoon

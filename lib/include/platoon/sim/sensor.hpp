@@ -22,6 +22,13 @@ class Sensor {
   /// @param t     time [s]
   virtual Measurement measure(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
                               std::size_t follower, double t) = 0;
+  /// Every follower's measurement at t: out[i - 1] = measure(poses, commands, i, t) for i = 1..N
+  /// (N = poses.size() - 1), the same values in any order; an image sensor takes them concurrently.
+  virtual void measureAll(const std::vector<Pose2>& poses, const std::vector<Command>& commands, double t,
+                          std::vector<Measurement>& out) {
+    out.resize(poses.size() - 1);
+    for (std::size_t i = 1; i < poses.size(); ++i) out[i - 1] = measure(poses, commands, i, t);
+  }
   /// Short name for logs and summaries ("ideal", "image").
   virtual std::string name() const = 0;
 };

@@ -1,0 +1,72 @@
+#include "platoon/core/thread_pool.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace platoon {
+
+unsigned ThreadPool::hardwareThreads() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+ThreadPool::ThreadPool(unsigned threads) {
+  const unsigned n = threads == 0 ? hardwareThreads() : threads;
+  for (unsigned k = 1; k < n; ++k) workers_.emplace_back([this] { work(); });
+}
+
+ThreadPool::~ThreadPool() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  for (std::thread& t : workers_) t.join();
+}
+
+void ThreadPool::drain() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (next_ < count_) {
+    const std::size_t k = next_++;
+    ++running_;
+    lock.unlock();
+    try {
+      (*task_)(k);
+    } catch (...) {
+      const std::lock_guard<std::mutex> guard(mutex_);
+      if (!error_) error_ = std::current_exception();
+    }
+    lock.lock();
+    if (--running_ == 0 && next_ >= count_) done_.notify_all();
+  }
+}
+
+void ThreadPool::work() {
+  unsigned long long seen = 0;
+  for (;;) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      if (stop_) return;
+      seen = generation_;
+    }
+    drain();
+  }
+}
+
+void ThreadPool::run(std::size_t n, const std::function<void(std::size_t)>& task) {
+  if (workers_.empty() || n <= 1) {
+    for (std::size_t k = 0; k < n; ++k) task(k);
+    return;
+  }
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    task_ = &task, next_ = 0, count_ = n, running_ = 0, error_ = nullptr;
+    ++generation_;
+  }
+  wake_.notify_all();
+  drain();
+  std::unique_lock<std::mutex> lock(mutex_);
+  done_.wait(lock, [&] { return next_ >= count_ && running_ == 0; });
+  task_ = nullptr;
+  if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+}
+
+}  // namespace platoon

@@ -87,14 +87,18 @@ void BM_TrackFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_TrackFrame)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"marker", "tracking"})->Unit(benchmark::kMicrosecond);
 
+// The paper scenario (7 followers, 10 s) closed through images of the shipped room scene, on
+// range(1) threads.
 void BM_ImageLoopRealTimeFactor(benchmark::State& state) {
   const char* type = state.range(0) == 0 ? "sphere" : "apriltag";
+  const auto threads = static_cast<unsigned>(state.range(1));
   const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
                                    {"sensor=image", std::string("marker.type=") + type, "duration_s=10"});
   double simulated = 0.0, pixels = 0.0, lost = 0.0;
   for (auto _ : state) {
     auto sensor = std::make_shared<ImageSensor>(
-        ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker}, sc.sim.followers);
+        ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker, true, threads},
+        sc.sim.followers);
     PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
     RunMetricsAccumulator acc(sim.controller(), sc.sim.followers, 12.0);
     while (!sim.done()) acc.add(sim.step());
@@ -106,8 +110,59 @@ void BM_ImageLoopRealTimeFactor(benchmark::State& state) {
   state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
   state.counters["pixels_per_frame"] = pixels;
   state.counters["frames_lost"] = lost;
-  state.SetLabel(std::string(type) + ", 7 followers");
+  state.SetLabel(std::string(type) + ", room, 7 followers");
 }
-BENCHMARK(BM_ImageLoopRealTimeFactor)->Arg(0)->Arg(1)->ArgName("marker")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ImageLoopRealTimeFactor)
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->ArgNames({"marker", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()  // the real-time factor is simulated time over wall time, whatever the threads
+    ->Iterations(1);
+
+// One camera tracking its predecessor 1 m ahead in the room (both moving): the cost of a frame in
+// tracking mode, render (ROI readout) + track.
+void BM_TrackingModeFrame(benchmark::State& state) {
+  const char* type = state.range(0) == 0 ? "sphere" : "apriltag";
+  const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
+                                   {"sensor=image", std::string("marker.type=") + type});
+  ImageSensor sensor(ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker}, 1);
+  const std::vector<Pose2> poses{Pose2{1.0, 0.1, 0.05}, Pose2{}};
+  const std::vector<Command> commands{Command{0.3, 0.05}, Command{0.3, 0.0}};
+  std::size_t lost = 0;
+  lost += sensor.measure(poses, commands, 1, 0.0).visible ? 0 : 1;  // acquisition
+  for (auto _ : state) lost += sensor.measure(poses, commands, 1, 0.0).visible ? 0 : 1;
+  state.counters["lost"] = static_cast<double>(lost);
+  state.counters["pixels_per_frame"] = sensor.meanPixelsRendered();
+  state.SetLabel(std::string(type) + ", room, tracking");
+}
+BENCHMARK(BM_TrackingModeFrame)->Arg(0)->Arg(1)->ArgName("marker")->Unit(benchmark::kMicrosecond);
+
+// Growth with the platoon's length: the image loop's cost per follower-step (one thread, sphere,
+// the room, 3 s of the paper scenario) for 1 to 50 followers. Flat means no term grows with the
+// vehicles ahead: cameras draw only what they can see.
+void BM_ImageLoopPerFollowerStep(benchmark::State& state) {
+  Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
+                             {"sensor=image", "marker.type=sphere", "duration_s=3"});
+  // N followers: the scenario's 7 initial states over and over.
+  const auto n = static_cast<std::size_t>(state.range(0));
+  for (std::size_t i = sc.sim.initial.size(); i < n; ++i) sc.sim.initial.push_back(sc.sim.initial[i % 7]);
+  sc.sim.initial.resize(n);
+  sc.sim.followers = n;
+  std::size_t follower_steps = 0;
+  for (auto _ : state) {
+    auto sensor = std::make_shared<ImageSensor>(
+        ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker, true, 1}, sc.sim.followers);
+    PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
+    while (!sim.done()) benchmark::DoNotOptimize(sim.step().followers.back().command);
+    follower_steps += sim.totalSteps() * sc.sim.followers;
+    state.counters["pixels_per_frame"] = sensor->meanPixelsRendered();
+    state.counters["vehicles_drawn"] = sensor->meanVehiclesDrawn();
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(follower_steps));
+  state.counters["s_per_follower_step"] =
+      benchmark::Counter(static_cast<double>(follower_steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetLabel(std::to_string(state.range(0)) + " followers");
+}
+BENCHMARK(BM_ImageLoopPerFollowerStep)->Arg(1)->Arg(7)->Arg(25)->Arg(50)->ArgName("followers")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

@@ -63,3 +63,37 @@ TEST_P(ImageSensorSpeedups, RoiReadoutAndThreadsChangeNoMeasurement) {
 
 INSTANTIATE_TEST_SUITE_P(Markers, ImageSensorSpeedups, ::testing::Values("sphere", "apriltag"),
                          [](const ::testing::TestParamInfo<const char*>& p) { return std::string(p.param); });
+
+TEST(ImageSensorCulling, LeavesOutOnlyWhatTheCameraCannotSee) {
+  // Twelve vehicles on a circle of radius 2 m, each facing along it: the last follower's camera has
+  // some ahead in view, some behind it and some beyond the room's walls (3 m along world x and y).
+  // Untextured walls and painting: an empty tile of a textured wall interpolates its texture across
+  // the tile, a tile with a vehicle's box in it samples it per pixel, a few grey levels apart.
+  const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
+                                   {"sensor=image", "marker.type=apriltag", "render.walls.texture=\"\"",
+                                    "render.painting.texture=\"\""});
+  const std::size_t n = 12;
+  std::vector<Pose2> poses;
+  std::vector<Command> commands(n);  // standing still: one sub-frame whatever is drawn
+  for (std::size_t k = 0; k < n; ++k) {
+    const double a = -0.5 * static_cast<double>(k);  // vehicle k, 0.5 rad behind vehicle k - 1
+    poses.push_back(Pose2{2.0 * std::cos(a), 2.0 * std::sin(a), a + kPi / 2});
+  }
+  ImageSensor sensor(ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker}, n - 1);
+  const vpImage<unsigned char> culled = sensor.render(poses, commands, n - 1);
+  EXPECT_LT(sensor.meanVehiclesDrawn(), static_cast<double>(n - 1));
+  EXPECT_GE(sensor.meanVehiclesDrawn(), 2.0);
+  // Every vehicle ahead drawn, with the same camera (its seed is the sensor's for follower n - 1).
+  RenderOptions r = sc.render;
+  r.seed = sc.render.seed + 7919 * (n - 1);
+  SceneRenderer all(sc.camera_model, r, sc.camera_mount, sc.marker);
+  std::vector<VehicleState> ahead;
+  for (std::size_t k = 0; k + 1 < n; ++k) ahead.push_back(VehicleState{poses[k], commands[k], static_cast<int>(k)});
+  vpImage<unsigned char> full;
+  all.render(full, VehicleState{poses[n - 1], commands[n - 1], static_cast<int>(n - 1)}, ahead);
+  // The same picture: an edge pixel may differ by a grey level where the tile tests take another
+  // path (an empty tile), but no vehicle is missing.
+  int worst = 0;
+  for (unsigned i = 0; i < full.getSize(); ++i) worst = std::max(worst, std::abs(full.bitmap[i] - culled.bitmap[i]));
+  EXPECT_LE(worst, 2);
+}

@@ -88,6 +88,7 @@ void ImageSensor::cull(const std::vector<Pose2>& poses, const std::vector<Comman
       continue;
     cam.ahead.push_back(VehicleState{p, commands[k], static_cast<int>(k)});
   }
+  cam.vehicles += static_cast<double>(cam.ahead.size());
 }
 
 void ImageSensor::renderWindow(Camera& cam, const std::vector<Pose2>& poses, const std::vector<Command>& commands,
@@ -177,6 +178,12 @@ double ImageSensor::meanPixelsRendered() const {
   double pixels = 0.0, frames = 0.0;
   for (const Camera& cam : cameras_) pixels += cam.pixels, frames += static_cast<double>(cam.frames);
   return frames > 0.0 ? pixels / frames : 0.0;
+}
+
+double ImageSensor::meanVehiclesDrawn() const {
+  double vehicles = 0.0, frames = 0.0;
+  for (const Camera& cam : cameras_) vehicles += cam.vehicles, frames += static_cast<double>(cam.frames);
+  return frames > 0.0 ? vehicles / frames : 0.0;
 }
 
 }  // namespace platoon

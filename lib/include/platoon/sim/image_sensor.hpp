@@ -66,6 +66,8 @@ class ImageSensor final : public Sensor {
   const ImageSensorConfig& config() const { return config_; }
   /// Pixels rendered per frame so far, on average (ROI readout makes it smaller than the image).
   double meanPixelsRendered() const;
+  /// Vehicles drawn per frame so far, on average (culling leaves out those a camera cannot see).
+  double meanVehiclesDrawn() const;
 
  private:
   struct Camera {
@@ -75,6 +77,7 @@ class ImageSensor final : public Sensor {
     std::vector<VehicleState> ahead;  // what it may see, this frame
     std::size_t frames{0};
     double pixels{0.0};               // rendered so far
+    double vehicles{0.0};             // drawn so far
     SensorTiming timing;
   };
   /// What a camera may see: a sphere around everything drawn of a vehicle (centre `z` above its

@@ -114,6 +114,16 @@ struct Scene::Primitive {
     return kInf;
   }
 
+  // Where the camera ray (x, y, 1) meets it, as Scene::trace computes it; false if it misses.
+  bool hitAlong(double x, double y, RayHit& hit) const {
+    double d[3];
+    for (int r = 0; r < 3; ++r) d[r] = M[3 * r] * x + M[3 * r + 1] * y + M[3 * r + 2] * 1.0;
+    const double t = intersect(d);
+    if (!(t < kInf)) return false;
+    hit = shade(d, t);
+    return true;
+  }
+
   float lambert(double nx, double ny, double nz) const {
     float E = ambient;
     for (int k = 0; k < lights; ++k)
@@ -449,6 +459,15 @@ RayHit Scene::trace(const Tile& tile, double x, double y) const {
   return hit->shade(best_d, best);
 }
 
+const Scene::Primitive* Scene::onePrimitive(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const {
+  // A primitive's hits carry its index + 1 above kCellBits (the room's: 0, or the kSmooth flag).
+  const std::uint32_t p = a >> kCellBits;
+  if (p == 0 || (a & kSmooth) || p > prims_.size() || (b >> kCellBits) != p || (c >> kCellBits) != p ||
+      (d >> kCellBits) != p)
+    return nullptr;
+  return &prims_[p - 1];
+}
+
 void Scene::markPanelCorners() {
   // Tiles holding a panel's corner do not take the uniform-tile path: elsewhere a panel (wider than
   // a tile) that overlaps a tile covers one of its corners.
@@ -552,6 +571,18 @@ void Scene::cast(const std::vector<std::pair<double, double>>& pattern, float we
             // No edge in the pixel (its footprint lies in one convex patch): shading is smooth across
             // it, so the mean of its corners is the box-filter value to second order.
             value = 0.25f * (a[k].radiance + a[k + 1].radiance + b[k].radiance + b[k + 1].radiance);
+          } else if (const Primitive* on = onePrimitive(a[k].id, a[k + 1].id, b[k].id, b[k + 1].id); on && !thin[u]) {
+            // An edge between patches of one primitive (a tag's modules, a box's faces): the primitive
+            // is convex, so every sample in the pixel hits it, and no other one covers part of the
+            // pixel without covering a corner (unless it is thin): its own surface, sample by sample.
+            float sum = 0.0f;
+            for (const auto& [ox, oy] : pattern) {
+              double x = 0, y = 0;
+              ray(u + ox, v + oy, x, y);
+              RayHit h;
+              sum += on->hitAlong(x, y, h) ? h.radiance : trace(tile, x, y).radiance;  // a grazing miss: trace it
+            }
+            value = sum * inv_n;
           } else {
             float sum = 0.0f;
             for (const auto& [ox, oy] : pattern) sum += hitAt(u + ox, v + oy).radiance;

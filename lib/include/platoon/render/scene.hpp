@@ -161,6 +161,8 @@ class Scene {
   const Tile& tileAt(int u, int v) const { return tiles_[(v / kTile) * tiles_u_ + u / kTile]; }
   bool thinAt(int u, int v) const { return thin_[static_cast<std::size_t>(v) * width_ + u] != 0; }
   RayHit trace(const Tile& tile, double x, double y) const;  // ray (x, y, 1)
+  /// The primitive that four hits share (patches of one primitive), or null.
+  const Primitive* onePrimitive(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const;
   /// Where a ray meets a textured surface: texel coordinates and the radiance per unit texture value.
   struct TexturedPatch {
     const GreyTexture* texture{nullptr};

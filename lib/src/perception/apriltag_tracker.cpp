@@ -110,7 +110,7 @@ AprilTagTracker::AprilTagTracker(const CameraModel& camera, const CameraMount& m
 
 PixelWindow AprilTagTracker::window() const {
   if (!have_last_) return {};
-  const double grow = std::max(24.0, 0.5 * std::max(last_right_ - last_left_, last_bottom_ - last_top_));
+  const double grow = std::max(12.0, 0.25 * std::max(last_right_ - last_left_, last_bottom_ - last_top_));
   const int W = static_cast<int>(camera_.width), H = static_cast<int>(camera_.height);
   return PixelWindow{std::max(0, static_cast<int>(last_left_ - grow)), std::max(0, static_cast<int>(last_top_ - grow)),
                      std::min(W, static_cast<int>(last_right_ + grow) + 1),

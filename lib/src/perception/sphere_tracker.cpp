@@ -360,7 +360,7 @@ PixelWindow SphereTracker::window() const {
   if (!have_last_) return {};
   // The tracked outline's rays reach 1.25 a + 6.5 px from a centre that may move between passes
   // and frames: 2 a + 16 px holds both.
-  const double h = 2.0 * last_.radius + 16.0;
+  const double h = 1.5 * last_.radius + 12.0;
   return PixelWindow{std::max(0, static_cast<int>(std::floor(last_.u - h))),
                      std::max(0, static_cast<int>(std::floor(last_.v - h))),
                      std::min(static_cast<int>(camera_.width), static_cast<int>(std::ceil(last_.u + h)) + 1),

@@ -3,9 +3,14 @@
 // the real-time factor of the 7-follower paper scenario closed through images (one core).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstring>
+#include <random>
 
+#include "platoon/core/stats.hpp"
+#include "platoon/io/grey_image.hpp"
 #include "platoon/io/scenario.hpp"
+#include "platoon/sim/labelled_dataset.hpp"
 #include "platoon/kinematics/unicycle.hpp"
 #include "platoon/sim/image_sensor.hpp"
 #include "platoon/sim/run_metrics.hpp"
@@ -89,6 +94,51 @@ BENCHMARK(BM_TrackFrame)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"marker", "tr
 
 // The paper scenario (7 followers, 10 s) closed through images of the shipped room scene, on
 // range(1) threads.
+// Whole-frame AprilTag acquisition (no track) on noisy (sigma 2) 640x480 realistic frames:
+// range(0) = 0, our room (follower 2's view, its predecessor 0.75 m ahead, the leader behind it);
+// 1, the POV-Ray set's first 16 fully-in-view frames (a renderer that is not ours).
+void BM_AcquireTag(benchmark::State& state) {
+  std::vector<vpImage<unsigned char>> frames;
+  std::unique_ptr<MarkerTracker> tracker;
+  TrackerOptions opt;
+  if (state.range(0) == 0) {
+    const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml", {"marker.type=apriltag"});
+    SceneRenderer scene(sc.camera_model, sc.render, sc.camera_mount, sc.marker);
+    const std::vector<VehicleState> ahead{{Pose2{1.5, 0.05, 0.0}, Command{}, 0}, {Pose2{0.75, 0.02, 0.05}, Command{}, 1}};
+    for (int k = 0; k < 16; ++k) scene.render(frames.emplace_back(), VehicleState{Pose2{}, Command{}, 2}, ahead);
+    opt = sc.tracker;
+    opt.tag_id = 1;
+    tracker = makeTracker(sc.camera_model, sc.camera_mount, sc.marker, opt);
+  } else {
+    const LabelledDataset set = loadLabelledDataset(std::string(PLATOON_DATA_DIR) + "/validation/povray/apriltag", "");
+    std::mt19937 rng(1);
+    std::normal_distribution<double> noise(0.0, 2.0);
+    for (const LabelledFrame& f : set.frames) {
+      if (!f.fully_in_view || frames.size() == 16) continue;
+      vpImage<unsigned char>& I = frames.emplace_back();
+      toVispImage(readGreyImage(f.image_path), I);
+      for (unsigned i = 0; i < I.getSize(); ++i)
+        I.bitmap[i] = static_cast<unsigned char>(std::clamp(std::lround(I.bitmap[i] + noise(rng)), 0L, 255L));
+      if (!tracker) {
+        opt.tag_id = f.tag_id;
+        tracker = makeTracker(set.camera, f.camera_mount, f.marker, opt);
+      }
+    }
+  }
+  std::size_t k = 0, lost = 0;
+  std::vector<double> ms;  // per frame, for the median (far or steep tags need the slow full-resolution search)
+  for (auto _ : state) {
+    tracker->reset();
+    const auto t0 = std::chrono::steady_clock::now();
+    lost += tracker->track(frames[k++ % frames.size()]).status == TrackStatus::not_found ? 1 : 0;
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  state.counters["not_found"] = static_cast<double>(lost) / static_cast<double>(state.iterations());
+  state.counters["median_ms"] = median(ms);
+  state.SetLabel(state.range(0) == 0 ? "our room" : "POV-Ray set");
+}
+BENCHMARK(BM_AcquireTag)->Arg(0)->Arg(1)->ArgName("povray")->Unit(benchmark::kMicrosecond);
+
 void BM_ImageLoopRealTimeFactor(benchmark::State& state) {
   const char* type = state.range(0) == 0 ? "sphere" : "apriltag";
   const auto threads = static_cast<unsigned>(state.range(1));

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../apriltag_families.hpp"
 #include "linear_image.hpp"
 #include "platoon/core/config_error.hpp"
 #include "platoon/perception/sphere_tracker.hpp"
@@ -99,7 +100,8 @@ AprilTagTracker::AprilTagTracker(const CameraModel& camera, const CameraMount& m
                                  const TrackerOptions& options)
     : camera_(camera), response_(CameraResponse::parse(options.response)),
       border_modules_(options.refine_corners ? borderModules(marker.tag_family) : 0), mount_(mount), marker_(marker), opt_(options),
-      detector_(family(marker.tag_family), poseMethod(options.pose_method)) {
+      detector_(family(marker.tag_family), poseMethod(options.pose_method)),
+      coarse_(std::make_unique<CoarseLocator>(marker.tag_family)) {
   if (!(options.quad_decimate >= 1.0)) throw ConfigError("tracker.quad_decimate", "must be >= 1");
   if (!(options.quad_sigma >= 0.0)) throw ConfigError("tracker.quad_sigma", "must be >= 0");
   detector_.setAprilTagQuadDecimate(static_cast<float>(options.quad_decimate));
@@ -108,13 +110,16 @@ AprilTagTracker::AprilTagTracker(const CameraModel& camera, const CameraMount& m
   detector_cam_ = shifted(camera.cam, 0.5, 0.5);  // AprilTag's pixel centres are at +0.5
 }
 
+PixelWindow AprilTagTracker::windowAround(double left, double top, double right, double bottom) const {
+  const double grow = std::max(12.0, 0.25 * std::max(right - left, bottom - top));
+  const int W = static_cast<int>(camera_.width), H = static_cast<int>(camera_.height);
+  return PixelWindow{std::max(0, static_cast<int>(left - grow)), std::max(0, static_cast<int>(top - grow)),
+                     std::min(W, static_cast<int>(right + grow) + 1), std::min(H, static_cast<int>(bottom + grow) + 1)};
+}
+
 PixelWindow AprilTagTracker::window() const {
   if (!have_last_) return {};
-  const double grow = std::max(12.0, 0.25 * std::max(last_right_ - last_left_, last_bottom_ - last_top_));
-  const int W = static_cast<int>(camera_.width), H = static_cast<int>(camera_.height);
-  return PixelWindow{std::max(0, static_cast<int>(last_left_ - grow)), std::max(0, static_cast<int>(last_top_ - grow)),
-                     std::min(W, static_cast<int>(last_right_ + grow) + 1),
-                     std::min(H, static_cast<int>(last_bottom_ + grow) + 1)};
+  return windowAround(last_left_, last_top_, last_right_, last_bottom_);
 }
 
 std::optional<MarkerMeasurement> AprilTagTracker::trackWindow(const vpImage<unsigned char>& I) {
@@ -126,7 +131,12 @@ std::optional<MarkerMeasurement> AprilTagTracker::trackWindow(const vpImage<unsi
 
 MarkerMeasurement AprilTagTracker::acquire(const vpImage<unsigned char>& I) {
   const PixelWindow whole{0, 0, static_cast<int>(I.getWidth()), static_cast<int>(I.getHeight())};
-  MarkerMeasurement m = trackIn(I, whole);
+  MarkerMeasurement m;
+  // A coarse look first (quads at 4x decimation, no pose: a third of the cost), then the tag is
+  // measured in its window as when tracking; where that finds nothing valid, the whole frame.
+  PixelWindow around;
+  if (opt_.quad_decimate < kCoarseDecimate && locateCoarsely(I, around)) m = trackIn(I, around);
+  if (!m.valid()) m = trackIn(I, whole);
   if (m.status == TrackStatus::not_found && opt_.quad_decimate > 1.0) {
     // A far or steeply yawed tag can be too small for the decimated quad search: look once more at
     // full resolution (slower, so only when nothing was found).
@@ -136,6 +146,61 @@ MarkerMeasurement AprilTagTracker::acquire(const vpImage<unsigned char>& I) {
   }
   have_last_ = m.valid();
   return m;
+}
+
+// The coarse look, on the AprilTag library itself (ViSP 3.5 does not expose its quad thresholds):
+// quads at 4x decimation, only those whose black and white differ by 80 grey levels or more (a
+// printed tag does; brick joints and floor tiles, which make most of a room's quads, do not), one
+// bit of error correction, no pose.
+struct AprilTagTracker::CoarseLocator {
+  explicit CoarseLocator(const std::string& family_name)
+      : name(family_name), family(createAprilTagFamily(family_name)), detector(apriltag_detector_create()) {
+    if (!family) {
+      apriltag_detector_destroy(detector);
+      throw ConfigError("marker.tag_family", "unknown AprilTag family '" + family_name + "'");
+    }
+    apriltag_detector_add_family_bits(detector, family, 1);
+    detector->quad_decimate = static_cast<float>(kCoarseDecimate);
+    detector->quad_sigma = 0.0f;
+    detector->nthreads = 1;
+    detector->qtp.min_white_black_diff = 80;
+  }
+  ~CoarseLocator() {
+    apriltag_detector_destroy(detector);
+    destroyAprilTagFamily(name, family);
+  }
+  CoarseLocator(const CoarseLocator&) = delete;
+  CoarseLocator& operator=(const CoarseLocator&) = delete;
+
+  std::string name;
+  apriltag_family_t* family;
+  apriltag_detector_t* detector;
+};
+
+AprilTagTracker::~AprilTagTracker() = default;
+
+bool AprilTagTracker::locateCoarsely(const vpImage<unsigned char>& I, PixelWindow& around) {
+  image_u8_t im{static_cast<int32_t>(I.getWidth()), static_cast<int32_t>(I.getHeight()),
+                static_cast<int32_t>(I.getWidth()), I.bitmap};  // read only
+  zarray_t* detections = apriltag_detector_detect(coarse_->detector, &im);
+  bool found = false;
+  for (int i = 0; i < zarray_size(detections) && !found; ++i) {
+    apriltag_detection_t* det = nullptr;
+    zarray_get(detections, i, &det);
+    if (det->id != opt_.tag_id) continue;
+    double l = INFINITY, t = INFINITY, r = -INFINITY, b = -INFINITY;
+    for (const auto& p : det->p) {  // the library's convention: pixel centres at +0.5
+      l = std::min(l, p[0] - 0.5), r = std::max(r, p[0] - 0.5);
+      t = std::min(t, p[1] - 0.5), b = std::max(b, p[1] - 0.5);
+    }
+    // A small (far) tag is left to the whole-frame search, which the accuracy figures were made
+    // with: in a window the decimated quads of a tag of a few modules can differ.
+    if (std::max(r - l, b - t) < kCoarseMinSizePx) break;
+    around = windowAround(l, t, r, b);
+    found = true;
+  }
+  apriltag_detections_destroy(detections);
+  return found;
 }
 
 MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, const PixelWindow& w) {

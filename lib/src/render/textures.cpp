@@ -1,11 +1,6 @@
 #include "platoon/render/textures.hpp"
 
-#include <apriltag.h>
 #include <common/image_u8.h>
-#include <tag16h5.h>
-#include <tag25h9.h>
-#include <tag36h11.h>
-#include <tagStandard41h12.h>
 #include <visp3/io/vpImageIo.h>
 
 #include <algorithm>
@@ -13,25 +8,11 @@
 #include <map>
 #include <mutex>
 
+#include "../apriltag_families.hpp"
 #include "platoon/core/config_error.hpp"
 
 namespace platoon {
 namespace {
-
-apriltag_family_t* createFamily(const std::string& f) {
-  if (f == "36h11") return tag36h11_create();
-  if (f == "25h9") return tag25h9_create();
-  if (f == "16h5") return tag16h5_create();
-  if (f == "standard41h12") return tagStandard41h12_create();
-  return nullptr;
-}
-
-void destroyFamily(const std::string& f, apriltag_family_t* fam) {
-  if (f == "36h11") tag36h11_destroy(fam);
-  else if (f == "25h9") tag25h9_destroy(fam);
-  else if (f == "16h5") tag16h5_destroy(fam);
-  else if (f == "standard41h12") tagStandard41h12_destroy(fam);
-}
 
 ConfigError unknownFamily(const std::string& family) {
   return ConfigError("marker.tag_family", "unknown AprilTag family '" + family + "' (36h11, 25h9, 16h5, standard41h12)");
@@ -40,19 +21,19 @@ ConfigError unknownFamily(const std::string& family) {
 }  // namespace
 
 int aprilTagCodes(const std::string& family) {
-  apriltag_family_t* fam = createFamily(family);
+  apriltag_family_t* fam = createAprilTagFamily(family);
   if (!fam) throw unknownFamily(family);
   const int n = static_cast<int>(fam->ncodes);
-  destroyFamily(family, fam);
+  destroyAprilTagFamily(family, fam);
   return n;
 }
 
 AprilTagBitmap aprilTagTexture(const std::string& family, int id, int pixels_per_module) {
-  apriltag_family_t* fam = createFamily(family);
+  apriltag_family_t* fam = createAprilTagFamily(family);
   if (!fam) throw unknownFamily(family);
   if (id < 0 || static_cast<uint32_t>(id) >= fam->ncodes) {
     const uint32_t n = fam->ncodes;
-    destroyFamily(family, fam);
+    destroyAprilTagFamily(family, fam);
     throw ConfigError("marker.tag_id", "id " + std::to_string(id) + " not in family " + family + " (0.." +
                                            std::to_string(n - 1) + ")");
   }
@@ -66,7 +47,7 @@ AprilTagBitmap aprilTagTexture(const std::string& family, int id, int pixels_per
   for (unsigned r = 0; r < n * k; ++r)
     for (unsigned c = 0; c < n * k; ++c) out.texture[r][c] = bits->buf[(r / k) * static_cast<unsigned>(bits->stride) + c / k];
   image_u8_destroy(bits);
-  destroyFamily(family, fam);
+  destroyAprilTagFamily(family, fam);
   return out;
 }
 

@@ -5,8 +5,10 @@
 //   - its tag frame has y up and z towards the viewer; ours (mounting.hpp) has y down and z into the
 //     plate, so cMo = cMo_visp Rx(pi).
 // Speed: after a detection, the next frame is searched in a window around the last corners, grown
-// by half the tag's image size and at least 24 px (trackWindow); the whole frame if the tag is not
-// there, and at full resolution if the decimated search of the whole frame found nothing (acquire).
+// by a quarter of the tag's image size and at least 12 px (trackWindow). Without a track (acquire):
+// a coarse whole-frame look for the tag's quad (4x decimation, no pose), then its window; the whole
+// frame if that fails, and at full resolution if the decimated search of the whole frame found
+// nothing.
 // Corners: gamma encoding, blur and uneven light move the detector's corners (on encoded values a
 // blurred edge shifts towards its dark side: the black square shrinks, the tag reads too far). So
 // each of the 4 black-square edges is located again: profiles across it, in linear intensity (the
@@ -22,6 +24,7 @@
 #include <visp3/detection/vpDetectorAprilTag.h>
 
 #include <array>
+#include <memory>
 
 #include "platoon/camera/camera_response.hpp"
 #include "platoon/perception/marker_tracker.hpp"
@@ -36,9 +39,19 @@ class AprilTagTracker final : public MarkerTracker {
   std::optional<MarkerMeasurement> trackWindow(const vpImage<unsigned char>& I) override;
   MarkerMeasurement acquire(const vpImage<unsigned char>& I) override;
   void reset() override { have_last_ = false; }
+  ~AprilTagTracker() override;
   std::string name() const override { return "apriltag"; }
 
  private:
+  /// The window searched around a tag whose corners span [left, right] x [top, bottom] [px]: grown
+  /// by a quarter of its size, at least 12 px (the white ring, and the motion to the next frame).
+  PixelWindow windowAround(double left, double top, double right, double bottom) const;
+  /// Quads of the whole frame at kCoarseDecimate, without a pose: the window around the
+  /// predecessor's tag, if it is there and at least kCoarseMinSizePx wide (I is not modified).
+  bool locateCoarsely(const vpImage<unsigned char>& I, PixelWindow& around);
+  static constexpr double kCoarseDecimate = 4.0;
+  static constexpr double kCoarseMinSizePx = 40.0;  // the coarse look's window for tags at least this wide
+
   /// Detects in window w of I, reading nothing outside it; corners in full-image coordinates.
   MarkerMeasurement trackIn(const vpImage<unsigned char>& I, const PixelWindow& w);
 
@@ -55,6 +68,8 @@ class AprilTagTracker final : public MarkerTracker {
   MarkerSpec marker_;
   TrackerOptions opt_;
   vpDetectorAprilTag detector_;
+  struct CoarseLocator;
+  std::unique_ptr<CoarseLocator> coarse_;
   vpImage<unsigned char> window_;
   bool have_last_{false};
   double last_left_{0}, last_top_{0}, last_right_{0}, last_bottom_{0};  // last corners' bounding box [px]

@@ -17,7 +17,8 @@ function(platoon_add_test name)
 endfunction()
 
 platoon_add_test(test_core
-  core/silenced_output_test.cpp)
+  core/silenced_output_test.cpp
+  core/types_test.cpp)
 platoon_add_test(test_control
   control/performance_function_test.cpp
   control/ppc_controller_test.cpp

@@ -40,6 +40,8 @@ constexpr double rad2deg(double rad) { return rad * 180.0 / kPi; }
 
 /// Wraps an angle to (-pi, pi].
 inline double wrapAngle(double a) {
+  // remainder(a, 2 pi) returns a itself on (-pi, pi], where nearly every heading already is.
+  if (a > -kPi && a <= kPi) return a;
   a = std::remainder(a, 2.0 * kPi);
   return a <= -kPi ? a + 2.0 * kPi : a;
 }

@@ -63,3 +63,18 @@ TEST(Funnel, ContainsIsStrict) {
   EXPECT_TRUE(kFunnelD.contains(1.2499, 0.0));
   EXPECT_FALSE(kFunnelD.contains(std::nan(""), 0.0));
 }
+
+TEST(Funnel, AtGivesBothBoundsOfOneInstant) {
+  // 0.95 e^-1 + 0.05 = 0.39948546911287 (HandComputedValue) times Ml = 0.7125 and Mu = 1.25.
+  const platoon::FunnelBounds b = kFunnelD.at(2.0);
+  EXPECT_NEAR(b.lower, -0.7125 * 0.39948546911287, 1e-13);
+  EXPECT_NEAR(b.upper, 1.25 * 0.39948546911287, 1e-13);
+  for (double t : {0.0, 0.5, 2.0, 7.0, 1e3}) {
+    EXPECT_EQ(kFunnelD.at(t).lower, kFunnelD.lower(t)) << "t = " << t;
+    EXPECT_EQ(kFunnelD.at(t).upper, kFunnelD.upper(t)) << "t = " << t;
+  }
+  EXPECT_TRUE(b.contains(0.0));
+  EXPECT_FALSE(b.contains(b.upper));
+  EXPECT_FALSE(b.contains(b.lower));
+  EXPECT_FALSE(b.contains(std::nan("")));
+}

@@ -25,6 +25,8 @@ RunMetricsAccumulator::RunMetricsAccumulator(const PpcController& controller, st
 void RunMetricsAccumulator::add(const PlatoonStep& step) {
   const PpcSpec& spec = controller_.spec();
   const bool steady = step.t >= m_.steady_state_from_s;
+  const FunnelBounds funnel_d = controller_.funnelD().at(step.t);  // the same for every follower
+  const FunnelBounds funnel_beta = controller_.funnelBeta().at(step.t);
   ++m_.steps;
   for (const FollowerStep& s : step.followers) {
     FollowerMetrics& f = m_.per_follower[s.follower - 1];
@@ -33,8 +35,7 @@ void RunMetricsAccumulator::add(const PlatoonStep& step) {
     const double beta = s.truth.bearing;
     const double e_d = d - spec.d_des;
 
-    const bool inside = controller_.funnelD().contains(e_d, step.t) &&
-                        controller_.funnelBeta().contains(beta, step.t);
+    const bool inside = funnel_d.contains(e_d) && funnel_beta.contains(beta);
     if (!inside) {
       ++m_.funnel_violations;
       ++f.funnel_violations;

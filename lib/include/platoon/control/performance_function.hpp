@@ -29,6 +29,14 @@ class PerformanceFunction {
   double l_;
 };
 
+/// A funnel at one instant t, for checking many errors against the same t.
+struct FunnelBounds {
+  double lower;  ///< -Ml rho(t) [m] or [rad]
+  double upper;  ///< Mu rho(t) [m] or [rad]
+  /// Strictly inside: lower < e < upper. NaN is never inside.
+  bool contains(double e) const { return e > lower && e < upper; }
+};
+
 /// Funnel of one error signal: the performance function and the two constraint margins.
 struct Funnel {
   double m_lower;           ///< Ml [m] or [rad], > 0: the error may go down to -Ml rho(t)
@@ -40,8 +48,13 @@ struct Funnel {
 
   double lower(double t) const { return -m_lower * rho(t); }  ///< -Ml rho(t)
   double upper(double t) const { return m_upper * rho(t); }   ///< Mu rho(t)
+  /// Both bounds from one evaluation of rho(t).
+  FunnelBounds at(double t) const {
+    const double r = rho(t);
+    return FunnelBounds{-m_lower * r, m_upper * r};
+  }
   /// Strictly inside: -Ml rho(t) < e < Mu rho(t). NaN is never inside.
-  bool contains(double e, double t) const { return e > lower(t) && e < upper(t); }
+  bool contains(double e, double t) const { return at(t).contains(e); }
 };
 
 }  // namespace platoon

@@ -29,6 +29,21 @@ TEST(FollowerController, SeenMeasurementGivesThePpcLaw) {
   EXPECT_GT(d.command.v, 0.0);  // 0.9 m is farther than d_des: it speeds up
 }
 
+TEST(FollowerController, SharedPerformanceAtDecidesAsTheTime) {
+  // A platoon step evaluates rho_d(t), rho_beta(t) once for all its followers.
+  FollowerController by_time(PpcSpec{}, guardedGains(), MarkerLossParams{0.5});
+  FollowerController by_rho(PpcSpec{}, guardedGains(), MarkerLossParams{0.5});
+  for (auto [m, t] : {std::pair{Measurement{true, 0.9, 0.1}, 2.0}, {Measurement{}, 2.4}, {Measurement{}, 2.6},
+                      {Measurement{true, 0.75, 0.0195}, 30.0}}) {
+    const FollowerDecision a = by_time.decide(m, t);
+    const FollowerDecision b = by_rho.decide(m, by_rho.law().performanceAt(t));
+    EXPECT_EQ(a.mode, b.mode) << "t = " << t;
+    EXPECT_EQ(a.ppc.rho_beta, b.ppc.rho_beta) << "t = " << t;
+    EXPECT_EQ(a.command.v, b.command.v) << "t = " << t;
+    EXPECT_EQ(a.command.omega, b.command.omega) << "t = " << t;
+  }
+}
+
 TEST(FollowerController, LostMarkerHoldsThenStops) {
   FollowerController follower(PpcSpec{}, paperScenarioGains(), MarkerLossParams{0.5});
   const Command seen = follower.decide(Measurement{true, 0.9, 0.1}, 2.0).command;

@@ -165,6 +165,33 @@ TEST(PpcController, InvalidMeasurementGivesZeroCommand) {
   }
 }
 
+TEST(PpcController, PerformanceAtIsBothRhoAtOneTime) {
+  const PerformanceAt at = kPpc.performanceAt(2.0);
+  EXPECT_EQ(at.t, 2.0);
+  EXPECT_NEAR(at.rho_d, 0.39948546911287, 1e-13);  // 0.95 e^-1 + 0.05
+  // rho_inf_beta / beta_con = 1.15 / 45: (1 - 1.15/45) e^-1 + 1.15/45
+  EXPECT_NEAR(at.rho_beta, (1.0 - 1.15 / 45.0) * std::exp(-1.0) + 1.15 / 45.0, 1e-15);
+}
+
+TEST(PpcController, ComputeWithPerformanceAtIsComputeAtThatTime) {
+  PpcGains g = paperScenarioGains();
+  g.bearing_step_period_s = 1.0 / 30.0;
+  const PpcController guarded(PpcSpec{}, g);
+  for (double t : {0.0, 1.3, 30.0})
+    for (auto [d, beta] : {std::pair{0.9, 0.1}, {0.75, 0.0195}, {1.9, -0.7}, {0.0, 0.0}}) {
+      const PpcOutput a = guarded.compute(d, beta, t);
+      const PpcOutput b = guarded.compute(d, beta, guarded.performanceAt(t), g.bearing_step_period_s);
+      EXPECT_EQ(a.status, b.status);
+      EXPECT_EQ(a.omega_step_limited, b.omega_step_limited);
+      EXPECT_EQ(a.rho_d, b.rho_d);
+      EXPECT_EQ(a.rho_beta, b.rho_beta);
+      EXPECT_EQ(a.command.v, b.command.v);
+      EXPECT_EQ(a.command.omega, b.command.omega);
+    }
+  const PerformanceAt never{std::nan(""), 1.0, 1.0};
+  EXPECT_EQ(kPpc.compute(0.8, 0.0, never, 0.0).status, ControlStatus::invalid_measurement);
+}
+
 TEST(PpcController, SaturationLimitsAndFlags) {
   PpcGains g = paperScenarioGains();
   g.v_max = 0.1;

@@ -6,12 +6,17 @@ FollowerController::FollowerController(const PpcSpec& spec, const PpcGains& gain
     : law_(spec, gains), loss_(marker_loss) {}
 
 FollowerDecision FollowerController::decide(const Measurement& measured, double t, double step_period_s) {
+  return decide(measured, law_.performanceAt(t), step_period_s);
+}
+
+FollowerDecision FollowerController::decide(const Measurement& measured, const PerformanceAt& rho,
+                                            double step_period_s) {
   FollowerDecision d;
   if (measured.visible)
-    d.ppc = step_period_s > 0.0 ? law_.compute(measured.range, measured.bearing, t, step_period_s)
-                                : law_.compute(measured.range, measured.bearing, t);
+    d.ppc = law_.compute(measured.range, measured.bearing, rho,
+                         step_period_s > 0.0 ? step_period_s : law_.gains().bearing_step_period_s);
   const bool seen = measured.visible && d.ppc.status != ControlStatus::invalid_measurement;
-  d.command = loss_.apply(seen, d.ppc.command, t);
+  d.command = loss_.apply(seen, d.ppc.command, rho.t);
   d.mode = loss_.mode();
   return d;
 }

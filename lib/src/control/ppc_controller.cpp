@@ -85,15 +85,23 @@ PpcOutput PpcController::compute(double d, double beta, double t) const {
 }
 
 PpcOutput PpcController::compute(double d, double beta, double t, double step_period_s) const {
+  return compute(d, beta, performanceAt(t), step_period_s);
+}
+
+PerformanceAt PpcController::performanceAt(double t) const {
+  return PerformanceAt{t, funnel_d_.rho(t), funnel_beta_.rho(t)};
+}
+
+PpcOutput PpcController::compute(double d, double beta, const PerformanceAt& rho, double step_period_s) const {
   PpcOutput out;
-  if (!std::isfinite(d) || !std::isfinite(beta) || !std::isfinite(t) || d <= 0.0) {
+  if (!std::isfinite(d) || !std::isfinite(beta) || !std::isfinite(rho.t) || d <= 0.0) {
     out.status = ControlStatus::invalid_measurement;  // zero command: never act on garbage
     return out;
   }
   out.e_d = d - spec_.d_des;
   out.e_beta = beta;
-  out.rho_d = funnel_d_.rho(t);
-  out.rho_beta = funnel_beta_.rho(t);
+  out.rho_d = rho.rho_d;
+  out.rho_beta = rho.rho_beta;
 
   out.xi_d = out.e_d / out.rho_d;
   out.xi_beta = out.e_beta / out.rho_beta;

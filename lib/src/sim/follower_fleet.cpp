@@ -14,9 +14,10 @@ OnboardFleet::OnboardFleet(std::shared_ptr<Sensor> sensor, std::size_t followers
 
 void OnboardFleet::decide(const std::vector<Pose2>& poses, const std::vector<Command>& commands, double t,
                           std::vector<FollowerStep>& steps) {
+  const PerformanceAt rho = controllers_.front().law().performanceAt(t);  // one specification for all
   for (FollowerStep& f : steps) {
     f.measured = sensor_->measure(poses, commands, f.follower, t);
-    const FollowerDecision d = controllers_[f.follower - 1].decide(f.measured, t);
+    const FollowerDecision d = controllers_[f.follower - 1].decide(f.measured, rho);
     f.ppc = d.ppc;
     f.mode = d.mode;
     f.command = d.command;

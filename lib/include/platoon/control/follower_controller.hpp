@@ -24,6 +24,9 @@ class FollowerController {
   /// (invalid_measurement), counts as not seen. step_period_s: the time to the next sample [s] for
   /// the sampled-data guard, <= 0 for the gains' own bearing_step_period_s.
   FollowerDecision decide(const Measurement& measured, double t, double step_period_s = 0.0);
+  /// The same with the performance functions at the sample time already evaluated (law().performanceAt(t),
+  /// shared by the followers of one step).
+  FollowerDecision decide(const Measurement& measured, const PerformanceAt& rho, double step_period_s = 0.0);
 
   const PpcController& law() const { return law_; }
 

@@ -78,6 +78,14 @@ struct PpcOutput {
   double r_beta{0.0};         ///< r_beta(xi_beta) [1/rad]
 };
 
+/// Both performance functions at one sample time (eq. PP_rho). Every follower of a platoon has the
+/// same specification, so a step evaluates them once for all of its followers.
+struct PerformanceAt {
+  double t{0.0};         ///< time since the funnel started [s]
+  double rho_d{1.0};     ///< rho_d(t) [-]
+  double rho_beta{1.0};  ///< rho_beta(t) [-]
+};
+
 /// Transformed error eps(xi) = ln((1 + xi/Ml) / (1 - xi/Mu)); requires -Ml < xi < Mu.
 double transformedError(double xi, double m_lower, double m_upper);
 /// r(xi) = d eps / d xi = (1/Ml + 1/Mu) / ((1 + xi/Ml)(1 - xi/Mu)); requires -Ml < xi < Mu.
@@ -95,6 +103,11 @@ class PpcController {
   /// sample [s], where it is not the gains' bearing_step_period_s (recorded footage at its own frame
   /// rate, irregular timestamps). Used only when the guard is on; T <= 0 leaves omega uncapped.
   PpcOutput compute(double d, double beta, double t, double step_period_s) const;
+  /// The same with the performance functions already evaluated: `rho` from performanceAt() of a
+  /// controller with this specification.
+  PpcOutput compute(double d, double beta, const PerformanceAt& rho, double step_period_s) const;
+
+  PerformanceAt performanceAt(double t) const;
 
   const Funnel& funnelD() const { return funnel_d_; }
   const Funnel& funnelBeta() const { return funnel_beta_; }

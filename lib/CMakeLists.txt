@@ -30,6 +30,7 @@ add_library(platoon
   src/calib/synthetic_views.cpp
   src/io/scenario.cpp
   src/io/output_dir.cpp
+  src/io/general9.cpp
   src/io/step_log.cpp
   src/io/summary.cpp
   src/io/plots.cpp

@@ -52,7 +52,8 @@ platoon_add_test(test_io
   io/output_dir_test.cpp
   io/experiment_test.cpp
   io/track_run_test.cpp
-  io/csv_table_test.cpp)
+  io/csv_table_test.cpp
+  io/general9_test.cpp)
 
 # The apps' shared main (app/app_main.hpp).
 platoon_add_test(test_app

@@ -1,43 +1,65 @@
 #include "platoon/io/step_log.hpp"
 
 #include <charconv>
-#include <string>
+#include <cstring>
+
+#include "platoon/io/general9.hpp"
 
 namespace platoon {
 namespace {
 
-// Row builder on std::to_chars: 9 significant digits (sub-mm, sub-urad), an order of magnitude
-// faster than printf-style formatting, which otherwise dominates the ideal-sensor simulation.
+// Longest row: 17 numbers and the vehicle index, each with its comma, and the status text.
+constexpr std::size_t kMaxRowChars = 17 * (kGeneral9Room + 1) + 21 + 2 + 32;
+
+// Appends text to a row under construction. The numbers have 9 significant digits (sub-mm,
+// sub-urad), written by formatGeneral9 (std::to_chars's text, faster): formatting is most of the
+// cost of logging.
 class Row {
  public:
-  explicit Row(std::string& buf) : buf_(buf) { buf_.clear(); }
+  explicit Row(char* p) : p_(p) {}
   Row& num(double v) {
-    char tmp[32];
-    const auto r = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::general, 9);
-    buf_.append(tmp, r.ptr);
-    buf_ += ',';
+    p_ = formatGeneral9(p_, v);
+    *p_++ = ',';
     return *this;
   }
   Row& num(std::size_t v) {
-    char tmp[24];
-    const auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
-    buf_.append(tmp, r.ptr);
-    buf_ += ',';
+    p_ = std::to_chars(p_, p_ + 20, v).ptr;
+    *p_++ = ',';
+    return *this;
+  }
+  /// Text formatted once for several columns or rows (it carries its own commas).
+  Row& text(const char* s, std::size_t n) {
+    std::memcpy(p_, s, n);
+    p_ += n;
     return *this;
   }
   Row& empty(int n = 1) {
-    buf_.append(static_cast<std::size_t>(n), ',');
+    std::memset(p_, ',', static_cast<std::size_t>(n));
+    p_ += n;
     return *this;
   }
-  void end(const char* last, std::ostream& out) {
-    buf_ += last;
-    buf_ += '\n';
-    out.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+  char* pos() const { return p_; }
+  char* end(const char* last) {
+    const std::size_t n = std::strlen(last);
+    std::memcpy(p_, last, n);
+    p_[n] = '\n';
+    return p_ + n + 1;
   }
 
  private:
-  std::string& buf_;
+  char* p_;
 };
+
+// The text of one number with its comma, kept to be written again.
+struct NumberText {
+  char chars[kGeneral9Room + 1];
+  std::size_t size;
+  explicit NumberText(double v) : size(static_cast<std::size_t>(formatGeneral9(chars, v) - chars) + 1) {
+    chars[size - 1] = ',';
+  }
+};
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 }  // namespace
 
@@ -52,24 +74,42 @@ StepLogWriter::StepLogWriter(std::ostream& out, const PpcController& controller)
 }
 
 void StepLogWriter::write(const PlatoonStep& step) {
-  const double t = step.t;
-  Row(buf_).num(t).num(std::size_t{0}).num(step.leader.x).num(step.leader.y).num(step.leader.phi)
-      .empty(10).num(step.leader_command.v).num(step.leader_command.omega).empty().end("leader", out_);
+  buf_.resize((step.followers.size() + 1) * kMaxRowChars);
+  char* p = buf_.data();
 
-  const Funnel& fd = controller_.funnelD();
-  const Funnel& fb = controller_.funnelBeta();
-  const double d_lo = fd.lower(t), d_hi = fd.upper(t), b_lo = fb.lower(t), b_hi = fb.upper(t);
+  // t and the four funnel columns are the same on every row of the step: formatted once.
+  const NumberText t(step.t);
+  const FunnelBounds fd = controller_.funnelD().at(step.t);
+  const FunnelBounds fb = controller_.funnelBeta().at(step.t);
+  char funnels[4 * (kGeneral9Room + 1)];
+  const auto funnels_size =
+      static_cast<std::size_t>(Row(funnels).num(fd.lower).num(fd.upper).num(fb.lower).num(fb.upper).pos() - funnels);
+
+  p = Row(p).text(t.chars, t.size).num(std::size_t{0}).num(step.leader.x).num(step.leader.y).num(step.leader.phi)
+          .empty(10).num(step.leader_command.v).num(step.leader_command.omega).empty().end("leader");
+
   const double d_des = controller_.spec().d_des;
   for (const FollowerStep& s : step.followers) {
-    Row r(buf_);
-    r.num(t).num(s.follower).num(s.pose.x).num(s.pose.y).num(s.pose.phi).num(s.truth.range).num(s.truth.bearing);
-    if (s.measured.visible)
-      r.num(s.measured.range).num(s.measured.bearing);
-    else
+    const NumberText d(s.truth.range), beta(s.truth.bearing);  // beta is also the e_beta column
+    Row r(p);
+    r.text(t.chars, t.size).num(s.follower).num(s.pose.x).num(s.pose.y).num(s.pose.phi).text(d.chars, d.size)
+        .text(beta.chars, beta.size);
+    if (!s.measured.visible)
       r.empty(2);
-    r.num(s.truth.range - d_des).num(s.truth.bearing).num(d_lo).num(d_hi).num(b_lo).num(b_hi).num(s.command.v)
-        .num(s.command.omega).num(std::size_t{s.measured.visible ? 1u : 0u}).end(statusText(s), out_);
+    else {  // an exact sensor measures the truth: its text is already there
+      if (sameBits(s.measured.range, s.truth.range))
+        r.text(d.chars, d.size);
+      else
+        r.num(s.measured.range);
+      if (sameBits(s.measured.bearing, s.truth.bearing))
+        r.text(beta.chars, beta.size);
+      else
+        r.num(s.measured.bearing);
+    }
+    p = r.num(s.truth.range - d_des).text(beta.chars, beta.size).text(funnels, funnels_size).num(s.command.v)
+            .num(s.command.omega).num(std::size_t{s.measured.visible ? 1u : 0u}).end(statusText(s));
   }
+  out_.write(buf_.data(), static_cast<std::streamsize>(p - buf_.data()));
 }
 
 }  // namespace platoon

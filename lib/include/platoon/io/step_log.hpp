@@ -13,7 +13,7 @@
 //                                    invalid_measurement | lost_hold | lost_stop | leader
 
 #include <ostream>
-#include <string>
+#include <vector>
 
 #include "platoon/sim/platoon_simulation.hpp"
 
@@ -24,12 +24,13 @@ class StepLogWriter {
   /// @param out        the caller's stream (it must outlive the writer)
   /// @param controller  its funnels and d_des fill the funnel columns (copied: it may be a temporary)
   StepLogWriter(std::ostream& out, const PpcController& controller);
+  /// Writes the step's rows: the leader's, then one per follower.
   void write(const PlatoonStep& step);
 
  private:
   std::ostream& out_;
   PpcController controller_;
-  std::string buf_;  // reused row buffer
+  std::vector<char> buf_;  // the step's rows, written at once (reused)
 };
 
 /// Status column text: the loss mode when not tracking, the PPC status otherwise.

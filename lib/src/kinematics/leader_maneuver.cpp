@@ -69,13 +69,15 @@ Command LeaderManeuver::at(double t) const {
 
   const double v_prev = i == 0 ? start_speed_ : segments_[i - 1].v;
   const double ramp = std::min(ramp_s_, 0.5 * s.duration_s);
-  const double v = v_prev + (s.v - v_prev) * blend(tau, ramp);
+  const double dv = s.v - v_prev;
+  const double rise = dv != 0.0 || s.type == SegmentType::turn ? blend(tau, ramp) : 1.0;  // only if used
+  const double v = v_prev + dv * rise;
 
   double omega = 0.0;
   switch (s.type) {
     case SegmentType::straight: break;
     case SegmentType::turn:
-      omega = s.omega * blend(tau, ramp) * blend(s.duration_s - tau, ramp);
+      omega = s.omega * rise * blend(s.duration_s - tau, ramp);
       break;
     case SegmentType::s_curve:
       omega = s.omega * std::sin(2.0 * kPi * tau / s.duration_s);

@@ -1,6 +1,8 @@
 #include "platoon/kinematics/unicycle.hpp"
 
+#include <cstring>
 #include <random>
+#include <vector>
 
 #include "test_helpers.hpp"
 
@@ -63,4 +65,48 @@ TEST(RangeBearing, PoseBehindIsItsInverse) {
     EXPECT_NEAR(got.bearing, want.bearing, 1e-12);
     EXPECT_NEAR(wrapAngle(f.phi - pred.phi - gamma), 0.0, 1e-12);
   }
+}
+
+TEST(UnicycleIntegrator, StepsAsIntegrateUnicycleBitForBit) {
+  // Runs that repeat the turn angle (steady turns) or the chord heading (straight runs, turns in
+  // place, the sign of a zero heading), then random commands, and a NaN command in the middle.
+  const double nan = std::nan("");
+  struct Step {
+    bool restart;  // from `start` again
+    Pose2 start;
+    Command command;
+  };
+  std::vector<Step> steps;
+  for (const Pose2& start : {Pose2{0.0, 0.0, 0.0}, Pose2{-0.0, -0.0, -0.0}, Pose2{1.0, -2.0, 3.1}}) {
+    steps.push_back(Step{true, start, Command{}});
+    for (const Command& c : {Command{0.3, 0.0}, Command{0.3, -0.0}, Command{0.3, 0.06}, Command{0.0, 1.0},
+                             Command{nan, 0.1}, Command{0.3, 0.06}, Command{0.3, nan}, Command{0.3, 0.0}})
+      for (int k = 0; k < 5; ++k) steps.push_back(Step{false, start, c});
+  }
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> v(-1.0, 1.0), omega(-2.0, 2.0);
+  for (int k = 0; k < 1000; ++k) steps.push_back(Step{false, Pose2{}, Command{v(rng), k % 3 == 0 ? 0.0 : omega(rng)}});
+
+  const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  UnicycleIntegrator integrator;
+  Pose2 stepped{}, reference{};
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    if (steps[k].restart) stepped = reference = steps[k].start;
+    stepped = integrator.step(stepped, steps[k].command, 1.0 / 300.0);
+    reference = integrateUnicycle(reference, steps[k].command, 1.0 / 300.0);
+    ASSERT_TRUE(same(stepped.x, reference.x) && same(stepped.y, reference.y) && same(stepped.phi, reference.phi))
+        << "step " << k;
+    if (std::isnan(reference.x)) stepped = reference = steps[k].start;  // start again after a NaN
+  }
+}
+
+TEST(UnicycleIntegrator, RemembersNothingOfAnotherZeroSignOrOfNaN) {
+  const double nan = std::nan("");
+  UnicycleIntegrator integrator;
+  EXPECT_TRUE(std::isnan(integrator.step(Pose2{}, Command{0.3, nan}, 0.1).x));  // a fresh one has no NaN to reuse
+  EXPECT_TRUE(std::isnan(integrator.step(Pose2{}, Command{0.3, nan}, 0.1).x));
+  integrator.step(Pose2{}, Command{0.3, 0.0}, 0.1);  // chord heading +0
+  const Pose2 p = integrator.step(Pose2{-0.0, -0.0, -0.0}, Command{0.3, -0.0}, 0.1);  // chord heading -0
+  EXPECT_TRUE(std::signbit(p.y));  // -0 + 0.03 sin(-0) = -0, as integrateUnicycle gives
+  EXPECT_TRUE(std::signbit(integrateUnicycle(Pose2{-0.0, -0.0, -0.0}, Command{0.3, -0.0}, 0.1).y));
 }

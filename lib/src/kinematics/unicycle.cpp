@@ -4,15 +4,30 @@
 
 namespace platoon {
 
-Pose2 integrateUnicycle(const Pose2& p, const Command& c, double dt) {
+namespace {
+// The same value, the sign of zero included (sin(-0) = -0); NaN is never the same.
+bool same(double a, double b) { return a == b && std::signbit(a) == std::signbit(b); }
+}  // namespace
+
+Pose2 integrateUnicycle(const Pose2& p, const Command& c, double dt) { return UnicycleIntegrator().step(p, c, dt); }
+
+Pose2 UnicycleIntegrator::step(const Pose2& p, const Command& c, double dt) {
   const double dphi = c.omega * dt;
   // Chord of the arc: length v dt sinc(dphi/2), direction phi + dphi/2. Exact for constant (v, omega);
   // the series branch avoids 0/0 for straight motion.
   const double half = 0.5 * dphi;
-  const double sinc = std::abs(half) < 1e-6 ? 1.0 - half * half / 6.0 : std::sin(half) / half;
-  const double chord = c.v * dt * sinc;
+  if (!same(half, half_turn_)) {
+    half_turn_ = half;
+    chord_factor_ = std::abs(half) < 1e-6 ? 1.0 - half * half / 6.0 : std::sin(half) / half;
+  }
+  const double chord = c.v * dt * chord_factor_;
   const double mid = p.phi + half;
-  return Pose2{p.x + chord * std::cos(mid), p.y + chord * std::sin(mid), wrapAngle(p.phi + dphi)};
+  if (!same(mid, chord_heading_)) {
+    chord_heading_ = mid;
+    cos_heading_ = std::cos(mid);
+    sin_heading_ = std::sin(mid);
+  }
+  return Pose2{p.x + chord * cos_heading_, p.y + chord * sin_heading_, wrapAngle(p.phi + dphi)};
 }
 
 RangeBearing rangeBearing(const Pose2& f, const Pose2& pred) {

@@ -71,8 +71,8 @@ const PlatoonStep& PlatoonSimulation::step() {
   fleet_->decide(poses_, commands_, t, current_.followers);
 
   const double h = period_ / config_.leader_substeps;
-  for (int j = 0; j < config_.leader_substeps; ++j)
-    poses_[0] = integrateUnicycle(poses_[0], maneuver_.at(t + (j + 0.5) * h), h);
+  UnicycleIntegrator leader;
+  for (int j = 0; j < config_.leader_substeps; ++j) poses_[0] = leader.step(poses_[0], maneuver_.at(t + (j + 0.5) * h), h);
   for (std::size_t i = 1; i < poses_.size(); ++i)
     poses_[i] = integrateUnicycle(poses_[i], current_.followers[i - 1].command, period_);
 

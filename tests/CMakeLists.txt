@@ -18,7 +18,8 @@ endfunction()
 
 platoon_add_test(test_core
   core/silenced_output_test.cpp
-  core/thread_pool_test.cpp)
+  core/thread_pool_test.cpp
+  core/types_test.cpp)
 platoon_add_test(test_control
   control/performance_function_test.cpp
   control/ppc_controller_test.cpp
@@ -53,7 +54,8 @@ platoon_add_test(test_io
   io/output_dir_test.cpp
   io/experiment_test.cpp
   io/track_run_test.cpp
-  io/csv_table_test.cpp)
+  io/csv_table_test.cpp
+  io/general9_test.cpp)
 
 # The apps' shared main (app/app_main.hpp).
 platoon_add_test(test_app

@@ -117,6 +117,19 @@ TEST(Trackers, ReportNotVisibleRatherThanAWrongValue) {
   }
 }
 
+TEST(Trackers, ImagesTooSmallForAMarkerGiveNotFound) {
+  // The AprilTag library reads out of bounds on images of fewer than 5 rows after its decimation
+  // (a crash the fuzzer found in the 4x coarse look).
+  for (MarkerType type : {MarkerType::sphere, MarkerType::apriltag}) {
+    auto tracker = makeTracker(defaultCamera(), CameraMount{}, marker(type), linearFrames());
+    for (const auto& [h, w] : std::vector<std::pair<unsigned, unsigned>>{{1, 1}, {4, 640}, {19, 640}, {480, 19}, {31, 31}}) {
+      vpImage<unsigned char> I(h, w, 200);
+      for (unsigned k = 0; k < I.getSize(); k += 3) I.bitmap[k] = 20;
+      EXPECT_FALSE(tracker->track(I).valid()) << toString(type) << " " << w << "x" << h;
+    }
+  }
+}
+
 TEST(AprilTagTracker, ADecodedTagWithinTheBorderMarginIsCut) {
   // 1.2 m away, 41 deg to the left: the whole tag is on the image, its left corners about 13 px from
   // the border. Valid with the default 2 px margin, cut_by_border with a 20 px one.

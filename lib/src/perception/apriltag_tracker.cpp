@@ -180,6 +180,10 @@ struct AprilTagTracker::CoarseLocator {
 AprilTagTracker::~AprilTagTracker() = default;
 
 bool AprilTagTracker::locateCoarsely(const vpImage<unsigned char>& I, PixelWindow& around) {
+  // The library reads out of bounds on images of fewer than 5 rows after decimation; no tag fits in
+  // fewer than 8 pixels anyway.
+  const double min_side = 8.0 * kCoarseDecimate;
+  if (I.getWidth() < min_side || I.getHeight() < min_side) return false;
   image_u8_t im{static_cast<int32_t>(I.getWidth()), static_cast<int32_t>(I.getHeight()),
                 static_cast<int32_t>(I.getWidth()), I.bitmap};  // read only
   zarray_t* detections = apriltag_detector_detect(coarse_->detector, &im);

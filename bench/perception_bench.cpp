@@ -188,15 +188,14 @@ void BM_TrackingModeFrame(benchmark::State& state) {
 BENCHMARK(BM_TrackingModeFrame)->Arg(0)->Arg(1)->ArgName("marker")->Unit(benchmark::kMicrosecond);
 
 // Growth with the platoon's length: the image loop's cost per follower-step (one thread, sphere,
-// the room, 3 s of the paper scenario) for 1 to 50 followers. Flat means no term grows with the
-// vehicles ahead: cameras draw only what they can see.
+// the room, 3 s of the paper scenario's leader) for 1 to 50 followers, every follower starting at
+// d_des straight behind its predecessor (so that each camera's task is the same whatever N). Flat
+// means no term grows with the vehicles ahead: cameras draw only what they can see.
 void BM_ImageLoopPerFollowerStep(benchmark::State& state) {
   Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
                              {"sensor=image", "marker.type=sphere", "duration_s=3"});
-  // N followers: the scenario's 7 initial states over and over.
   const auto n = static_cast<std::size_t>(state.range(0));
-  for (std::size_t i = sc.sim.initial.size(); i < n; ++i) sc.sim.initial.push_back(sc.sim.initial[i % 7]);
-  sc.sim.initial.resize(n);
+  sc.sim.initial.assign(n, RelativeState{sc.sim.spec.d_des, 0.0, 0.0});
   sc.sim.followers = n;
   std::size_t follower_steps = 0;
   for (auto _ : state) {

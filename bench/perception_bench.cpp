@@ -1,6 +1,7 @@
 // Per-frame cost of rendering (the grey void, and the room) and tracking noisy (sigma = 2) 640x480
-// frames with the predecessor's marker 1 m ahead, 10 deg to the side, against copying one frame (the in-process baseline), and
-// the real-time factor of the 7-follower paper scenario closed through images (one core).
+// frames, against copying one frame (the in-process baseline); AprilTag acquisition on our room and
+// on the POV-Ray set; the real-time factor of the 7-follower paper scenario closed through images
+// (1 and 2 threads); and the image loop's cost per follower-step for 1 to 50 followers.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -92,8 +93,6 @@ void BM_TrackFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_TrackFrame)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"marker", "tracking"})->Unit(benchmark::kMicrosecond);
 
-// The paper scenario (7 followers, 10 s) closed through images of the shipped room scene, on
-// range(1) threads.
 // Whole-frame AprilTag acquisition (no track) on noisy (sigma 2) 640x480 realistic frames:
 // range(0) = 0, our room (follower 2's view, its predecessor 0.75 m ahead, the leader behind it);
 // 1, the POV-Ray set's first 16 fully-in-view frames (a renderer that is not ours).
@@ -139,6 +138,8 @@ void BM_AcquireTag(benchmark::State& state) {
 }
 BENCHMARK(BM_AcquireTag)->Arg(0)->Arg(1)->ArgName("povray")->Unit(benchmark::kMicrosecond);
 
+// The paper scenario (7 followers, 10 s) closed through images of the shipped room scene, on
+// range(1) threads.
 void BM_ImageLoopRealTimeFactor(benchmark::State& state) {
   const char* type = state.range(0) == 0 ? "sphere" : "apriltag";
   const auto threads = static_cast<unsigned>(state.range(1));

@@ -92,7 +92,7 @@ class RemoteFleet final : public FollowerFleet {
 
   /// Waits until every follower listens to its camera and publishes its answers.
   void waitForFollowers(double timeout_s) {
-    const ::ros::WallTime until = ::ros::WallTime::now() + ::ros::WallDuration(timeout_s);
+    const ::ros::SteadyTime until = ::ros::SteadyTime::now() + ::ros::WallDuration(timeout_s);
     for (;;) {
       std::size_t ready = 0;
       for (const Link& l : links_)
@@ -100,7 +100,7 @@ class RemoteFleet final : public FollowerFleet {
                  l.measurement_sub.getNumPublishers() > 0 && l.funnel_sub.getNumPublishers() > 0;
       if (ready == links_.size()) return;
       if (!::ros::ok()) throw std::runtime_error("interrupted while waiting for the followers");
-      if (::ros::WallTime::now() > until)
+      if (::ros::SteadyTime::now() > until)
         throw ConfigError("~connect_timeout_s", std::to_string(links_.size() - ready) + " of " +
                                                     std::to_string(links_.size()) + " followers not connected after " +
                                                     std::to_string(timeout_s) + " s (start one platoon_follower per /robotN)");
@@ -131,9 +131,9 @@ class RemoteFleet final : public FollowerFleet {
       l.image_pub.publish(rosmsg::toImageMsg(I, h));
     }
     if (mode_.lockstep) {
-      const ::ros::WallTime sent = ::ros::WallTime::now();
+      const ::ros::SteadyTime sent = ::ros::SteadyTime::now();
       waitForAnswers(header.stamp, t);
-      round_trip_ms_.push_back((::ros::WallTime::now() - sent).toSec() * 1e3);
+      round_trip_ms_.push_back((::ros::SteadyTime::now() - sent).toSec() * 1e3);
     } else {
       ::ros::spinOnce();
     }
@@ -183,12 +183,12 @@ class RemoteFleet final : public FollowerFleet {
   }
 
   void waitForAnswers(const ::ros::Time& stamp, double t) {
-    const ::ros::WallTime until = ::ros::WallTime::now() + ::ros::WallDuration(mode_.reply_timeout_s);
+    const ::ros::SteadyTime until = ::ros::SteadyTime::now() + ::ros::WallDuration(mode_.reply_timeout_s);
     for (;;) {
       ::ros::spinOnce();
       if (std::all_of(links_.begin(), links_.end(), [&](const Link& l) { return answered(l, stamp); })) return;
       if (!::ros::ok()) throw std::runtime_error("interrupted");
-      if (::ros::WallTime::now() > until) {
+      if (::ros::SteadyTime::now() > until) {
         std::string missing;
         for (std::size_t i = 0; i < links_.size(); ++i)
           if (!answered(links_[i], stamp)) missing += (missing.empty() ? "" : ", ") + rosmsg::robotNamespace(i + 1);
@@ -200,12 +200,16 @@ class RemoteFleet final : public FollowerFleet {
   }
 
   // Free running: frame k goes out at wall time start + t_k / real_time_factor.
+  // On the monotonic clock: a wall-clock step (NTP) must not stall or rush the run.
   void pace(double t) {
-    if (start_.isZero()) start_ = ::ros::WallTime::now();
-    const ::ros::WallTime due = start_ + ::ros::WallDuration(t / mode_.real_time_factor);
-    while (::ros::WallTime::now() < due && ::ros::ok()) {
+    if (start_.isZero()) start_ = ::ros::SteadyTime::now();
+    const ::ros::SteadyTime due = start_ + ::ros::WallDuration(t / mode_.real_time_factor);
+    while (::ros::SteadyTime::now() < due && ::ros::ok()) {
       ::ros::spinOnce();
-      ::ros::WallDuration(std::min(0.001, (due - ::ros::WallTime::now()).toSec() + 1e-6)).sleep();
+      // At most 1 ms, and never a negative duration: the time may pass `due` after the check, and a
+      // negative WallDuration sleeps for ever (ros_wallsleep takes unsigned seconds).
+      const double left = (due - ::ros::SteadyTime::now()).toSec();
+      if (left > 0.0) ::ros::WallDuration(std::min(0.001, left)).sleep();
     }
   }
 
@@ -215,7 +219,7 @@ class RemoteFleet final : public FollowerFleet {
   ::ros::Publisher clock_pub_;
   std::vector<::ros::Publisher> truth_pubs_;
   std::vector<Link> links_;  // [i - 1] for follower i; never resized, the callbacks hold references
-  ::ros::WallTime start_;
+  ::ros::SteadyTime start_;
   std::vector<double> round_trip_ms_;
 };
 
@@ -251,10 +255,10 @@ int run() {
                          "results/ros-" + std::filesystem::path(scenario_file).stem().string());
   pnh.param("force", opt.force, false);
   pnh.param("plots", opt.plots, false);
-  ::ros::WallTime last_report = ::ros::WallTime::now();
+  ::ros::SteadyTime last_report = ::ros::SteadyTime::now();
   opt.progress = [&](double fraction, double t) {  // about once a simulated second; reported every 5 s
-    if ((::ros::WallTime::now() - last_report).toSec() < 5.0 && fraction < 1.0) return;
-    last_report = ::ros::WallTime::now();
+    if ((::ros::SteadyTime::now() - last_report).toSec() < 5.0 && fraction < 1.0) return;
+    last_report = ::ros::SteadyTime::now();
     ROS_INFO("platoon_sim: %5.1f%%  t = %.1f / %.1f s", 100.0 * fraction, t, sc.sim.duration_s);
   };
 

@@ -117,6 +117,9 @@ bad_input cli_sim_unknown_option platoon-sim 'an unknown option (CLI11 used to a
 bad_input cli_sim_followers_zero platoon-sim '`--followers 0`' \
   '--followers: Value 0 not in range 1 to 1000' 2 '' \
   --followers 0 -o out -q
+bad_input cli_sim_threads_zero platoon-sim '`--threads 0`' \
+  '--threads: Value 0 not in range 1 to 256' 2 '' \
+  --threads 0 --sensor image -o out -q
 bad_input cli_sim_duration_nan platoon-sim '`--duration nan` (CLI11 let it through, and the scenario duration was used)' \
   "--duration: must be a finite number > 0 (got 'nan')" 2 '' \
   --duration nan -o out -q

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <thread>
 #include <stdexcept>
 
 using namespace platoon;
@@ -17,6 +19,22 @@ TEST(ThreadPool, RunsEveryTaskOnceForAnyThreadCount) {
       for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(calls[k].load(), 3) << "task " << k << ", " << threads << " threads";
     }
   }
+}
+
+TEST(ThreadPool, TwoThreadsRunTwoTasksAtOnce) {
+  // Each task waits until the other has started: only a pool that runs them concurrently gets both
+  // through (one that ran them one after another would leave the first waiting, until the 60 s
+  // safety bound lets it go and the check fails).
+  ThreadPool pool(2);
+  std::atomic<int> started{0};
+  std::atomic<int> met{0};
+  pool.run(2, [&](std::size_t) {
+    ++started;
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (started.load() < 2 && std::chrono::steady_clock::now() < give_up) std::this_thread::yield();
+    met += started.load() == 2;
+  });
+  EXPECT_EQ(met.load(), 2);
 }
 
 TEST(ThreadPool, RethrowsATasksExceptionAfterTheOthersFinished) {
@@ -34,6 +52,5 @@ TEST(ThreadPool, RethrowsATasksExceptionAfterTheOthersFinished) {
 }
 
 TEST(ThreadPool, ZeroMeansTheCoresAvailable) {
-  EXPECT_EQ(ThreadPool(0).threads(), ThreadPool::hardwareThreads());
-  EXPECT_GE(ThreadPool::hardwareThreads(), 1u);
+  EXPECT_EQ(ThreadPool(0).threads(), std::max(1u, std::thread::hardware_concurrency()));
 }

@@ -117,12 +117,14 @@ TEST(Trackers, ReportNotVisibleRatherThanAWrongValue) {
   }
 }
 
-TEST(Trackers, ImagesTooSmallForAMarkerGiveNotFound) {
+TEST(Trackers, ImagesTooSmallForAMarkerGiveNoMeasurement) {
   // The AprilTag library reads out of bounds on images of fewer than 5 rows after its decimation
-  // (a crash the fuzzer found in the 4x coarse look).
+  // (a crash the fuzzer found in the 4x coarse look): sizes around 5 rows at decimation 2 and 4,
+  // and from 32 px up, where the coarse look runs. Out-of-bounds reads show under ASan.
   for (MarkerType type : {MarkerType::sphere, MarkerType::apriltag}) {
     auto tracker = makeTracker(defaultCamera(), CameraMount{}, marker(type), linearFrames());
-    for (const auto& [h, w] : std::vector<std::pair<unsigned, unsigned>>{{1, 1}, {4, 640}, {19, 640}, {480, 19}, {31, 31}}) {
+    for (const auto& [h, w] : std::vector<std::pair<unsigned, unsigned>>{
+             {1, 1}, {4, 640}, {8, 640}, {9, 640}, {19, 640}, {480, 19}, {31, 31}, {32, 32}, {33, 640}, {640, 33}}) {
       vpImage<unsigned char> I(h, w, 200);
       for (unsigned k = 0; k < I.getSize(); k += 3) I.bitmap[k] = 20;
       EXPECT_FALSE(tracker->track(I).valid()) << toString(type) << " " << w << "x" << h;

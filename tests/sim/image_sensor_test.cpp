@@ -74,11 +74,18 @@ TEST(ImageSensorCulling, LeavesOutOnlyWhatTheCameraCannotSee) {
                                     "render.painting.texture=\"\""});
   const std::size_t n = 12;
   std::vector<Pose2> poses;
-  std::vector<Command> commands(n);  // standing still: one sub-frame whatever is drawn
+  std::vector<Command> commands(n, Command{0.5, 0.25});  // moving: motion blur
   for (std::size_t k = 0; k < n; ++k) {
     const double a = -0.5 * static_cast<double>(k);  // vehicle k, 0.5 rad behind vehicle k - 1
     poses.push_back(Pose2{2.0 * std::cos(a), 2.0 * std::sin(a), a + kPi / 2});
   }
+  // The leader beside the last follower, out of its view, driving fast: drawn, its image motion
+  // would set the frame's motion-blur sub-frames.
+  const Pose2& last = poses[n - 1];
+  const double fwd = 0.45, left = 1.2;  // [m] in the last follower's body frame: 76 deg to its left
+  poses[0] = Pose2{last.x + fwd * std::cos(last.phi) - left * std::sin(last.phi),
+                   last.y + fwd * std::sin(last.phi) + left * std::cos(last.phi), last.phi};
+  commands[0] = Command{2.0, 0.0};
   ImageSensor sensor(ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker}, n - 1);
   const vpImage<unsigned char> culled = sensor.render(poses, commands, n - 1);
   EXPECT_LT(sensor.meanVehiclesDrawn(), static_cast<double>(n - 1));
@@ -91,6 +98,7 @@ TEST(ImageSensorCulling, LeavesOutOnlyWhatTheCameraCannotSee) {
   for (std::size_t k = 0; k + 1 < n; ++k) ahead.push_back(VehicleState{poses[k], commands[k], static_cast<int>(k)});
   vpImage<unsigned char> full;
   all.render(full, VehicleState{poses[n - 1], commands[n - 1], static_cast<int>(n - 1)}, ahead);
+  ASSERT_GT(all.lastSubframes(), 1);
   // The same picture: an edge pixel may differ by a grey level where the tile tests take another
   // path (an empty tile), but no vehicle is missing.
   int worst = 0;

@@ -1,6 +1,7 @@
 #include "platoon/camera/camera_model.hpp"
 
 #include <visp3/core/vpMeterPixelConversion.h>
+#include <visp3/core/vpPixelMeterConversion.h>
 #include <visp3/core/vpXmlParserCamera.h>
 
 #include <algorithm>
@@ -30,6 +31,31 @@ bool CameraModel::sees(double X, double Y, double Z) const {
   double u = 0.0, v = 0.0;
   vpMeterPixelConversion::convertPoint(cam, X / Z, Y / Z, u, v);
   return inImage(u, v);
+}
+
+ViewBounds viewBounds(const CameraModel& camera, double widen) {
+  ViewBounds b{INFINITY, -INFINITY, INFINITY, -INFINITY};
+  const double W = camera.width - 0.5, H = camera.height - 0.5;
+  auto add = [&](double u, double v) {
+    double x = 0, y = 0;
+    vpPixelMeterConversion::convertPoint(camera.cam, u, v, x, y);
+    b.x_min = std::min(b.x_min, x), b.x_max = std::max(b.x_max, x);
+    b.y_min = std::min(b.y_min, y), b.y_max = std::max(b.y_max, y);
+  };
+  for (int k = 0; k <= 32; ++k) {  // along the four borders (distortion bends them)
+    const double s = k / 32.0;
+    add(-0.5 + s * (W + 0.5), -0.5), add(-0.5 + s * (W + 0.5), H);
+    add(-0.5, -0.5 + s * (H + 0.5)), add(W, -0.5 + s * (H + 0.5));
+  }
+  const double wx = widen * (b.x_max - b.x_min), wy = widen * (b.y_max - b.y_min);
+  return ViewBounds{b.x_min - wx, b.x_max + wx, b.y_min - wy, b.y_max + wy};
+}
+
+bool ViewBounds::excludes(double X, double Y, double Z, double margin) const {
+  // Distances to the four side planes x = s z (positive inside) and to the camera's plane.
+  auto inside = [](double x, double z, double s, double sign) { return sign * (s * z - x) / std::sqrt(1.0 + s * s); };
+  return Z < -margin || inside(X, Z, x_min, -1.0) < -margin || inside(X, Z, x_max, 1.0) < -margin ||
+         inside(Y, Z, y_min, -1.0) < -margin || inside(Y, Z, y_max, 1.0) < -margin;
 }
 
 CameraModel defaultCamera() {

@@ -124,8 +124,14 @@ PixelWindow AprilTagTracker::window() const {
 
 std::optional<MarkerMeasurement> AprilTagTracker::trackWindow(const vpImage<unsigned char>& I) {
   if (!have_last_) return std::nullopt;
-  const MarkerMeasurement m = trackIn(I, window());
+  const PixelWindow w = window();
+  const MarkerMeasurement m = trackIn(I, w);
   if (!m.valid()) return std::nullopt;
+  // The edge model reads up to about 5 px beyond the black square (black and white levels, edge
+  // profiles): a tag that came that close to the window's edge is measured on the whole frame.
+  if (!w.holds(last_left_ - kEdgeReachPx, last_top_ - kEdgeReachPx, last_right_ + kEdgeReachPx,
+               last_bottom_ + kEdgeReachPx, static_cast<int>(I.getWidth()), static_cast<int>(I.getHeight())))
+    return std::nullopt;
   return m;
 }
 
@@ -184,8 +190,9 @@ bool AprilTagTracker::locateCoarsely(const vpImage<unsigned char>& I, PixelWindo
   // fewer than 8 pixels anyway.
   const double min_side = 8.0 * kCoarseDecimate;
   if (I.getWidth() < min_side || I.getHeight() < min_side) return false;
+  // The library writes into its input only to blur it at decimation 1; at 4 with no blur it reads.
   image_u8_t im{static_cast<int32_t>(I.getWidth()), static_cast<int32_t>(I.getHeight()),
-                static_cast<int32_t>(I.getWidth()), I.bitmap};  // read only
+                static_cast<int32_t>(I.getWidth()), I.bitmap};
   zarray_t* detections = apriltag_detector_detect(coarse_->detector, &im);
   bool found = false;
   for (int i = 0; i < zarray_size(detections) && !found; ++i) {
@@ -209,11 +216,13 @@ bool AprilTagTracker::locateCoarsely(const vpImage<unsigned char>& I, PixelWindo
 
 MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, const PixelWindow& w) {
   MarkerMeasurement out;
-  const int left = std::max(0, w.left), top = std::max(0, w.top);
-  const int right = std::min(static_cast<int>(I.getWidth()), w.right), bottom = std::min(static_cast<int>(I.getHeight()), w.bottom);
+  const PixelWindow clip = w.within(static_cast<int>(I.getWidth()), static_cast<int>(I.getHeight()));
+  const int left = clip.left, top = clip.top, right = clip.right, bottom = clip.bottom;
   // No tag fits in fewer pixels than its modules with the white ring (8 across for 16h5, more for
-  // the others); and ViSP 3.5's AprilTag reads out of bounds on images of fewer than 5 rows.
-  if (right - left < 8 || bottom - top < 8) return out;
+  // the others); and ViSP 3.5's AprilTag reads out of bounds on images of fewer than 5 rows after
+  // its decimation.
+  const int min_side = std::max(8, 5 * static_cast<int>(std::ceil(opt_.quad_decimate)));
+  if (right - left < min_side || bottom - top < min_side) return out;
   const bool whole = left == 0 && top == 0 && right == static_cast<int>(I.getWidth()) &&
                      bottom == static_cast<int>(I.getHeight());
   // detect() takes a non-const image in ViSP 3.5: always hand it our own copy (or crop).

@@ -19,16 +19,17 @@ class LinearImage {
   /// @param bounds the pixels that may be read, clipped to I; empty: the whole image
   LinearImage(const vpImage<unsigned char>& I, const std::array<float, 256>& lut, PixelWindow bounds = {})
       : I_(I), lut_(lut) {
-    const int W = static_cast<int>(I.getWidth()), H = static_cast<int>(I.getHeight());
-    if (bounds.empty()) bounds = PixelWindow{0, 0, W, H};
-    lo_u_ = std::max(0, bounds.left), lo_v_ = std::max(0, bounds.top);
-    hi_u_ = std::min(W, bounds.right) - 1.0, hi_v_ = std::min(H, bounds.bottom) - 1.0;
+    const PixelWindow b = bounds.within(static_cast<int>(I.getWidth()), static_cast<int>(I.getHeight()));
+    lo_u_ = b.left, lo_v_ = b.top, hi_u_ = b.right - 1.0, hi_v_ = b.bottom - 1.0;
+    usable_ = b.right - b.left >= 2 && b.bottom - b.top >= 2;  // bilinear reads need 2 x 2 pixels
   }
 
-  /// (u, v) lies within the bounds' pixel centres.
-  bool inside(double u, double v) const { return u >= lo_u_ && v >= lo_v_ && u <= hi_u_ && v <= hi_v_; }
-  /// Linear intensity [0, 255] at (u, v) (ViSP convention), clamped to the bounds.
+  /// (u, v) lies within the bounds' pixel centres (never, for bounds under 2 x 2 pixels).
+  bool inside(double u, double v) const { return usable_ && u >= lo_u_ && v >= lo_v_ && u <= hi_u_ && v <= hi_v_; }
+  /// Linear intensity [0, 255] at (u, v) (ViSP convention), clamped to the bounds; 0 for bounds
+  /// under 2 x 2 pixels.
   double operator()(double u, double v) const {
+    if (!usable_) return 0.0;
     const double uc = std::clamp(u, lo_u_, hi_u_ - 0.001), vc = std::clamp(v, lo_v_, hi_v_ - 0.001);
     const int u0 = static_cast<int>(uc), v0 = static_cast<int>(vc);
     const double a = uc - u0, b = vc - v0;
@@ -41,6 +42,7 @@ class LinearImage {
   const vpImage<unsigned char>& I_;
   const std::array<float, 256>& lut_;
   double lo_u_{0}, lo_v_{0}, hi_u_{0}, hi_v_{0};
+  bool usable_{false};
 };
 
 }  // namespace platoon

@@ -359,7 +359,7 @@ bool measured(const MarkerMeasurement& m) { return m.status == TrackStatus::ok |
 PixelWindow SphereTracker::window() const {
   if (!have_last_) return {};
   // The tracked outline's rays reach 1.25 a + 6.5 px from a centre that may move between passes
-  // and frames: 2 a + 16 px holds both.
+  // and frames by 0.25 a + 5.5 px (trackWindow checks that they stayed inside).
   const double h = 1.5 * last_.radius + 12.0;
   return PixelWindow{std::max(0, static_cast<int>(std::floor(last_.u - h))),
                      std::max(0, static_cast<int>(std::floor(last_.v - h))),
@@ -375,8 +375,15 @@ void SphereTracker::follow(const MarkerMeasurement& m, const Candidate& fitted) 
 std::optional<MarkerMeasurement> SphereTracker::trackWindow(const vpImage<unsigned char>& I) {
   if (!have_last_) return std::nullopt;
   Candidate fitted;
-  const MarkerMeasurement m = verify(I, last_, fitted, window());
+  const PixelWindow w = window();
+  const MarkerMeasurement m = verify(I, last_, fitted, w);
   if (!measured(m) || !consistentWithTrack(m)) return std::nullopt;
+  // The last pass's rays (1.25 a + 6.5 px, and a pixel for the interpolation) must have stayed in
+  // the window: an outline cut by it is one-sided, search the whole frame.
+  const double reach = 1.25 * fitted.radius + 7.5;
+  if (!w.holds(fitted.u - reach, fitted.v - reach, fitted.u + reach, fitted.v + reach, static_cast<int>(I.getWidth()),
+               static_cast<int>(I.getHeight())))
+    return std::nullopt;
   follow(m, fitted);
   return m;
 }

@@ -22,6 +22,7 @@ RenderOptions voidTestPattern() {
 SceneRenderer::SceneRenderer(const CameraModel& camera, const RenderOptions& options, const CameraMount& mount,
                              const MarkerSpec& marker)
     : camera_(camera),
+      view_(viewBounds(camera, kViewWidening)),
       opt_(options),
       mount_(mount),
       marker_(marker),
@@ -37,9 +38,19 @@ int SceneRenderer::subframes(const VehicleState& self, const std::vector<Vehicle
   const vpHomogeneousMatrix cMw1 = (wMb(integrateUnicycle(self.pose, self.command, 0.5 * T)) * bMc(mount_)).inverse();
   const double f = std::max(camera_.cam.get_px(), camera_.cam.get_py());
   double worst = 0.0;  // largest image motion over the exposure [px]
+  const vpHomogeneousMatrix wMc0 = cMw0.inverse();
+  // Only points the camera may see count: inside the widened view at either end of the exposure,
+  // and inside the room's walls (so a vehicle culled from `ahead` changes nothing).
+  auto hidden = [&](const vpColVector& w, const vpColVector& c) {
+    const WallSpec& walls = opt_.scene.walls;
+    return view_.excludes(c[0], c[1], c[2], 0.0) ||
+           (opt_.scene.type == SceneType::room &&
+            (std::abs(w[0] - wMc0[0][3]) > walls.distance_m || std::abs(w[1] - wMc0[1][3]) > walls.distance_m));
+  };
   auto probe = [&](const vpColVector& w0, const vpColVector& w1) {
     const vpColVector c0 = cMw0 * w0, c1 = cMw1 * w1;
     if (c0[2] < 0.05 || c1[2] < 0.05) return;
+    if (hidden(w0, c0) && hidden(w1, c1)) return;
     worst = std::max(worst, f * std::hypot(c1[0] / c1[2] - c0[0] / c0[2], c1[1] / c1[2] - c0[1] / c0[2]));
   };
   auto point = [](double x, double y, double z) {
@@ -61,7 +72,6 @@ int SceneRenderer::subframes(const VehicleState& self, const std::vector<Vehicle
   if (opt_.scene.type == SceneType::room) {
     // The floor where the bottom image corners see it (nearest, fastest), and the walls, which
     // travel with the camera and so move in the image by its rotation only.
-    const vpHomogeneousMatrix wMc0 = cMw0.inverse();
     for (double u : {-0.5, camera_.width - 0.5}) {
       double x = 0, y = 0;
       vpPixelMeterConversion::convertPoint(camera_.cam, u, camera_.height - 0.5, x, y);
@@ -82,10 +92,10 @@ int SceneRenderer::subframes(const VehicleState& self, const std::vector<Vehicle
 void SceneRenderer::renderWindow(vpImage<unsigned char>& I, const VehicleState& self,
                                  const std::vector<VehicleState>& ahead, const PixelWindow& window) {
   const int W = static_cast<int>(camera_.width), H = static_cast<int>(camera_.height);
-  const PixelWindow w = window.empty() || opt_.blur_sigma > 0.0 ? PixelWindow{0, 0, W, H} : window;
-  for (int v = std::max(0, w.top); v < std::min(H, w.bottom); ++v) {
+  const PixelWindow w = (opt_.blur_sigma > 0.0 ? PixelWindow{} : window).within(W, H);
+  for (int v = w.top; v < w.bottom; ++v) {
     float* row = radiance_.data() + static_cast<std::size_t>(v) * W;
-    std::fill(row + std::max(0, w.left), row + std::min(W, w.right), 0.0f);
+    std::fill(row + w.left, row + w.right, 0.0f);
   }
   const int n = subframes(self, ahead);
   std::vector<VehicleInWorld> vehicles(ahead.size());

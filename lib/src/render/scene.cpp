@@ -501,8 +501,8 @@ void Scene::cast(const std::vector<std::pair<double, double>>& pattern, float we
   const int W = width_, H = height_;
   // Only the tiles the window meets, and in them only its pixels: every decision below is taken per
   // tile or per pixel from the geometry alone, so a pixel gets the same value whatever the window.
-  const PixelWindow win = window.empty() ? PixelWindow{0, 0, W, H} : window;
-  const int wl = std::max(0, win.left), wt = std::max(0, win.top), wr = std::min(W, win.right), wb = std::min(H, win.bottom);
+  const PixelWindow win = window.within(W, H);
+  const int wl = win.left, wt = win.top, wr = win.right, wb = win.bottom;
   auto ray = [&](double u, double v, double& x, double& y) {
     if (distorted_) vpPixelMeterConversion::convertPoint(camera_.cam, u, v, x, y);
     else x = (u - u0_) * inv_px_, y = (v - v0_) * inv_py_;

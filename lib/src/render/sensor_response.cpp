@@ -61,18 +61,17 @@ void SensorResponse::apply(const std::vector<float>& radiance, vpImage<unsigned 
                            const PixelWindow& window) const {
   I.resize(height_, width_);  // keeps the pixels when the size is the same
   const int W = static_cast<int>(width_), H = static_cast<int>(height_);
-  const PixelWindow w = window.empty() ? PixelWindow{0, 0, W, H} : window;
-  const int left = std::max(0, w.left), right = std::min(W, w.right);
+  const PixelWindow w = window.within(W, H);
   // Pre-drawn samples read from the frame's random offset (pixel i gets sample offset + i, modulo
   // the table): the same distribution at memcpy speed, and the same value in any window.
   const std::size_t mask = noise_ ? noise_->size() - 1 : 0;
   const std::int16_t* z = noise_ ? noise_->data() : nullptr;
-  for (int v = std::max(0, w.top); v < std::min(H, w.bottom); ++v) {
+  for (int v = w.top; v < w.bottom; ++v) {
     const std::size_t row = static_cast<std::size_t>(v) * width_;
     unsigned char* out = I.bitmap + row;
     const float* g = gain_.data() + row;
     const float* L = radiance.data() + row;
-    for (int u = left; u < right; ++u) {
+    for (int u = w.left; u < w.right; ++u) {
       int q = static_cast<int>(L[u] * g[u] + 0.5f);
       if (z) q += z[(noise_offset_ + row + static_cast<std::size_t>(u)) & mask];
       out[u] = encode_[q < 0 ? 0 : (q > kFull ? kFull : q)];

@@ -24,7 +24,8 @@ Measurement measurementOf(const MarkerMeasurement& m) {
 ImageSensor::ImageSensor(const ImageSensorConfig& config, std::size_t followers)
     : config_(config), cameras_(followers), pool_(config.threads) {
   // The bounding sphere: the body box with its wheels, the mast and the marker (a tag plate's
-  // half-diagonal), 5 cm wider for the motion during an exposure.
+  // half-diagonal), 5 cm wider for the motion during an exposure. What lies wholly outside the
+  // renderer's widened view or beyond its walls changes nothing in a frame, motion blur included.
   const BodySpec& body = config.render.scene.bodies;
   const MarkerSpec& marker = config.marker;
   const double e = marker.type == MarkerType::sphere ? marker.sphere_radius_m
@@ -33,24 +34,7 @@ ImageSensor::ImageSensor(const ImageSensorConfig& config, std::size_t followers)
   const double dx = std::max(0.5 * body.length_m, std::abs(marker.forward_m) + e);
   const double dy = std::max(0.5 * body.width_m + body.wheel_width_m, e);
   culling_.radius = std::sqrt(dx * dx + dy * dy + culling_.z * culling_.z) + 0.05;
-  // The view: normalized coordinates of the image border (through the lens distortion, if any),
-  // widened by 5 %.
-  culling_.x_min = culling_.y_min = INFINITY, culling_.x_max = culling_.y_max = -INFINITY;
-  const double W = config.camera.width - 0.5, H = config.camera.height - 0.5;
-  auto add = [&](double u, double v) {
-    double x = 0, y = 0;
-    vpPixelMeterConversion::convertPoint(config.camera.cam, u, v, x, y);
-    culling_.x_min = std::min(culling_.x_min, x), culling_.x_max = std::max(culling_.x_max, x);
-    culling_.y_min = std::min(culling_.y_min, y), culling_.y_max = std::max(culling_.y_max, y);
-  };
-  for (int k = 0; k <= 32; ++k) {
-    const double s = k / 32.0;
-    add(-0.5 + s * (W + 0.5), -0.5), add(-0.5 + s * (W + 0.5), H);
-    add(-0.5, -0.5 + s * (H + 0.5)), add(W, -0.5 + s * (H + 0.5));
-  }
-  const double wx = 0.05 * (culling_.x_max - culling_.x_min), wy = 0.05 * (culling_.y_max - culling_.y_min);
-  culling_.x_min -= wx, culling_.x_max += wx, culling_.y_min -= wy, culling_.y_max += wy;
-
+  culling_.view = viewBounds(config.camera, kViewWidening);
   for (std::size_t i = 1; i <= followers; ++i) {
     RenderOptions r = config.render;
     r.seed = config.render.seed + 7919 * i;  // independent noise per camera
@@ -71,8 +55,6 @@ void ImageSensor::cull(const std::vector<Pose2>& poses, const std::vector<Comman
   const Culling& c = culling_;
   const vpHomogeneousMatrix wMc = wMb(poses[follower]) * bMc(config_.mount);
   const vpHomogeneousMatrix cMw = wMc.inverse();
-  // Distance of a point in the camera frame to a side plane x = s z of the view (positive inside).
-  auto inside = [](double x, double z, double s, double sign) { return sign * (s * z - x) / std::sqrt(1.0 + s * s); };
   for (std::size_t k = 0; k < follower; ++k) {
     const Pose2& p = poses[k];
     // Wholly behind one of the room's walls, which stand distance_m from the camera along world x and y.
@@ -83,9 +65,7 @@ void ImageSensor::cull(const std::vector<Pose2>& poses, const std::vector<Comman
     const double X = cMw[0][0] * p.x + cMw[0][1] * p.y + cMw[0][2] * c.z + cMw[0][3];
     const double Y = cMw[1][0] * p.x + cMw[1][1] * p.y + cMw[1][2] * c.z + cMw[1][3];
     const double Z = cMw[2][0] * p.x + cMw[2][1] * p.y + cMw[2][2] * c.z + cMw[2][3];
-    if (Z < -c.radius || inside(X, Z, c.x_min, -1.0) < -c.radius || inside(X, Z, c.x_max, 1.0) < -c.radius ||
-        inside(Y, Z, c.y_min, -1.0) < -c.radius || inside(Y, Z, c.y_max, 1.0) < -c.radius)
-      continue;
+    if (c.view.excludes(X, Y, Z, c.radius)) continue;
     cam.ahead.push_back(VehicleState{p, commands[k], static_cast<int>(k)});
   }
   cam.vehicles += static_cast<double>(cam.ahead.size());
@@ -95,8 +75,9 @@ void ImageSensor::renderWindow(Camera& cam, const std::vector<Pose2>& poses, con
                                std::size_t follower, const PixelWindow& window) {
   cam.renderer->renderWindow(cam.frame, VehicleState{poses[follower], commands[follower], static_cast<int>(follower)},
                              cam.ahead, window);
-  cam.pixels += static_cast<double>(window.empty() ? static_cast<long>(config_.camera.width) * config_.camera.height
-                                                   : window.area());
+  const bool whole = window.empty() || config_.render.blur_sigma > 0.0;  // optical blur: whole frames
+  cam.pixels += static_cast<double>(whole ? static_cast<long>(config_.camera.width) * config_.camera.height
+                                          : window.area());
 }
 
 const vpImage<unsigned char>& ImageSensor::render(const std::vector<Pose2>& poses, const std::vector<Command>& commands,

@@ -25,6 +25,16 @@ struct CameraModel {
   bool sees(double X, double Y, double Z) const;
 };
 
+/// What a camera can see, in normalized coordinates (x / z, y / z in the camera frame): the extremes
+/// over its image border, through its lens distortion if any.
+struct ViewBounds {
+  double x_min{0}, x_max{0}, y_min{0}, y_max{0};
+  /// A point of the camera frame lies wholly outside the view pyramid, by more than `margin` [m].
+  bool excludes(double X, double Y, double Z, double margin) const;
+};
+/// The camera's view bounds, widened by `widen` of their extent on each side.
+ViewBounds viewBounds(const CameraModel& camera, double widen);
+
 /// The default camera: 640x480, 90 deg horizontal AoV, px = py = 320, u0 = 320, v0 = 240, 2 m
 /// (identical to calib/camera-90deg.xml).
 CameraModel defaultCamera();

@@ -40,6 +40,18 @@ struct PixelWindow {
   int left{0}, top{0}, right{0}, bottom{0};
   bool empty() const { return right <= left || bottom <= top; }
   long area() const { return empty() ? 0 : static_cast<long>(right - left) * (bottom - top); }
+  /// The box [u_min, u_max] x [v_min, v_max] [px] lies inside this window, or beyond one of its
+  /// edges that is the border of the width x height image (where there was nothing more to read).
+  bool holds(double u_min, double v_min, double u_max, double v_max, int width, int height) const {
+    return (u_min >= left || left <= 0) && (v_min >= top || top <= 0) && (u_max <= right - 1 || right >= width) &&
+           (v_max <= bottom - 1 || bottom >= height);
+  }
+  /// This window within a width x height image; an empty window stands for the whole image.
+  PixelWindow within(int width, int height) const {
+    if (empty()) return PixelWindow{0, 0, width, height};
+    return PixelWindow{left < 0 ? 0 : left, top < 0 ? 0 : top, right > width ? width : right,
+                       bottom > height ? height : bottom};
+  }
 };
 
 constexpr double kPi = 3.14159265358979323846;

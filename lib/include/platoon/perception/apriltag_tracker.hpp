@@ -50,6 +50,7 @@ class AprilTagTracker final : public MarkerTracker {
   /// predecessor's tag, if it is there and at least kCoarseMinSizePx wide (I is not modified).
   bool locateCoarsely(const vpImage<unsigned char>& I, PixelWindow& around);
   static constexpr double kCoarseDecimate = 4.0;
+  static constexpr double kEdgeReachPx = 6.0;  // how far beyond the corners refineCorners reads
   static constexpr double kCoarseMinSizePx = 40.0;  // the coarse look's window for tags at least this wide
 
   /// Detects in window w of I, reading nothing outside it; corners in full-image coordinates.

@@ -12,8 +12,9 @@
 //      Sobel gradient (either sign) within the range gate, 4 x max_candidates (a sphere in front of
 //      a door or a wall as bright as it has an outline but no brightness step). All get a cheap
 //      16-ray outline, and the roundest 20 x max_candidates are verified.
-//      When tracking, the last detection is the only candidate, searched within a window of twice
-//      its semi-major axis plus 16 px around it (the whole frame if it fails);
+//      When tracking, the last detection is the only candidate, searched within 1.5 a + 12 px of
+//      its centre (a: its semi-major axis; the whole frame if it fails or its rays reach the
+//      window's edge);
 //   2. outline: along rays from the candidate centre, on linearized intensities (the camera
 //      response inverted), edges of either sign (a shaded limb may be darker than a white wall
 //      behind it): from a coarse centre the first of at least half the ray's strongest step; from

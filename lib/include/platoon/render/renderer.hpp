@@ -40,6 +40,11 @@ struct RenderOptions {
 /// background, as the unit tests and the void accuracy grid use it.
 RenderOptions voidTestPattern();
 
+/// The camera's view widened by this share on each side (viewBounds): what a frame looks at. A
+/// vehicle wholly outside it may be left out of `ahead` (culled) without changing the frame's
+/// motion-blur sub-frames, which only count points inside it.
+constexpr double kViewWidening = 0.05;
+
 /// A vehicle at the frame's time: where it is and how it moves during the exposure.
 struct VehicleState {
   Pose2 pose;
@@ -79,6 +84,7 @@ class SceneRenderer {
   void finish(vpImage<unsigned char>& I, const PixelWindow& window);
 
   CameraModel camera_;
+  ViewBounds view_;  // widened by kViewWidening
   RenderOptions opt_;
   CameraMount mount_;
   MarkerSpec marker_;

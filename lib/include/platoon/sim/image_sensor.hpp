@@ -84,7 +84,7 @@ class ImageSensor final : public Sensor {
   /// reference point, `radius` [m]), and the view's extremes in normalized coordinates.
   struct Culling {
     double z{0}, radius{0};
-    double x_min{0}, x_max{0}, y_min{0}, y_max{0};
+    ViewBounds view;
   };
   /// The vehicles ahead of follower `follower` that its camera may see.
   void cull(const std::vector<Pose2>& poses, const std::vector<Command>& commands, std::size_t follower);

@@ -22,8 +22,9 @@ class Sensor {
   /// @param t     time [s]
   virtual Measurement measure(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
                               std::size_t follower, double t) = 0;
-  /// Every follower's measurement at t: out[i - 1] = measure(poses, commands, i, t) for i = 1..N
-  /// (N = poses.size() - 1), the same values in any order; an image sensor takes them concurrently.
+  /// Every follower's measurement at t: out[i - 1] = measure(poses, commands, i, t), called for
+  /// i = 1..N in turn (N = poses.size() - 1). An image sensor takes them concurrently, with the same
+  /// values: its cameras share no state.
   virtual void measureAll(const std::vector<Pose2>& poses, const std::vector<Command>& commands, double t,
                           std::vector<Measurement>& out) {
     out.resize(poses.size() - 1);

@@ -38,17 +38,19 @@ TEST(ThreadPool, TwoThreadsRunTwoTasksAtOnce) {
 }
 
 TEST(ThreadPool, RethrowsATasksExceptionAfterTheOthersFinished) {
-  ThreadPool pool(2);
-  std::atomic<int> done{0};
-  EXPECT_THROW(pool.run(10,
-                        [&](std::size_t k) {
-                          if (k == 3) throw std::runtime_error("task 3");
-                          ++done;
-                        }),
-               std::runtime_error);
-  EXPECT_EQ(done.load(), 9);
-  pool.run(4, [&](std::size_t) { ++done; });  // still usable
-  EXPECT_EQ(done.load(), 13);
+  for (unsigned threads : {1u, 2u}) {  // the same for any thread count
+    ThreadPool pool(threads);
+    std::atomic<int> done{0};
+    EXPECT_THROW(pool.run(10,
+                          [&](std::size_t k) {
+                            if (k == 3) throw std::runtime_error("task 3");
+                            ++done;
+                          }),
+                 std::runtime_error);
+    EXPECT_EQ(done.load(), 9) << threads << " threads";
+    pool.run(4, [&](std::size_t) { ++done; });  // still usable
+    EXPECT_EQ(done.load(), 13) << threads << " threads";
+  }
 }
 
 TEST(ThreadPool, ZeroMeansTheCoresAvailable) {

@@ -53,7 +53,16 @@ void ThreadPool::work() {
 
 void ThreadPool::run(std::size_t n, const std::function<void(std::size_t)>& task) {
   if (workers_.empty() || n <= 1) {
-    for (std::size_t k = 0; k < n; ++k) task(k);
+    // As the workers do: every task runs, the first exception comes out at the end.
+    std::exception_ptr first;
+    for (std::size_t k = 0; k < n; ++k) {
+      try {
+        task(k);
+      } catch (...) {
+        if (!first) first = std::current_exception();
+      }
+    }
+    if (first) std::rethrow_exception(first);
     return;
   }
   {

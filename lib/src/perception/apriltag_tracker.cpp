@@ -100,14 +100,14 @@ AprilTagTracker::AprilTagTracker(const CameraModel& camera, const CameraMount& m
                                  const TrackerOptions& options)
     : camera_(camera), response_(CameraResponse::parse(options.response)),
       border_modules_(options.refine_corners ? borderModules(marker.tag_family) : 0), mount_(mount), marker_(marker), opt_(options),
-      detector_(family(marker.tag_family), poseMethod(options.pose_method)),
-      coarse_(std::make_unique<CoarseLocator>(marker.tag_family)) {
+      detector_(family(marker.tag_family), poseMethod(options.pose_method)) {
   if (!(options.quad_decimate >= 1.0)) throw ConfigError("tracker.quad_decimate", "must be >= 1");
   if (!(options.quad_sigma >= 0.0)) throw ConfigError("tracker.quad_sigma", "must be >= 0");
   detector_.setAprilTagQuadDecimate(static_cast<float>(options.quad_decimate));
   detector_.setAprilTagQuadSigma(static_cast<float>(options.quad_sigma));
   detector_.setAprilTagNbThreads(1);
   detector_cam_ = shifted(camera.cam, 0.5, 0.5);  // AprilTag's pixel centres are at +0.5
+  if (options.quad_decimate < kCoarseDecimate) coarse_ = std::make_unique<CoarseLocator>(marker.tag_family);
 }
 
 PixelWindow AprilTagTracker::windowAround(double left, double top, double right, double bottom) const {
@@ -141,7 +141,7 @@ MarkerMeasurement AprilTagTracker::acquire(const vpImage<unsigned char>& I) {
   // A coarse look first (quads at 4x decimation, no pose: a third of the cost), then the tag is
   // measured in its window as when tracking; where that finds nothing valid, the whole frame.
   PixelWindow around;
-  if (opt_.quad_decimate < kCoarseDecimate && locateCoarsely(I, around)) m = trackIn(I, around);
+  if (coarse_ && locateCoarsely(I, around)) m = trackIn(I, around);
   if (!m.valid()) m = trackIn(I, whole);
   if (m.status == TrackStatus::not_found && opt_.quad_decimate > 1.0) {
     // A far or steeply yawed tag can be too small for the decimated quad search: look once more at

@@ -21,7 +21,8 @@ class ThreadPool {
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
 
-  /// Calls task(k) for k = 0..n-1 and waits for all of them; rethrows the first exception a task threw.
+  /// Calls task(k) for k = 0..n-1 and waits for all of them; every task runs, then the first
+  /// exception a task threw is rethrown.
   void run(std::size_t n, const std::function<void(std::size_t)>& task);
   unsigned threads() const { return static_cast<unsigned>(workers_.size()) + 1; }
 

@@ -46,12 +46,32 @@ if(PLATOON_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(lib)
 add_subdirectory(app)
 set(PLATOON_WITH_ROS OFF)
 if(NOT PLATOON_ROS STREQUAL "OFF")
   add_subdirectory(ros)  # sets PLATOON_WITH_ROS
 endif()
+
+# Installed package: find_package(platoon COMPONENTS ...) (cmake/platoonConfig.cmake.in).
+include(CMakePackageConfigHelpers)
+set(PLATOON_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/platoon)
+foreach(component control vision sim io)
+  install(TARGETS platoon_${component} EXPORT platoon_${component}Targets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT platoon_${component}Targets NAMESPACE platoon:: DESTINATION ${PLATOON_CMAKE_DIR})
+endforeach()
+configure_package_config_file(cmake/platoonConfig.cmake.in ${PROJECT_BINARY_DIR}/platoonConfig.cmake
+                              INSTALL_DESTINATION ${PLATOON_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/platoonConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/platoonConfig.cmake ${PROJECT_BINARY_DIR}/platoonConfigVersion.cmake
+        DESTINATION ${PLATOON_CMAKE_DIR})
+install(DIRECTORY lib/include/platoon ${PROJECT_BINARY_DIR}/generated/include/platoon
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The data the apps find beside them (app/app_main.hpp, dataDir): share/platoon/{data,calib}.
+install(DIRECTORY data/scenarios data/textures data/sequences DESTINATION ${CMAKE_INSTALL_DATADIR}/platoon/data)
+install(DIRECTORY calib/ DESTINATION ${CMAKE_INSTALL_DATADIR}/platoon/calib)
 
 if(PLATOON_BUILD_TESTS OR PLATOON_FUZZ)
   enable_testing()

@@ -3,12 +3,15 @@
 #include <yaml-cpp/exceptions.h>
 
 #include <charconv>
+#include <cstdlib>
+#include <filesystem>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/core.hpp>
 #include <stdexcept>
 
 #include "platoon/core/config_error.hpp"
+#include "platoon/version.hpp"
 
 namespace platoon::app {
 namespace {
@@ -63,6 +66,8 @@ ExitReport reportException(const std::exception_ptr& e) {
 }
 
 std::optional<int> parseCommandLine(CLI::App& cli, int argc, char** argv) {
+  const std::string name = argc > 0 ? std::filesystem::path(argv[0]).filename().string() : cli.get_name();
+  cli.set_version_flag("--version", name + " " + kVersion, "Print the version and exit");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -70,6 +75,22 @@ std::optional<int> parseCommandLine(CLI::App& cli, int argc, char** argv) {
     return cli.exit(e);  // --help, --version: print, and the app is done
   }
   return std::nullopt;
+}
+
+std::string dataDir() {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("PLATOON_DATA_DIR"); env != nullptr && *env != '\0') {
+    std::error_code ec;
+    if (!fs::is_directory(env, ec)) throw ConfigError("PLATOON_DATA_DIR", "is not a directory", env);
+    return env;
+  }
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path dir = ec ? fs::path() : exe.parent_path().parent_path() / "share" / "platoon" / "data";
+  if (ec || !fs::is_directory(dir, ec))
+    throw ConfigError("", "cannot find platoon's data directory (looked in " + (dir.empty() ? std::string("?") : dir.string()) +
+                              "); set PLATOON_DATA_DIR");
+  return dir.lexically_normal().string();
 }
 
 int runMain(const char* app_name, const std::function<int()>& body) noexcept {

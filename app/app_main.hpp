@@ -33,9 +33,17 @@ extern const CLI::Validator FiniteNumber;
 extern const CLI::Validator PositiveFinite;
 extern const CLI::Validator NonNegativeFinite;
 
-/// Parses the command line. --help and --version print and give their exit code (0); a bad option
-/// throws CLI::ParseError, for runMain to report.
+/// Parses the command line, with a --version flag added ("<app name> <platoon version>"). --help and
+/// --version print and give their exit code (0); a bad option throws CLI::ParseError, for runMain
+/// to report.
 std::optional<int> parseCommandLine(CLI::App& cli, int argc, char** argv);
+
+/// The installed data (scenarios, textures, sequences) and the shipped camera files:
+/// $PLATOON_DATA_DIR when set, else <directory of this executable>/../share/platoon/data. The build
+/// tree has the same layout (<build>/share/platoon links to the sources' data/ and calib/), so an
+/// installed binary and a built one find theirs the same way. @throws ConfigError naming where it
+/// looked.
+std::string dataDir();
 
 /// Runs `body` and returns its exit code, or reports what it threw on stderr as one line.
 int runMain(const char* app_name, const std::function<int()>& body) noexcept;

@@ -1,6 +1,6 @@
 // platoon-accuracy: tracker accuracy on rendered, noisy 640x480 frames over a grid of range,
 // bearing and marker yaw; prints a Markdown table per marker and the summary against the targets.
-// With --dataset DIR: the same figures on a labelled set of frames (sim/labelled_dataset.hpp), for
+// With --dataset DIR: the same figures on a labelled set of frames (io/runners/labelled_dataset.hpp), for
 // the project's trackers and, on the set's AprilTag frames, vpDetectorAprilTag with its defaults.
 // Everything is computed before anything is printed: an error is one line on stderr, exit code 2
 // (1 for an internal error).
@@ -19,10 +19,10 @@
 
 #include "app_main.hpp"
 #include "platoon/core/config_error.hpp"
-#include "platoon/io/output_dir.hpp"
-#include "platoon/io/scenario.hpp"
-#include "platoon/sim/accuracy_grid.hpp"
-#include "platoon/sim/labelled_dataset.hpp"
+#include "platoon/io/output/output_dir.hpp"
+#include "platoon/io/formats/scenario.hpp"
+#include "platoon/io/runners/accuracy_grid.hpp"
+#include "platoon/io/runners/labelled_dataset.hpp"
 
 namespace {
 
@@ -104,7 +104,7 @@ int run(int argc, char** argv) {
   double noise = 2.0;
   int frames = 2;
   double decimate = 2.0;
-  std::string scene = "void", scenario_file = std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml";
+  std::string scene = "void", scenario_file;  // default: the installed paper scenario
   std::string dataset, camera_name, per_frame;
   unsigned seed = 1;
   auto* dataset_opt =
@@ -122,7 +122,7 @@ int run(int argc, char** argv) {
   app.add_option("--scene", scene, "void (markers on grey, linear) or room (the scenario's world and mounts) (grid)")
       ->check(CLI::IsMember({"void", "room"}))->capture_default_str()->excludes(dataset_opt);
   app.add_option("--scenario", scenario_file, "Scenario giving the room, the camera response and the mounts (--scene room)")
-      ->capture_default_str()->excludes(dataset_opt);
+      ->default_str("<data>/scenarios/paper.yaml")->excludes(dataset_opt);
   if (const auto done = platoon::app::parseCommandLine(app, argc, argv)) return *done;
   if (!dataset.empty()) {
     platoon::TrackerOptions tracker;
@@ -135,6 +135,7 @@ int run(int argc, char** argv) {
   tracker.quad_decimate = decimate;
   platoon::AccuracyGridSpec grid;
   grid.frames_per_point = frames;
+  if (scene == "room" && scenario_file.empty()) scenario_file = platoon::app::dataDir() + "/scenarios/paper.yaml";
   if (scene == "room") {
     const platoon::Scenario sc = platoon::loadScenario(scenario_file, {"render.scene=room"});
     render = sc.render;

@@ -13,9 +13,9 @@
 #include "platoon/calib/patterns.hpp"
 #include "platoon/calib/synthetic_views.hpp"
 #include "platoon/core/config_error.hpp"
-#include "platoon/io/calibration_run.hpp"
-#include "platoon/io/grey_image.hpp"
-#include "platoon/io/image_sequence.hpp"
+#include "platoon/io/runners/calibration_run.hpp"
+#include "platoon/io/formats/grey_image.hpp"
+#include "platoon/io/sources/image_sequence.hpp"
 
 namespace {
 

@@ -14,9 +14,9 @@
 #include "app_main.hpp"
 #include "platoon/core/config_error.hpp"
 #include "platoon/core/thread_pool.hpp"
-#include "platoon/io/experiment.hpp"
-#include "platoon/io/frame_recorder.hpp"
-#include "platoon/io/output_dir.hpp"
+#include "platoon/io/runners/experiment.hpp"
+#include "platoon/io/output/frame_recorder.hpp"
+#include "platoon/io/output/output_dir.hpp"
 #ifdef PLATOON_WITH_ROS
 #include "platoon_ros/bag_recorder.hpp"
 #endif
@@ -42,7 +42,7 @@ void warnAboutGains(const platoon::LoopGainReport& g, const platoon::Scenario& s
 
 int run(int argc, char** argv) {
   CLI::App app{"Closed-loop simulation of a vision-based platoon under prescribed performance control"};
-  std::string scenario_file = std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml";
+  std::string scenario_file;  // default: the installed paper scenario
   std::string output_dir;
   std::size_t followers = 0;
   double duration = 0.0;
@@ -51,7 +51,7 @@ int run(int argc, char** argv) {
   std::string sensor, marker, record_dir, record_format = "png", record_bag;
   std::vector<std::string> overrides;
 
-  app.add_option("scenario", scenario_file, "Scenario YAML file")->capture_default_str();
+  app.add_option("scenario", scenario_file, "Scenario YAML file")->default_str("<data>/scenarios/paper.yaml");
   app.add_option("-o,--output", output_dir, "Results directory (default: results/<scenario file name>)");
   app.add_option("--followers", followers, "Number of followers N (overrides the scenario)")->check(CLI::Range(1, 1000));
   app.add_option("--duration", duration, "Simulated time [s] (overrides the scenario)")->check(platoon::app::PositiveFinite);
@@ -89,6 +89,7 @@ int run(int argc, char** argv) {
   if (!sensor.empty()) overrides.push_back("sensor=" + sensor);
   if (!marker.empty()) overrides.push_back("marker.type=" + marker);
 
+  if (scenario_file.empty()) scenario_file = platoon::app::dataDir() + "/scenarios/paper.yaml";
   const platoon::Scenario sc = platoon::loadScenario(scenario_file, overrides);
   platoon::ExperimentOptions opt;
   opt.output_dir = output_dir.empty() ? "results/" + std::filesystem::path(scenario_file).stem().string() : output_dir;

@@ -12,8 +12,8 @@
 #include "platoon/camera/camera_response.hpp"
 #include "platoon/core/config_error.hpp"
 #include "platoon/render/textures.hpp"
-#include "platoon/io/image_sequence.hpp"
-#include "platoon/io/track_run.hpp"
+#include "platoon/io/sources/image_sequence.hpp"
+#include "platoon/io/runners/track_run.hpp"
 #ifdef PLATOON_WITH_ROS
 #include "platoon_ros/bag_source.hpp"
 #endif

@@ -6,7 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "platoon/calib/synthetic_views.hpp"
-#include "platoon/io/calibration_run.hpp"
+#include "platoon/io/runners/calibration_run.hpp"
 
 namespace {
 

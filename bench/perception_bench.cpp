@@ -9,9 +9,9 @@
 #include <random>
 
 #include "platoon/core/stats.hpp"
-#include "platoon/io/grey_image.hpp"
-#include "platoon/io/scenario.hpp"
-#include "platoon/sim/labelled_dataset.hpp"
+#include "platoon/io/formats/grey_image.hpp"
+#include "platoon/io/formats/scenario.hpp"
+#include "platoon/io/runners/labelled_dataset.hpp"
 #include "platoon/kinematics/unicycle.hpp"
 #include "platoon/sim/image_sensor.hpp"
 #include "platoon/sim/run_metrics.hpp"

@@ -4,8 +4,8 @@
 
 #include <sstream>
 
-#include "platoon/io/scenario.hpp"
-#include "platoon/io/step_log.hpp"
+#include "platoon/io/formats/scenario.hpp"
+#include "platoon/io/formats/step_log.hpp"
 #include "platoon/sim/ideal_sensor.hpp"
 #include "platoon/sim/run_metrics.hpp"
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "platoon/io/track_run.hpp"
+#include "platoon/io/runners/track_run.hpp"
 
 namespace {
 

@@ -34,7 +34,7 @@ platoon_add_test(test_sim
   sim/ideal_sensor_test.cpp
   sim/platoon_simulation_test.cpp
   sim/funnel_property_test.cpp
-  sim/labelled_dataset_test.cpp
+  io/runners/labelled_dataset_test.cpp
   sim/image_sensor_test.cpp)
 # The closed loops through images (label `image_loop`): some 15 minutes each under the sanitizers,
 # so the sanitizer build leaves them to the Release build (scripts/test.sh).
@@ -50,12 +50,12 @@ platoon_add_test(test_perception
 platoon_add_test(test_calib
   calib/calibration_test.cpp)
 platoon_add_test(test_io
-  io/scenario_test.cpp
-  io/output_dir_test.cpp
-  io/experiment_test.cpp
-  io/track_run_test.cpp
-  io/csv_table_test.cpp
-  io/general9_test.cpp)
+  io/formats/scenario_test.cpp
+  io/output/output_dir_test.cpp
+  io/runners/experiment_test.cpp
+  io/runners/track_run_test.cpp
+  io/formats/csv_table_test.cpp
+  io/formats/general9_test.cpp)
 
 # The apps' shared main (app/app_main.hpp).
 platoon_add_test(test_app
@@ -74,7 +74,7 @@ platoon_add_test(test_validation
   validation/povray_guard_test.cpp)
 target_compile_definitions(test_validation PRIVATE PLATOON_POVRAY="${PLATOON_POVRAY}")
 if(PLATOON_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  # As for lib/src/io/image_sequence.cpp (lib/CMakeLists.txt): GCC 12's false positive in <regex>.
+  # As for lib/src/io/sources/image_sequence.cpp (lib/CMakeLists.txt): GCC 12's false positive in <regex>.
   set_source_files_properties(validation/real_negatives_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
 # Issue 8's accuracy targets on that set, apart (label `targets`, not run by scripts/test.sh while
@@ -135,15 +135,15 @@ if(PLATOON_WITH_ROS)
   target_link_libraries(test_ros PRIVATE platoon_ros)
   add_test(NAME ros.platoon_over_ros
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros/platoon_over_ros.py
-                   --bin $<TARGET_FILE_DIR:platoon_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/ros-e2e
+                   --bin $<TARGET_FILE_DIR:platoon_sim_node> --work ${CMAKE_CURRENT_BINARY_DIR}/ros-e2e
                    --followers 3 --duration 20)
   add_test(NAME ros.follower_watchdog
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros/platoon_over_ros.py
-                   --bin $<TARGET_FILE_DIR:platoon_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/ros-watchdog
+                   --bin $<TARGET_FILE_DIR:platoon_sim_node> --work ${CMAKE_CURRENT_BINARY_DIR}/ros-watchdog
                    --followers 2 --duration 8 --outage 2:3.0:4.5)
   add_test(NAME ros.lockstep_deterministic
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros/platoon_over_ros.py
-                   --bin $<TARGET_FILE_DIR:platoon_sim> --work ${CMAKE_CURRENT_BINARY_DIR}/ros-twice
+                   --bin $<TARGET_FILE_DIR:platoon_sim_node> --work ${CMAKE_CURRENT_BINARY_DIR}/ros-twice
                    --followers 2 --duration 4 --set render.scene=void --twice)
   add_test(NAME ros.launch_demo
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/launch_smoke_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "platoon/core/config_error.hpp"
-#include "platoon/io/output_dir.hpp"
+#include "platoon/io/output/output_dir.hpp"
 #include "platoon_ros/conversions.hpp"
 
 namespace fs = std::filesystem;

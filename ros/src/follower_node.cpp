@@ -32,7 +32,7 @@
 
 #include "app_main.hpp"
 #include "platoon/core/config_error.hpp"
-#include "platoon/io/scenario.hpp"
+#include "platoon/io/formats/scenario.hpp"
 #include "platoon_ros/conversions.hpp"
 #include "platoon_ros/parameters.hpp"
 

@@ -32,8 +32,8 @@
 
 #include "app_main.hpp"
 #include "platoon/core/config_error.hpp"
-#include "platoon/io/experiment.hpp"
-#include "platoon/io/output_dir.hpp"
+#include "platoon/io/runners/experiment.hpp"
+#include "platoon/io/output/output_dir.hpp"
 #include "platoon_ros/conversions.hpp"
 #include "platoon_ros/parameters.hpp"
 

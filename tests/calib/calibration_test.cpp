@@ -1,7 +1,7 @@
 // platoon-calibrate's engine on synthetic views: a chessboard rendered as a textured plane with a
 // known camera, then warped by radial distortion. Checks what the tool recovers, what the files it
 // writes reproject, and that they load back unchanged.
-#include "platoon/io/calibration_run.hpp"
+#include "platoon/io/runners/calibration_run.hpp"
 
 #include <unistd.h>
 #include <visp3/core/vpMeterPixelConversion.h>

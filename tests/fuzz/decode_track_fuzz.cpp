@@ -8,7 +8,7 @@
 #include <unistd.h>
 
 #include "memory_file.hpp"
-#include "platoon/io/grey_image.hpp"
+#include "platoon/io/formats/grey_image.hpp"
 #include "trackers.hpp"
 
 namespace {

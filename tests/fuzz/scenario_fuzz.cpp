@@ -1,4 +1,4 @@
-// Fuzz target: a scenario file through the parser and its validation (io/scenario.hpp), with
+// Fuzz target: a scenario file through the parser and its validation (io/formats/scenario.hpp), with
 // --set overrides: each input line "#set KEY=VALUE" (a YAML comment, so the text parses the same
 // without it) is also passed as an override, as platoon-sim --set does.
 // A bad scenario must come out as a ConfigError; any other exception escapes to libFuzzer.
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "platoon/core/config_error.hpp"
-#include "platoon/io/scenario.hpp"
+#include "platoon/io/formats/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -1,5 +1,5 @@
 // Fuzz target: platoon-track's side files through CsvTable, as runTrack's readers
-// (io/track_run.cpp, readTimestamps and readGroundTruth) take them: the same bytes as a timestamps
+// (io/runners/track_run.cpp, readTimestamps and readGroundTruth) take them: the same bytes as a timestamps
 // CSV (frame, t) and as a ground-truth CSV (frame, range_m, bearing_rad [, visible]), rows by frame
 // number (duplicates refused), each cell through its parser.
 
@@ -8,7 +8,7 @@
 
 #include "memory_file.hpp"
 #include "platoon/core/config_error.hpp"
-#include "platoon/io/csv_table.hpp"
+#include "platoon/io/formats/csv_table.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static platoon::fuzz::MemoryFile file;

@@ -12,7 +12,7 @@
 #include <memory>
 #include <utility>
 
-#include "platoon/io/track_run.hpp"
+#include "platoon/io/runners/track_run.hpp"
 #include "platoon/perception/marker_tracker.hpp"
 
 namespace platoon::fuzz {

@@ -13,7 +13,7 @@
 #include "platoon/camera/camera_response.hpp"
 #include "platoon/core/config_error.hpp"
 #include "platoon/core/stats.hpp"
-#include "platoon/io/scenario.hpp"
+#include "platoon/io/formats/scenario.hpp"
 #include "platoon/kinematics/unicycle.hpp"
 #include "platoon/perception/apriltag_tracker.hpp"
 #include "platoon/perception/sphere_tracker.hpp"

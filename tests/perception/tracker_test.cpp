@@ -3,7 +3,7 @@
 // platoon-accuracy prints.
 #include "platoon/perception/apriltag_tracker.hpp"
 #include "platoon/perception/sphere_tracker.hpp"
-#include "platoon/sim/accuracy_grid.hpp"
+#include "platoon/io/runners/accuracy_grid.hpp"
 #include "platoon/kinematics/unicycle.hpp"
 #include "test_helpers.hpp"
 

@@ -12,7 +12,7 @@
 #include <type_traits>
 
 #include "platoon/core/config_error.hpp"
-#include "platoon/io/scenario.hpp"
+#include "platoon/io/formats/scenario.hpp"
 #include "platoon/kinematics/unicycle.hpp"
 #include "test_helpers.hpp"
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "platoon/core/config_error.hpp"
-#include "platoon/io/track_run.hpp"
+#include "platoon/io/runners/track_run.hpp"
 #include "platoon_ros/conversions.hpp"
 #include "temp_dir.hpp"
 

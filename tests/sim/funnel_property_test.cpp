@@ -10,7 +10,7 @@
 // gap on a predecessor that is itself catching up at v_max (the paper's remark on input limits).
 #include <random>
 
-#include "platoon/io/scenario.hpp"
+#include "platoon/io/formats/scenario.hpp"
 #include "platoon/sim/ideal_sensor.hpp"
 #include "platoon/sim/run_metrics.hpp"
 #include "test_helpers.hpp"

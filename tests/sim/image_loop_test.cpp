@@ -1,7 +1,7 @@
 // The closed loop through images: render -> track -> PPC -> move, with each marker type. A shorter
 // version of the paper scenario (3 followers, 20 s) in the grey void must keep every guarantee, and
 // so must a 10 s run through the realistic room; the full 7 x 60 s runs are in the README.
-#include "platoon/io/scenario.hpp"
+#include "platoon/io/formats/scenario.hpp"
 #include "platoon/kinematics/unicycle.hpp"
 #include "platoon/sim/image_sensor.hpp"
 #include "platoon/sim/run_metrics.hpp"

@@ -3,7 +3,7 @@
 // bit for bit, the run of whole frames made one after another.
 #include "platoon/sim/image_sensor.hpp"
 
-#include "platoon/io/scenario.hpp"
+#include "platoon/io/formats/scenario.hpp"
 #include "platoon/sim/platoon_simulation.hpp"
 #include "test_helpers.hpp"
 

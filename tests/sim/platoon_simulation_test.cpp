@@ -2,7 +2,7 @@
 #include "platoon/sim/platoon_simulation.hpp"
 
 #include "platoon/core/config_error.hpp"
-#include "platoon/io/scenario.hpp"
+#include "platoon/io/formats/scenario.hpp"
 #include "platoon/kinematics/unicycle.hpp"
 #include "platoon/sim/ideal_sensor.hpp"
 #include "platoon/sim/run_metrics.hpp"

@@ -14,8 +14,8 @@
 #include <filesystem>
 
 #include "platoon/core/stats.hpp"
-#include "platoon/io/grey_image.hpp"
-#include "platoon/sim/labelled_dataset.hpp"
+#include "platoon/io/formats/grey_image.hpp"
+#include "platoon/io/runners/labelled_dataset.hpp"
 #include "povray_scene.hpp"
 #include "temp_dir.hpp"
 

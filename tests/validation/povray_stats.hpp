@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "platoon/sim/labelled_dataset.hpp"
+#include "platoon/io/runners/labelled_dataset.hpp"
 
 namespace platoon::test {
 

@@ -21,10 +21,10 @@
 #include <vector>
 
 #include "platoon/camera/camera_response.hpp"
-#include "platoon/io/grey_image.hpp"
+#include "platoon/io/formats/grey_image.hpp"
 #include "platoon/perception/marker_tracker.hpp"
 #include "platoon/render/renderer.hpp"
-#include "platoon/sim/labelled_dataset.hpp"
+#include "platoon/io/runners/labelled_dataset.hpp"
 
 namespace {
 

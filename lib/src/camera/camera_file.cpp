@@ -1,6 +1,7 @@
 #include "platoon/camera/camera_file.hpp"
 
 #include <visp3/core/vpImageTools.h>
+#include <visp3/core/vpXmlParserCamera.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "platoon/core/config_error.hpp"
+#include "platoon/core/silenced_output.hpp"
 
 namespace platoon {
 
@@ -123,6 +125,52 @@ void Undistorter::apply(const vpImage<unsigned char>& in, vpImage<unsigned char>
   } else {
     vpImageTools::remap(in, mapU_, mapV_, mapDu_, mapDv_, out);
   }
+}
+
+void saveCameraXml(const std::string& path, const vpCameraParameters& plain, const vpCameraParameters& distorted,
+                   unsigned width, unsigned height, const std::string& name, const std::string& info) {
+  // vpXmlParserCamera appends to an existing file (and refuses a model already there): it writes a
+  // fresh temporary file, renamed over `path` once both models are in.
+  const std::string part = path + ".part";
+  std::error_code ec;
+  std::filesystem::remove(part, ec);
+  vpXmlParserCamera parser;
+  int a = vpXmlParserCamera::SEQUENCE_ERROR, b = a;
+  {
+    const SilencedOutput quiet(StdStream::out);  // vpXmlParserCamera reports on stdout
+    a = parser.save(plain, part, name, width, height, info);
+    b = parser.save(distorted, part, name, width, height);
+  }
+  if (a == vpXmlParserCamera::SEQUENCE_OK && b == vpXmlParserCamera::SEQUENCE_OK) std::filesystem::rename(part, path, ec);
+  if (a != vpXmlParserCamera::SEQUENCE_OK || b != vpXmlParserCamera::SEQUENCE_OK || ec) {
+    std::filesystem::remove(part, ec);
+    throw ConfigError("", "cannot write camera file", path);
+  }
+}
+
+void saveCameraXml(const std::string& path, const CameraModel& camera, const std::string& name, const std::string& info) {
+  const vpCameraParameters& c = camera.cam;
+  vpCameraParameters plain, distorted;
+  plain.initPersProjWithoutDistortion(c.get_px(), c.get_py(), c.get_u0(), c.get_v0());
+  const bool has = c.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion;
+  distorted.initPersProjWithDistortion(c.get_px(), c.get_py(), c.get_u0(), c.get_v0(), has ? c.get_kud() : 0.0,
+                                       has ? c.get_kdu() : 0.0);
+  saveCameraXml(path, plain, distorted, camera.width, camera.height, name, info);
+}
+
+void saveOpenCvCameraYaml(const std::string& path, const cv::Mat& K, const cv::Mat& D, cv::Size image_size,
+                          const std::function<void(cv::FileStorage&)>& extra) {
+  const std::string part = path + ".part";
+  {
+    cv::FileStorage fs(part, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
+    if (!fs.isOpened()) throw ConfigError("", "cannot write", path);
+    fs << "image_width" << image_size.width << "image_height" << image_size.height;
+    fs << "camera_matrix" << K << "distortion_coefficients" << D;
+    if (extra) extra(fs);
+  }
+  std::error_code ec;
+  std::filesystem::rename(part, path, ec);
+  if (ec) throw ConfigError("", "cannot write: " + ec.message(), path);
 }
 
 }  // namespace platoon

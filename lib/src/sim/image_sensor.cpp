@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "platoon/kinematics/unicycle.hpp"
-#include "platoon/sim/accuracy_grid.hpp"
+#include "platoon/render/marker_visibility.hpp"
 
 namespace platoon {
 

@@ -20,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-#include "platoon/io/frame_source.hpp"
+#include "platoon/io/sources/frame_source.hpp"
 
 namespace platoon {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "platoon/io/scenario.hpp"
+#include "platoon/io/formats/scenario.hpp"
 
 namespace platoon::rosmsg {
 

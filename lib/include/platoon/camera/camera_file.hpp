@@ -5,9 +5,11 @@
 // once per frame with maps computed once per sequence; trackers then see an ideal pinhole camera.
 
 #include <opencv2/core.hpp>
+#include <opencv2/core/persistence.hpp>
 #include <visp3/core/vpArray2D.h>
 #include <visp3/core/vpImage.h>
 
+#include <functional>
 #include <string>
 
 #include "platoon/camera/camera_model.hpp"
@@ -48,5 +50,22 @@ class Undistorter {
   vpArray2D<int> mapU_, mapV_;             // ViSP model
   vpArray2D<float> mapDu_, mapDv_;
 };
+
+/// Writes a ViSP camera XML with both models, perspectiveProjWithoutDistortion (`plain`) and
+/// perspectiveProjWithDistortion (`distorted`), keeping vpXmlParserCamera's console output out of
+/// ours. `info` is an XML fragment (stored as additional_information). Atomic: a file already at
+/// `path` is replaced only once the new one is complete. @throws ConfigError.
+void saveCameraXml(const std::string& path, const vpCameraParameters& plain, const vpCameraParameters& distorted,
+                   unsigned width, unsigned height, const std::string& name, const std::string& info = "");
+
+/// A camera whose distortion model is its intrinsics with its kud, kdu (or 0).
+void saveCameraXml(const std::string& path, const CameraModel& camera, const std::string& name,
+                   const std::string& info = "");
+
+/// Writes an OpenCV calibration YAML (image_width, image_height, camera_matrix,
+/// distortion_coefficients, as loadCameraFile reads them); `extra` adds fields of its own. Atomic as
+/// saveCameraXml. @throws ConfigError.
+void saveOpenCvCameraYaml(const std::string& path, const cv::Mat& K, const cv::Mat& D, cv::Size image_size,
+                          const std::function<void(cv::FileStorage&)>& extra = {});
 
 }  // namespace platoon

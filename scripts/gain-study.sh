@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reproduces the README's "Reproducing the paper" tables: each row is one platoon-sim run of the
+# Reproduces the tables of docs/paper.md "Gains": each row is one platoon-sim run of the
 # paper scenario (7 followers, 90 s, 30 Hz) with the overrides shown, judged on the true states.
 #   scripts/gain-study.sh [BUILD_DIR]        (default build/; run scripts/demo.sh or test.sh first)
 set -euo pipefail

@@ -8,7 +8,7 @@ set -euo pipefail
 source "$(dirname "$0")/common.sh"
 "$root/scripts/install-deps.sh"
 
-# Issue 8's accuracy targets on the POV-Ray set are not met yet (README "Independent validation"):
+# Issue 8's accuracy targets on the POV-Ray set are not met yet (docs/perception.md "Independent validation"):
 # they run with `ctest -L targets`; the suite holds a guard against regressions from today's level.
 exclude=targets
 start=$SECONDS

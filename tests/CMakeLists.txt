@@ -125,7 +125,7 @@ foreach(entry IN LISTS platoon_bad_inputs)
   endif()
 endforeach()
 add_test(NAME app.bad_inputs_documented
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs_documented_test.sh ${PROJECT_SOURCE_DIR}/README.md)
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs_documented_test.sh ${PROJECT_SOURCE_DIR}/docs/testing.md)
 
 # ROS 1 (built when ROS is found, ros/): the message conversions, and the platoon over ROS end to end
 # (a master, the simulator node and 3 follower nodes as processes, 20 s of simulated time in lockstep).

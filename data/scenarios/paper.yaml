@@ -1,6 +1,6 @@
 # The simulation study of Verginis, Bechlioulis, Dimarogonas, Kyriakopoulos, "Decentralized 2-D
 # Control of Vehicular Platoons under Limited Visual Feedback", IROS 2015, Section IV.
-# SI units unless a key says otherwise (_deg). Every key is listed; see README "Scenario files".
+# SI units unless a key says otherwise (_deg). Every key is listed; see docs/simulator.md "Scenario files".
 name: paper
 followers: 7                # N
 duration_s: 90              # simulated time [s]
@@ -94,14 +94,14 @@ rho_inf_beta_deg: 1.15      # steady-state bound on e_beta [deg]
 l_d: 0.5                    # funnel rate [1/s]
 l_beta: 0.5                 # funnel rate [1/s]
 
-# Gains that hold the funnel at 30 Hz with a 0.3 m/s leader (README "Reproducing the paper").
+# Gains that hold the funnel at 30 Hz with a 0.3 m/s leader (docs/paper.md "Gains").
 # The paper's own k_d = 0.005, k_beta = 0.001 are in paper-gains.yaml.
 k_d: 0.3                    # [m/s]
 k_beta: 0.0015              # [rad/s]
 v_max: 1.2                  # Pioneer 3-DX motor limit [m/s] (0 = none)
 omega_max: 5.0              # [rad/s] (0 = none)
 xi_margin: 1.0e-6           # xi is clamped to (1 - xi_margin) of the funnel edge
-bearing_step_limit: true    # sampled-data guard |omega| <= |beta| / T (README "Reproducing the paper")
+bearing_step_limit: true    # sampled-data guard |omega| <= |beta| / T (docs/paper.md "The sampled-data guard")
 
 marker_loss: {hold_s: 0.5}  # hold the last command this long, then stop
 

@@ -4,7 +4,7 @@
 # contains the expected message and nothing on stdout, and leave no file behind that was not there
 # after the entry's setup.
 # Usage: bad_input_test.sh ID BIN_DIR DATA_DIR
-#        bad_input_test.sh --table          prints the README table of every entry
+#        bad_input_test.sh --table          prints the docs/testing.md table of every entry
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 fixtures="$here/bad_inputs"
@@ -12,7 +12,7 @@ want=$1
 bin=${2:-}
 data=${3:-}
 
-table() {  # the README's rows: id, app, input, message
+table() {  # the rows of docs/testing.md's table: id, app, input, message
   printf '| %s | `%s` | %s | `%s` |\n' "$1" "$2" "$3" "$4"
 }
 

@@ -1,11 +1,11 @@
 # shellcheck shell=bash
 # The bad-input catalogue: every entry is one ctest (app.bad_input.ID) run by bad_input_test.sh, and
-# one row of the README's table (tests/app/bad_input_test.sh --table prints it; a test checks the
-# README holds exactly those rows).
+# one row of the table in docs/testing.md "Bad inputs" (tests/app/bad_input_test.sh --table prints
+# it; a test checks that the page holds exactly those rows).
 #
 # bad_input ID APP 'DESCRIPTION' 'EXPECTED MESSAGE' EXIT 'SETUP' ARGS...
 #   ID           unique, [a-z0-9_]
-#   DESCRIPTION  the bad input, as the README table says it
+#   DESCRIPTION  the bad input, as the table in docs/testing.md says it
 #   EXPECTED     a fixed substring of the one line on stderr (name the file and the field)
 #   EXIT         the exit code (2 for usage and input errors)
 #   SETUP        shell run first in the fresh working directory (files made there are not "left behind")

@@ -66,9 +66,8 @@ TEST(Calibration, RecoversTheCameraFromSyntheticViews) {
   const CalibrationResult& r = c.result;
   ASSERT_GE(r.view_names.size(), 12u);
   // Measured on these views: fx, fy 0.53 and 0.73 px off (0.13 %, 0.18 %), cx, cy 0.46 and 0.43 px,
-  // RMS 0.074 px (OpenCV) and 0.076 px (ViSP with kud), kud 0.0022 off (README "Worked example" of
-  // "Calibrating a camera", a similar set: RMS 0.063 / 0.065 px, kud -0.1223). Bounds at under
-  // twice those.
+  // RMS 0.074 px (OpenCV) and 0.076 px (ViSP with kud), kud 0.0022 off (docs/calibration.md
+  // "Worked example", a similar set: RMS 0.063 / 0.065 px, kud -0.1223). Bounds at under twice those.
   EXPECT_NEAR(r.K.at<double>(0, 0), kPx, 0.0025 * kPx);
   EXPECT_NEAR(r.K.at<double>(1, 1), kPy, 0.0025 * kPy);
   EXPECT_NEAR(r.K.at<double>(0, 2), kU0, 0.85);

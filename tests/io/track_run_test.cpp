@@ -105,7 +105,7 @@ TEST_P(ShippedSequence, MatchesGroundTruth) {
   fs::remove_all(out);
 }
 
-// Measured (README "Running on recorded footage" quotes the same table): apriltag 104 compared,
+// Measured (docs/footage.md "Worked example" quotes the same table): apriltag 104 compared,
 // 106 detected, range error median / max 0.011 / 0.065 %, bearing error 0.0017 / 0.0083 deg, the 14
 // others edge-on (not_found); sphere 97 compared, 97 detected, 0.15 / 0.56 %, 0.0043 / 0.015 deg,
 // the 23 others measured beyond the range gate (the 22 frames truly beyond 2 m, and frame 45 at

@@ -53,7 +53,7 @@ TEST(AprilTagTracker, MeetsTheAccuracyTargets) {
                                             linearFrames(), subset()));
   ASSERT_GT(st.in_view, 40u);
   // Measured on this subset: 48 of 48 found, range error median / max 0.032 / 0.48 %, bearing
-  // error 0.0019 / 0.158 deg (README "Accuracy against ground truth", whole grid: 652 of 652,
+  // error 0.0019 / 0.158 deg (docs/perception.md "Accuracy against ground truth", whole grid: 652 of 652,
   // 0.02 / 1.45 %, 0.002 / 0.165 deg). The bounds are about twice that, well inside the targets
   // (0.4 / 1.0 %, 0.03 / 0.1 deg for issue 8; 0.5 / 2 %, 0.1 / 0.3 deg before).
   EXPECT_EQ(st.valid_in_view, st.in_view);
@@ -69,7 +69,7 @@ TEST(SphereTracker, MeetsTheAccuracyTargets) {
                                             linearFrames(), subset()));
   ASSERT_GT(st.in_view, 15u);
   // Measured on this subset: 18 of 18 found, range error median / max 0.091 / 1.34 %, bearing
-  // error 0.0026 / 0.0141 deg (README "Accuracy against ground truth", whole grid: 136 of 136,
+  // error 0.0026 / 0.0141 deg (docs/perception.md "Accuracy against ground truth", whole grid: 136 of 136,
   // 0.09 / 0.91 %, 0.002 / 0.010 deg). The bounds are about twice that (the targets: 1 / 3 %,
   // 0.05 / 0.2 deg).
   EXPECT_EQ(st.valid_in_view, st.in_view);

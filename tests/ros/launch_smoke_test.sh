@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's demo as roslaunch runs it: ros/launch/platoon_sim.launch (the self-including
+# The demo of docs/ros.md as roslaunch runs it: ros/launch/platoon_sim.launch (the self-including
 # followers.launch, the nodes found through the build tree's package.xml), free running in real
 # time, 2 followers for 4 s, on a master of its own on a free port. Checks the simulator's results:
 # every step logged, no funnel violation, collision, connectivity break or NaN command.

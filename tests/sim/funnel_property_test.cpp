@@ -2,7 +2,7 @@
 // satisfy Assumption A1 and random bounded leader maneuvers keep every follower inside its funnel,
 // with finite commands.
 //
-// Sampling domain, a subset of A1 (README "Where the guarantee holds in a sampled loop"): initial
+// Sampling domain, a subset of A1 (docs/paper.md "Where the guarantee holds in a sampled loop"): initial
 // d in [0.35, 1.35] m (|e_d(0)| <= 0.6 m), |beta| <= 30 deg, |gamma| <= 30 deg; 1-7 followers; 3-5
 // leader segments of 5-20 s, cruise speed 0-0.4 m/s, |omega_0| <= 0.1 rad/s; the shipped gains and
 // motor limits of paper.yaml. Closer to the A1 boundary the sampled, saturated loop can fail: the

@@ -1,6 +1,6 @@
 // The closed loop through images: render -> track -> PPC -> move, with each marker type. A shorter
 // version of the paper scenario (3 followers, 20 s) in the grey void must keep every guarantee, and
-// so must a 10 s run through the realistic room; the full 7 x 60 s runs are in the README.
+// so must a 10 s run through the realistic room; the full 7 x 60 s runs are in docs/perception.md.
 #include "platoon/io/scenario.hpp"
 #include "platoon/kinematics/unicycle.hpp"
 #include "platoon/sim/image_sensor.hpp"
@@ -58,11 +58,11 @@ TEST_P(ImageLoop, ShortPaperScenarioKeepsEveryGuarantee) {
   const RunMetrics m = runThroughImages(sc);
   EXPECT_LE(m.frames_marker_lost, m.follower_steps / 100);  // at most 1 % of frames
   // Measured on this 3 x 20 s void loop: sphere 0.92 / 2.83 mm range error median / max and
-  // 0.0066 deg bearing error max; AprilTag 0.061 / 0.62 mm and 0.072 deg (README "Closed loop
+  // 0.0066 deg bearing error max; AprilTag 0.061 / 0.62 mm and 0.072 deg (docs/perception.md "Closed loop
   // through images" quotes the 7 x 60 s room loops: AprilTag 0.17 / 1.0 mm, sphere 1.5 mm median).
   expectErrorsWithin(m, marker == "sphere" ? ErrorBounds{0.0018, 0.0055, 0.013} : ErrorBounds{0.00012, 0.0012, 0.14});
   // The specification is 0.0625 m and 1.15 deg; measured 0.0262 m and 0.204 deg (sphere), 0.0254 m
-  // and 0.213 deg (AprilTag), as in the ideal-sensor paper run (README: 0.0256 m, 0.256 deg).
+  // and 0.213 deg (AprilTag), as in the ideal-sensor paper run (docs/paper.md "Gains": 0.0256 m, 0.256 deg).
   EXPECT_LE(m.steady_state_max_abs_e_d_m, 0.045);
   EXPECT_LE(m.steady_state_max_abs_e_beta_rad, deg2rad(0.4));
 }
@@ -104,9 +104,9 @@ void expectRoomLoopKeepsEveryGuarantee(const char* marker, const ErrorBounds& bo
 }  // namespace
 
 // Measured on this 3 x 10 s room loop: range error median / max 0.194 / 0.745 mm, bearing error max
-// 0.0925 deg (README "Closed loop through images", 7 x 60 s: 0.17 / 1.0 mm, 0.098 deg).
+// 0.0925 deg (docs/perception.md "Closed loop through images", 7 x 60 s: 0.17 / 1.0 mm, 0.098 deg).
 TEST(RoomLoop, AprilTagKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("apriltag", {0.00035, 0.0014, 0.18}); }
 
 // Measured on this 3 x 10 s room loop: range error median / max 1.34 / 12.1 mm, bearing error max
-// 0.0917 deg (README "Closed loop through images", 7 x 60 s: 1.5 mm median; it fails after t = 19 s).
+// 0.0917 deg (docs/perception.md "Closed loop through images", 7 x 60 s: 1.5 mm median; it fails after t = 19 s).
 TEST(RoomLoop, SphereKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("sphere", {0.0025, 0.024, 0.18}); }

@@ -43,12 +43,12 @@ TEST(PaperScenario, ShippedGainsKeepEveryGuarantee) {
   EXPECT_EQ(m.nan_commands, 0u);
   EXPECT_EQ(m.frames_marker_lost, 0u);
   // After the transient the errors stay well within the paper's steady-state specification (0.0625 m,
-  // 1.15 deg). The bounds guard today's figures, README "Reproducing the paper": 0.0256 m and
+  // 1.15 deg). The bounds guard today's figures, docs/paper.md "Gains": 0.0256 m and
   // 0.256 deg (measured 0.025593 m, 0.256239 deg), so an error twice as large fails.
   EXPECT_LE(m.steady_state_max_abs_e_d_m, 0.045);
   EXPECT_LE(m.steady_state_max_abs_e_beta_rad, deg2rad(0.45));
   EXPECT_GT(m.steady_state_from_s, 10.0);
-  // The README's other figures of this run: |beta| within 8.4 deg (measured 8.378 deg, the constraint
+  // docs/paper.md's other figures of this run: |beta| within 8.4 deg (measured 8.378 deg, the constraint
   // is 45 deg) and a peak |omega| of 0.089 rad/s (measured 0.08863; chattering would multiply it).
   EXPECT_LE(m.max_abs_bearing_rad, deg2rad(15.0));
   EXPECT_LE(m.max_abs_omega, 0.16);

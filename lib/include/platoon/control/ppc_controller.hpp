@@ -39,7 +39,7 @@ struct PpcSpec {
 
 /// Gains and actuator limits.
 struct PpcGains {
-  double k_d{0.3};        ///< distance gain k_d [m/s] (default: the shipped gain, see README "Gains")
+  double k_d{0.3};        ///< distance gain k_d [m/s] (default: the shipped gain, see docs/paper.md "Gains")
   double k_beta{0.0015};  ///< bearing gain k_beta [rad/s] (default: the shipped gain)
   double v_max{0.0};      ///< |v| limit [m/s]; 0 = no saturation
   double omega_max{0.0};  ///< |omega| limit [rad/s]; 0 = no saturation

@@ -4,7 +4,7 @@
 // the project's trackers and, on the set's AprilTag frames, vpDetectorAprilTag with its defaults.
 // Everything is computed before anything is printed: an error is one line on stderr, exit code 2
 // (1 for an internal error).
-// --scene void: the markers alone on grey, linear response (the grid as it always was); --scene
+// --scene void (the default): the markers alone on grey, linear response; --scene
 // room: the scenario's room, mounts and camera response, the predecessor's body under its marker.
 
 #include <CLI/CLI.hpp>

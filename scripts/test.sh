@@ -8,8 +8,8 @@ set -euo pipefail
 source "$(dirname "$0")/common.sh"
 "$root/scripts/install-deps.sh"
 
-# Issue 8's accuracy targets on the POV-Ray set are not met yet (docs/perception.md "Independent validation"):
-# they run with `ctest -L targets`; the suite holds a guard against regressions from today's level.
+# The accuracy targets on the POV-Ray set are not all met (docs/perception.md "Independent
+# validation"): they run with `ctest -L targets`, and the suite's guard holds the measured level.
 exclude=targets
 start=$SECONDS
 if [ "${PLATOON_SANITIZE:-OFF}" = "ON" ]; then

@@ -101,7 +101,7 @@ bad_input camera_xml_px_not_a_number platoon-track 'camera: a ViSP XML px that i
   "c.xml: camera 'camera-90deg': not a readable ViSP camera file" 2 \
   'sed "s/<px>320</<px>wide</" "$data/sequences/apriltag/camera.xml" > c.xml' \
   -i "$data/sequences/apriltag/follower-1" --camera c.xml -o out -q
-bad_input camera_xml_broken_distortion_model platoon-track 'camera: a ViSP XML whose distortion model has px 0 (the plain model was used instead)' \
+bad_input camera_xml_broken_distortion_model platoon-track 'camera: a ViSP XML whose distortion model has px 0 (an error, not a silent fallback to the plain model)' \
   "c.xml: camera 'camera-90deg': not a readable ViSP camera file: Camera parameter px = 0" 2 \
   'awk "/perspectiveProjWithDistortion/ {d = 1} d && /<px>/ {sub(/<px>320/, \"<px>0\")} {print}" "$data/sequences/apriltag/camera.xml" > c.xml' \
   -i "$data/sequences/apriltag/follower-1" --camera c.xml -o out -q
@@ -111,7 +111,7 @@ bad_input camera_xml_huge_image platoon-track 'camera: a ViSP XML image size of 
   -i "$data/sequences/apriltag/follower-1" --camera c.xml -o out -q
 
 # --- CLI options ---
-bad_input cli_sim_unknown_option platoon-sim 'an unknown option (CLI11 used to add a second line)' \
+bad_input cli_sim_unknown_option platoon-sim 'an unknown option (one line, without the hint CLI11 adds)' \
   'platoon-sim: error: The following argument was not expected: --bogus' 2 '' \
   --bogus -o out -q
 bad_input cli_sim_followers_zero platoon-sim '`--followers 0`' \
@@ -120,10 +120,10 @@ bad_input cli_sim_followers_zero platoon-sim '`--followers 0`' \
 bad_input cli_sim_threads_zero platoon-sim '`--threads 0`' \
   '--threads: Value 0 not in range 1 to 256' 2 '' \
   --threads 0 --sensor image -o out -q
-bad_input cli_sim_duration_nan platoon-sim '`--duration nan` (CLI11 let it through, and the scenario duration was used)' \
+bad_input cli_sim_duration_nan platoon-sim '`--duration nan` (an error, not a fallback to the scenario duration)' \
   "--duration: must be a finite number > 0 (got 'nan')" 2 '' \
   --duration nan -o out -q
-bad_input cli_sim_seed_overflow platoon-sim '`--seed` beyond 63 bits (CLI11 clamped it)' \
+bad_input cli_sim_seed_overflow platoon-sim '`--seed` beyond 63 bits (refused, not clamped)' \
   'paper.yaml: seed: must be in 0..9223372036854775807' 2 '' \
   --seed 99999999999999999999 -o out -q
 bad_input cli_track_tag_id_outside_family platoon-track '`--tag-id 587` with the 36h11 family (ids 0..586)' \

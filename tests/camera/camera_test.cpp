@@ -198,7 +198,7 @@ TEST(CameraModel, SeesInsideViewAndRangeOnly) {
 }
 
 TEST(Mounting, DefaultMountsGiveHypotAndMinusX) {
-  // CONVENTIONS: with default mounts a marker at camera (X, Y, Z) is at range hypot(X, Z) and
+  // docs/conventions.md "Signs": with default mounts a marker at camera (X, Y, Z) is at range hypot(X, Z) and
   // bearing atan2(-X, Z): a marker on the LEFT of the image (X < 0) has beta > 0.
   const RangeBearing rb = predecessorFromMarkerCentre(-0.3, 0.1, 1.2, CameraMount{}, MarkerSpec{});
   EXPECT_NEAR(rb.range, std::hypot(0.3, 1.2), 1e-12);

@@ -155,7 +155,8 @@ TEST(Experiment, RerunningTheWrittenScenarioGivesTheSameImageSensorLog) {
 }
 
 TEST(Experiment, ScenarioNameStaysTextInTheFigures) {
-  // A quote used to end gnuplot's string: the rest ran as gnuplot commands, system() included.
+  // A quote in the name must not end gnuplot's string, or the rest would run as gnuplot commands
+  // (system() included).
   const fs::path dir = tempDir("name");
   const Scenario sc = loadScenario(kPaper, {"followers=1", "duration_s=1",
                                             "name=it's' ; system('touch pwned') ; x=' `touch pwned2` @x e_d^2 {z}"});

@@ -203,7 +203,7 @@ TEST(Scenario, ErrorsNameTheFileAndTheKey) {
       {{"leader.segments.-1.v=1"}, "test.yaml: leader.segments.-1.v: '-1' is not a list index"},
       {{"leader.segments.99999999999999999999.v=1"}, "'99999999999999999999' is not a list index"},
       {{"k_d="}, "test.yaml: k_d: has no value"},
-      // Whole numbers: range-checked before they are narrowed (2^32 + 1 used to become 1).
+      // Whole numbers: range-checked before they are narrowed (2^32 + 1 must not wrap to 1).
       {{"leader.substeps=4294967297"}, "test.yaml: leader.substeps: must be in 1..1000"},
       {{"followers=4294967297"}, "test.yaml: followers: must be in 1..1000"},
       {{"followers=99999999999999999999999"}, "test.yaml: followers: must be in 1..1000"},
@@ -222,7 +222,7 @@ TEST(Scenario, ErrorsNameTheFileAndTheKey) {
       {{"k_d=1e999"}, "test.yaml: k_d: expected a number"},
       {{"render.gamma=0x1p1"}, "test.yaml: render.gamma: '0x1p1' is not a camera response"},
       {{"render.gamma=2.2x"}, "test.yaml: render.gamma: '2.2x' is not a camera response"},
-      // Flags are true or false, nothing else (True, yes and ture used to mean false).
+      // Flags are true or false, nothing else (True, yes and ture are errors, not false).
       {{"camera.distortion=True"}, "test.yaml: camera.distortion: expected true or false"},
       {{"camera.distortion=yes"}, "test.yaml: camera.distortion: expected true or false"},
       {{"camera.distortion=ture"}, "test.yaml: camera.distortion: expected true or false"},

@@ -74,8 +74,8 @@ std::vector<std::vector<std::string>> readRows(const fs::path& csv) {
 
 }  // namespace
 
-// Each shipped sequence against its ground truth, at about twice today's errors (well inside the
-// perception issue's targets), and why each frame without a detection has none.
+// Each shipped sequence against its ground truth, at about twice the measured errors (well inside
+// the perception targets), and why each frame without a detection has none.
 struct ShippedCase {
   const char* marker;
   std::size_t min_compared;

@@ -1,5 +1,5 @@
-// Trackers on rendered, noisy 640x480 frames (sigma = 2 grey levels) against ground truth. Today's
-// accuracy, well inside the targets, is guarded on a representative subset of the grid
+// Trackers on rendered, noisy 640x480 frames (sigma = 2 grey levels) against ground truth. The
+// measured accuracy, well inside the targets, is guarded on a representative subset of the grid
 // platoon-accuracy prints.
 #include "platoon/perception/apriltag_tracker.hpp"
 #include "platoon/perception/sphere_tracker.hpp"
@@ -55,7 +55,7 @@ TEST(AprilTagTracker, MeetsTheAccuracyTargets) {
   // Measured on this subset: 48 of 48 found, range error median / max 0.032 / 0.48 %, bearing
   // error 0.0019 / 0.158 deg (docs/perception.md "Accuracy against ground truth", whole grid: 652 of 652,
   // 0.02 / 1.45 %, 0.002 / 0.165 deg). The bounds are about twice that, well inside the targets
-  // (0.4 / 1.0 %, 0.03 / 0.1 deg for issue 8; 0.5 / 2 %, 0.1 / 0.3 deg before).
+  // (0.4 / 1.0 %, 0.03 / 0.1 deg).
   EXPECT_EQ(st.valid_in_view, st.in_view);
   EXPECT_LE(st.range_err_median_pct, 0.06);
   EXPECT_LE(st.range_err_max_pct, 0.9);

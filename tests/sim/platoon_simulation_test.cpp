@@ -43,7 +43,7 @@ TEST(PaperScenario, ShippedGainsKeepEveryGuarantee) {
   EXPECT_EQ(m.nan_commands, 0u);
   EXPECT_EQ(m.frames_marker_lost, 0u);
   // After the transient the errors stay well within the paper's steady-state specification (0.0625 m,
-  // 1.15 deg). The bounds guard today's figures, docs/paper.md "Gains": 0.0256 m and
+  // 1.15 deg). The bounds guard the measured figures, docs/paper.md "Gains": 0.0256 m and
   // 0.256 deg (measured 0.025593 m, 0.256239 deg), so an error twice as large fails.
   EXPECT_LE(m.steady_state_max_abs_e_d_m, 0.045);
   EXPECT_LE(m.steady_state_max_abs_e_beta_rad, deg2rad(0.45));

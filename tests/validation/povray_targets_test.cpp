@@ -1,5 +1,6 @@
-// Issue 8's targets for the trackers on the POV-Ray validation set (validation/povray_stats.hpp).
-// Not met yet: label `targets`, run with `ctest -L targets`; povray_guard_test.cpp keeps today's level.
+// The accuracy targets for the trackers on the POV-Ray validation set (validation/povray_stats.hpp),
+// not all met (docs/status.md): label `targets`, run with `ctest -L targets`; povray_guard_test.cpp
+// holds the measured level.
 
 #include <gtest/gtest.h>
 

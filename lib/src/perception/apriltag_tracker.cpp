@@ -200,12 +200,12 @@ bool AprilTagTracker::locateCoarsely(const vpImage<unsigned char>& I, PixelWindo
     zarray_get(detections, i, &det);
     if (det->id != opt_.tag_id) continue;
     double l = INFINITY, t = INFINITY, r = -INFINITY, b = -INFINITY;
-    for (const auto& p : det->p) {  // the library's convention: pixel centres at +0.5
+    for (const auto& p : det->p) {  // the library's pixel centres are at +0.5 (docs/conventions.md "ViSP facts")
       l = std::min(l, p[0] - 0.5), r = std::max(r, p[0] - 0.5);
       t = std::min(t, p[1] - 0.5), b = std::max(b, p[1] - 0.5);
     }
-    // A small (far) tag is left to the whole-frame search, which the accuracy figures were made
-    // with: in a window the decimated quads of a tag of a few modules can differ.
+    // A small (far) tag is left to the whole-frame search: in a window the decimated quads of a
+    // tag of a few modules can differ from the whole frame's.
     if (std::max(r - l, b - t) < kCoarseMinSizePx) break;
     around = windowAround(l, t, r, b);
     found = true;
@@ -281,7 +281,7 @@ MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, cons
         P.set_x(x), P.set_y(y);
         pose.addPoint(P);
       }
-      // Virtual visual servoing from each planar solution; the residuals decide as before. The
+      // Virtual visual servoing from each planar solution; their residuals decide below. The
       // second one only when the detector found the two close (a clear winner stays one).
       pose.computePose(vpPose::VIRTUAL_VS, cMo_visp);
       e1 = pose.computeResidual(cMo_visp);

@@ -1,7 +1,7 @@
 #pragma once
 // Small value types shared by every module. SI units throughout; angles in radians.
-// Frames and signs follow CONVENTIONS.md: world z up, heading phi counter-clockwise from world x,
-// body frame x forward / y left, bearing beta > 0 when the predecessor is to the LEFT.
+// Frames and signs (docs/conventions.md "Frames", "Signs"): world z up, heading phi counter-clockwise
+// from world x, body frame x forward / y left, bearing beta > 0 when the predecessor is to the LEFT.
 
 #include <cmath>
 

@@ -28,7 +28,7 @@ class UnicycleIntegrator {
   double sin_heading_{0.0};
 };
 
-/// Range d and bearing beta of `predecessor` seen from `follower` (CONVENTIONS.md section 2):
+/// Range d and bearing beta of `predecessor` seen from `follower` (docs/conventions.md "Signs"):
 /// p = R(-phi_i) (p_{i-1} - p_i), d = |p|, beta = atan2(p_y, p_x).
 RangeBearing rangeBearing(const Pose2& follower, const Pose2& predecessor);
 

@@ -214,6 +214,173 @@ bool AprilTagTracker::locateCoarsely(const vpImage<unsigned char>& I, PixelWindo
   return found;
 }
 
+namespace {
+
+// Some corner lies within `margin` [px] of the border of a W x H image.
+bool cutByBorder(const std::array<vpImagePoint, 4>& q, double margin, unsigned W, unsigned H) {
+  bool cut = false;
+  for (const vpImagePoint& p : q)
+    cut = cut || p.get_u() < margin || p.get_v() < margin || p.get_u() > W - 1.0 - margin || p.get_v() > H - 1.0 - margin;
+  return cut;
+}
+
+// One tag edge k -> k + 1 of the detected corners, as the edge model sees it.
+struct Edge {
+  double au, av, tu, tv, nu, nv;  // start, unit direction, outward unit normal
+  double len, half_module;        // [px]; half a module across this edge
+};
+
+// The 4 edges of corners c around their centre (cu, cv), and the smallest module [px] of a black
+// square `modules` wide; false if an edge is too short to be located.
+bool tagEdges(const std::array<vpImagePoint, 4>& c, int modules, std::array<Edge, 4>& edges, double& module) {
+  const double cu = 0.25 * (c[0].get_u() + c[1].get_u() + c[2].get_u() + c[3].get_u());
+  const double cv = 0.25 * (c[0].get_v() + c[1].get_v() + c[2].get_v() + c[3].get_v());
+  module = INFINITY;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const vpImagePoint& a = c[k];
+    const vpImagePoint& b = c[(k + 1) % 4];
+    Edge& e = edges[k];
+    e.len = vpImagePoint::distance(a, b);
+    if (!(e.len > 8.0)) return false;
+    module = std::min(module, e.len / modules);
+    e.au = a.get_u(), e.av = a.get_v();
+    e.tu = (b.get_u() - a.get_u()) / e.len, e.tv = (b.get_v() - a.get_v()) / e.len;
+    e.nu = -e.tv, e.nv = e.tu;
+    if (e.nu * (a.get_u() - cu) + e.nv * (a.get_v() - cv) < 0.0) e.nu = -e.nu, e.nv = -e.nv;
+    // A module across this edge: the neighbouring edges' length sets it.
+    e.half_module = 0.5 * std::min(vpImagePoint::distance(c[(k + 3) % 4], a), vpImagePoint::distance(b, c[(k + 2) % 4])) /
+                    modules;
+  }
+  return true;
+}
+
+// Profiles across an edge, clear of the corners where the neighbouring edge enters them: how many,
+// and where profile j of n crosses the edge.
+int profileCount(const Edge& e) { return std::clamp(static_cast<int>(e.len / 1.5), 6, 40); }
+void profileBase(const Edge& e, int j, int n, double& bu, double& bv) {
+  const double s = e.len * (0.15 + 0.7 * (j + 0.5) / n);
+  bu = e.au + s * e.tu, bv = e.av + s * e.tv;
+}
+// Mean of 3 samples around distance r along the edge's normal from (bu, bv).
+double mean3(const LinearImage& L, const Edge& e, double bu, double bv, double r) {
+  return (L(bu + (r - 0.25) * e.nu, bv + (r - 0.25) * e.nv) + L(bu + r * e.nu, bv + r * e.nv) +
+          L(bu + (r + 0.25) * e.nu, bv + (r + 0.25) * e.nv)) / 3.0;
+}
+
+// Black and white levels of the tag, in the middles of its black ring and of the white ring
+// around it: as far from the edge as from the data bits and from what lies beyond the plate, so
+// a symmetric blur moves both alike, which cancels. Taken on the edges with room for it (a
+// plate seen obliquely has narrow modules across two of its edges). False without enough room or
+// contrast.
+bool tagLevels(const LinearImage& L, const std::array<Edge, 4>& edges, double& black, double& white) {
+  std::vector<double> blacks, whites;
+  for (int pass = 0; pass < 2 && blacks.empty(); ++pass)
+    for (const Edge& e : edges) {
+      if (pass == 0 && e.half_module < 1.5) continue;
+      const double w = std::min(e.half_module, 4.0);
+      for (int j = 0, n = profileCount(e); j < n; ++j) {
+        double bu = 0, bv = 0;
+        profileBase(e, j, n, bu, bv);
+        if (!L.inside(bu - (w + 0.25) * e.nu, bv - (w + 0.25) * e.nv) || !L.inside(bu + (w + 0.25) * e.nu, bv + (w + 0.25) * e.nv))
+          continue;
+        blacks.push_back(mean3(L, e, bu, bv, -w));
+        whites.push_back(mean3(L, e, bu, bv, w));
+      }
+    }
+  if (blacks.size() < 6) return false;
+  const auto mid = static_cast<long>(blacks.size() / 2);
+  std::nth_element(blacks.begin(), blacks.begin() + mid, blacks.end());
+  std::nth_element(whites.begin(), whites.begin() + mid, whites.end());
+  black = blacks[static_cast<std::size_t>(mid)], white = whites[static_cast<std::size_t>(mid)];
+  return white - black > 8.0;
+}
+
+// The line of edge E: on each profile, the edge at start + the length covered by black (integral
+// of 1 - (I - black) / (white - black) over a window centred on the detector's edge, then once more
+// on the edge found); false if too few profiles fit in the image.
+bool edgeLine(const LinearImage& L, const Edge& E, double black, double white, Line& line) {
+  const double w = std::clamp(E.half_module, 1.2, 4.0), step = 0.5;
+  const int n = profileCount(E);
+  std::vector<vpImagePoint> pts;
+  for (int j = 0; j < n; ++j) {
+    double bu = 0, bv = 0;
+    profileBase(E, j, n, bu, bv);
+    auto prof = [&](double r) { return L(bu + r * E.nu, bv + r * E.nv); };
+    double e = 0.0;
+    bool ok = true;
+    for (int pass = 0; pass < 2 && ok; ++pass) {
+      const double lo = e - w, hi = e + w;
+      ok = L.inside(bu + lo * E.nu, bv + lo * E.nv) && L.inside(bu + hi * E.nu, bv + hi * E.nv);
+      double dark = 0.0;
+      for (double r = lo + 0.5 * step; r < hi && ok; r += step)
+        dark += step * (1.0 - std::clamp((prof(r) - black) / (white - black), 0.0, 1.0));
+      e = std::clamp(lo + dark, -w, w);
+    }
+    if (ok) pts.emplace_back(bv + e * E.nv, bu + e * E.nu);  // vpImagePoint(i = v, j = u)
+  }
+  return static_cast<int>(pts.size()) >= n / 2 && fitLine(pts, line);
+}
+
+}  // namespace
+
+// The detector's two planar solutions (ViSP's tag frame) and their residuals; alt only if have_alt.
+struct AprilTagTracker::PlanarSolutions {
+  vpHomogeneousMatrix cMo, alt;
+  double e1{0}, e2{INFINITY};
+  bool have_alt{false};
+};
+
+void AprilTagTracker::rememberCorners(const std::array<vpImagePoint, 4>& c) {
+  last_left_ = std::min({c[0].get_u(), c[1].get_u(), c[2].get_u(), c[3].get_u()});
+  last_right_ = std::max({c[0].get_u(), c[1].get_u(), c[2].get_u(), c[3].get_u()});
+  last_top_ = std::min({c[0].get_v(), c[1].get_v(), c[2].get_v(), c[3].get_v()});
+  last_bottom_ = std::max({c[0].get_v(), c[1].get_v(), c[2].get_v(), c[3].get_v()});
+}
+
+void AprilTagTracker::addTagCorners(vpPose& pose, const std::array<vpImagePoint, 4>& c, const vpHomogeneousMatrix& detected,
+                                    const vpCameraParameters& cam, int left, int top) const {
+  const double h = 0.5 * marker_.tag_size_m;
+  for (const vpImagePoint& p : c) {
+    double best = INFINITY, bx = 0, by = 0;
+    for (int k = 0; k < 4; ++k) {
+      vpPoint P((k & 1) ? h : -h, (k & 2) ? h : -h, 0.0);
+      P.track(detected);
+      double u = 0, v = 0;
+      vpMeterPixelConversion::convertPoint(cam, P.get_x(), P.get_y(), u, v);
+      const double d = std::hypot(u - 0.5 + left - p.get_u(), v - 0.5 + top - p.get_v());
+      if (d < best) best = d, bx = P.get_oX(), by = P.get_oY();
+    }
+    vpPoint P(bx, by, 0.0);
+    double x = 0, y = 0;
+    vpPixelMeterConversion::convertPoint(camera_.cam, p, x, y);
+    P.set_x(x), P.set_y(y);
+    pose.addPoint(P);
+  }
+}
+
+MarkerMeasurement AprilTagTracker::measurementOf(const PlanarSolutions& s, MarkerMeasurement out) const {
+  vpHomogeneousMatrix cMo = tagPoseFromVisp(s.cMo);
+  if (s.have_alt) {
+    const vpHomogeneousMatrix alt = tagPoseFromVisp(s.alt);
+    // Close residuals: the plate stands vertical on its vehicle, take the more vertical one.
+    if (s.e2 < 3.0 * s.e1 && tilt(alt) < tilt(cMo)) cMo = alt;
+  }
+  out.marker_x = cMo[0][3], out.marker_y = cMo[1][3], out.marker_z = cMo[2][3];
+  const RangeBearing rb = predecessorFromMarker(cMo, mount_, marker_);
+  out.range = rb.range;
+  out.bearing = rb.bearing;
+  out.quality = 1.0 / (1.0 + 1e5 * s.e1);  // e1: the pose residual, ~1e-7 for a clean detection
+  // Corners that no square's image fits (about 1.5 px rms at f = 320 px): the pose is not to
+  // be trusted, whichever solution it is.
+  if (!(s.e1 < kMaxPoseResidual)) {
+    out.status = TrackStatus::pose_ambiguous;
+    return out;
+  }
+  // Beyond the gate: measured, but not a measurement.
+  out.status = std::hypot(cMo[0][3], cMo[2][3]) < camera_.range_m ? TrackStatus::ok : TrackStatus::out_of_range;
+  return out;
+}
+
 MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, const PixelWindow& w) {
   MarkerMeasurement out;
   const PixelWindow clip = w.within(static_cast<int>(I.getWidth()), static_cast<int>(I.getHeight()));
@@ -239,77 +406,34 @@ MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, cons
     std::array<vpImagePoint, 4> c;
     for (std::size_t k = 0; k < 4; ++k)  // ViSP convention, full image
       c[k].set_uv(corners[i][k].get_u() - 0.5 + left, corners[i][k].get_v() - 0.5 + top);
-    const double m = opt_.border_margin_px;
-    auto cutOf = [&](const std::array<vpImagePoint, 4>& q) {
-      bool cut = false;
-      for (const vpImagePoint& p : q)
-        cut = cut || p.get_u() < m || p.get_v() < m || p.get_u() > I.getWidth() - 1.0 - m || p.get_v() > I.getHeight() - 1.0 - m;
-      return cut;
-    };
     out.u = 0.25 * (c[0].get_u() + c[1].get_u() + c[2].get_u() + c[3].get_u());
     out.v = 0.25 * (c[0].get_v() + c[1].get_v() + c[2].get_v() + c[3].get_v());
-    if (cutOf(c)) {
+    if (cutByBorder(c, opt_.border_margin_px, I.getWidth(), I.getHeight())) {
       out.status = TrackStatus::cut_by_border;
       return out;
     }
-    last_left_ = std::min({c[0].get_u(), c[1].get_u(), c[2].get_u(), c[3].get_u()});
-    last_right_ = std::max({c[0].get_u(), c[1].get_u(), c[2].get_u(), c[3].get_u()});
-    last_top_ = std::min({c[0].get_v(), c[1].get_v(), c[2].get_v(), c[3].get_v()});
-    last_bottom_ = std::max({c[0].get_v(), c[1].get_v(), c[2].get_v(), c[3].get_v()});
-    vpHomogeneousMatrix cMo_visp = poses[i], alt_visp;
-    double e1 = err[i], e2 = i < err2.size() ? err2[i] : INFINITY;
-    const bool have_alt = std::isfinite(e2) && i < poses2.size();
-    if (have_alt) alt_visp = poses2[i];
-    if (border_modules_ > 0 && refineCorners(I, PixelWindow{left, top, right, bottom}, c) && !cutOf(c)) {
+    rememberCorners(c);
+    PlanarSolutions s;
+    s.cMo = poses[i];
+    s.e1 = err[i], s.e2 = i < err2.size() ? err2[i] : INFINITY;
+    s.have_alt = std::isfinite(s.e2) && i < poses2.size();
+    if (s.have_alt) s.alt = poses2[i];
+    if (border_modules_ > 0 && refineCorners(I, PixelWindow{left, top, right, bottom}, c) &&
+        !cutByBorder(c, opt_.border_margin_px, I.getWidth(), I.getHeight())) {
       // Which tag corner each image corner is: project the detector's pose (its camera has the
       // +0.5 px principal point, as its corners).
       vpPose pose;
-      const double h = 0.5 * marker_.tag_size_m;
-      for (const vpImagePoint& p : c) {
-        double best = INFINITY, bx = 0, by = 0;
-        for (int k = 0; k < 4; ++k) {
-          vpPoint P((k & 1) ? h : -h, (k & 2) ? h : -h, 0.0);
-          P.track(poses[i]);
-          double u = 0, v = 0;
-          vpMeterPixelConversion::convertPoint(cam, P.get_x(), P.get_y(), u, v);
-          const double d = std::hypot(u - 0.5 + left - p.get_u(), v - 0.5 + top - p.get_v());
-          if (d < best) best = d, bx = P.get_oX(), by = P.get_oY();
-        }
-        vpPoint P(bx, by, 0.0);
-        double x = 0, y = 0;
-        vpPixelMeterConversion::convertPoint(camera_.cam, p, x, y);
-        P.set_x(x), P.set_y(y);
-        pose.addPoint(P);
-      }
+      addTagCorners(pose, c, poses[i], cam, left, top);
       // Virtual visual servoing from each planar solution; their residuals decide below. The
       // second one only when the detector found the two close (a clear winner stays one).
-      pose.computePose(vpPose::VIRTUAL_VS, cMo_visp);
-      e1 = pose.computeResidual(cMo_visp);
-      if (have_alt && e2 < 3.0 * err[i]) {
-        pose.computePose(vpPose::VIRTUAL_VS, alt_visp);
-        e2 = pose.computeResidual(alt_visp);
+      pose.computePose(vpPose::VIRTUAL_VS, s.cMo);
+      s.e1 = pose.computeResidual(s.cMo);
+      if (s.have_alt && s.e2 < 3.0 * err[i]) {
+        pose.computePose(vpPose::VIRTUAL_VS, s.alt);
+        s.e2 = pose.computeResidual(s.alt);
       }
     }
-    vpHomogeneousMatrix cMo = tagPoseFromVisp(cMo_visp);
-    if (have_alt) {
-      const vpHomogeneousMatrix alt = tagPoseFromVisp(alt_visp);
-      // Close residuals: the plate stands vertical on its vehicle, take the more vertical one.
-      if (e2 < 3.0 * e1 && tilt(alt) < tilt(cMo)) cMo = alt;
-    }
-    out.marker_x = cMo[0][3], out.marker_y = cMo[1][3], out.marker_z = cMo[2][3];
-    const RangeBearing rb = predecessorFromMarker(cMo, mount_, marker_);
-    out.range = rb.range;
-    out.bearing = rb.bearing;
-    out.quality = 1.0 / (1.0 + 1e5 * e1);  // e1: the pose residual, ~1e-7 for a clean detection
-    // Corners that no square's image fits (about 1.5 px rms at f = 320 px): the pose is not to
-    // be trusted, whichever solution it is.
-    if (!(e1 < kMaxPoseResidual)) {
-      out.status = TrackStatus::pose_ambiguous;
-      return out;
-    }
-    // Beyond the gate: measured, but not a measurement.
-    out.status = std::hypot(cMo[0][3], cMo[2][3]) < camera_.range_m ? TrackStatus::ok : TrackStatus::out_of_range;
-    return out;
+    return measurementOf(s, out);
   }
   return out;  // not_found
 }
@@ -317,90 +441,14 @@ MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, cons
 bool AprilTagTracker::refineCorners(const vpImage<unsigned char>& I, const PixelWindow& bounds,
                                     std::array<vpImagePoint, 4>& c) const {
   const LinearImage L{I, response_.table(), bounds};
-  const double cu = 0.25 * (c[0].get_u() + c[1].get_u() + c[2].get_u() + c[3].get_u());
-  const double cv = 0.25 * (c[0].get_v() + c[1].get_v() + c[2].get_v() + c[3].get_v());
-  struct Edge {
-    double au, av, tu, tv, nu, nv;  // start, unit direction, outward unit normal
-    double len, half_module;        // [px]; half a module across this edge
-  };
   std::array<Edge, 4> edges;
   double module = INFINITY;  // [px]
-  for (std::size_t k = 0; k < 4; ++k) {
-    const vpImagePoint& a = c[k];
-    const vpImagePoint& b = c[(k + 1) % 4];
-    Edge& e = edges[k];
-    e.len = vpImagePoint::distance(a, b);
-    if (!(e.len > 8.0)) return false;
-    module = std::min(module, e.len / border_modules_);
-    e.au = a.get_u(), e.av = a.get_v();
-    e.tu = (b.get_u() - a.get_u()) / e.len, e.tv = (b.get_v() - a.get_v()) / e.len;
-    e.nu = -e.tv, e.nv = e.tu;
-    if (e.nu * (a.get_u() - cu) + e.nv * (a.get_v() - cv) < 0.0) e.nu = -e.nu, e.nv = -e.nv;
-    // A module across this edge: the neighbouring edges' length sets it.
-    e.half_module = 0.5 * std::min(vpImagePoint::distance(c[(k + 3) % 4], a), vpImagePoint::distance(b, c[(k + 2) % 4])) /
-                    border_modules_;
-  }
-  // Profiles across an edge, clear of the corners where the neighbouring edge enters them.
-  auto samples = [](const Edge& e) { return std::clamp(static_cast<int>(e.len / 1.5), 6, 40); };
-  auto base = [](const Edge& e, int j, int n, double& bu, double& bv) {
-    const double s = e.len * (0.15 + 0.7 * (j + 0.5) / n);
-    bu = e.au + s * e.tu, bv = e.av + s * e.tv;
-  };
-  auto mean3 = [&](const Edge& e, double bu, double bv, double r) {
-    return (L(bu + (r - 0.25) * e.nu, bv + (r - 0.25) * e.nv) + L(bu + r * e.nu, bv + r * e.nv) +
-            L(bu + (r + 0.25) * e.nu, bv + (r + 0.25) * e.nv)) / 3.0;
-  };
-  // Black and white levels of the tag, in the middles of its black ring and of the white ring
-  // around it: as far from the edge as from the data bits and from what lies beyond the plate, so
-  // a symmetric blur moves both alike, which cancels. Taken on the edges with room for it (a
-  // plate seen obliquely has narrow modules across two of its edges).
-  std::vector<double> blacks, whites;
-  for (int pass = 0; pass < 2 && blacks.empty(); ++pass)
-    for (const Edge& e : edges) {
-      if (pass == 0 && e.half_module < 1.5) continue;
-      const double w = std::min(e.half_module, 4.0);
-      for (int j = 0, n = samples(e); j < n; ++j) {
-        double bu = 0, bv = 0;
-        base(e, j, n, bu, bv);
-        if (!L.inside(bu - (w + 0.25) * e.nu, bv - (w + 0.25) * e.nv) || !L.inside(bu + (w + 0.25) * e.nu, bv + (w + 0.25) * e.nv))
-          continue;
-        blacks.push_back(mean3(e, bu, bv, -w));
-        whites.push_back(mean3(e, bu, bv, w));
-      }
-    }
-  if (blacks.size() < 6) return false;
-  const auto mid = static_cast<long>(blacks.size() / 2);
-  std::nth_element(blacks.begin(), blacks.begin() + mid, blacks.end());
-  std::nth_element(whites.begin(), whites.begin() + mid, whites.end());
-  const double black = blacks[static_cast<std::size_t>(mid)], white = whites[static_cast<std::size_t>(mid)];
-  if (!(white - black > 8.0)) return false;
-
+  if (!tagEdges(c, border_modules_, edges, module)) return false;
+  double black = 0.0, white = 0.0;
+  if (!tagLevels(L, edges, black, white)) return false;
   std::array<Line, 4> lines;
-  for (std::size_t k = 0; k < 4; ++k) {
-    const Edge& E = edges[k];
-    const double w = std::clamp(E.half_module, 1.2, 4.0), step = 0.5;
-    const int n = samples(E);
-    std::vector<vpImagePoint> pts;
-    for (int j = 0; j < n; ++j) {
-      double bu = 0, bv = 0;
-      base(E, j, n, bu, bv);
-      auto prof = [&](double r) { return L(bu + r * E.nu, bv + r * E.nv); };
-      // Edge = start + the length covered by black: integral of 1 - (I - black) / (white - black),
-      // over a window centred on the detector's edge, then once more on the edge found.
-      double e = 0.0;
-      bool ok = true;
-      for (int pass = 0; pass < 2 && ok; ++pass) {
-        const double lo = e - w, hi = e + w;
-        ok = L.inside(bu + lo * E.nu, bv + lo * E.nv) && L.inside(bu + hi * E.nu, bv + hi * E.nv);
-        double dark = 0.0;
-        for (double r = lo + 0.5 * step; r < hi && ok; r += step)
-          dark += step * (1.0 - std::clamp((prof(r) - black) / (white - black), 0.0, 1.0));
-        e = std::clamp(lo + dark, -w, w);
-      }
-      if (ok) pts.emplace_back(bv + e * E.nv, bu + e * E.nu);  // vpImagePoint(i = v, j = u)
-    }
-    if (static_cast<int>(pts.size()) < n / 2 || !fitLine(pts, lines[k])) return false;
-  }
+  for (std::size_t k = 0; k < 4; ++k)
+    if (!edgeLine(L, edges[k], black, white, lines[k])) return false;
   std::array<vpImagePoint, 4> refined;
   for (std::size_t k = 0; k < 4; ++k) {
     // Corner k lies on edges k - 1 and k.

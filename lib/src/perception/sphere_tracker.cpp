@@ -230,6 +230,108 @@ EllipseFit ellipseOf(const ConeFit& f, const vpCameraParameters& cam, double R) 
   return e;
 }
 
+// Linear intensity along one ray from (u, v) in direction (du, dv), at distance r [px].
+struct RayProfile {
+  const LinearImage& L;
+  double u, v, du, dv;
+  double operator()(double r) const { return L(u + r * du, v + r * dv); }
+  bool inside(double r) const { return L.inside(u + r * du, v + r * dv); }
+};
+
+// Samples the ray every `coarse` px from r_in to r_out + 3.5 px into p; returns how far it got
+// before the image border (r_out + 3.5 if it did not meet it).
+double sampleRay(const RayProfile& prof, double r_in, double r_out, double coarse, std::vector<double>& p) {
+  p.clear();
+  for (double r = r_in; r <= r_out + 3.5; r += coarse) {
+    if (!prof.inside(r)) return r;
+    p.push_back(prof(r));
+  }
+  return r_out + 3.5;
+}
+
+// Narrows [lo, hi] to the band around where the prior ellipse (centred at the rays' origin) crosses
+// the ray at angle th.
+void narrowToPrior(const EllipseFit& prior, double th, double& lo, double& hi) {
+  const double c = std::cos(th) * prior.ca + std::sin(th) * prior.sa, sn = -std::cos(th) * prior.sa + std::sin(th) * prior.ca;
+  const double expected = 1.0 / std::sqrt(std::pow(c / prior.a, 2) + std::pow(sn / prior.b, 2));
+  const double window = 0.2 * prior.a + 2.0;
+  lo = std::max(lo, expected - window), hi = std::min(hi, expected + window);
+}
+
+// Where the limb near sample distance e lies on the ray [px], to sub-pixel accuracy: the covered
+// fraction (I - background) / (limb - background) integrated across the edge; false when the limb
+// does not stand out of its background.
+bool coverageEdge(const RayProfile& prof, double e, double& edge) {
+  const double step = 0.2;
+  const double bg = (prof(e + 2.5) + prof(e + 3.0) + prof(e + 3.5)) / 3.0;
+  // Limb brightness: the inside profile extrapolated linearly to the edge from 1.5 and 2.5 px in
+  // (clear of the edge pixel's own blur, which reaches about 1 px in). A shaded sphere darkens
+  // towards its limb; taking the inside level as is would put the edge too far in.
+  const double i1 = prof(std::max(0.0, e - 1.5)), i2 = prof(std::max(0.0, e - 2.5));
+  const double darker = i1 - 1.5 * std::max(0.0, i2 - i1);
+  const double limb = i1 > bg ? std::clamp(darker, bg + 0.3 * (i1 - bg), i1) : std::max(0.0, darker);
+  if (!(std::abs(limb - bg) > 4.0)) return false;
+  // Edge = where the covered fraction integrates to: r_a + integral of min(1, (I - bg)/(limb - bg)).
+  const double ra = std::max(0.0, e - 2.0), rb = e + 2.5;
+  double covered = 0.0;
+  for (double r = ra + 0.5 * step; r < rb; r += step)
+    covered += step * std::clamp((prof(r) - bg) / (limb - bg), 0.0, 1.0);
+  edge = ra + covered;
+  return true;
+}
+
+// The edges of one sampled ray: where its step p[i-1] - p[i+1] is strongest and searched.
+struct RayEdges {
+  std::vector<cv::Point2f> hits;  // from the inside out
+  std::vector<float> steps;       // each hit's step over the ray's strongest searched one
+  std::size_t strongest_at{0};    // the hit of the largest step
+  bool cut{false};                // an edge too near the image border to be located
+};
+
+// The ray's edges in [lo, hi] (samples p every `coarse` px from r_in, `reach` where the border
+// stopped them): local maxima of the step, at least kMinStep and a quarter of the strongest
+// searched (with a prior ellipse: up to kHitsPerRay, whose gradient points along the ray); without
+// a prior (rays from a coarse candidate centre) the first edge of at least half the strongest, as
+// the sphere's own limb is where nothing brighter lies behind it.
+void findEdges(const RayProfile& prof, const std::vector<double>& p, double r_in, double coarse, double lo, double hi,
+               double reach, bool with_prior, RayEdges& out) {
+  double step_max = 0.0;
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+    const double e = r_in + coarse * static_cast<double>(i);
+    if (e >= lo && e <= hi) step_max = std::max(step_max, std::abs(p[i - 1] - p[i + 1]));
+  }
+  const double threshold = std::max(kMinStep, (with_prior ? 0.25 : 0.5) * step_max);
+  const int max_hits = with_prior ? kHitsPerRay : 1;
+  out.hits.clear();
+  out.steps.clear();
+  out.strongest_at = 0;
+  out.cut = false;
+  double strongest = 0.0;
+  const LinearImage& L = prof.L;
+  const double u = prof.u, v = prof.v, du = prof.du, dv = prof.dv;
+  for (std::size_t i = 1; i + 1 < p.size() && static_cast<int>(out.hits.size()) < max_hits; ++i) {
+    const double here = std::abs(p[i - 1] - p[i + 1]), e = r_in + coarse * static_cast<double>(i);
+    if (e < lo || here < threshold) continue;
+    if (e > hi) break;
+    const double prev = i >= 2 ? std::abs(p[i - 2] - p[i]) : 0.0, next = i + 2 < p.size() ? std::abs(p[i] - p[i + 2]) : 0.0;
+    if (here < prev || here < next) continue;
+    if (e + 3.5 > reach) {
+      out.cut = true;
+      break;
+    }
+    const double ex = u + e * du, ey = v + e * dv;
+    const double tangential = std::abs(L(ex - coarse * dv, ey + coarse * du) - L(ex + coarse * dv, ey - coarse * du));
+    // Within about 27 deg of the ray: a sphere's outline seen from near its centre is (its
+    // normal leans by at most 15 deg at 40 deg off axis); the sides of a box corner are not.
+    if (with_prior && tangential > 0.5 * here) continue;
+    double edge = 0.0;
+    if (!coverageEdge(prof, e, edge)) continue;
+    if (here > strongest) strongest = here, out.strongest_at = out.hits.size();
+    out.hits.emplace_back(static_cast<float>(u + edge * du), static_cast<float>(v + edge * dv));
+    out.steps.push_back(static_cast<float>(here / step_max));
+  }
+}
+
 // Step 2: the sphere's outline along rays from (u, v), searched between r_in and r_out [px]. On each
 // ray, its first few edges from the inside out: a step of either sign (the shaded limb may be
 // darker than a white wall behind it) that stands out of the noise, whose image gradient points
@@ -241,85 +343,24 @@ Outline castRays(const LinearImage& L, double u, double v, double radius, double
                  const EllipseFit* prior, int rays = 0) {
   Outline o;
   o.rays = rays > 0 ? rays : std::clamp(static_cast<int>(2.0 * kPi * radius), 32, 120);
-  const double coarse = std::clamp(radius / 20.0, 0.5, 1.0), step = 0.2;
+  const double coarse = std::clamp(radius / 20.0, 0.5, 1.0);
   std::vector<double> p;
-  std::vector<cv::Point2f> hits;
-  std::vector<float> steps;
+  RayEdges found;
   for (int k = 0; k < o.rays; ++k) {
-    const double th = 2.0 * kPi * k / o.rays, du = std::cos(th), dv = std::sin(th);
-    auto prof = [&](double r) { return L(u + r * du, v + r * dv); };
-    p.clear();
-    double reach = r_out + 3.5;
-    for (double r = r_in; r <= r_out + 3.5; r += coarse) {
-      if (!L.inside(u + r * du, v + r * dv)) {
-        reach = r;
-        break;
-      }
-      p.push_back(prof(r));
-    }
+    const double th = 2.0 * kPi * k / o.rays;
+    const RayProfile prof{L, u, v, std::cos(th), std::sin(th)};
+    const double reach = sampleRay(prof, r_in, r_out, coarse, p);
     double lo = r_in, hi = r_out;
-    if (prior) {
-      const double c = std::cos(th) * prior->ca + std::sin(th) * prior->sa, sn = -std::cos(th) * prior->sa + std::sin(th) * prior->ca;
-      const double expected = 1.0 / std::sqrt(std::pow(c / prior->a, 2) + std::pow(sn / prior->b, 2));
-      const double window = 0.2 * prior->a + 2.0;
-      lo = std::max(lo, expected - window), hi = std::min(hi, expected + window);
-    }
-    double step_max = 0.0;
-    for (std::size_t i = 1; i + 1 < p.size(); ++i) {
-      const double e = r_in + coarse * static_cast<double>(i);
-      if (e >= lo && e <= hi) step_max = std::max(step_max, std::abs(p[i - 1] - p[i + 1]));
-    }
-    // An edge: a local maximum of the step, at least kMinStep and a quarter of the strongest searched.
-    // Without a prior (rays from a coarse candidate centre): the first edge of at least half the
-    // strongest, as the sphere's own limb is where nothing brighter lies behind it.
-    const double threshold = std::max(kMinStep, (prior ? 0.25 : 0.5) * step_max);
-    const int max_hits = prior ? kHitsPerRay : 1;
-    hits.clear();
-    steps.clear();
-    double strongest = 0.0;
-    std::size_t strongest_at = 0;
-    bool cut = false;
-    for (std::size_t i = 1; i + 1 < p.size() && static_cast<int>(hits.size()) < max_hits; ++i) {
-      const double here = std::abs(p[i - 1] - p[i + 1]), e = r_in + coarse * static_cast<double>(i);
-      if (e < lo || here < threshold) continue;
-      if (e > hi) break;
-      const double prev = i >= 2 ? std::abs(p[i - 2] - p[i]) : 0.0, next = i + 2 < p.size() ? std::abs(p[i] - p[i + 2]) : 0.0;
-      if (here < prev || here < next) continue;
-      if (e + 3.5 > reach) {
-        cut = true;
-        break;
-      }
-      const double ex = u + e * du, ey = v + e * dv;
-      const double tangential = std::abs(L(ex - coarse * dv, ey + coarse * du) - L(ex + coarse * dv, ey - coarse * du));
-      // Within about 27 deg of the ray: a sphere's outline seen from near its centre is (its
-      // normal leans by at most 15 deg at 40 deg off axis); the sides of a box corner are not.
-      if (prior && tangential > 0.5 * here) continue;
-      const double bg = (prof(e + 2.5) + prof(e + 3.0) + prof(e + 3.5)) / 3.0;
-      // Limb brightness: the inside profile extrapolated linearly to the edge from 1.5 and 2.5 px in
-      // (clear of the edge pixel's own blur, which reaches about 1 px in). A shaded sphere darkens
-      // towards its limb; taking the inside level as is would put the edge too far in.
-      const double i1 = prof(std::max(0.0, e - 1.5)), i2 = prof(std::max(0.0, e - 2.5));
-      const double darker = i1 - 1.5 * std::max(0.0, i2 - i1);
-      const double limb = i1 > bg ? std::clamp(darker, bg + 0.3 * (i1 - bg), i1) : std::max(0.0, darker);
-      if (!(std::abs(limb - bg) > 4.0)) continue;
-      // Edge = where the covered fraction integrates to: r_a + integral of min(1, (I - bg)/(limb - bg)).
-      const double ra = std::max(0.0, e - 2.0), rb = e + 2.5;
-      double covered = 0.0;
-      for (double r = ra + 0.5 * step; r < rb; r += step)
-        covered += step * std::clamp((prof(r) - bg) / (limb - bg), 0.0, 1.0);
-      const double edge = ra + covered;
-      if (here > strongest) strongest = here, strongest_at = hits.size();
-      hits.emplace_back(static_cast<float>(u + edge * du), static_cast<float>(v + edge * dv));
-      steps.push_back(static_cast<float>(here / step_max));
-    }
-    if (hits.empty()) {
-      if (cut || reach < r_out + 3.5) ++o.border_rays;
+    if (prior) narrowToPrior(*prior, th, lo, hi);
+    findEdges(prof, p, r_in, coarse, lo, hi, reach, prior != nullptr, found);
+    if (found.hits.empty()) {
+      if (found.cut || reach < r_out + 3.5) ++o.border_rays;
       continue;
     }
-    o.edge.push_back(hits.front());
-    o.strongest.push_back(hits[strongest_at]);
-    o.hits.push_back(hits);
-    o.strength.push_back(steps);
+    o.edge.push_back(found.hits.front());
+    o.strongest.push_back(found.hits[found.strongest_at]);
+    o.hits.push_back(found.hits);
+    o.strength.push_back(found.steps);
   }
   return o;
 }
@@ -429,10 +470,36 @@ MarkerMeasurement SphereTracker::acquire(const vpImage<unsigned char>& I) {
   return m;
 }
 
-std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<unsigned char>& I) {
-  const int W = static_cast<int>(I.getWidth()) / kDecimation, H = static_cast<int>(I.getHeight()) / kDecimation;
-  std::vector<Candidate> out;
-  if (W < 3 || H < 3) return out;
+namespace {
+
+// Sum, sum of squares and count of the blocks in [x - h, x + h] x [y - h, y + h] of a W x H grid,
+// clipped, from its integral images S and Q ((W + 1) x (H + 1)).
+inline void boxSums(const std::vector<double>& S, const std::vector<double>& Q, int W, int H, int x, int y, int h,
+                    double& sum, double& sq, double& n) {
+  const int W1 = W + 1;
+  const int x0 = std::max(0, x - h), y0 = std::max(0, y - h), x1 = std::min(W, x + h + 1), y1 = std::min(H, y + h + 1);
+  const std::size_t a = static_cast<std::size_t>(y1 * W1 + x1), b = static_cast<std::size_t>(y0 * W1 + x1),
+                    c = static_cast<std::size_t>(y1 * W1 + x0), d = static_cast<std::size_t>(y0 * W1 + x0);
+  sum = S[a] - S[b] - S[c] + S[d];
+  sq = Q[a] - Q[b] - Q[c] + Q[d];
+  n = static_cast<double>((x1 - x0) * (y1 - y0));
+}
+
+// c lies within `dist` x the larger radius of one of `kept`, at a radius ratio under `ratio`.
+bool nearAnother(const SphereTracker::Candidate& c, const std::vector<SphereTracker::Candidate>& kept, double dist,
+                 double ratio) {
+  bool dup = false;
+  for (const SphereTracker::Candidate& k : kept)
+    dup = dup || (std::hypot(c.u - k.u, c.v - k.v) < dist * std::max(c.radius, k.radius) &&
+                  std::max(c.radius, k.radius) < ratio * std::min(c.radius, k.radius));
+  return dup;
+}
+
+bool strongerFirst(const SphereTracker::Candidate& a, const SphereTracker::Candidate& b) { return a.score > b.score; }
+
+}  // namespace
+
+void SphereTracker::blockIntegrals(const vpImage<unsigned char>& I, int W, int H) {
   decimated_.assign(static_cast<std::size_t>(W * H), 0);
   for (int y = 0; y < H * kDecimation; ++y) {
     const unsigned char* row = I[y];
@@ -453,85 +520,62 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
       integral_sq_[at] = integral_sq_[up] + acc_sq;
     }
   }
-  // Sum, sum of squares and count of the blocks in [x - h, x + h] x [y - h, y + h], clipped.
-  auto box = [&](int x, int y, int h, double& sum, double& sq, double& n) {
-    const int x0 = std::max(0, x - h), y0 = std::max(0, y - h), x1 = std::min(W, x + h + 1), y1 = std::min(H, y + h + 1);
-    const std::size_t a = static_cast<std::size_t>(y1 * W1 + x1), b = static_cast<std::size_t>(y0 * W1 + x1),
-                      c = static_cast<std::size_t>(y1 * W1 + x0), d = static_cast<std::size_t>(y0 * W1 + x0);
-    sum = integral_[a] - integral_[b] - integral_[c] + integral_[d];
-    sq = integral_sq_[a] - integral_sq_[b] - integral_sq_[c] + integral_sq_[d];
-    n = static_cast<double>((x1 - x0) * (y1 - y0));
-  };
-  // Scales: box half-sizes h (decimated px) whose box has about the area of the sphere's disc.
+}
+
+std::vector<int> SphereTracker::boxScales() const {
+  // Box half-sizes h (decimated px) whose box has about the area of the sphere's disc.
   std::vector<int> halves;
   for (double r = min_radius_px_; r < max_radius_px_ * 1.2; r *= 1.35) {
     const int h = std::max(1, static_cast<int>(std::lround(0.89 * r / kDecimation)));
     if (halves.empty() || h > halves.back()) halves.push_back(h);
   }
-  // Per scale on a grid of pitch about h / 2 (a blob of half-size h needs no finer centre to start its
-  // outline search), local maxima on that grid; the same blob at other scales is merged below.
-  const std::size_t N = static_cast<std::size_t>(W * H);
-  response_map_.resize(N);
-  for (const int h : halves) {
-    const int pitch = std::max(1, (h + 2) / 2);
-    for (int y = 0; y < H; y += pitch)
-      for (int x = 0; x < W; x += pitch) {
-        float& score = response_map_[static_cast<std::size_t>(y * W + x)];
-        score = 0.0f;
-        double si = 0, qi = 0, ni = 0, so = 0, qo = 0, no = 0;
-        box(x, y, h, si, qi, ni);
-        box(x, y, 2 * h, so, qo, no);
-        if (no - ni < 1.0) continue;
-        // A sphere differs from its surround in brightness (lit against a dark wall) or in its
-        // own variation (shaded from above against a wall of its mean brightness), or both.
-        const double inner = si / ni, ring = (so - si) / (no - ni);
-        const double inner_var = std::max(0.0, qi / ni - inner * inner), step = std::abs(inner - ring);
-        if (step < opt_.min_contrast && inner_var < (opt_.min_contrast - step) * (opt_.min_contrast - step)) continue;
-        const double contrast = step + std::sqrt(inner_var);
-        // Over the surround's own variation: a blob on a quiet surround stands out, a door's
-        // corner or a floor tile among its neighbours does not.
-        const double ring_sd = std::sqrt(std::max(0.0, (qo - qi) / (no - ni) - ring * ring));
-        score = static_cast<float>(contrast / (ring_sd + kSurroundFloor));
-      }
-    for (int y = 0; y < H; y += pitch)
-      for (int x = 0; x < W; x += pitch) {
-        const float r = response_map_[static_cast<std::size_t>(y * W + x)];
-        if (!(r > 0.0f)) continue;
-        bool peak = true;
-        for (int dy = -pitch; dy <= pitch && peak; dy += pitch)
-          for (int dx = -pitch; dx <= pitch && peak; dx += pitch) {
-            const int xx = x + dx, yy = y + dy;
-            if ((dx == 0 && dy == 0) || xx < 0 || yy < 0 || xx >= W || yy >= H) continue;
-            const float o = response_map_[static_cast<std::size_t>(yy * W + xx)];
-            peak = o < r || (o == r && (dy > 0 || (dy == 0 && dx > 0)));  // a plateau: its first point
-          }
-        const double cu = kDecimation * x + 0.5 * (kDecimation - 1), cv_ = kDecimation * y + 0.5 * (kDecimation - 1);
-        const double radius = h * kDecimation / 0.89;
-        double slack = 0.0;
-        if (peak && std::abs(cv_ - markerRow(radius, slack)) <= slack) out.push_back(Candidate{cu, cv_, radius, r});
-      }
-  }
-  std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
-  // The same blob at neighbouring scales or positions: keep the strongest. (Not across distant
-  // scales: a door or a body around a sphere is another blob.)
-  std::vector<Candidate> kept;
-  for (const Candidate& c : out) {
-    bool dup = false;
-    for (const Candidate& k : kept)
-      dup = dup || (std::hypot(c.u - k.u, c.v - k.v) < 0.5 * std::max(c.radius, k.radius) &&
-                    std::max(c.radius, k.radius) < 1.6 * std::min(c.radius, k.radius));
-    if (!dup) kept.push_back(c);
-    if (static_cast<int>(kept.size()) >= kPreselect * opt_.max_candidates) break;
-  }
-  // Circles of strong radial gradient on the expected rows: a sphere in front of a door or a wall
-  // as bright as it has no brightness step for the box response, but it has an outline.
-  for (const Candidate& c : circleCandidates(I)) {
-    bool dup = false;
-    for (const Candidate& k : kept)
-      dup = dup || (std::hypot(c.u - k.u, c.v - k.v) < 0.3 * std::max(c.radius, k.radius) &&
-                    std::max(c.radius, k.radius) < 1.3 * std::min(c.radius, k.radius));
-    if (!dup) kept.push_back(c);
-  }
+  return halves;
+}
+
+void SphereTracker::boxResponse(int W, int H, int h, int pitch) {
+  for (int y = 0; y < H; y += pitch)
+    for (int x = 0; x < W; x += pitch) {
+      float& score = response_map_[static_cast<std::size_t>(y * W + x)];
+      score = 0.0f;
+      double si = 0, qi = 0, ni = 0, so = 0, qo = 0, no = 0;
+      boxSums(integral_, integral_sq_, W, H, x, y, h, si, qi, ni);
+      boxSums(integral_, integral_sq_, W, H, x, y, 2 * h, so, qo, no);
+      if (no - ni < 1.0) continue;
+      // A sphere differs from its surround in brightness (lit against a dark wall) or in its
+      // own variation (shaded from above against a wall of its mean brightness), or both.
+      const double inner = si / ni, ring = (so - si) / (no - ni);
+      const double inner_var = std::max(0.0, qi / ni - inner * inner), step = std::abs(inner - ring);
+      if (step < opt_.min_contrast && inner_var < (opt_.min_contrast - step) * (opt_.min_contrast - step)) continue;
+      const double contrast = step + std::sqrt(inner_var);
+      // Over the surround's own variation: a blob on a quiet surround stands out, a door's
+      // corner or a floor tile among its neighbours does not.
+      const double ring_sd = std::sqrt(std::max(0.0, (qo - qi) / (no - ni) - ring * ring));
+      score = static_cast<float>(contrast / (ring_sd + kSurroundFloor));
+    }
+}
+
+void SphereTracker::responsePeaks(int W, int H, int h, int pitch, std::vector<Candidate>& out) const {
+  for (int y = 0; y < H; y += pitch)
+    for (int x = 0; x < W; x += pitch) {
+      const float r = response_map_[static_cast<std::size_t>(y * W + x)];
+      if (!(r > 0.0f)) continue;
+      bool peak = true;
+      for (int dy = -pitch; dy <= pitch && peak; dy += pitch)
+        for (int dx = -pitch; dx <= pitch && peak; dx += pitch) {
+          const int xx = x + dx, yy = y + dy;
+          if ((dx == 0 && dy == 0) || xx < 0 || yy < 0 || xx >= W || yy >= H) continue;
+          const float o = response_map_[static_cast<std::size_t>(yy * W + xx)];
+          peak = o < r || (o == r && (dy > 0 || (dy == 0 && dx > 0)));  // a plateau: its first point
+        }
+      const double cu = kDecimation * x + 0.5 * (kDecimation - 1), cv_ = kDecimation * y + 0.5 * (kDecimation - 1);
+      const double radius = h * kDecimation / 0.89;
+      double slack = 0.0;
+      if (peak && std::abs(cv_ - markerRow(radius, slack)) <= slack) out.push_back(Candidate{cu, cv_, radius, r});
+    }
+}
+
+std::vector<SphereTracker::Candidate> SphereTracker::roundest(const vpImage<unsigned char>& I,
+                                                              const std::vector<Candidate>& kept) const {
   // A cheap look at the outline of each (16 rays, one ellipse fit): round blobs first. A floor tile
   // or a door corner may stand out more than a sphere in front of the predecessor's body, but its
   // outline is not an ellipse.
@@ -556,6 +600,34 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
     chosen.push_back(rc.second);
   }
   return chosen;
+}
+
+std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<unsigned char>& I) {
+  const int W = static_cast<int>(I.getWidth()) / kDecimation, H = static_cast<int>(I.getHeight()) / kDecimation;
+  std::vector<Candidate> out;
+  if (W < 3 || H < 3) return out;
+  blockIntegrals(I, W, H);
+  // Per scale on a grid of pitch about h / 2 (a blob of half-size h needs no finer centre to start its
+  // outline search), local maxima on that grid; the same blob at other scales is merged below.
+  response_map_.resize(static_cast<std::size_t>(W * H));
+  for (const int h : boxScales()) {
+    const int pitch = std::max(1, (h + 2) / 2);
+    boxResponse(W, H, h, pitch);
+    responsePeaks(W, H, h, pitch, out);
+  }
+  std::sort(out.begin(), out.end(), strongerFirst);
+  // The same blob at neighbouring scales or positions: keep the strongest. (Not across distant
+  // scales: a door or a body around a sphere is another blob.)
+  std::vector<Candidate> kept;
+  for (const Candidate& c : out) {
+    if (!nearAnother(c, kept, 0.5, 1.6)) kept.push_back(c);
+    if (static_cast<int>(kept.size()) >= kPreselect * opt_.max_candidates) break;
+  }
+  // Circles of strong radial gradient on the expected rows: a sphere in front of a door or a wall
+  // as bright as it has no brightness step for the box response, but it has an outline.
+  for (const Candidate& c : circleCandidates(I))
+    if (!nearAnother(c, kept, 0.3, 1.3)) kept.push_back(c);
+  return roundest(I, kept);
 }
 
 std::vector<SphereTracker::Candidate> SphereTracker::circleCandidates(const vpImage<unsigned char>& I) {
@@ -592,15 +664,11 @@ std::vector<SphereTracker::Candidate> SphereTracker::circleCandidates(const vpIm
         if (k == kAngles && radial >= kMinRadial) all.push_back(Candidate{u, v, r, radial + strength / (radial * 1e4)});
       }
   }
-  std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  std::sort(all.begin(), all.end(), strongerFirst);
   std::vector<Candidate> kept;
   for (const Candidate& c : all) {
     if (static_cast<int>(kept.size()) >= kCircleCandidates * opt_.max_candidates) break;
-    bool dup = false;
-    for (const Candidate& k : kept)
-      dup = dup || (std::hypot(c.u - k.u, c.v - k.v) < 0.5 * std::max(c.radius, k.radius) &&
-                    std::max(c.radius, k.radius) < 1.5 * std::min(c.radius, k.radius));
-    if (!dup) kept.push_back(c);
+    if (!nearAnother(c, kept, 0.5, 1.5)) kept.push_back(c);
   }
   return kept;
 }
@@ -616,77 +684,83 @@ double SphereTracker::markerRow(double radius, double& slack) const {
   return camera_.cam.get_v0() + offset;
 }
 
-MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const Candidate& c, Candidate& fitted,
-                                       const PixelWindow& bounds) const {
-  MarkerMeasurement out;
-  out.u = c.u, out.v = c.v;
-  fitted = Candidate{};
-  const LinearImage L{I, response_.table(), bounds};
-  const int W = static_cast<int>(I.getWidth()), H = static_cast<int>(I.getHeight());
+namespace {
 
-  // Steps 2 and 3, up to three times: the candidate centre is coarse; the next pass starts at the
-  // fitted one.
-  double cu = c.u, cv_ = c.v, radius = c.radius, r_in = 0.25 * c.radius, r_out = 2.2 * c.radius + 6.0;
+// Steps 2 and 3 of verify: the outline from the candidate, its cone and the sphere's ellipse.
+struct SphereOutline {
   Outline o;
   EllipseFit fit;
   ConeFit cone;
+  double cu{0}, cv{0};         // centre the last rays were cast from [px]
+  std::size_t all_points{0};   // outline points of the last pass, before the cone picked its edges
+};
+
+// Steps 2 and 3, up to three times: the candidate centre is coarse; the next pass starts at the
+// fitted one. False when no closed outline fits a sphere's image (status: implausible_shape, or
+// left not_found for nothing sphere-like).
+bool fitSphereOutline(const LinearImage& L, const SphereTracker::Candidate& c, const vpCameraParameters& cam, double R,
+                      double max_radius_px, double max_fit_rms_px, SphereOutline& s, TrackStatus& status) {
+  double radius = c.radius, r_in = 0.25 * c.radius, r_out = 2.2 * c.radius + 6.0;
+  s.cu = c.u, s.cv = c.v;
   const bool tracked = c.minor > 0.0;  // the candidate is the last frame's ellipse: search near it from the start
   if (tracked) {
-    fit.a = c.radius, fit.b = c.minor, fit.ca = std::cos(c.angle), fit.sa = std::sin(c.angle);
+    s.fit.a = c.radius, s.fit.b = c.minor, s.fit.ca = std::cos(c.angle), s.fit.sa = std::sin(c.angle);
     r_in = 0.5 * c.minor, r_out = 1.25 * c.radius + 3.0;
   }
-  std::size_t all_points = 0;
   for (int pass = 0; pass < 3; ++pass) {
-    o = castRays(L, cu, cv_, radius, r_in, r_out, pass > 0 || tracked ? &fit : nullptr);
-    const int in_image = o.rays - o.border_rays;
-    all_points = o.edge.size();
+    s.o = castRays(L, s.cu, s.cv, radius, r_in, r_out, pass > 0 || tracked ? &s.fit : nullptr);
+    const int in_image = s.o.rays - s.o.border_rays;
+    s.all_points = s.o.edge.size();
     // Not a closed outline: nothing sphere-like here.
     // (Looser on the first pass, from the coarse candidate centre; a closed outline that opens up
     // from the fitted centre is not a sphere's.)
-    if (in_image < o.rays / 3 || static_cast<int>(all_points) < in_image * (pass == 0 ? 2 : 3) / 4) {
-      if (pass > 0) out.status = TrackStatus::implausible_shape;
-      return out;
+    if (in_image < s.o.rays / 3 || static_cast<int>(s.all_points) < in_image * (pass == 0 ? 2 : 3) / 4) {
+      if (pass > 0) status = TrackStatus::implausible_shape;
+      return false;
     }
-    cone = robustCone(o, camera_.cam, cu, cv_);
-    fit = ellipseOf(cone, camera_.cam, marker_.sphere_radius_m);
-    if (!fit.ok || fit.a > 2.0 * max_radius_px_) return out;
-    if (pass > 0 && !(fit.rms < 3.0 * opt_.max_fit_rms_px)) {  // far from an ellipse: no further pass
-      out.status = TrackStatus::implausible_shape;
-      return out;
+    s.cone = robustCone(s.o, cam, s.cu, s.cv);
+    s.fit = ellipseOf(s.cone, cam, R);
+    if (!s.fit.ok || s.fit.a > 2.0 * max_radius_px) return false;
+    if (pass > 0 && !(s.fit.rms < 3.0 * max_fit_rms_px)) {  // far from an ellipse: no further pass
+      status = TrackStatus::implausible_shape;
+      return false;
     }
-    const double moved = std::hypot(fit.box.center.x - cu, fit.box.center.y - cv_);
-    cu = fit.box.center.x, cv_ = fit.box.center.y, radius = fit.a;
-    r_in = 0.5 * fit.b, r_out = 1.25 * fit.a + 3.0;
+    const double moved = std::hypot(s.fit.box.center.x - s.cu, s.fit.box.center.y - s.cv);
+    s.cu = s.fit.box.center.x, s.cv = s.fit.box.center.y, radius = s.fit.a;
+    r_in = 0.5 * s.fit.b, r_out = 1.25 * s.fit.a + 3.0;
     // The coverage integral does not need the rays to start exactly at the centre.
-    if (moved < 1.0 && all_points == o.edge.size()) break;
+    if (moved < 1.0 && s.all_points == s.o.edge.size()) break;
   }
-  out.u = cu, out.v = cv_;
-  out.status = TrackStatus::implausible_shape;
-  // A sphere found afresh must be the outline of most rays that stayed on the image: with a few
-  // edges per ray, clutter (a box corner, bricks) lines up with a cone on fewer by chance. A
-  // tracked one is held to the track's gate as well.
-  const bool majority = 2 * static_cast<int>(o.edge.size()) >= o.rays - o.border_rays;
-  if (!(fit.rms < opt_.max_fit_rms_px) || o.edge.size() < all_points / 2 || !majority) return out;
-  // Outline points well inside the ellipse: a half-disc or a D shape, not a sphere partly hidden
-  // behind by what is further away.
-  // (Rays off the outline whose strongest edge lies inside it: a shaded sphere's terminator is
-  // stronger than its limb in places, but the limb is there too.)
+  return true;
+}
+
+// Rays off the outline whose strongest edge lies well inside the ellipse: a half-disc or a D shape,
+// not a sphere partly hidden behind by what is further away. (A shaded sphere's terminator is
+// stronger than its limb in places, but the limb is there too.)
+std::size_t raysInside(const Outline& o, const EllipseFit& fit) {
   std::size_t inside = 0;
   for (std::size_t k = 0; k < o.hits.size(); ++k) {
     bool on = false;
     for (const cv::Point2f& p : o.hits[k]) on = on || std::abs(radialResidual(fit, p)) < kInlierPx;
     inside += !on && radialResidual(fit, o.strongest[k]) < -1.0 ? 1 : 0;
   }
-  const cv::RotatedRect& el = fit.box;
-  const double a = fit.a, bmin = fit.b, ca = fit.ca, sa = fit.sa;
+  return inside;
+}
 
-  // Shading, on interior samples in normalized ellipse coordinates: a lit sphere varies smoothly
-  // (centre against the ring, or one side of the ring against the other); a lamp, a tile or a
-  // panel is flat, a ring is dark inside.
-  auto interior = [&](double rho, double th) {
-    const double x = rho * a * std::cos(th), y = rho * bmin * std::sin(th);
-    return L(el.center.x + x * ca - y * sa, el.center.y + x * sa + y * ca);
-  };
+// Linear intensity inside ellipse `fit` at normalized ellipse coordinates (rho, th).
+struct EllipseInterior {
+  const LinearImage& L;
+  const EllipseFit& fit;
+  double operator()(double rho, double th) const {
+    const double x = rho * fit.a * std::cos(th), y = rho * fit.b * std::sin(th);
+    return L(fit.box.center.x + x * fit.ca - y * fit.sa, fit.box.center.y + x * fit.sa + y * fit.ca);
+  }
+};
+
+// Shading, on interior samples: a lit sphere varies smoothly (centre against the ring, or one side
+// of the ring against the other); a lamp, a tile or a panel is flat, a ring is dark inside. Also
+// returns the interior's brightest level.
+bool shadedLikeSphere(const EllipseInterior& interior, double& level) {
   double centre = interior(0.0, 0.0);
   for (int k = 0; k < 6; ++k) centre += interior(0.3, kPi * k / 3.0);
   centre /= 7.0;
@@ -698,34 +772,64 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
   const double smax = *std::max_element(sectors, sectors + 8), smin = *std::min_element(sectors, sectors + 8);
   double smean = 0.0;
   for (double s : sectors) smean += s / 8.0;
-  const double level = std::max(centre, smax);
+  level = std::max(centre, smax);
   const double shading = std::max(std::abs(centre - smean), smax - smin);
   // A ring or a hole is darker inside than all around; a lit sphere's centre is not (it lies
   // between its lit and its shaded side, or is the brightest).
-  if (centre < 0.3 * smax || centre < 0.8 * smin || shading < 0.08 * level) return out;
-  if (inside > all_points / 5) return out;
-  // A lit sphere's interior is smooth shading: a quadratic in the ellipse coordinates fits it to
-  // about the noise; a face, a print or a textured blob leaves features behind.
-  {
-    cv::Mat A(0, 6, CV_64F), b(0, 1, CV_64F);
-    for (double rho = 0.0; rho <= 0.71; rho += 0.1)
-      for (int k = 0, n = rho > 0.0 ? std::max(6, static_cast<int>(rho * 40)) : 1; k < n; ++k) {
-        const double th = 2.0 * kPi * k / n, x = rho * std::cos(th), y = rho * std::sin(th);
-        const double row[6] = {1.0, x, y, x * x, x * y, y * y};
-        A.push_back(cv::Mat(1, 6, CV_64F, const_cast<double*>(row)));
-        b.push_back(interior(rho, th));
-      }
-    cv::Mat coef;
-    cv::solve(A, b, coef, cv::DECOMP_SVD);
-    const double rough = cv::norm(A * coef - b) / std::sqrt(static_cast<double>(A.rows));
-    if (rough > kMaxRoughness * level + 2.0) return out;
-  }
+  return !(centre < 0.3 * smax || centre < 0.8 * smin || shading < 0.08 * level);
+}
+
+// A lit sphere's interior is smooth shading: the rms residual of a quadratic in the ellipse
+// coordinates fitted to it, about the noise; a face, a print or a textured blob leaves features behind.
+double interiorRoughness(const EllipseInterior& interior) {
+  cv::Mat A(0, 6, CV_64F), b(0, 1, CV_64F);
+  for (double rho = 0.0; rho <= 0.71; rho += 0.1)
+    for (int k = 0, n = rho > 0.0 ? std::max(6, static_cast<int>(rho * 40)) : 1; k < n; ++k) {
+      const double th = 2.0 * kPi * k / n, x = rho * std::cos(th), y = rho * std::sin(th);
+      const double row[6] = {1.0, x, y, x * x, x * y, y * y};
+      A.push_back(cv::Mat(1, 6, CV_64F, const_cast<double*>(row)));
+      b.push_back(interior(rho, th));
+    }
+  cv::Mat coef;
+  cv::solve(A, b, coef, cv::DECOMP_SVD);
+  return cv::norm(A * coef - b) / std::sqrt(static_cast<double>(A.rows));
+}
+
+}  // namespace
+
+MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const Candidate& c, Candidate& fitted,
+                                       const PixelWindow& bounds) const {
+  MarkerMeasurement out;
+  out.u = c.u, out.v = c.v;
+  fitted = Candidate{};
+  const LinearImage L{I, response_.table(), bounds};
+  const int W = static_cast<int>(I.getWidth()), H = static_cast<int>(I.getHeight());
+  SphereOutline s;
+  if (!fitSphereOutline(L, c, camera_.cam, marker_.sphere_radius_m, max_radius_px_, opt_.max_fit_rms_px, s, out.status))
+    return out;
+  const Outline& o = s.o;
+  const EllipseFit& fit = s.fit;
+  out.u = s.cu, out.v = s.cv;
+  out.status = TrackStatus::implausible_shape;
+  // A sphere found afresh must be the outline of most rays that stayed on the image: with a few
+  // edges per ray, clutter (a box corner, bricks) lines up with a cone on fewer by chance. A
+  // tracked one is held to the track's gate as well.
+  const bool majority = 2 * static_cast<int>(o.edge.size()) >= o.rays - o.border_rays;
+  if (!(fit.rms < opt_.max_fit_rms_px) || o.edge.size() < s.all_points / 2 || !majority) return out;
+  const std::size_t inside = raysInside(o, fit);
+  const EllipseInterior interior{L, fit};
+  double level = 0.0;
+  if (!shadedLikeSphere(interior, level)) return out;
+  if (inside > s.all_points / 5) return out;
+  if (interiorRoughness(interior) > kMaxRoughness * level + 2.0) return out;
 
   // Step 4. The sphere's centre on its cone, D = R / sin(a).
-  const double D = marker_.sphere_radius_m / cone.sin_a;
+  const cv::RotatedRect& el = fit.box;
+  const double a = fit.a, bmin = fit.b, ca = fit.ca, sa = fit.sa;
+  const double D = marker_.sphere_radius_m / s.cone.sin_a;
   // Within the sizes searched for: between min_range_m and 1.5x the range gate.
   if (!(D > 0.8 * opt_.min_range_m && D < 1.5 * camera_.range_m)) return out;
-  const double ax = D * cone.c[0], ay = D * cone.c[1], az = D * cone.c[2];
+  const double ax = D * s.cone.c[0], ay = D * s.cone.c[1], az = D * s.cone.c[2];
   // The outline itself, fitted freely, must have the minor axis of the sphere's image.
   const EllipseFit free_fit = fitEllipse(o.edge);
   if (!free_fit.ok || std::abs(free_fit.b - bmin) > std::max(0.5, opt_.max_minor_axis_error * bmin)) return out;

@@ -29,6 +29,8 @@
 #include "platoon/camera/camera_response.hpp"
 #include "platoon/perception/marker_tracker.hpp"
 
+class vpPose;
+
 namespace platoon {
 
 class AprilTagTracker final : public MarkerTracker {
@@ -55,6 +57,19 @@ class AprilTagTracker final : public MarkerTracker {
 
   /// Detects in window w of I, reading nothing outside it; corners in full-image coordinates.
   MarkerMeasurement trackIn(const vpImage<unsigned char>& I, const PixelWindow& w);
+
+  /// Keeps the bounding box of corners c [px] for the next frame's window.
+  void rememberCorners(const std::array<vpImagePoint, 4>& c);
+  /// Adds refined corners c (full image, ViSP convention) to `pose`, each matched to the tag corner
+  /// that the `detected` pose projects nearest to it (with the detector's camera `cam` on the window
+  /// at (left, top)).
+  void addTagCorners(vpPose& pose, const std::array<vpImagePoint, 4>& c, const vpHomogeneousMatrix& detected,
+                     const vpCameraParameters& cam, int left, int top) const;
+  /// The measurement of the tag from its planar solutions: the more vertical of two close ones,
+  /// pose_ambiguous for corners no square's image fits, out_of_range beyond the gate. `out` holds
+  /// the tag's image centre.
+  struct PlanarSolutions;
+  MarkerMeasurement measurementOf(const PlanarSolutions& s, MarkerMeasurement out) const;
 
   /// Refines `corners` (ViSP convention, full image) in place from the pixels of `bounds`; false if
   /// an edge cannot be located.

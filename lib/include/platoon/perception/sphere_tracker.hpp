@@ -82,6 +82,16 @@ class SphereTracker final : public MarkerTracker {
                            const PixelWindow& bounds = {}) const;
 
  private:
+  /// The frame's 4x4 block sums (W x H blocks) and the integral images of their means and squares.
+  void blockIntegrals(const vpImage<unsigned char>& I, int W, int H);
+  /// The box half-sizes searched [decimated px], one per image size a sphere can have.
+  std::vector<int> boxScales() const;
+  /// The centre-minus-surround response of half-size h on the grid of `pitch` into response_map_.
+  void boxResponse(int W, int H, int h, int pitch);
+  /// Local maxima of response_map_ on the grid of `pitch`, on the rows a sphere can lie on.
+  void responsePeaks(int W, int H, int h, int pitch, std::vector<Candidate>& out) const;
+  /// Of `kept`, those whose cheap 16-ray outline is round, roundest first (at most 20 x max_candidates).
+  std::vector<Candidate> roundest(const vpImage<unsigned char>& I, const std::vector<Candidate>& kept) const;
   /// Circles of radial gradient on the rows a sphere can lie on, most complete first.
   std::vector<Candidate> circleCandidates(const vpImage<unsigned char>& I);
   /// Image row [px] of the centre of a sphere on its mast with image radius `radius` [px], and the

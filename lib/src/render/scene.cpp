@@ -496,6 +496,97 @@ void Scene::markPanelCorners() {
   }
 }
 
+// The normalized ray through pixel (u, v) (x, y on the plane z = 1 of the camera frame).
+inline void Scene::rayThrough(double u, double v, double& x, double& y) const {
+  if (distorted_) vpPixelMeterConversion::convertPoint(camera_.cam, u, v, x, y);
+  else x = (u - u0_) * inv_px_, y = (v - v0_) * inv_py_;
+}
+
+inline RayHit Scene::hitAt(const Tile& tile, double u, double v) const {
+  double x = 0, y = 0;
+  rayThrough(u, v, x, y);
+  return trace(tile, x, y);
+}
+
+bool Scene::castRoomTile(const Tile& tile, const TileSpan& s, float weight, float* radiance) const {
+  // Only the room here: when its four corners see the same convex patch, so does the whole tile.
+  const RayHit c0 = hitAt(tile, s.left - 0.5, s.top - 0.5);
+  if (!(c0.id == hitAt(tile, s.right - 0.5, s.top - 0.5).id && c0.id == hitAt(tile, s.left - 0.5, s.bottom - 0.5).id &&
+        c0.id == hitAt(tile, s.right - 0.5, s.bottom - 0.5).id))
+    return false;
+  const int W = width_;
+  for (int v = s.v0; v < s.v1; ++v) {
+    float* row = radiance + static_cast<std::size_t>(v) * W;
+    if (!(c0.id & kSmooth))
+      for (int u = s.u0; u < s.u1; ++u) row[u] += weight * c0.radiance;  // flat-shaded, untextured
+  }
+  if (c0.id & kSmooth) {
+    // A bilinear texture: its coordinates at the pixel centres, interpolated from the tile's
+    // corners (the projective map is affine to ~0.2 texel over a tile of a wall 3 m away).
+    TexturedPatch p[4];
+    for (int k = 0; k < 4; ++k) {
+      double x = 0, y = 0;
+      rayThrough(k & 1 ? s.right - 0.5 : s.left - 0.5, k & 2 ? s.bottom - 0.5 : s.top - 0.5, x, y);
+      traceRoom(x, y, &p[k]);
+    }
+    const double iw = 1.0 / (s.right - s.left), ih = 1.0 / (s.bottom - s.top);
+    for (int v = s.v0; v < s.v1; ++v) {
+      float* row = radiance + static_cast<std::size_t>(v) * W;
+      const double b = (v - s.top + 0.5) * ih;
+      const double sl = (1 - b) * p[0].s + b * p[2].s, tl = (1 - b) * p[0].t + b * p[2].t;
+      const double sr = (1 - b) * p[1].s + b * p[3].s, tr = (1 - b) * p[1].t + b * p[3].t;
+      for (int u = s.u0; u < s.u1; ++u) {
+        const double a = (u - s.left + 0.5) * iw;
+        row[u] += weight * p[0].scale * p[0].texture->tiled((1 - a) * sl + a * sr, (1 - a) * tl + a * tr);
+      }
+    }
+  }
+  return true;
+}
+
+void Scene::castTilePixels(const Tile& tile, const TileSpan& s, const std::vector<std::pair<double, double>>& pattern,
+                           float weight, float* radiance, std::vector<RayHit>& grid) const {
+  const int W = width_;
+  const float inv_n = 1.0f / static_cast<float>(pattern.size());
+  // Hits at the pixel corners, each traced once for the four pixels that share it.
+  const int cols = s.u1 - s.u0 + 1;
+  for (int v = s.v0; v <= s.v1; ++v)
+    for (int u = s.u0; u <= s.u1; ++u) grid[(v - s.v0) * cols + (u - s.u0)] = hitAt(tile, u - 0.5, v - 0.5);
+  for (int v = s.v0; v < s.v1; ++v) {
+    float* row = radiance + static_cast<std::size_t>(v) * W;
+    const std::uint8_t* thin = thin_.data() + static_cast<std::size_t>(v) * W;
+    const RayHit* a = &grid[(v - s.v0) * cols];
+    const RayHit* b = a + cols;
+    for (int u = s.u0; u < s.u1; ++u) {
+      const int k = u - s.u0;
+      const std::uint32_t id = a[k].id;
+      float value;
+      if (id == a[k + 1].id && id == b[k].id && id == b[k + 1].id && !thin[u]) {
+        // No edge in the pixel (its footprint lies in one convex patch): shading is smooth across
+        // it, so the mean of its corners is the box-filter value to second order.
+        value = 0.25f * (a[k].radiance + a[k + 1].radiance + b[k].radiance + b[k + 1].radiance);
+      } else if (const Primitive* on = onePrimitive(a[k].id, a[k + 1].id, b[k].id, b[k + 1].id); on && !thin[u]) {
+        // An edge between patches of one primitive (a tag's modules, a box's faces): the primitive
+        // is convex, so every sample in the pixel hits it, and no other one covers part of the
+        // pixel without covering a corner (unless it is thin): its own surface, sample by sample.
+        float sum = 0.0f;
+        for (const auto& [ox, oy] : pattern) {
+          double x = 0, y = 0;
+          rayThrough(u + ox, v + oy, x, y);
+          RayHit h;
+          sum += on->hitAlong(x, y, h) ? h.radiance : trace(tile, x, y).radiance;  // a grazing miss: trace it
+        }
+        value = sum * inv_n;
+      } else {
+        float sum = 0.0f;
+        for (const auto& [ox, oy] : pattern) sum += hitAt(tile, u + ox, v + oy).radiance;
+        value = sum * inv_n;
+      }
+      row[u] += weight * value;
+    }
+  }
+}
+
 void Scene::cast(const std::vector<std::pair<double, double>>& pattern, float weight, float* radiance,
                  const PixelWindow& window) const {
   const int W = width_, H = height_;
@@ -503,94 +594,16 @@ void Scene::cast(const std::vector<std::pair<double, double>>& pattern, float we
   // tile or per pixel from the geometry alone, so a pixel gets the same value whatever the window.
   const PixelWindow win = window.within(W, H);
   const int wl = win.left, wt = win.top, wr = win.right, wb = win.bottom;
-  auto ray = [&](double u, double v, double& x, double& y) {
-    if (distorted_) vpPixelMeterConversion::convertPoint(camera_.cam, u, v, x, y);
-    else x = (u - u0_) * inv_px_, y = (v - v0_) * inv_py_;
-  };
-  const float inv_n = 1.0f / static_cast<float>(pattern.size());
   std::vector<RayHit> grid((kTile + 1) * (kTile + 1));
   for (int tv = wt / kTile; tv * kTile < wb; ++tv)
     for (int tu = wl / kTile; tu * kTile < wr; ++tu) {
-      const int left = tu * kTile, top = tv * kTile, right = std::min(W, left + kTile), bottom = std::min(H, top + kTile);
+      TileSpan s;
+      s.left = tu * kTile, s.top = tv * kTile, s.right = std::min(W, s.left + kTile), s.bottom = std::min(H, s.top + kTile);
       // This tile's pixels in the window.
-      const int u0 = std::max(left, wl), u1 = std::min(right, wr), v0 = std::max(top, wt), v1 = std::min(bottom, wb);
+      s.u0 = std::max(s.left, wl), s.u1 = std::min(s.right, wr), s.v0 = std::max(s.top, wt), s.v1 = std::min(s.bottom, wb);
       const Tile& tile = tiles_[tv * tiles_u_ + tu];
-      auto hitAt = [&](double u, double v) {
-        double x = 0, y = 0;
-        ray(u, v, x, y);
-        return trace(tile, x, y);
-      };
-      if (tile.empty() && !panel_tiles_[tv * tiles_u_ + tu]) {
-        // Only the room here: when its four corners see the same convex patch, so does the whole tile.
-        const RayHit c0 = hitAt(left - 0.5, top - 0.5);
-        if (c0.id == hitAt(right - 0.5, top - 0.5).id && c0.id == hitAt(left - 0.5, bottom - 0.5).id &&
-            c0.id == hitAt(right - 0.5, bottom - 0.5).id) {
-          for (int v = v0; v < v1; ++v) {
-            float* row = radiance + static_cast<std::size_t>(v) * W;
-            if (!(c0.id & kSmooth))
-              for (int u = u0; u < u1; ++u) row[u] += weight * c0.radiance;  // flat-shaded, untextured
-          }
-          if (c0.id & kSmooth) {
-            // A bilinear texture: its coordinates at the pixel centres, interpolated from the tile's
-            // corners (the projective map is affine to ~0.2 texel over a tile of a wall 3 m away).
-            TexturedPatch p[4];
-            for (int k = 0; k < 4; ++k) {
-              double x = 0, y = 0;
-              ray(k & 1 ? right - 0.5 : left - 0.5, k & 2 ? bottom - 0.5 : top - 0.5, x, y);
-              traceRoom(x, y, &p[k]);
-            }
-            const double iw = 1.0 / (right - left), ih = 1.0 / (bottom - top);
-            for (int v = v0; v < v1; ++v) {
-              float* row = radiance + static_cast<std::size_t>(v) * W;
-              const double b = (v - top + 0.5) * ih;
-              const double sl = (1 - b) * p[0].s + b * p[2].s, tl = (1 - b) * p[0].t + b * p[2].t;
-              const double sr = (1 - b) * p[1].s + b * p[3].s, tr = (1 - b) * p[1].t + b * p[3].t;
-              for (int u = u0; u < u1; ++u) {
-                const double a = (u - left + 0.5) * iw;
-                row[u] += weight * p[0].scale * p[0].texture->tiled((1 - a) * sl + a * sr, (1 - a) * tl + a * tr);
-              }
-            }
-          }
-          continue;
-        }
-      }
-      // Hits at the pixel corners, each traced once for the four pixels that share it.
-      const int cols = u1 - u0 + 1;
-      for (int v = v0; v <= v1; ++v)
-        for (int u = u0; u <= u1; ++u) grid[(v - v0) * cols + (u - u0)] = hitAt(u - 0.5, v - 0.5);
-      for (int v = v0; v < v1; ++v) {
-        float* row = radiance + static_cast<std::size_t>(v) * W;
-        const std::uint8_t* thin = thin_.data() + static_cast<std::size_t>(v) * W;
-        const RayHit* a = &grid[(v - v0) * cols];
-        const RayHit* b = a + cols;
-        for (int u = u0; u < u1; ++u) {
-          const int k = u - u0;
-          const std::uint32_t id = a[k].id;
-          float value;
-          if (id == a[k + 1].id && id == b[k].id && id == b[k + 1].id && !thin[u]) {
-            // No edge in the pixel (its footprint lies in one convex patch): shading is smooth across
-            // it, so the mean of its corners is the box-filter value to second order.
-            value = 0.25f * (a[k].radiance + a[k + 1].radiance + b[k].radiance + b[k + 1].radiance);
-          } else if (const Primitive* on = onePrimitive(a[k].id, a[k + 1].id, b[k].id, b[k + 1].id); on && !thin[u]) {
-            // An edge between patches of one primitive (a tag's modules, a box's faces): the primitive
-            // is convex, so every sample in the pixel hits it, and no other one covers part of the
-            // pixel without covering a corner (unless it is thin): its own surface, sample by sample.
-            float sum = 0.0f;
-            for (const auto& [ox, oy] : pattern) {
-              double x = 0, y = 0;
-              ray(u + ox, v + oy, x, y);
-              RayHit h;
-              sum += on->hitAlong(x, y, h) ? h.radiance : trace(tile, x, y).radiance;  // a grazing miss: trace it
-            }
-            value = sum * inv_n;
-          } else {
-            float sum = 0.0f;
-            for (const auto& [ox, oy] : pattern) sum += hitAt(u + ox, v + oy).radiance;
-            value = sum * inv_n;
-          }
-          row[u] += weight * value;
-        }
-      }
+      if (tile.empty() && !panel_tiles_[tv * tiles_u_ + tu] && castRoomTile(tile, s, weight, radiance)) continue;
+      castTilePixels(tile, s, pattern, weight, radiance, grid);
     }
 }
 

@@ -171,6 +171,19 @@ class Scene {
     float radiance() const { return scale * texture->tiled(s, t); }
   };
   RayHit traceRoom(double x, double y, TexturedPatch* patch = nullptr) const;
+  /// A tile [left, right) x [top, bottom) [px] and its pixels [u0, u1) x [v0, v1) in the cast window.
+  struct TileSpan {
+    int left{0}, top{0}, right{0}, bottom{0}, u0{0}, u1{0}, v0{0}, v1{0};
+  };
+  void rayThrough(double u, double v, double& x, double& y) const;  // normalized ray through pixel (u, v)
+  RayHit hitAt(const Tile& tile, double u, double v) const;         // what the ray through pixel (u, v) hits
+  /// cast() of a tile only the room covers, when its four corners see one convex patch (no edge in
+  /// it); false, and nothing added, otherwise.
+  bool castRoomTile(const Tile& tile, const TileSpan& span, float weight, float* radiance) const;
+  /// cast() of a tile pixel by pixel: the corner test, then the samples of the pixels it fails for;
+  /// `grid` holds (kTile + 1)^2 hits.
+  void castTilePixels(const Tile& tile, const TileSpan& span, const std::vector<std::pair<double, double>>& pattern,
+                      float weight, float* radiance, std::vector<RayHit>& grid) const;
   void bin();
   void markPanelCorners();
 

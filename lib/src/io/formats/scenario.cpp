@@ -386,12 +386,9 @@ void validateRender(const Scenario& sc, const Fail& fail) {
   unit("render.bodies.mast_albedo", B.mast_albedo);
 }
 
-void validate(const Scenario& sc) {
-  const std::string& src = sc.source;
+template <typename Fail>
+void validateRun(const Scenario& sc, const Fail& fail) {
   const SimulationConfig& c = sc.sim;
-  const PpcSpec& p = c.spec;
-  auto fail = [&](const std::string& key, const std::string& reason) { throw ConfigError(key, reason, src); };
-
   if (!(c.duration_s > 0.0)) fail("duration_s", "must be > 0");
   if (!(c.control_rate_hz > 0.0 && c.control_rate_hz <= 1000.0)) fail("control_rate_hz", "must be in (0, 1000]");
   // The name goes into figure titles and summaries: one line, no control characters.
@@ -400,6 +397,10 @@ void validate(const Scenario& sc) {
     if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) fail("name", "must be one line without control characters");
   if (sc.sensor != "ideal" && sc.sensor != "image")
     fail("sensor", "unknown sensor '" + sc.sensor + "' (available: ideal, image)");
+}
+
+template <typename Fail>
+void validateMarker(const Scenario& sc, const Fail& fail) {
   const MarkerSpec& mk = sc.marker;
   if (!(mk.sphere_radius_m > 0.0)) fail("marker.sphere_radius_m", "must be > 0");
   if (!(mk.tag_size_m > 0.0)) fail("marker.tag_size_m", "must be > 0");
@@ -407,20 +408,24 @@ void validate(const Scenario& sc) {
   if (std::find(std::begin(families), std::end(families), mk.tag_family) == std::end(families))
     fail("marker.tag_family", "unknown AprilTag family '" + mk.tag_family + "' (36h11, 25h9, 16h5, standard41h12)");
   // Vehicle k carries tag id k, and followers 1..N see the tags of vehicles 0..N-1.
+  const std::size_t followers = sc.sim.followers;
   if (sc.sensor == "image" && mk.type == MarkerType::apriltag) {
     const int codes = aprilTagCodes(mk.tag_family);
-    if (c.followers > static_cast<std::size_t>(codes))
+    if (followers > static_cast<std::size_t>(codes))
       fail("marker.tag_family", mk.tag_family + " has " + std::to_string(codes) + " codes, too few for " +
-                                    std::to_string(c.followers) + " followers (tag ids 0.." +
-                                    std::to_string(c.followers - 1) + "): use fewer followers or 36h11");
+                                    std::to_string(followers) + " followers (tag ids 0.." +
+                                    std::to_string(followers - 1) + "): use fewer followers or 36h11");
   }
-  validateRender(sc, fail);
+}
+
+template <typename Fail>
+void validateTracker(const Scenario& sc, const Fail& fail) {
   try {
     CameraResponse::parse(sc.tracker.response, "tracker.response");
   } catch (const ConfigError& e) {
     fail(e.field(), e.reason());
   }
-  if (!(sc.tracker.min_range_m > mk.sphere_radius_m && sc.tracker.min_range_m < sc.camera.range_m))
+  if (!(sc.tracker.min_range_m > sc.marker.sphere_radius_m && sc.tracker.min_range_m < sc.camera.range_m))
     fail("tracker.min_range_m", "must be > marker.sphere_radius_m and < camera.range_m");
   if (!(sc.tracker.min_contrast > 0.0)) fail("tracker.min_contrast", "must be > 0");
   if (!(sc.tracker.quad_decimate >= 1.0)) fail("tracker.quad_decimate", "must be >= 1");
@@ -428,12 +433,14 @@ void validate(const Scenario& sc) {
   const std::string& pm = sc.tracker.pose_method;
   if (pm != "homography" && pm != "vvs" && pm != "ortho_iteration")
     fail("tracker.pose_method", "unknown pose method '" + pm + "' (homography, vvs, ortho_iteration)");
-  if (sc.sensor_noise.range_sigma_m < 0.0) fail("sensor_noise.range_sigma_m", "must be >= 0");
-  if (sc.sensor_noise.bearing_sigma_rad < 0.0) fail("sensor_noise.bearing_sigma_deg", "must be >= 0");
-  if (!(c.marker_loss.hold_s >= 0.0)) fail("marker_loss.hold_s", "must be >= 0");
-  if (sc.steady_state_from_s >= c.duration_s) fail("steady_state_from_s", "must be < duration_s");
+}
 
-  // The PPC's own checks, reported under the scenario's key names.
+// The PPC's own checks, reported under the scenario's key names; the constraints against the
+// camera; Assumption A1 for every follower.
+template <typename Fail>
+void validatePpc(const Scenario& sc, const Fail& fail) {
+  const SimulationConfig& c = sc.sim;
+  const PpcSpec& p = c.spec;
   try {
     PpcController::validate(p, c.gains);
   } catch (const ConfigError& e) {
@@ -459,6 +466,20 @@ void validate(const Scenario& sc) {
                                          formatNumber(rad2deg(s.beta)) + " deg, not inside +-beta_con = " +
                                          formatNumber(rad2deg(p.beta_con)) + " deg: violates Assumption A1");
   }
+}
+
+void validate(const Scenario& sc) {
+  const std::string& src = sc.source;
+  auto fail = [&](const std::string& key, const std::string& reason) { throw ConfigError(key, reason, src); };
+  validateRun(sc, fail);
+  validateMarker(sc, fail);
+  validateRender(sc, fail);
+  validateTracker(sc, fail);
+  if (sc.sensor_noise.range_sigma_m < 0.0) fail("sensor_noise.range_sigma_m", "must be >= 0");
+  if (sc.sensor_noise.bearing_sigma_rad < 0.0) fail("sensor_noise.bearing_sigma_deg", "must be >= 0");
+  if (!(sc.sim.marker_loss.hold_s >= 0.0)) fail("marker_loss.hold_s", "must be >= 0");
+  if (sc.steady_state_from_s >= sc.sim.duration_s) fail("steady_state_from_s", "must be < duration_s");
+  validatePpc(sc, fail);
   try {
     makeLeaderManeuver(sc);
   } catch (const ConfigError& e) {
@@ -472,23 +493,11 @@ void validate(const Scenario& sc) {
   }
 }
 
-Scenario readScenario(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError("", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg, source);
-  }
-  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  for (const std::string& o : overrides) applyOverride(root, o, source);
-
-  Scenario sc;
-  sc.source = source;
-  MapReader top(root, "", source);
+// The top level's plain keys: the run, the PPC's spec and gains.
+void readTopLevel(MapReader& top, Scenario& sc) {
   SimulationConfig& c = sc.sim;
   PpcSpec& p = c.spec;
   PpcGains& g = c.gains;
-
   sc.name = top.text("name", "scenario");
   c.followers = static_cast<std::size_t>(top.integer("followers", 7, 1, 1000));
   c.duration_s = top.number("duration_s", 60.0);
@@ -511,65 +520,70 @@ Scenario readScenario(const std::string& text, const std::string& source, const 
   g.omega_max = top.number("omega_max", g.omega_max);
   g.xi_margin = top.number("xi_margin", g.xi_margin);
   g.bearing_step_period_s = top.flag("bearing_step_limit", true) ? 1.0 / c.control_rate_hz : 0.0;
+}
 
-  {
-    MapReader r(top.child("camera"), "camera", source);
-    sc.camera.range_m = r.number("range_m", sc.camera.range_m);
-    if (!(sc.camera.range_m > 0.0)) r.fail("camera.range_m", "must be > 0");
-    sc.camera_file = resolvePath(r.text("file", ""), source);  // absolute, so that toYaml's copy finds it
-    const std::string camera_name = r.text("name", "");
-    sc.camera_distortion = r.flag("distortion", false);
-    sc.camera_mount.forward_m = r.number("forward_m", 0.0);
-    sc.camera_mount.height_m = r.number("height_m", 0.0);
-    if (!sc.camera_file.empty()) {
-      if (r.has("aov_deg")) r.fail("camera.aov_deg", "give either camera.file or camera.aov_deg, not both");
-      try {
-        sc.camera_model = loadCameraXml(sc.camera_file, camera_name, sc.camera_distortion, sc.camera.range_m, &sc.camera_name);
-      } catch (const ConfigError& e) {
-        r.fail("camera.file", e.what());
-      }
-    } else {
-      const double aov = deg2rad(r.number("aov_deg", 90.0));
-      if (!(aov > 0.0 && aov < kPi)) r.fail("camera.aov_deg", "must be in (0, 180)");
-      // 640 x 480, square pixels (as initFromFov); rounded so that 90 deg gives exactly 320.
-      const double f = std::round(320.0 / std::tan(0.5 * aov) * 1e9) / 1e9;
-      sc.camera_model.cam.initPersProjWithoutDistortion(f, f, 320.0, 240.0);
-      sc.camera_model.range_m = sc.camera.range_m;
+void readCamera(MapReader& top, Scenario& sc, const std::string& source) {
+  MapReader r(top.child("camera"), "camera", source);
+  sc.camera.range_m = r.number("range_m", sc.camera.range_m);
+  if (!(sc.camera.range_m > 0.0)) r.fail("camera.range_m", "must be > 0");
+  sc.camera_file = resolvePath(r.text("file", ""), source);  // absolute, so that toYaml's copy finds it
+  const std::string camera_name = r.text("name", "");
+  sc.camera_distortion = r.flag("distortion", false);
+  sc.camera_mount.forward_m = r.number("forward_m", 0.0);
+  sc.camera_mount.height_m = r.number("height_m", 0.0);
+  if (!sc.camera_file.empty()) {
+    if (r.has("aov_deg")) r.fail("camera.aov_deg", "give either camera.file or camera.aov_deg, not both");
+    try {
+      sc.camera_model = loadCameraXml(sc.camera_file, camera_name, sc.camera_distortion, sc.camera.range_m, &sc.camera_name);
+    } catch (const ConfigError& e) {
+      r.fail("camera.file", e.what());
     }
-    sc.camera.aov_rad = sc.camera_model.horizontalAov();
-    r.rejectUnknownKeys();
+  } else {
+    const double aov = deg2rad(r.number("aov_deg", 90.0));
+    if (!(aov > 0.0 && aov < kPi)) r.fail("camera.aov_deg", "must be in (0, 180)");
+    // 640 x 480, square pixels (as initFromFov); rounded so that 90 deg gives exactly 320.
+    const double f = std::round(320.0 / std::tan(0.5 * aov) * 1e9) / 1e9;
+    sc.camera_model.cam.initPersProjWithoutDistortion(f, f, 320.0, 240.0);
+    sc.camera_model.range_m = sc.camera.range_m;
   }
-  {
-    MapReader r(top.child("marker"), "marker", source);
-    MarkerSpec& m = sc.marker;
-    const std::string type = r.text("type", "sphere");
-    if (!parseMarkerType(type, m.type)) r.fail("marker.type", "expected sphere or apriltag (got '" + type + "')");
-    m.sphere_radius_m = r.number("sphere_radius_m", m.sphere_radius_m);
-    m.tag_size_m = r.number("tag_size_m", m.tag_size_m);
-    m.tag_family = r.text("tag_family", m.tag_family);
-    // Each marker has its own mount, so --marker switches both the marker and where it sits.
-    sc.sphere_height_m = r.number("sphere_height_m", sc.sphere_height_m);
-    sc.tag_forward_m = r.number("tag_forward_m", sc.tag_forward_m);
-    sc.tag_height_m = r.number("tag_height_m", sc.tag_height_m);
-    m.forward_m = m.type == MarkerType::sphere ? 0.0 : sc.tag_forward_m;
-    m.height_m = m.type == MarkerType::sphere ? sc.sphere_height_m : sc.tag_height_m;
-    r.rejectUnknownKeys();
-  }
-  readRender(top, sc.render, source);
-  {
-    MapReader r(top.child("tracker"), "tracker", source);
-    TrackerOptions& o = sc.tracker;
-    o.pose_method = r.text("pose_method", o.pose_method);
-    o.quad_decimate = r.number("quad_decimate", o.quad_decimate);
-    o.quad_sigma = r.number("quad_sigma", o.quad_sigma);
-    o.max_fit_rms_px = r.number("max_fit_rms_px", o.max_fit_rms_px);
-    o.response = r.text("response", o.response);
-    o.refine_corners = r.flag("refine_corners", o.refine_corners);
-    o.min_range_m = r.number("min_range_m", o.min_range_m);
-    o.min_contrast = r.number("min_contrast", o.min_contrast);
-    o.max_candidates = static_cast<int>(r.integer("max_candidates", o.max_candidates, 1, 1000));
-    r.rejectUnknownKeys();
-  }
+  sc.camera.aov_rad = sc.camera_model.horizontalAov();
+  r.rejectUnknownKeys();
+}
+
+void readMarker(MapReader& top, Scenario& sc, const std::string& source) {
+  MapReader r(top.child("marker"), "marker", source);
+  MarkerSpec& m = sc.marker;
+  const std::string type = r.text("type", "sphere");
+  if (!parseMarkerType(type, m.type)) r.fail("marker.type", "expected sphere or apriltag (got '" + type + "')");
+  m.sphere_radius_m = r.number("sphere_radius_m", m.sphere_radius_m);
+  m.tag_size_m = r.number("tag_size_m", m.tag_size_m);
+  m.tag_family = r.text("tag_family", m.tag_family);
+  // Each marker has its own mount, so --marker switches both the marker and where it sits.
+  sc.sphere_height_m = r.number("sphere_height_m", sc.sphere_height_m);
+  sc.tag_forward_m = r.number("tag_forward_m", sc.tag_forward_m);
+  sc.tag_height_m = r.number("tag_height_m", sc.tag_height_m);
+  m.forward_m = m.type == MarkerType::sphere ? 0.0 : sc.tag_forward_m;
+  m.height_m = m.type == MarkerType::sphere ? sc.sphere_height_m : sc.tag_height_m;
+  r.rejectUnknownKeys();
+}
+
+void readTracker(MapReader& top, TrackerOptions& o, const std::string& source) {
+  MapReader r(top.child("tracker"), "tracker", source);
+  o.pose_method = r.text("pose_method", o.pose_method);
+  o.quad_decimate = r.number("quad_decimate", o.quad_decimate);
+  o.quad_sigma = r.number("quad_sigma", o.quad_sigma);
+  o.max_fit_rms_px = r.number("max_fit_rms_px", o.max_fit_rms_px);
+  o.response = r.text("response", o.response);
+  o.refine_corners = r.flag("refine_corners", o.refine_corners);
+  o.min_range_m = r.number("min_range_m", o.min_range_m);
+  o.min_contrast = r.number("min_contrast", o.min_contrast);
+  o.max_candidates = static_cast<int>(r.integer("max_candidates", o.max_candidates, 1, 1000));
+  r.rejectUnknownKeys();
+}
+
+// sensor_noise, marker_loss and initial: the per-follower starting states.
+void readLoop(MapReader& top, Scenario& sc, const std::string& source) {
+  SimulationConfig& c = sc.sim;
   {
     MapReader r(top.child("sensor_noise"), "sensor_noise", source);
     sc.sensor_noise.range_sigma_m = r.number("range_sigma_m", 0.0);
@@ -581,17 +595,36 @@ Scenario readScenario(const std::string& text, const std::string& source, const 
     c.marker_loss.hold_s = r.number("hold_s", c.marker_loss.hold_s);
     r.rejectUnknownKeys();
   }
-  {
-    MapReader r(top.child("initial"), "initial", source);
-    const auto d = r.perFollower("d", c.followers, p.d_des);
-    const auto beta = r.perFollower("beta_deg", c.followers, 0.0);
-    const auto gamma = r.perFollower("gamma_deg", c.followers, 0.0);
-    r.rejectUnknownKeys();
-    c.initial.clear();
-    for (std::size_t i = 0; i < c.followers; ++i)
-      c.initial.push_back(RelativeState{d[i], deg2rad(beta[i]), deg2rad(gamma[i])});
+  MapReader r(top.child("initial"), "initial", source);
+  const auto d = r.perFollower("d", c.followers, c.spec.d_des);
+  const auto beta = r.perFollower("beta_deg", c.followers, 0.0);
+  const auto gamma = r.perFollower("gamma_deg", c.followers, 0.0);
+  r.rejectUnknownKeys();
+  c.initial.clear();
+  for (std::size_t i = 0; i < c.followers; ++i)
+    c.initial.push_back(RelativeState{d[i], deg2rad(beta[i]), deg2rad(gamma[i])});
+}
+
+Scenario readScenario(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError("", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg, source);
   }
-  sc.leader = readLeader(top, c.leader_start, c.leader_substeps, source);
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  for (const std::string& o : overrides) applyOverride(root, o, source);
+
+  Scenario sc;
+  sc.source = source;
+  MapReader top(root, "", source);
+  readTopLevel(top, sc);
+  readCamera(top, sc, source);
+  readMarker(top, sc, source);
+  readRender(top, sc.render, source);
+  readTracker(top, sc.tracker, source);
+  readLoop(top, sc, source);
+  sc.leader = readLeader(top, sc.sim.leader_start, sc.sim.leader_substeps, source);
   top.rejectUnknownKeys();
   sc.render.seed = sc.seed;
 
@@ -660,12 +693,11 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   return parseScenario(text.str(), path, overrides);
 }
 
-std::string toYaml(const Scenario& sc) {
+namespace {
+
+// The run, the sensor and its noise.
+void emitRun(YAML::Emitter& out, const Scenario& sc) {
   const SimulationConfig& c = sc.sim;
-  const PpcSpec& p = c.spec;
-  const PpcGains& g = c.gains;
-  YAML::Emitter out;
-  out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << sc.name;
   out << YAML::Key << "followers" << YAML::Value << c.followers;
   out << YAML::Key << "duration_s" << YAML::Value << number(c.duration_s);
@@ -676,6 +708,9 @@ std::string toYaml(const Scenario& sc) {
       << YAML::Key << "range_sigma_m" << YAML::Value << number(sc.sensor_noise.range_sigma_m)
       << YAML::Key << "bearing_sigma_deg" << YAML::Value << degrees(sc.sensor_noise.bearing_sigma_rad)
       << YAML::EndMap;
+}
+
+void emitCamera(YAML::Emitter& out, const Scenario& sc) {
   out << YAML::Key << "camera" << YAML::Value << YAML::Flow << YAML::BeginMap
       << YAML::Key << "range_m" << YAML::Value << number(sc.camera.range_m);
   if (sc.camera_file.empty())
@@ -685,6 +720,9 @@ std::string toYaml(const Scenario& sc) {
         << YAML::Key << "distortion" << YAML::Value << sc.camera_distortion;
   out << YAML::Key << "forward_m" << YAML::Value << number(sc.camera_mount.forward_m) << YAML::Key << "height_m"
       << YAML::Value << number(sc.camera_mount.height_m) << YAML::EndMap;
+}
+
+void emitMarker(YAML::Emitter& out, const Scenario& sc) {
   out << YAML::Key << "marker" << YAML::Value << YAML::Flow << YAML::BeginMap
       << YAML::Key << "type" << YAML::Value << toString(sc.marker.type)
       << YAML::Key << "sphere_radius_m" << YAML::Value << number(sc.marker.sphere_radius_m)
@@ -693,27 +731,10 @@ std::string toYaml(const Scenario& sc) {
       << YAML::Key << "sphere_height_m" << YAML::Value << number(sc.sphere_height_m)
       << YAML::Key << "tag_forward_m" << YAML::Value << number(sc.tag_forward_m)
       << YAML::Key << "tag_height_m" << YAML::Value << number(sc.tag_height_m) << YAML::EndMap;
-  const RenderOptions& ro = sc.render;
-  const SceneSpec& rs = ro.scene;
-  out << YAML::Key << "render" << YAML::Value << YAML::BeginMap
-      << YAML::Key << "scene" << YAML::Value << toString(rs.type)
-      << YAML::Key << "supersampling" << YAML::Value << ro.supersampling
-      << YAML::Key << "background" << YAML::Value << number(rs.background)
-      << YAML::Key << "noise_sigma" << YAML::Value << number(ro.response.noise_sigma)
-      << YAML::Key << "blur_sigma" << YAML::Value << number(ro.blur_sigma)
-      << YAML::Key << "gamma" << YAML::Value << ro.response.curve.spec()
-      << YAML::Key << "exposure" << YAML::Value << number(ro.response.exposure)
-      << YAML::Key << "vignetting" << YAML::Value << number(ro.response.vignetting)
-      << YAML::Key << "exposure_s" << YAML::Value << number(ro.exposure_s)
-      << YAML::Key << "ambient" << YAML::Value << number(rs.ambient)
-      << YAML::Key << "sphere_albedo" << YAML::Value << number(rs.sphere_albedo)
-      << YAML::Key << "tag_black" << YAML::Value << number(rs.tag_black)
-      << YAML::Key << "tag_white" << YAML::Value << number(rs.tag_white)
-      << YAML::Key << "lights" << YAML::Value << YAML::BeginSeq;
-  for (const Light& L : rs.lights)
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "x" << YAML::Value << number(L.x) << YAML::Key << "y" << YAML::Value << number(L.y)
-        << YAML::Key << "z" << YAML::Value << number(L.z) << YAML::Key << "intensity" << YAML::Value << number(L.intensity) << YAML::EndMap;
-  out << YAML::EndSeq;
+}
+
+// The room's surfaces, inside the render map.
+void emitRoom(YAML::Emitter& out, const SceneSpec& rs) {
   out << YAML::Key << "floor" << YAML::Value << YAML::Flow << YAML::BeginMap
       << YAML::Key << "pattern" << YAML::Value << toString(rs.floor.pattern)
       << YAML::Key << "square_m" << YAML::Value << number(rs.floor.square_m)
@@ -749,17 +770,51 @@ std::string toYaml(const Scenario& sc) {
       << YAML::Key << "wheel_albedo" << YAML::Value << number(B.wheel_albedo)
       << YAML::Key << "mast_radius_m" << YAML::Value << number(B.mast_radius_m)
       << YAML::Key << "mast_albedo" << YAML::Value << number(B.mast_albedo) << YAML::EndMap;
+}
+
+void emitRender(YAML::Emitter& out, const RenderOptions& ro) {
+  const SceneSpec& rs = ro.scene;
+  out << YAML::Key << "render" << YAML::Value << YAML::BeginMap
+      << YAML::Key << "scene" << YAML::Value << toString(rs.type)
+      << YAML::Key << "supersampling" << YAML::Value << ro.supersampling
+      << YAML::Key << "background" << YAML::Value << number(rs.background)
+      << YAML::Key << "noise_sigma" << YAML::Value << number(ro.response.noise_sigma)
+      << YAML::Key << "blur_sigma" << YAML::Value << number(ro.blur_sigma)
+      << YAML::Key << "gamma" << YAML::Value << ro.response.curve.spec()
+      << YAML::Key << "exposure" << YAML::Value << number(ro.response.exposure)
+      << YAML::Key << "vignetting" << YAML::Value << number(ro.response.vignetting)
+      << YAML::Key << "exposure_s" << YAML::Value << number(ro.exposure_s)
+      << YAML::Key << "ambient" << YAML::Value << number(rs.ambient)
+      << YAML::Key << "sphere_albedo" << YAML::Value << number(rs.sphere_albedo)
+      << YAML::Key << "tag_black" << YAML::Value << number(rs.tag_black)
+      << YAML::Key << "tag_white" << YAML::Value << number(rs.tag_white)
+      << YAML::Key << "lights" << YAML::Value << YAML::BeginSeq;
+  for (const Light& L : rs.lights)
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "x" << YAML::Value << number(L.x) << YAML::Key << "y" << YAML::Value << number(L.y)
+        << YAML::Key << "z" << YAML::Value << number(L.z) << YAML::Key << "intensity" << YAML::Value << number(L.intensity) << YAML::EndMap;
+  out << YAML::EndSeq;
+  emitRoom(out, rs);
   out << YAML::EndMap;
+}
+
+void emitTracker(YAML::Emitter& out, const TrackerOptions& o) {
   out << YAML::Key << "tracker" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "pose_method" << YAML::Value << sc.tracker.pose_method
-      << YAML::Key << "quad_decimate" << YAML::Value << number(sc.tracker.quad_decimate)
-      << YAML::Key << "quad_sigma" << YAML::Value << number(sc.tracker.quad_sigma)
-      << YAML::Key << "max_fit_rms_px" << YAML::Value << number(sc.tracker.max_fit_rms_px)
-      << YAML::Key << "response" << YAML::Value << sc.tracker.response
-      << YAML::Key << "refine_corners" << YAML::Value << sc.tracker.refine_corners
-      << YAML::Key << "min_range_m" << YAML::Value << number(sc.tracker.min_range_m)
-      << YAML::Key << "min_contrast" << YAML::Value << number(sc.tracker.min_contrast)
-      << YAML::Key << "max_candidates" << YAML::Value << sc.tracker.max_candidates << YAML::EndMap;
+      << YAML::Key << "pose_method" << YAML::Value << o.pose_method
+      << YAML::Key << "quad_decimate" << YAML::Value << number(o.quad_decimate)
+      << YAML::Key << "quad_sigma" << YAML::Value << number(o.quad_sigma)
+      << YAML::Key << "max_fit_rms_px" << YAML::Value << number(o.max_fit_rms_px)
+      << YAML::Key << "response" << YAML::Value << o.response
+      << YAML::Key << "refine_corners" << YAML::Value << o.refine_corners
+      << YAML::Key << "min_range_m" << YAML::Value << number(o.min_range_m)
+      << YAML::Key << "min_contrast" << YAML::Value << number(o.min_contrast)
+      << YAML::Key << "max_candidates" << YAML::Value << o.max_candidates << YAML::EndMap;
+}
+
+// The PPC's spec and gains, the marker-loss policy.
+void emitPpc(YAML::Emitter& out, const Scenario& sc) {
+  const SimulationConfig& c = sc.sim;
+  const PpcSpec& p = c.spec;
+  const PpcGains& g = c.gains;
   if (sc.steady_state_from_s >= 0.0)
     out << YAML::Key << "steady_state_from_s" << YAML::Value << number(sc.steady_state_from_s);
   out << YAML::Key << "d_des" << YAML::Value << number(p.d_des);
@@ -778,7 +833,9 @@ std::string toYaml(const Scenario& sc) {
   out << YAML::Key << "bearing_step_limit" << YAML::Value << (g.bearing_step_period_s > 0.0);
   out << YAML::Key << "marker_loss" << YAML::Value << YAML::Flow << YAML::BeginMap
       << YAML::Key << "hold_s" << YAML::Value << number(c.marker_loss.hold_s) << YAML::EndMap;
+}
 
+void emitInitial(YAML::Emitter& out, const SimulationConfig& c) {
   std::vector<std::string> d, beta, gamma;
   for (const RelativeState& s : c.initial) {
     d.push_back(number(s.d));
@@ -789,7 +846,10 @@ std::string toYaml(const Scenario& sc) {
       << YAML::Key << "d" << YAML::Value << YAML::Flow << d
       << YAML::Key << "beta_deg" << YAML::Value << YAML::Flow << beta
       << YAML::Key << "gamma_deg" << YAML::Value << YAML::Flow << gamma << YAML::EndMap;
+}
 
+void emitLeader(YAML::Emitter& out, const Scenario& sc) {
+  const SimulationConfig& c = sc.sim;
   out << YAML::Key << "leader" << YAML::Value << YAML::BeginMap
       << YAML::Key << "x" << YAML::Value << number(c.leader_start.x)
       << YAML::Key << "y" << YAML::Value << number(c.leader_start.y)
@@ -803,7 +863,23 @@ std::string toYaml(const Scenario& sc) {
         << YAML::Key << "duration_s" << YAML::Value << number(s.duration_s) << YAML::Key << "v" << YAML::Value << number(s.v)
         << YAML::Key << "omega" << YAML::Value << number(s.omega) << YAML::EndMap;
   }
-  out << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
+  out << YAML::EndSeq << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string toYaml(const Scenario& sc) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  emitRun(out, sc);
+  emitCamera(out, sc);
+  emitMarker(out, sc);
+  emitRender(out, sc.render);
+  emitTracker(out, sc.tracker);
+  emitPpc(out, sc);
+  emitInitial(out, sc.sim);
+  emitLeader(out, sc);
+  out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
 

@@ -39,19 +39,24 @@ void saveOpenCvCalibration(const std::string& path, const CalibrationResult& r, 
   });
 }
 
-CalibrateOutcome runCalibration(const CalibrateOptions& o) {
-  validateTarget(o.target);
+namespace {
+
+// Every output is checked before anything is read; returns the report's path (beside the XML).
+std::string checkCalibrationOutputs(const CalibrateOptions& o) {
   checkOutputFile(o.xml_out, o.force);
   const std::string report_path = (fs::path(o.xml_out).has_parent_path() ? fs::path(o.xml_out).parent_path() : fs::path(".")) /
                                   "calibration-report.json";
   if (!o.yaml_out.empty()) checkOutputFile(o.yaml_out, o.force);
   checkOutputFile(report_path, o.force);
   requireDistinct({{"the camera XML (-o)", o.xml_out}, {"the report", report_path}, {"the OpenCV YAML (--yaml)", o.yaml_out}});
+  return report_path;
+}
 
+// The target's corners in every image of the input (all of one size, returned in `size`); the
+// images without it go to `rejected`.
+std::vector<CalibrationView> detectViews(const CalibrateOptions& o, std::vector<std::string>& rejected, cv::Size& size) {
   ImageSequence seq(o.input);
   std::vector<CalibrationView> views;
-  std::vector<std::string> rejected;
-  cv::Size size;
   SequenceFrame f;
   std::size_t images = 0;
   std::vector<std::string> unusable;  // files that do not decode as 8-bit images
@@ -86,15 +91,12 @@ CalibrateOutcome runCalibration(const CalibrateOptions& o) {
                               "x" + std::to_string(o.target.board.height) + " was found in none of " +
                               std::to_string(images) + " images (check --pattern and --board: inner corners of a chessboard)",
                       o.input);
-  CalibrationResult r;
-  try {
-    r = calibrate(views, size, o.target, o.fix_aspect_ratio);
-  } catch (const ConfigError& e) {
-    throw ConfigError("", e.reason(), o.input);
-  }
-  r.rejected_views = rejected;
+  return views;
+}
 
-  const auto [hfov, vfov] = angleOfView(r.visp_distorted, size);
+// calibration-report.json: the three models, their residuals, per view and the angle of view.
+nlohmann::ordered_json calibrationReport(const CalibrateOptions& o, const CalibrationResult& r, const cv::Size& size,
+                                         double hfov, double vfov) {
   nlohmann::ordered_json j;
   j["platoon_version"] = kVersion;
   j["input"] = o.input;
@@ -104,7 +106,7 @@ CalibrateOutcome runCalibration(const CalibrateOptions& o) {
   j["board"] = std::to_string(o.target.board.width) + "x" + std::to_string(o.target.board.height);
   j["square_size_m"] = o.target.square_m;
   j["views_used"] = r.view_names.size();
-  j["views_rejected"] = rejected;
+  j["views_rejected"] = r.rejected_views;
   j["rms_px"] = {{"opencv_k1k2p1p2k3", r.opencv.rms_px},
                  {"visp_without_distortion", r.visp_plain_fit.rms_px},
                  {"visp_with_distortion", r.visp_distorted_fit.rms_px}};
@@ -123,17 +125,21 @@ CalibrateOutcome runCalibration(const CalibrateOptions& o) {
   j["aov_vertical_deg"] = rad2deg(vfov);
   j["beta_con_deg"] = o.beta_con_deg;
   j["beta_con_fits_half_aov"] = o.beta_con_deg <= 0.5 * rad2deg(hfov) + 1e-3;
-  double marker_px = 0.0;
   if (o.marker_size_m > 0.0 && o.range_m > 0.0) {
-    marker_px = r.visp_plain.get_px() * o.marker_size_m / o.range_m;
     j["marker_size_m"] = o.marker_size_m;
     j["range_m"] = o.range_m;
-    j["marker_size_px_at_range"] = marker_px;
+    j["marker_size_px_at_range"] = r.visp_plain.get_px() * o.marker_size_m / o.range_m;
   }
+  return j;
+}
 
+// The same for a person: a few lines of text.
+std::string calibrationSummary(const CalibrateOptions& o, const CalibrationResult& r, double hfov, double vfov,
+                               bool beta_con_fits) {
   std::ostringstream t;
   char line[256];
-  std::snprintf(line, sizeof line, "views               %zu used, %zu without the target\n", r.view_names.size(), rejected.size());
+  std::snprintf(line, sizeof line, "views               %zu used, %zu without the target\n", r.view_names.size(),
+                r.rejected_views.size());
   t << line;
   std::snprintf(line, sizeof line, "RMS reprojection    OpenCV (k1 k2 p1 p2 k3) %.3f px, ViSP without distortion %.3f px, ViSP with kud/kdu %.3f px\n",
                 r.opencv.rms_px, r.visp_plain_fit.rms_px, r.visp_distorted_fit.rms_px);
@@ -149,24 +155,52 @@ CalibrateOutcome runCalibration(const CalibrateOptions& o) {
   for (std::size_t k = 0; k < r.view_names.size(); ++k)
     if (r.outlier_views[k]) t << "outlier view        " << r.view_names[k] << " (" << r.opencv.per_view_rms_px[k] << " px, > 3x the median)\n";
   std::snprintf(line, sizeof line, "angle of view       %.1f deg horizontal, %.1f deg vertical; beta_con %.1f deg %s half the AoV (%.1f deg)\n",
-                rad2deg(hfov), rad2deg(vfov), o.beta_con_deg, j["beta_con_fits_half_aov"].get<bool>() ? "fits in" : "does NOT fit in",
-                0.5 * rad2deg(hfov));
+                rad2deg(hfov), rad2deg(vfov), o.beta_con_deg, beta_con_fits ? "fits in" : "does NOT fit in", 0.5 * rad2deg(hfov));
   t << line;
-  if (marker_px > 0.0) {
-    std::snprintf(line, sizeof line, "marker              %.3f m at %.2f m is %.1f px wide\n", o.marker_size_m, o.range_m, marker_px);
-    t << line;
+  if (o.marker_size_m > 0.0 && o.range_m > 0.0) {
+    const double marker_px = r.visp_plain.get_px() * o.marker_size_m / o.range_m;
+    if (marker_px > 0.0) {
+      std::snprintf(line, sizeof line, "marker              %.3f m at %.2f m is %.1f px wide\n", o.marker_size_m, o.range_m, marker_px);
+      t << line;
+    }
   }
+  return t.str();
+}
 
+// The <additional_information> of the camera XML: how it was calibrated.
+std::string calibrationInfo(const CalibrateOptions& o, const CalibrationResult& r) {
   std::ostringstream info;
   info << "<calibration><images>" << r.view_names.size() << "</images><pattern>" << toString(o.target.pattern) << " "
        << o.target.board.width << "x" << o.target.board.height << ", " << o.target.square_m << " m</pattern>"
        << "<rms_px_without_distortion>" << r.visp_plain_fit.rms_px << "</rms_px_without_distortion>"
        << "<rms_px_with_distortion>" << r.visp_distorted_fit.rms_px << "</rms_px_with_distortion></calibration>";
+  return info.str();
+}
+
+}  // namespace
+
+CalibrateOutcome runCalibration(const CalibrateOptions& o) {
+  validateTarget(o.target);
+  const std::string report_path = checkCalibrationOutputs(o);
+  std::vector<std::string> rejected;
+  cv::Size size;
+  const std::vector<CalibrationView> views = detectViews(o, rejected, size);
+  CalibrationResult r;
+  try {
+    r = calibrate(views, size, o.target, o.fix_aspect_ratio);
+  } catch (const ConfigError& e) {
+    throw ConfigError("", e.reason(), o.input);
+  }
+  r.rejected_views = rejected;
+
+  const auto [hfov, vfov] = angleOfView(r.visp_distorted, size);
+  const nlohmann::ordered_json j = calibrationReport(o, r, size, hfov, vfov);
+  const std::string text = calibrationSummary(o, r, hfov, vfov, j["beta_con_fits_half_aov"].get<bool>());
   saveCameraXml(o.xml_out, r.visp_plain, r.visp_distorted, static_cast<unsigned>(size.width), static_cast<unsigned>(size.height),
-                o.camera_name, info.str());
+                o.camera_name, calibrationInfo(o, r));
   if (!o.yaml_out.empty()) saveOpenCvCalibration(o.yaml_out, r, o.target);
   writeTextFile(report_path, j.dump(2) + "\n");
-  return CalibrateOutcome{r, t.str(), report_path};
+  return CalibrateOutcome{r, text, report_path};
 }
 
 }  // namespace platoon

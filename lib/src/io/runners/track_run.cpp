@@ -202,80 +202,327 @@ void drawOverlay(const std::string& path, const vpImage<unsigned char>& I, const
   writeImageFile(path, bgr);
 }
 
-}  // namespace
-
-TrackResult runTrack(const TrackOptions& o) {
-  // Everything that can be wrong with the inputs is found before anything is written.
-  if (!(o.range_m > 0.0 && std::isfinite(o.range_m)))
-    throw ConfigError("--range", "must be a finite number > 0 [m] (got " + num(o.range_m) + ")");
+// Everything runTrack reads before it writes anything.
+struct TrackInputs {
   std::unique_ptr<FrameSource> source;
-  if (o.open_source) source = o.open_source();
-  const std::string stamped = source ? source->timeSource() : std::string();
-  if (!stamped.empty() && o.fps > 0.0) throw ConfigError("--fps", "the frames carry their own stamps (" + stamped + ")", o.input);
-  if (!stamped.empty() && !o.timestamps_file.empty())
-    throw ConfigError("--timestamps", "the frames carry their own stamps (" + stamped + ")", o.input);
-  const CameraFile camera = [&] {
-    if (!o.camera_file.empty() || !source) return loadCameraFile(o.camera_file, o.camera_name, o.range_m);
-    std::optional<CameraFile> carried = source->camera(o.range_m);
-    if (!carried) throw ConfigError("--camera", "is required: the input carries no camera", o.input);
-    return *carried;
-  }();
-  // Image files and videos: the sequence checks the frames' size itself, and knows every file.
-  ImageSequence* files = nullptr;
-  if (!source) {
-    auto sequence = std::make_unique<ImageSequence>(o.input, camera.pinhole.width, camera.pinhole.height);
-    files = sequence.get();
-    source = std::move(sequence);
-  }
-  FrameSource& seq = *source;
-  auto read = [&](SequenceFrame& frame) {
-    if (!seq.next(frame)) return false;
-    if (!files) checkFrameSize(frame, camera.pinhole.width, camera.pinhole.height);
-    return true;
-  };
+  std::string stamped;            // where the source's own stamps come from (empty: none)
+  CameraFile camera;
+  ImageSequence* files{nullptr};  // the source, when it is image files or a video
   std::map<std::size_t, double> stamps;
-  if (!o.timestamps_file.empty()) {
-    stamps = readTimestamps(o.timestamps_file);
-    if (files)
-      for (std::size_t i : files->indices())
-        if (!stamps.count(i)) throw noTimestamp(o.timestamps_file, i, fs::path(files->fileOf(i)).filename().string());
-  }
   std::map<std::size_t, Truth> truth;
-  if (!o.ground_truth_file.empty()) truth = readGroundTruth(o.ground_truth_file);
-  const bool with_truth = !truth.empty() || seq.hasTruth();  // a ground-truth file wins over the source's
+  bool with_truth{false};
   std::optional<Scenario> scenario;
   std::optional<FollowerController> follower;
-  if (!o.controller_file.empty()) {
-    scenario = loadScenario(o.controller_file);
-    follower.emplace(scenario->sim.spec, scenario->sim.gains, scenario->sim.marker_loss);
-  }
   std::unique_ptr<MarkerTracker> tracker;
+};
+
+// The camera file, else the one the source carries.
+CameraFile trackCamera(const TrackOptions& o, const FrameSource* source) {
+  if (!o.camera_file.empty() || !source) return loadCameraFile(o.camera_file, o.camera_name, o.range_m);
+  std::optional<CameraFile> carried = source->camera(o.range_m);
+  if (!carried) throw ConfigError("--camera", "is required: the input carries no camera", o.input);
+  return *carried;
+}
+
+// The tracker, its errors named after the options that set the scenario keys they name.
+std::unique_ptr<MarkerTracker> trackerFor(const TrackOptions& o, const CameraFile& camera) {
   try {
-    tracker = makeTracker(camera.pinhole, o.mount, o.marker, o.tracker);
-  } catch (const ConfigError& e) {  // named after the scenario's keys: say the options that set them
+    return makeTracker(camera.pinhole, o.mount, o.marker, o.tracker);
+  } catch (const ConfigError& e) {
     static const std::map<std::string, std::string> option{
         {"marker.tag_family", "--tag-family"}, {"tracker.response", "--response"}, {"tracker.min_range_m", "--range"}};
     const auto it = option.find(e.field());
     throw ConfigError(it == option.end() ? e.field() : it->second, e.reason(), e.source());
   }
-  const Undistorter undistort(camera);
+}
+
+// Everything that can be wrong with the inputs is found before anything is written.
+TrackInputs openInputs(const TrackOptions& o) {
+  if (!(o.range_m > 0.0 && std::isfinite(o.range_m)))
+    throw ConfigError("--range", "must be a finite number > 0 [m] (got " + num(o.range_m) + ")");
+  TrackInputs in;
+  if (o.open_source) in.source = o.open_source();
+  in.stamped = in.source ? in.source->timeSource() : std::string();
+  if (!in.stamped.empty() && o.fps > 0.0) throw ConfigError("--fps", "the frames carry their own stamps (" + in.stamped + ")", o.input);
+  if (!in.stamped.empty() && !o.timestamps_file.empty())
+    throw ConfigError("--timestamps", "the frames carry their own stamps (" + in.stamped + ")", o.input);
+  in.camera = trackCamera(o, in.source.get());
+  // Image files and videos: the sequence checks the frames' size itself, and knows every file.
+  if (!in.source) {
+    auto sequence = std::make_unique<ImageSequence>(o.input, in.camera.pinhole.width, in.camera.pinhole.height);
+    in.files = sequence.get();
+    in.source = std::move(sequence);
+  }
+  if (!o.timestamps_file.empty()) {
+    in.stamps = readTimestamps(o.timestamps_file);
+    if (in.files)
+      for (std::size_t i : in.files->indices())
+        if (!in.stamps.count(i)) throw noTimestamp(o.timestamps_file, i, fs::path(in.files->fileOf(i)).filename().string());
+  }
+  if (!o.ground_truth_file.empty()) in.truth = readGroundTruth(o.ground_truth_file);
+  in.with_truth = !in.truth.empty() || in.source->hasTruth();  // a ground-truth file wins over the source's
+  if (!o.controller_file.empty()) {
+    in.scenario = loadScenario(o.controller_file);
+    in.follower.emplace(in.scenario->sim.spec, in.scenario->sim.gains, in.scenario->sim.marker_loss);
+  }
+  in.tracker = trackerFor(o, in.camera);
+  return in;
+}
+
+// The frames in order, each checked against the camera's size (image files and videos check it
+// themselves), with frames read ahead kept for next().
+class FrameReader {
+ public:
+  FrameReader(FrameSource& seq, const CameraFile& camera, bool sized) : seq_(seq), camera_(camera), sized_(sized) {}
+
   // The footage must fit the camera: if the first frame that decodes does not, none will, and that
   // is an error; a later frame that does not is one bad frame, logged and skipped.
-  std::deque<SequenceFrame> pending;
-  for (SequenceFrame f; pending.empty() || pending.back().status == FrameStatus::unreadable ||
-                        pending.back().status == FrameStatus::missing;) {
-    if (!read(f)) break;
-    pending.push_back(std::move(f));  // a move: ViSP copies an empty vpImage through memcpy(nullptr)
+  void checkFirstFrame(const TrackOptions& o, const ImageSequence* files) {
+    for (SequenceFrame f; ahead_.empty() || unusable(ahead_.back());) {
+      if (!read(f)) break;
+      ahead_.push_back(std::move(f));  // a move: ViSP copies an empty vpImage through memcpy(nullptr)
+    }
+    if (ahead_.empty()) throw ConfigError("", "holds no frames", o.input);
+    const SequenceFrame& last = ahead_.back();
+    if (unusable(last))
+      throw ConfigError("", "no frame decodes (" + std::to_string(ahead_.size()) +
+                                (ahead_.front().file.empty() ? " frames, the first" : " files, the first " + ahead_.front().file) +
+                                ": " + ahead_.front().reason + ")",
+                        o.input);
+    if (last.status == FrameStatus::wrong_size || last.status == FrameStatus::wrong_depth)
+      throw ConfigError("", "first frame: " + last.reason + " (every frame must fit the camera)",
+                        last.file.empty() || !files ? o.input : files->fileOf(last.index));
   }
-  if (pending.empty()) throw ConfigError("", "holds no frames", o.input);
-  if (pending.back().status == FrameStatus::unreadable || pending.back().status == FrameStatus::missing)
-    throw ConfigError("", "no frame decodes (" + std::to_string(pending.size()) +
-                              (pending.front().file.empty() ? " frames, the first" : " files, the first " + pending.front().file) +
-                              ": " + pending.front().reason + ")",
-                      o.input);
-  if (pending.back().status == FrameStatus::wrong_size || pending.back().status == FrameStatus::wrong_depth)
-    throw ConfigError("", "first frame: " + pending.back().reason + " (every frame must fit the camera)",
-                      pending.back().file.empty() || !files ? o.input : files->fileOf(pending.back().index));
+
+  bool next(SequenceFrame& f) {
+    if (ahead_.empty()) return read(f);
+    f = std::move(ahead_.front());
+    ahead_.pop_front();
+    return true;
+  }
+
+  // The stamp of the frame after the last one next() gave, if it has one (read ahead).
+  std::optional<double> nextStamp() {
+    if (ahead_.empty()) {
+      SequenceFrame f;
+      if (read(f)) ahead_.push_back(std::move(f));
+    }
+    return ahead_.empty() ? std::nullopt : ahead_.front().stamp;
+  }
+
+ private:
+  static bool unusable(const SequenceFrame& f) { return f.status == FrameStatus::unreadable || f.status == FrameStatus::missing; }
+  bool read(SequenceFrame& frame) {
+    if (!seq_.next(frame)) return false;
+    if (!sized_) checkFrameSize(frame, camera_.pinhole.width, camera_.pinhole.height);
+    return true;
+  }
+
+  FrameSource& seq_;
+  const CameraFile& camera_;
+  bool sized_;
+  std::deque<SequenceFrame> ahead_;
+};
+
+// What the run gathers over the frames for summary.json and the figures.
+struct TrackStats {
+  std::vector<double> track_ms, range_err_pct, bearing_err_deg, ranges, bearings;
+  bool controlled{false};  // some frame fed the controller
+};
+
+// Frame time: the source's own stamp, else its timestamp, else index / fps, else the index at 30 Hz.
+double frameTime(const TrackOptions& o, const std::map<std::size_t, double>& stamps, std::size_t index) {
+  const auto it = stamps.find(index);
+  return it != stamps.end() ? it->second : static_cast<double>(index) / (o.fps > 0.0 ? o.fps : 30.0);
+}
+
+// Tracks one decoded frame (undistorted into `image`), counting it in res and stats.
+MarkerMeasurement measureFrame(TrackInputs& in, const Undistorter& undistort, const SequenceFrame& f,
+                               vpImage<unsigned char>& image, TrackResult& res, TrackStats& stats) {
+  undistort.apply(f.image, image);
+  const auto ts = std::chrono::steady_clock::now();
+  const MarkerMeasurement m = in.tracker->track(image);
+  stats.track_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - ts).count());
+  if (m.valid()) {
+    ++res.detected;
+    stats.ranges.push_back(m.range);
+    stats.bearings.push_back(m.bearing);
+  } else {
+    ++res.not_detected;
+    res.beyond_range += beyondRange(m) ? 1 : 0;
+  }
+  return m;
+}
+
+void countUnusable(FrameStatus s, TrackResult& res) {
+  (s == FrameStatus::missing       ? res.missing
+   : s == FrameStatus::wrong_size  ? res.wrong_size
+   : s == FrameStatus::wrong_depth ? res.wrong_depth
+                                   : res.unreadable)++;
+}
+
+// The sampled-data guard's period is the footage's frame interval, not the scenario's control
+// rate: this command is applied until the next frame. The last stamped frame takes the interval
+// before it, a single one the scenario's period.
+double commandPeriod(const TrackOptions& o, const TrackInputs& in, FrameReader& reader, const SequenceFrame& f, double t,
+                     double t_prev) {
+  double period = in.scenario->sim.gains.bearing_step_period_s;
+  if (f.stamp) {  // the next frame's stamp: read it ahead
+    const std::optional<double> next = reader.nextStamp();
+    if (next && *next > t) period = *next - t;
+    else if (!std::isnan(t_prev) && t > t_prev) period = t - t_prev;
+  } else if (in.stamps.empty() || in.stamps.count(f.index + 1)) {
+    period = frameTime(o, in.stamps, f.index + 1) - t;
+  } else if (!std::isnan(t_prev)) {
+    period = t - t_prev;
+  }
+  return period;
+}
+
+// The controller's columns of the row (e_d, e_beta, v, omega and the funnels at tc, the time since
+// the first frame); returns the overlay's line about it.
+std::string controllerColumns(std::ostream& csv, FollowerController& follower, const MarkerMeasurement& m, double tc,
+                              double period, TrackStats& stats) {
+  const FollowerDecision decision =
+      follower.decide(m.valid() ? Measurement{true, m.range, m.bearing} : Measurement{}, tc, period);
+  const PpcOutput& out = decision.ppc;
+  const Command& cmd = decision.command;
+  const bool seen = decision.mode == FollowerMode::tracking;
+  stats.controlled = stats.controlled || seen;
+  if (seen) csv << num(out.e_d) << ',' << num(out.e_beta) << ',';
+  else csv << ",,";
+  const PpcController& law = follower.law();
+  csv << num(cmd.v) << ',' << num(cmd.omega) << ',' << num(law.funnelD().lower(tc)) << ',' << num(law.funnelD().upper(tc))
+      << ',' << num(law.funnelBeta().lower(tc)) << ',' << num(law.funnelBeta().upper(tc));
+  return std::string(seen ? toString(out.status) : toString(decision.mode)) + "  v = " + num(cmd.v).substr(0, 6) +
+         " m/s  omega = " + num(cmd.omega).substr(0, 6) + " rad/s";
+}
+
+// The ground-truth columns of the row: the file's truth for the frame, else the frame's own.
+void truthColumns(std::ostream& csv, const TrackInputs& in, const SequenceFrame& f, const MarkerMeasurement& m,
+                  TrackStats& stats) {
+  std::optional<Truth> true_rb;
+  if (!in.truth.empty()) {
+    const auto it = in.truth.find(f.index);
+    if (it != in.truth.end()) true_rb = it->second;
+  } else if (f.truth) {
+    true_rb = Truth{f.truth->range, f.truth->bearing, true};
+  }
+  if (!true_rb) {
+    csv << ",,,";
+    return;
+  }
+  csv << ',' << num(true_rb->range) << ',' << num(true_rb->bearing) << ',';
+  if (!m.valid()) {
+    csv << ',';
+    return;
+  }
+  const double re = m.range - true_rb->range, be = wrapAngle(m.bearing - true_rb->bearing);
+  csv << num(re) << ',' << num(be);
+  if (true_rb->visible) {
+    stats.range_err_pct.push_back(100.0 * std::abs(re) / true_rb->range);
+    stats.bearing_err_deg.push_back(rad2deg(std::abs(be)));
+  }
+}
+
+// The row's measurement columns: detected, range_m, bearing_rad, quality.
+void measurementColumns(std::ostream& csv, const MarkerMeasurement& m) {
+  csv << (m.valid() ? 1 : 0) << ',';
+  if (m.valid()) csv << exact(m.range) << ',' << exact(m.bearing) << ',' << num(m.quality) << ',';
+  else if (beyondRange(m)) csv << exact(m.range) << ',' << exact(m.bearing) << ",,";
+  else csv << ",,,";
+}
+
+void writeCsvHeader(std::ostream& csv, const TrackInputs& in) {
+  csv << "frame,t,file,status,detected,range_m,bearing_rad,quality,e_d,e_beta,v,omega";
+  if (in.follower) csv << ",e_d_lower,e_d_upper,e_beta_lower,e_beta_upper";
+  if (in.with_truth) csv << ",range_true_m,bearing_true_rad,range_err_m,bearing_err_rad";
+  csv << "\n" << std::flush;
+}
+
+// The results' figures and statistics from what the frames gave.
+void summarize(TrackResult& res, const TrackStats& stats, double wall_s) {
+  res.frames_per_second = wall_s > 0.0 ? static_cast<double>(res.frames) / wall_s : 0.0;
+  res.tracker_ms_median = median(stats.track_ms);
+  res.tracker_ms_p95 = percentile(stats.track_ms, 0.95);
+  res.compared = stats.range_err_pct.size();
+  res.range_error_median_pct = median(stats.range_err_pct);
+  const auto& re = stats.range_err_pct;
+  const auto& be = stats.bearing_err_deg;
+  res.range_error_max_pct = re.empty() ? 0.0 : *std::max_element(re.begin(), re.end());
+  res.bearing_error_median_deg = median(be);
+  res.bearing_error_max_deg = be.empty() ? 0.0 : *std::max_element(be.begin(), be.end());
+}
+
+nlohmann::ordered_json minMedianMax(const std::vector<double>& v, double scale) {
+  if (v.empty()) return nlohmann::ordered_json();
+  return nlohmann::ordered_json{{"min", scale * *std::min_element(v.begin(), v.end())},
+                                {"median", scale * median(v)},
+                                {"max", scale * *std::max_element(v.begin(), v.end())}};
+}
+
+nlohmann::ordered_json trackSummary(const TrackOptions& o, const TrackInputs& in, const TrackResult& res,
+                                    const TrackStats& stats) {
+  const FrameSource& seq = *in.source;
+  nlohmann::ordered_json j;
+  j["platoon_version"] = kVersion;
+  j["input"] = o.input;
+  j["input_kind"] = seq.kind();
+  j["camera_file"] = o.camera_file;
+  if (o.camera_file.empty()) j["camera_source"] = seq.kind();  // the input's own camera
+  j["camera_format"] = in.camera.format;
+  if (!in.camera.name.empty()) j["camera_name"] = in.camera.name;
+  j["range_gate_m"] = o.range_m;
+  j["undistorted"] = in.camera.distorted;
+  j["marker"] = toString(o.marker.type);
+  j["frames"] = res.frames;
+  j["detected"] = res.detected;
+  j["not_detected"] = res.not_detected;
+  j["beyond_range"] = res.beyond_range;
+  j["unreadable"] = res.unreadable;
+  j["missing"] = res.missing;
+  j["wrong_size"] = res.wrong_size;
+  j["wrong_depth"] = res.wrong_depth;
+  j["range_m"] = minMedianMax(stats.ranges, 1.0);
+  j["bearing_deg"] = minMedianMax(stats.bearings, rad2deg(1.0));
+  j["tracker_ms_median"] = res.tracker_ms_median;
+  j["tracker_ms_p95"] = res.tracker_ms_p95;
+  j["frames_per_second"] = res.frames_per_second;
+  j["time_source"] = !in.stamped.empty()          ? in.stamped
+                     : !o.timestamps_file.empty() ? "timestamps"
+                     : o.fps > 0.0                ? "fps"
+                                                  : "frame index at 30 Hz";
+  if (in.with_truth) {
+    j["ground_truth_compared"] = res.compared;
+    j["range_error_median_pct"] = res.range_error_median_pct;
+    j["range_error_max_pct"] = res.range_error_max_pct;
+    j["bearing_error_median_deg"] = res.bearing_error_median_deg;
+    j["bearing_error_max_deg"] = res.bearing_error_max_deg;
+  }
+  if (in.scenario) j["controller"] = in.scenario->source;
+  return j;
+}
+
+void drawFigures(const TrackOptions& o, const TrackInputs& in, const TrackResult& res, const TrackStats& stats) {
+  PlotContent content;
+  content.controller = in.follower.has_value();
+  content.detected = res.detected > 0;
+  content.beyond_range = res.beyond_range > 0;
+  content.controlled = stats.controlled;
+  content.range_gate_m = o.range_m;
+  content.half_aov_deg = 0.5 * rad2deg(in.camera.pinhole.horizontalAov());
+  const PlotResult p = runGnuplot(o.output_dir, plotScript(content));
+  if (!p.ok && o.log) o.log("warning: " + p.message);
+}
+
+}  // namespace
+
+TrackResult runTrack(const TrackOptions& o) {
+  TrackInputs in = openInputs(o);
+  FrameSource& seq = *in.source;
+  const Undistorter undistort(in.camera);
+  FrameReader reader(seq, in.camera, in.files != nullptr);
+  reader.checkFirstFrame(o, in.files);
 
   const std::vector<std::string> outputs{"track.csv", "summary.json", "figures.gp", "figures.log",
                                          "fig_range_bearing.png", "fig_funnels.png", "overlay"};
@@ -292,124 +539,37 @@ TrackResult runTrack(const TrackOptions& o) {
   res.summary_json = o.output_dir + "/summary.json";
   std::ofstream csv(res.track_csv);
   if (!csv) throw ConfigError("", "cannot open for writing", res.track_csv);
-  csv << "frame,t,file,status,detected,range_m,bearing_rad,quality,e_d,e_beta,v,omega";
-  if (follower) csv << ",e_d_lower,e_d_upper,e_beta_lower,e_beta_upper";
-  if (with_truth) csv << ",range_true_m,bearing_true_rad,range_err_m,bearing_err_rad";
-  csv << "\n" << std::flush;
+  writeCsvHeader(csv, in);
 
-  // Frame time: the source's own stamp (below), else its timestamp, else index / fps, else the index at 30 Hz.
-  auto timeOf = [&](std::size_t index) {
-    const auto it = stamps.find(index);
-    return it != stamps.end() ? it->second : static_cast<double>(index) / (o.fps > 0.0 ? o.fps : 30.0);
-  };
-  std::vector<double> track_ms, range_err_pct, bearing_err_deg, ranges, bearings;
+  TrackStats stats;
   double t0 = NAN, t_prev = NAN;
-  bool controlled = false;  // some frame fed the controller
   SequenceFrame f;
   vpImage<unsigned char> image;
-  auto next = [&]() {
-    if (pending.empty()) return read(f);
-    f = std::move(pending.front());
-    pending.pop_front();
-    return true;
-  };
   const auto start = std::chrono::steady_clock::now();
-  while (next()) {
+  while (reader.next(f)) {
     ++res.frames;
-    if (!o.timestamps_file.empty() && !stamps.count(f.index)) throw noTimestamp(o.timestamps_file, f.index, f.file);  // a video
-    const double t = f.stamp ? *f.stamp : timeOf(f.index);
+    if (!o.timestamps_file.empty() && !in.stamps.count(f.index)) throw noTimestamp(o.timestamps_file, f.index, f.file);  // a video
+    const double t = f.stamp ? *f.stamp : frameTime(o, in.stamps, f.index);
     if (std::isnan(t0)) t0 = t;
     MarkerMeasurement m;
     std::string status = toString(f.status);
     if (f.status == FrameStatus::ok) {
-      undistort.apply(f.image, image);
-      const auto ts = std::chrono::steady_clock::now();
-      m = tracker->track(image);
-      track_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - ts).count());
+      m = measureFrame(in, undistort, f, image, res, stats);
       status = toString(m.status);
-      if (m.valid()) {
-        ++res.detected;
-        ranges.push_back(m.range);
-        bearings.push_back(m.bearing);
-      } else {
-        ++res.not_detected;
-        res.beyond_range += beyondRange(m) ? 1 : 0;
-      }
     } else {
-      (f.status == FrameStatus::missing       ? res.missing
-       : f.status == FrameStatus::wrong_size  ? res.wrong_size
-       : f.status == FrameStatus::wrong_depth ? res.wrong_depth
-                                              : res.unreadable)++;
+      countUnusable(f.status, res);
     }
     if ((f.status != FrameStatus::ok || !m.valid()) && o.log)
       o.log("frame " + std::to_string(f.index) + (f.file.empty() ? "" : " (" + f.file + ")") + ": " + status +
             (f.reason.empty() ? "" : ": " + f.reason));
-
-    // Row.
-    csv << f.index << ',' << exact(t) << ',' << f.file << ',' << status << ',' << (m.valid() ? 1 : 0) << ',';
-    if (m.valid()) csv << exact(m.range) << ',' << exact(m.bearing) << ',' << num(m.quality) << ',';
-    else if (beyondRange(m)) csv << exact(m.range) << ',' << exact(m.bearing) << ",,";
-    else csv << ",,,";
+    csv << f.index << ',' << exact(t) << ',' << f.file << ',' << status << ',';
+    measurementColumns(csv, m);
     std::string extra;
-    if (follower) {
-      const double tc = t - t0;  // the funnel starts at the first frame
-      // The sampled-data guard's period is the footage's frame interval, not the scenario's control
-      // rate: this command is applied until the next frame. The last stamped frame takes the
-      // interval before it, a single one the scenario's period.
-      double period = scenario->sim.gains.bearing_step_period_s;
-      if (f.stamp) {  // the next frame's stamp: read it ahead
-        if (pending.empty()) {
-          SequenceFrame ahead;
-          if (read(ahead)) pending.push_back(std::move(ahead));
-        }
-        if (!pending.empty() && pending.front().stamp && *pending.front().stamp > t) period = *pending.front().stamp - t;
-        else if (!std::isnan(t_prev) && t > t_prev) period = t - t_prev;
-      } else if (stamps.empty() || stamps.count(f.index + 1)) {
-        period = timeOf(f.index + 1) - t;
-      } else if (!std::isnan(t_prev)) {
-        period = t - t_prev;
-      }
-      const FollowerDecision decision =
-          follower->decide(m.valid() ? Measurement{true, m.range, m.bearing} : Measurement{}, tc, period);
-      const PpcOutput& out = decision.ppc;
-      const Command& cmd = decision.command;
-      const bool seen = decision.mode == FollowerMode::tracking;
-      controlled = controlled || seen;
-      if (seen) csv << num(out.e_d) << ',' << num(out.e_beta) << ',';
-      else csv << ",,";
-      const PpcController& law = follower->law();
-      csv << num(cmd.v) << ',' << num(cmd.omega) << ',' << num(law.funnelD().lower(tc)) << ','
-          << num(law.funnelD().upper(tc)) << ',' << num(law.funnelBeta().lower(tc)) << ','
-          << num(law.funnelBeta().upper(tc));
-      extra = std::string(seen ? toString(out.status) : toString(decision.mode)) + "  v = " + num(cmd.v).substr(0, 6) +
-              " m/s  omega = " + num(cmd.omega).substr(0, 6) + " rad/s";
-    } else {
+    if (in.follower)  // the funnel starts at the first frame
+      extra = controllerColumns(csv, *in.follower, m, t - t0, commandPeriod(o, in, reader, f, t, t_prev), stats);
+    else
       csv << ",,,";
-    }
-    if (with_truth) {
-      std::optional<Truth> true_rb;
-      if (!truth.empty()) {
-        const auto it = truth.find(f.index);
-        if (it != truth.end()) true_rb = it->second;
-      } else if (f.truth) {
-        true_rb = Truth{f.truth->range, f.truth->bearing, true};
-      }
-      if (true_rb) {
-        csv << ',' << num(true_rb->range) << ',' << num(true_rb->bearing) << ',';
-        if (m.valid()) {
-          const double re = m.range - true_rb->range, be = wrapAngle(m.bearing - true_rb->bearing);
-          csv << num(re) << ',' << num(be);
-          if (true_rb->visible) {
-            range_err_pct.push_back(100.0 * std::abs(re) / true_rb->range);
-            bearing_err_deg.push_back(rad2deg(std::abs(be)));
-          }
-        } else {
-          csv << ',';
-        }
-      } else {
-        csv << ",,,";
-      }
-    }
+    if (in.with_truth) truthColumns(csv, in, f, m, stats);
     csv << '\n' << std::flush;
     t_prev = t;
     if (o.overlay && f.status == FrameStatus::ok) {
@@ -421,71 +581,9 @@ TrackResult runTrack(const TrackOptions& o) {
       o.log("progress: " + std::to_string(res.frames) + (seq.size() ? " of " + std::to_string(seq.size()) : "") + " frames");
   }
   if (!csv) throw ConfigError("", "write error", res.track_csv);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  res.frames_per_second = wall > 0.0 ? static_cast<double>(res.frames) / wall : 0.0;
-  res.tracker_ms_median = median(track_ms);
-  res.tracker_ms_p95 = percentile(track_ms, 0.95);
-  res.compared = range_err_pct.size();
-  res.range_error_median_pct = median(range_err_pct);
-  res.range_error_max_pct = range_err_pct.empty() ? 0.0 : *std::max_element(range_err_pct.begin(), range_err_pct.end());
-  res.bearing_error_median_deg = median(bearing_err_deg);
-  res.bearing_error_max_deg = bearing_err_deg.empty() ? 0.0 : *std::max_element(bearing_err_deg.begin(), bearing_err_deg.end());
-
-  nlohmann::ordered_json j;
-  j["platoon_version"] = kVersion;
-  j["input"] = o.input;
-  j["input_kind"] = seq.kind();
-  j["camera_file"] = o.camera_file;
-  if (o.camera_file.empty()) j["camera_source"] = seq.kind();  // the input's own camera
-  j["camera_format"] = camera.format;
-  if (!camera.name.empty()) j["camera_name"] = camera.name;
-  j["range_gate_m"] = o.range_m;
-  j["undistorted"] = camera.distorted;
-  j["marker"] = toString(o.marker.type);
-  j["frames"] = res.frames;
-  j["detected"] = res.detected;
-  j["not_detected"] = res.not_detected;
-  j["beyond_range"] = res.beyond_range;
-  j["unreadable"] = res.unreadable;
-  j["missing"] = res.missing;
-  j["wrong_size"] = res.wrong_size;
-  j["wrong_depth"] = res.wrong_depth;
-  auto stats = [](const std::vector<double>& v, double scale) {
-    if (v.empty()) return nlohmann::ordered_json();
-    return nlohmann::ordered_json{{"min", scale * *std::min_element(v.begin(), v.end())},
-                                  {"median", scale * median(v)},
-                                  {"max", scale * *std::max_element(v.begin(), v.end())}};
-  };
-  j["range_m"] = stats(ranges, 1.0);
-  j["bearing_deg"] = stats(bearings, rad2deg(1.0));
-  j["tracker_ms_median"] = res.tracker_ms_median;
-  j["tracker_ms_p95"] = res.tracker_ms_p95;
-  j["frames_per_second"] = res.frames_per_second;
-  j["time_source"] = !stamped.empty()             ? stamped
-                     : !o.timestamps_file.empty() ? "timestamps"
-                     : o.fps > 0.0                ? "fps"
-                                                  : "frame index at 30 Hz";
-  if (with_truth) {
-    j["ground_truth_compared"] = res.compared;
-    j["range_error_median_pct"] = res.range_error_median_pct;
-    j["range_error_max_pct"] = res.range_error_max_pct;
-    j["bearing_error_median_deg"] = res.bearing_error_median_deg;
-    j["bearing_error_max_deg"] = res.bearing_error_max_deg;
-  }
-  if (scenario) j["controller"] = scenario->source;
-  writeTextFile(res.summary_json, j.dump(2) + "\n");
-  if (o.plots) {
-    PlotContent content;
-    content.controller = follower.has_value();
-    content.detected = res.detected > 0;
-    content.beyond_range = res.beyond_range > 0;
-    content.controlled = controlled;
-    content.range_gate_m = o.range_m;
-    content.half_aov_deg = 0.5 * rad2deg(camera.pinhole.horizontalAov());
-    const PlotResult p = runGnuplot(o.output_dir, plotScript(content));
-    if (!p.ok && o.log) o.log("warning: " + p.message);
-  }
+  summarize(res, stats, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  writeTextFile(res.summary_json, trackSummary(o, in, res, stats).dump(2) + "\n");
+  if (o.plots) drawFigures(o, in, res, stats);
   partial.done();
   return res;
 }

@@ -43,7 +43,7 @@ int run(int argc, char** argv) {
   std::string pattern = "chessboard", board = "9x6", make_pattern, make_views, output;
   double dpi = 300.0, tag_size = 0.16;
   int tag_id = 0;
-  std::string tag_family = "36h11";
+  std::string tag_family = platoon::toString(platoon::TagFamily::tag36h11);
   bool quiet = false;
   app.add_option("-i,--input", o.input, "Views: printf pattern (views/img-%02d.png: consecutive files at most " +
                                           std::to_string(platoon::kMaxIndexGap) + " apart) or directory");
@@ -74,7 +74,7 @@ int run(int argc, char** argv) {
     if (std::filesystem::exists(output) && !o.force) fail("", "exists (use --force to replace it)", output);
     cv::Mat img;
     if (make_pattern == "apriltag") {
-      img = platoon::makeAprilTagImage(tag_family, tag_id, tag_size, dpi);
+      img = platoon::makeAprilTagImage(platoon::parseTagFamily(tag_family, "--tag-family"), tag_id, tag_size, dpi);
     } else {
       o.target.board = parseBoard(board);
       platoon::parsePatternType(make_pattern, o.target.pattern);

@@ -62,7 +62,7 @@ void addOptions(CLI::App& app, SimCommandLine& c) {
   app.add_option("--set", c.overrides, "Override a scenario key, e.g. --set k_d=0.3 --set leader.segments.0.v=0.2")
       ->allow_extra_args(false);  // one KEY=VALUE per --set, so a scenario file after it is not swallowed
   app.add_option("--sensor", c.sensor, "ideal (geometry) or image (render -> track); overrides the scenario")
-      ->check(CLI::IsMember({"ideal", "image"}));
+      ->check(CLI::IsMember(platoon::sensorTypeNames()));
   app.add_option("--marker", c.marker, "Marker for the image sensor; overrides the scenario")
       ->check(CLI::IsMember({"sphere", "apriltag"}));
   app.add_option("--record", c.record_dir, "Record every camera frame and its ground truth in DIR (image sensor)");
@@ -99,10 +99,10 @@ std::vector<std::string> scenarioOverrides(const SimCommandLine& c) {
 void printResults(const platoon::Scenario& sc, const platoon::ExperimentResult& res, const std::string& output_dir,
                   const std::string& record_bag) {
   const auto& m = res.metrics;
-  const bool image = sc.sensor == "image";
+  const bool image = sc.sensor == platoon::SensorType::image;
   std::cout << "scenario            " << sc.name << " (" << sc.source << ")\n"
             << "followers           " << sc.sim.followers << ", " << sc.sim.duration_s << " s at "
-            << sc.sim.control_rate_hz << " Hz, sensor " << sc.sensor
+            << sc.sim.control_rate_hz << " Hz, sensor " << platoon::toString(sc.sensor)
             << (image ? std::string(" (") + platoon::toString(sc.marker.type) + ")" : "") << "\n"
             << "funnel violations   " << m.funnel_violations << "\n"
             << "collisions          " << m.collisions << "\n"
@@ -145,7 +145,7 @@ int run(int argc, char** argv) {
 #ifdef PLATOON_WITH_ROS
   std::unique_ptr<platoon::BagRecorder> bag;
   if (!cl.record_bag.empty()) {
-    if (sc.sensor != "image") throw platoon::ConfigError("--record-bag", "needs the image sensor (--sensor image)", sc.source);
+    if (sc.sensor != platoon::SensorType::image) throw platoon::ConfigError("--record-bag", "needs the image sensor (--sensor image)", sc.source);
     // Every output is checked before any is written.
     platoon::checkOutputDir(opt.output_dir, cl.force);
     if (!cl.record_dir.empty()) platoon::FrameRecorder::check(cl.record_dir, cl.force);

@@ -21,15 +21,10 @@
 namespace {
 
 // An id outside the family would never be detected: every frame would read not_found.
-void checkTag(const std::string& family, int id) {
-  int codes = 0;
-  try {
-    codes = platoon::aprilTagCodes(family);
-  } catch (const platoon::ConfigError& e) {
-    throw platoon::ConfigError("--tag-family", e.reason());
-  }
+void checkTag(platoon::TagFamily family, int id) {
+  const int codes = platoon::aprilTagCodes(family);
   if (id >= codes)
-    throw platoon::ConfigError("--tag-id", "family " + family + " has ids 0.." + std::to_string(codes - 1) + " (got " +
+    throw platoon::ConfigError("--tag-id", "family " + std::string(platoon::toString(family)) + " has ids 0.." + std::to_string(codes - 1) + " (got " +
                                                std::to_string(id) + ")");
 }
 
@@ -58,7 +53,7 @@ void openBag(platoon::TrackOptions& o, const std::string& topic) {
 int run(int argc, char** argv) {
   CLI::App app{"Replay a recorded sequence through a marker tracker and the PPC controller"};
   platoon::TrackOptions o;
-  std::string marker = "apriltag", topic;
+  std::string marker = "apriltag", topic, tag_family = platoon::toString(o.marker.tag_family);
   bool quiet = false, no_plots = false;
   app.add_option("-i,--input", o.input,
                  "Image pattern (frames/image-%04d.png: every index from the first file to the last, consecutive files at most " +
@@ -69,7 +64,7 @@ int run(int argc, char** argv) {
   app.add_option("--camera-name", o.camera_name, "Camera name in a ViSP file (needed only if it holds several)");
   app.add_option("--range", o.range_m, "Camera range gate [m]: a marker beyond it is out_of_range")->capture_default_str();
   app.add_option("--marker", marker, "apriltag or sphere")->check(CLI::IsMember({"apriltag", "sphere"}))->capture_default_str();
-  app.add_option("--tag-family", o.marker.tag_family, "AprilTag family")->capture_default_str();
+  app.add_option("--tag-family", tag_family, "AprilTag family")->capture_default_str();
   app.add_option("--tag-id", o.tracker.tag_id, "AprilTag id of the predecessor")->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--response", o.tracker.response, "Camera response of the frames: srgb, linear or a gamma (2.2)")->capture_default_str();
   app.add_option("--tag-size", o.marker.tag_size_m, "AprilTag black-square edge [m]")->capture_default_str()->check(platoon::app::PositiveFinite);
@@ -93,7 +88,10 @@ int run(int argc, char** argv) {
   else if (o.camera_file.empty()) throw CLI::RequiredError("--camera");
   platoon::parseMarkerType(marker, o.marker.type);
   platoon::CameraResponse::parse(o.tracker.response, "--response");
-  if (o.marker.type == platoon::MarkerType::apriltag) checkTag(o.marker.tag_family, o.tracker.tag_id);
+  if (o.marker.type == platoon::MarkerType::apriltag) {
+    o.marker.tag_family = platoon::parseTagFamily(tag_family, "--tag-family");
+    checkTag(o.marker.tag_family, o.tracker.tag_id);
+  }
   o.plots = !no_plots;
   if (o.output_dir.empty()) {
     std::filesystem::path in(o.input);

@@ -133,7 +133,7 @@ CameraFile fromCameraInfo(const sensor_msgs::CameraInfo& info, double range_m, b
   if (!(fx > 0.0 && fy > 0.0))
     throw ConfigError(matrix, "needs fx > 0 and fy > 0 (got " + exact(fx) + ", " + exact(fy) + ")");
   CameraFile c;
-  c.format = "opencv-yaml";  // K and D in OpenCV's model: undistorted as an OpenCV file is
+  c.format = CameraFileFormat::opencv_yaml;  // K and D in OpenCV's model: undistorted as an OpenCV file is
   c.pinhole.width = info.width;
   c.pinhole.height = info.height;
   c.pinhole.range_m = range_m;

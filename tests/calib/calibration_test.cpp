@@ -197,7 +197,7 @@ TEST(Patterns, HaveTheirPhysicalSizeAtTheirDpi) {
   EXPECT_FALSE(detectTarget(makeTargetImage(circles, 150.0), circles).empty());
   const CalibrationTarget acircles{PatternType::acircles, cv::Size(4, 11), 0.02};
   EXPECT_FALSE(detectTarget(makeTargetImage(acircles, 150.0), acircles).empty());
-  const cv::Mat tag = makeAprilTagImage("36h11", 3, 0.16, 300.0);
+  const cv::Mat tag = makeAprilTagImage(TagFamily::tag36h11, 3, 0.16, 300.0);
   EXPECT_NEAR(tag.cols, (0.16 * 10 / 8 + 0.02) / 0.0254 * 300, 10);  // white border included
 }
 
@@ -221,8 +221,8 @@ TEST(Patterns, BadTargetsAndHugeImagesAreRefusedBeforeAnyAllocation) {
   EXPECT_EQ(error([] { makeTargetImage({PatternType::chessboard, cv::Size(9, 6), 1.0}, 2400.0); }).rfind(
                 "--square: the pattern would be wider than 30000 px", 0),
             0u);
-  EXPECT_EQ(error([] { makeAprilTagImage("36h11", 0, 5.0, 2400.0); }).rfind("--tag-size: the pattern would be wider", 0), 0u);
-  EXPECT_EQ(error([] { makeAprilTagImage("36h11", 0, -0.1, 300.0); }), "--tag-size: must be > 0");
+  EXPECT_EQ(error([] { makeAprilTagImage(TagFamily::tag36h11, 0, 5.0, 2400.0); }).rfind("--tag-size: the pattern would be wider", 0), 0u);
+  EXPECT_EQ(error([] { makeAprilTagImage(TagFamily::tag36h11, 0, -0.1, 300.0); }), "--tag-size: must be > 0");
   // The largest board is a valid target.
   EXPECT_EQ(error([] { validateTarget({PatternType::chessboard, cv::Size(200, 200), 0.001}); }), "");
 }

@@ -197,6 +197,36 @@ TEST(CameraModel, SeesInsideViewAndRangeOnly) {
   EXPECT_TRUE(c.sees(1.2, 0.0, 1.55));     // hypot = 1.96
 }
 
+TEST(EnumNames, TagFamiliesCameraFormatsAndMarkersReadBackTheirNames) {
+  for (const TagFamily f : {TagFamily::tag36h11, TagFamily::tag25h9, TagFamily::tag16h5, TagFamily::tagStandard41h12})
+    EXPECT_EQ(parseTagFamily(toString(f), "marker.tag_family"), f);
+  EXPECT_STREQ(toString(TagFamily::tag36h11), "36h11");
+  EXPECT_STREQ(toString(TagFamily::tagStandard41h12), "standard41h12");
+  for (const CameraFileFormat f : {CameraFileFormat::visp_xml, CameraFileFormat::opencv_yaml})
+    EXPECT_EQ(parseCameraFileFormat(toString(f), "camera_format"), f);
+  EXPECT_STREQ(toString(CameraFileFormat::visp_xml), "visp-xml");
+  EXPECT_STREQ(toString(CameraFileFormat::opencv_yaml), "opencv-yaml");
+  MarkerType m = MarkerType::sphere;
+  EXPECT_TRUE(parseMarkerType("apriltag", m));
+  EXPECT_EQ(m, MarkerType::apriltag);
+  EXPECT_FALSE(parseMarkerType("Sphere", m));
+  EXPECT_EQ(m, MarkerType::apriltag);
+  auto error = [](const auto& parse) {
+    try {
+      parse();
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error([] { parseTagFamily("99h1", "--tag-family"); }),
+            "--tag-family: unknown AprilTag family '99h1' (36h11, 25h9, 16h5, standard41h12)");
+  EXPECT_EQ(error([] { parseTagFamily("tag36h11", "marker.tag_family"); }),
+            "marker.tag_family: unknown AprilTag family 'tag36h11' (36h11, 25h9, 16h5, standard41h12)");
+  EXPECT_EQ(error([] { parseCameraFileFormat("xml", "camera_format"); }),
+            "camera_format: unknown camera file format 'xml' (visp-xml, opencv-yaml)");
+}
+
 TEST(Mounting, DefaultMountsGiveHypotAndMinusX) {
   // docs/conventions.md "Signs": with default mounts a marker at camera (X, Y, Z) is at range hypot(X, Z) and
   // bearing atan2(-X, Z): a marker on the LEFT of the image (X < 0) has beta > 0.

@@ -1,6 +1,7 @@
 // Trackers on rendered, noisy 640x480 frames (sigma = 2 grey levels) against ground truth. The
 // measured accuracy, well inside the targets, is guarded on a representative subset of the grid
 // platoon-accuracy prints.
+#include "platoon/core/config_error.hpp"
 #include "platoon/perception/apriltag_tracker.hpp"
 #include "platoon/perception/sphere_tracker.hpp"
 #include "platoon/io/runners/accuracy_grid.hpp"
@@ -47,6 +48,19 @@ MarkerInView at(const Pose2& carrier, const MarkerSpec& m, int id = 0) {
 }
 
 }  // namespace
+
+TEST(AprilTagTracker, PoseMethodNamesReadBack) {
+  for (const PoseMethod m : {PoseMethod::homography, PoseMethod::vvs, PoseMethod::ortho_iteration})
+    EXPECT_EQ(parsePoseMethod(toString(m), "tracker.pose_method"), m);
+  EXPECT_STREQ(toString(PoseMethod::vvs), "vvs");
+  EXPECT_STREQ(toString(TrackerOptions{}.pose_method), "vvs");
+  try {
+    parsePoseMethod("VVS", "tracker.pose_method");
+    ADD_FAILURE() << "VVS accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "tracker.pose_method: unknown pose method 'VVS' (homography, vvs, ortho_iteration)");
+  }
+}
 
 TEST(AprilTagTracker, MeetsTheAccuracyTargets) {
   const auto st = summarize(runAccuracyGrid(defaultCamera(), marker(MarkerType::apriltag), voidTestPattern(),

@@ -362,15 +362,16 @@ TEST(LensDistortion, APointLandsWhereTheDistortionModelPutsIt) {
 }
 
 TEST(AprilTagTexture, BitmapHasTheFamilyLayout) {
-  const AprilTagBitmap tag = aprilTagTexture("36h11", 3, 8);
+  const AprilTagBitmap tag = aprilTagTexture(TagFamily::tag36h11, 3, 8);
   EXPECT_EQ(tag.total_width, 10);
   EXPECT_EQ(tag.width_at_border, 8);
   EXPECT_EQ(tag.texture.getWidth(), 80u);
   EXPECT_DOUBLE_EQ(tag.plateSize(0.16), 0.2);
   EXPECT_EQ(tag.texture[2][2], 255);    // white border
   EXPECT_EQ(tag.texture[12][12], 0);    // black border
-  EXPECT_THROW(aprilTagTexture("99h1", 0), ConfigError);
-  EXPECT_THROW(aprilTagTexture("36h11", 100000), ConfigError);
+  EXPECT_THROW(aprilTagTexture(TagFamily::tag36h11, 100000), ConfigError);
+  EXPECT_EQ(aprilTagCodes(TagFamily::tag16h5), 30);
+  EXPECT_EQ(aprilTagCodes(TagFamily::tag36h11), 587);
 }
 
 TEST(GreyTexture, TilesBilinearlyAndReportsUnreadableFiles) {

@@ -47,13 +47,13 @@ cv::Mat makeTargetImage(const CalibrationTarget& t, double dpi, double margin_m)
   return img;
 }
 
-cv::Mat makeAprilTagImage(const std::string& family, int id, double tag_size_m, double dpi, double margin_m) {
+cv::Mat makeAprilTagImage(TagFamily family, int id, double tag_size_m, double dpi, double margin_m) {
   if (!(tag_size_m > 0.0)) throw ConfigError("--tag-size", "must be > 0");
   AprilTagBitmap probe;
   try {
     probe = aprilTagTexture(family, id, 1);
-  } catch (const ConfigError& e) {  // reported under the scenario's key names: give the options'
-    throw ConfigError(e.field() == "marker.tag_id" ? "--tag-id" : "--tag-family", e.reason());
+  } catch (const ConfigError& e) {  // reported under the scenario's key: give the option's
+    throw ConfigError("--tag-id", e.reason());
   }
   const double side_m = probe.plateSize(tag_size_m) + 2 * margin_m;  // the caption adds a few mm below
   requirePrintable(side_m, side_m, dpi, "--tag-size");
@@ -65,7 +65,7 @@ cv::Mat makeAprilTagImage(const std::string& family, int id, double tag_size_m, 
   for (int r = 0; r < side; ++r)
     for (int c = 0; c < side; ++c) img.at<unsigned char>(m + r, m + c) = tag.texture[r][c];
   char text[128];
-  std::snprintf(text, sizeof text, "tag%s id %d, black square %.1f mm", family.c_str(), id,
+  std::snprintf(text, sizeof text, "tag%s id %d, black square %.1f mm", toString(family), id,
                 1000.0 * module * probe.width_at_border * 0.0254 / dpi);
   const double scale = caption / 40.0;
   cv::putText(img, text, cv::Point(m, side + m + static_cast<int>(caption * 0.75)), cv::FONT_HERSHEY_SIMPLEX, scale,

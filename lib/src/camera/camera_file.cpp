@@ -4,17 +4,33 @@
 #include <visp3/core/vpXmlParserCamera.h>
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "platoon/core/config_error.hpp"
+#include "platoon/core/enum_names.hpp"
 #include "platoon/core/silenced_output.hpp"
 
 namespace platoon {
+namespace {
+
+constexpr std::array<EnumName<CameraFileFormat>, 2> kCameraFileFormats{
+    {{CameraFileFormat::visp_xml, "visp-xml"}, {CameraFileFormat::opencv_yaml, "opencv-yaml"}}};
+
+}  // namespace
+
+const char* toString(CameraFileFormat format) { return nameIn(kCameraFileFormats, format); }
+
+CameraFileFormat parseCameraFileFormat(const std::string& name, const std::string& key) {
+  if (const std::optional<CameraFileFormat> f = valueIn(kCameraFileFormats, name)) return *f;
+  throw ConfigError(key, "unknown camera file format '" + name + "' (" + listOf(kCameraFileFormats) + ")");
+}
 
 CameraFile loadCameraFile(const std::string& path, const std::string& name, double range_m) {
   const std::string ext = std::filesystem::path(path).extension().string();
@@ -26,7 +42,7 @@ CameraFile loadCameraFile(const std::string& path, const std::string& name, doub
 CameraFile loadCameraFileAs(const std::string& path, CameraFileFormat format, const std::string& name, double range_m) {
   CameraFile c;
   if (format == CameraFileFormat::visp_xml) {
-    c.format = "visp-xml";
+    c.format = CameraFileFormat::visp_xml;
     // The distortion model when the camera has one: a broken one is an error, not the plain model.
     c.name = selectCameraInXml(path, name);
     const bool distortion_model = xmlCameraHasDistortionModel(path, c.name);
@@ -36,7 +52,7 @@ CameraFile loadCameraFileAs(const std::string& path, CameraFileFormat format, co
     c.pinhole.cam.initPersProjWithoutDistortion(c.visp.get_px(), c.visp.get_py(), c.visp.get_u0(), c.visp.get_v0());
     return c;
   }
-  c.format = "opencv-yaml";
+  c.format = CameraFileFormat::opencv_yaml;
   // Read with yaml-cpp, not cv::FileStorage: OpenCV 4.6's parser never returns on some damaged
   // files, and allocates a matrix's rows x cols before it checks its data.
   std::ifstream in(path, std::ios::binary);
@@ -101,7 +117,7 @@ CameraFile loadCameraFileAs(const std::string& path, CameraFileFormat format, co
 }
 
 Undistorter::Undistorter(const CameraFile& camera)
-    : distorted_(camera.distorted), opencv_(camera.format == "opencv-yaml") {
+    : distorted_(camera.distorted), opencv_(camera.format == CameraFileFormat::opencv_yaml) {
   if (!distorted_) return;
   const auto w = camera.pinhole.width, h = camera.pinhole.height;
   if (opencv_)

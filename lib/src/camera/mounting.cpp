@@ -3,7 +3,12 @@
 #include <visp3/core/vpRotationMatrix.h>
 #include <visp3/core/vpTranslationVector.h>
 
+#include <array>
 #include <cmath>
+#include <optional>
+
+#include "platoon/core/config_error.hpp"
+#include "platoon/core/enum_names.hpp"
 
 namespace platoon {
 namespace {
@@ -17,15 +22,28 @@ vpRotationMatrix bodyFromOptical() {
   return R;
 }
 
+constexpr std::array<EnumName<MarkerType>, 2> kMarkerTypes{{{MarkerType::sphere, "sphere"}, {MarkerType::apriltag, "apriltag"}}};
+
+constexpr std::array<EnumName<TagFamily>, 4> kTagFamilies{{{TagFamily::tag36h11, "36h11"},
+                                                           {TagFamily::tag25h9, "25h9"},
+                                                           {TagFamily::tag16h5, "16h5"},
+                                                           {TagFamily::tagStandard41h12, "standard41h12"}}};
+
 }  // namespace
 
-const char* toString(MarkerType type) { return type == MarkerType::sphere ? "sphere" : "apriltag"; }
+const char* toString(MarkerType type) { return nameIn(kMarkerTypes, type); }
 
 bool parseMarkerType(const std::string& name, MarkerType& type) {
-  if (name == "sphere") type = MarkerType::sphere;
-  else if (name == "apriltag") type = MarkerType::apriltag;
-  else return false;
-  return true;
+  const std::optional<MarkerType> t = valueIn(kMarkerTypes, name);
+  if (t) type = *t;
+  return t.has_value();
+}
+
+const char* toString(TagFamily family) { return nameIn(kTagFamilies, family); }
+
+TagFamily parseTagFamily(const std::string& name, const std::string& key) {
+  if (const std::optional<TagFamily> f = valueIn(kTagFamilies, name)) return *f;
+  throw ConfigError(key, "unknown AprilTag family '" + name + "' (" + listOf(kTagFamilies) + ")");
 }
 
 vpHomogeneousMatrix wMb(const Pose2& p) {

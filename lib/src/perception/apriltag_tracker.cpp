@@ -5,29 +5,39 @@
 #include <visp3/vision/vpPose.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 
 #include "../apriltag_families.hpp"
 #include "linear_image.hpp"
 #include "platoon/core/config_error.hpp"
+#include "platoon/core/enum_names.hpp"
 #include "platoon/perception/sphere_tracker.hpp"
 
 namespace platoon {
 namespace {
 
-vpDetectorAprilTag::vpAprilTagFamily family(const std::string& f) {
-  if (f == "36h11") return vpDetectorAprilTag::TAG_36h11;
-  if (f == "25h9") return vpDetectorAprilTag::TAG_25h9;
-  if (f == "16h5") return vpDetectorAprilTag::TAG_16h5;
-  if (f == "standard41h12") return vpDetectorAprilTag::TAG_STANDARD41h12;
-  throw ConfigError("marker.tag_family", "unknown AprilTag family '" + f + "' (36h11, 25h9, 16h5, standard41h12)");
+constexpr std::array<EnumName<PoseMethod>, 3> kPoseMethods{
+    {{PoseMethod::homography, "homography"}, {PoseMethod::vvs, "vvs"}, {PoseMethod::ortho_iteration, "ortho_iteration"}}};
+
+vpDetectorAprilTag::vpAprilTagFamily family(TagFamily f) {
+  switch (f) {
+    case TagFamily::tag36h11: return vpDetectorAprilTag::TAG_36h11;
+    case TagFamily::tag25h9: return vpDetectorAprilTag::TAG_25h9;
+    case TagFamily::tag16h5: return vpDetectorAprilTag::TAG_16h5;
+    case TagFamily::tagStandard41h12: return vpDetectorAprilTag::TAG_STANDARD41h12;
+  }
+  return vpDetectorAprilTag::TAG_36h11;
 }
 
-vpDetectorAprilTag::vpPoseEstimationMethod poseMethod(const std::string& m) {
-  if (m == "homography") return vpDetectorAprilTag::HOMOGRAPHY;
-  if (m == "vvs") return vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS;
-  if (m == "ortho_iteration") return vpDetectorAprilTag::HOMOGRAPHY_ORTHOGONAL_ITERATION;
-  throw ConfigError("tracker.pose_method", "unknown pose method '" + m + "' (homography, vvs, ortho_iteration)");
+vpDetectorAprilTag::vpPoseEstimationMethod poseMethod(PoseMethod m) {
+  switch (m) {
+    case PoseMethod::homography: return vpDetectorAprilTag::HOMOGRAPHY;
+    case PoseMethod::vvs: return vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS;
+    case PoseMethod::ortho_iteration: return vpDetectorAprilTag::HOMOGRAPHY_ORTHOGONAL_ITERATION;
+  }
+  return vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS;
 }
 
 // The same camera with its principal point moved by (du, dv) pixels.
@@ -42,10 +52,13 @@ vpCameraParameters shifted(const vpCameraParameters& c, double du, double dv) {
 
 // Modules across the black square of the classic families (its outer ring is black, with one
 // white module around it); 0 for layouts whose black square is not the outer ring.
-int borderModules(const std::string& f) {
-  if (f == "36h11") return 8;
-  if (f == "25h9") return 7;
-  if (f == "16h5") return 6;
+int borderModules(TagFamily f) {
+  switch (f) {
+    case TagFamily::tag36h11: return 8;
+    case TagFamily::tag25h9: return 7;
+    case TagFamily::tag16h5: return 6;
+    case TagFamily::tagStandard41h12: return 0;
+  }
   return 0;
 }
 
@@ -83,6 +96,13 @@ constexpr double kMaxPoseResidual = 1e-4;
 double tilt(const vpHomogeneousMatrix& cMo) { return std::abs(cMo[1][2]); }
 
 }  // namespace
+
+const char* toString(PoseMethod method) { return nameIn(kPoseMethods, method); }
+
+PoseMethod parsePoseMethod(const std::string& name, const std::string& key) {
+  if (const std::optional<PoseMethod> m = valueIn(kPoseMethods, name)) return *m;
+  throw ConfigError(key, "unknown pose method '" + name + "' (" + listOf(kPoseMethods) + ")");
+}
 
 const char* toString(TrackStatus s) {
   switch (s) {
@@ -159,12 +179,8 @@ MarkerMeasurement AprilTagTracker::acquire(const vpImage<unsigned char>& I) {
 // printed tag does; brick joints and floor tiles, which make most of a room's quads, do not), one
 // bit of error correction, no pose.
 struct AprilTagTracker::CoarseLocator {
-  explicit CoarseLocator(const std::string& family_name)
+  explicit CoarseLocator(TagFamily family_name)
       : name(family_name), family(createAprilTagFamily(family_name)), detector(apriltag_detector_create()) {
-    if (!family) {
-      apriltag_detector_destroy(detector);
-      throw ConfigError("marker.tag_family", "unknown AprilTag family '" + family_name + "'");
-    }
     apriltag_detector_add_family_bits(detector, family, 1);
     detector->quad_decimate = static_cast<float>(kCoarseDecimate);
     detector->quad_sigma = 0.0f;
@@ -178,7 +194,7 @@ struct AprilTagTracker::CoarseLocator {
   CoarseLocator(const CoarseLocator&) = delete;
   CoarseLocator& operator=(const CoarseLocator&) = delete;
 
-  std::string name;
+  TagFamily name;
   apriltag_family_t* family;
   apriltag_detector_t* detector;
 };

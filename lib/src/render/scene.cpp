@@ -25,7 +25,7 @@ SceneTextures::SceneTextures(const SceneSpec& spec) {
     painting = loadGreyTexture(spec.painting.texture, "render.painting.texture");
 }
 
-const AprilTagBitmap& SceneTextures::tag(const std::string& family, int id) const {
+const AprilTagBitmap& SceneTextures::tag(TagFamily family, int id) const {
   const auto key = std::make_pair(family, id);
   auto it = tags_.find(key);
   if (it == tags_.end()) it = tags_.emplace(key, aprilTagTexture(family, id, 1)).first;

@@ -12,29 +12,20 @@
 #include "platoon/core/config_error.hpp"
 
 namespace platoon {
-namespace {
 
-ConfigError unknownFamily(const std::string& family) {
-  return ConfigError("marker.tag_family", "unknown AprilTag family '" + family + "' (36h11, 25h9, 16h5, standard41h12)");
-}
-
-}  // namespace
-
-int aprilTagCodes(const std::string& family) {
+int aprilTagCodes(TagFamily family) {
   apriltag_family_t* fam = createAprilTagFamily(family);
-  if (!fam) throw unknownFamily(family);
   const int n = static_cast<int>(fam->ncodes);
   destroyAprilTagFamily(family, fam);
   return n;
 }
 
-AprilTagBitmap aprilTagTexture(const std::string& family, int id, int pixels_per_module) {
+AprilTagBitmap aprilTagTexture(TagFamily family, int id, int pixels_per_module) {
   apriltag_family_t* fam = createAprilTagFamily(family);
-  if (!fam) throw unknownFamily(family);
   if (id < 0 || static_cast<uint32_t>(id) >= fam->ncodes) {
     const uint32_t n = fam->ncodes;
     destroyAprilTagFamily(family, fam);
-    throw ConfigError("marker.tag_id", "id " + std::to_string(id) + " not in family " + family + " (0.." +
+    throw ConfigError("marker.tag_id", "id " + std::to_string(id) + " not in family " + toString(family) + " (0.." +
                                            std::to_string(n - 1) + ")");
   }
   image_u8_t* bits = apriltag_to_image(fam, static_cast<uint32_t>(id));
@@ -51,9 +42,9 @@ AprilTagBitmap aprilTagTexture(const std::string& family, int id, int pixels_per
   return out;
 }
 
-double aprilTagPlateRatio(const std::string& family) {
+double aprilTagPlateRatio(TagFamily family) {
   static std::mutex mutex;
-  static std::map<std::string, double> ratios;
+  static std::map<TagFamily, double> ratios;
   const std::lock_guard<std::mutex> lock(mutex);
   auto it = ratios.find(family);
   if (it == ratios.end()) it = ratios.emplace(family, aprilTagTexture(family, 0, 1).plateSize(1.0)).first;

@@ -52,6 +52,20 @@ TEST(Scenario, PaperFileHoldsThePaperParameters) {
   EXPECT_GE(sc.sim.duration_s, 60.0);
 }
 
+TEST(Scenario, SensorNamesReadBack) {
+  EXPECT_EQ(sensorTypeNames(), (std::vector<std::string>{"ideal", "image"}));
+  for (const SensorType s : {SensorType::ideal, SensorType::image}) EXPECT_EQ(parseSensorType(toString(s), "sensor"), s);
+  const Scenario sc = parseScenario("sensor: image\nmarker: {type: apriltag, tag_family: 16h5}\n"
+                                    "tracker: {pose_method: ortho_iteration}\nleader: {segments: [{type: straight, duration_s: 1}]}\n",
+                                    "test.yaml");
+  EXPECT_EQ(sc.sensor, SensorType::image);
+  EXPECT_EQ(sc.marker.tag_family, TagFamily::tag16h5);
+  EXPECT_EQ(sc.tracker.pose_method, PoseMethod::ortho_iteration);
+  const std::string yaml = toYaml(sc);
+  for (const char* written : {"sensor: image", "tag_family: 16h5", "pose_method: ortho_iteration"})
+    EXPECT_NE(yaml.find(written), std::string::npos) << written;
+}
+
 TEST(Scenario, DefaultsAreThePaperValues) {
   const Scenario sc = parseScenario(kMinimal, "min.yaml");
   const PpcSpec defaults;
@@ -164,7 +178,11 @@ TEST(Scenario, ErrorsNameTheFileAndTheKey) {
       {{"k_d=fast"}, "test.yaml: k_d: expected a number"},
       {{"followers=2.5"}, "test.yaml: followers: expected a whole number"},
       {{"followers=0"}, "test.yaml: followers: must be in 1..1000"},
-      {{"sensor=lidar"}, "test.yaml: sensor: unknown sensor 'lidar'"},
+      {{"sensor=lidar"}, "test.yaml: sensor: unknown sensor 'lidar' (available: ideal, image)"},
+      {{"sensor=Image"}, "test.yaml: sensor: unknown sensor 'Image' (available: ideal, image)"},
+      {{"marker.tag_family=99h1"},
+       "test.yaml: marker.tag_family: unknown AprilTag family '99h1' (36h11, 25h9, 16h5, standard41h12)"},
+      {{"tracker.pose_method=dlt"}, "test.yaml: tracker.pose_method: unknown pose method 'dlt' (homography, vvs, ortho_iteration)"},
       {{"leader.segments.0.type=zigzag"}, "test.yaml: leader.segments[0].type: expected straight, turn or s_curve"},
       {{"leader.segments.0.duration_s=0"}, "test.yaml: leader.segments[0].duration_s: must be > 0"},
       {{"leader.segments.3.v=1"}, "test.yaml: leader.segments.3.v: list index 3 out of range"},

@@ -378,7 +378,7 @@ TEST(CameraFile, OpenCvYamlLoadsAndUndistortionIsApplied) {
     fs << "distortion_coefficients" << (cv::Mat_<double>(1, 5) << -0.1, 0.01, 0, 0, 0);
   }
   const CameraFile c = loadCameraFile(yml.string(), "");
-  EXPECT_EQ(c.format, "opencv-yaml");
+  EXPECT_EQ(c.format, CameraFileFormat::opencv_yaml);
   EXPECT_TRUE(c.distorted);
   EXPECT_DOUBLE_EQ(c.pinhole.cam.get_px(), 320.0);
   EXPECT_EQ(c.pinhole.width, 640u);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "platoon/calib/calibration.hpp"
+#include "platoon/camera/mounting.hpp"
 
 namespace platoon {
 
@@ -19,8 +20,8 @@ constexpr int kMaxPatternSidePx = 30000;  ///< widest pattern image: A0 (1.19 m)
 cv::Mat makeTargetImage(const CalibrationTarget& target, double dpi, double margin_m = 0.01);
 
 /// An AprilTag whose black square is `tag_size_m`, with its white border, a white margin and a
-/// caption (family, id, size). @throws ConfigError for an unknown family or id, a size <= 0, or an
+/// caption (family, id, size). @throws ConfigError for an id outside the family, a size <= 0, or an
 /// image wider than kMaxPatternSidePx.
-cv::Mat makeAprilTagImage(const std::string& family, int id, double tag_size_m, double dpi, double margin_m = 0.01);
+cv::Mat makeAprilTagImage(TagFamily family, int id, double tag_size_m, double dpi, double margin_m = 0.01);
 
 }  // namespace platoon

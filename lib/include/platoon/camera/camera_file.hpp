@@ -16,12 +16,18 @@
 
 namespace platoon {
 
+/// The two camera file formats: "visp-xml" (vpXmlParserCamera) and "opencv-yaml".
+enum class CameraFileFormat { visp_xml, opencv_yaml };
+const char* toString(CameraFileFormat format);
+/// @throws ConfigError(key, "unknown camera file format 'name' (visp-xml, opencv-yaml)").
+CameraFileFormat parseCameraFileFormat(const std::string& name, const std::string& key);
+
 struct CameraFile {
   CameraModel pinhole;       ///< intrinsics without distortion: what trackers use after undistortion
   vpCameraParameters visp;   ///< as read, for a ViSP file (may carry kud, kdu)
   cv::Mat K, D;              ///< as read, for an OpenCV file (D empty for ViSP)
   bool distorted{false};     ///< frames need undistortion
-  std::string format;        ///< "visp-xml" or "opencv-yaml"
+  CameraFileFormat format{CameraFileFormat::visp_xml};
   std::string name;          ///< the camera's name in a ViSP file (empty for OpenCV)
 };
 
@@ -29,8 +35,6 @@ struct CameraFile {
 /// (empty: the file's only camera, see selectCameraInXml), with its distortion model when present.
 /// @throws ConfigError "file: field: reason".
 CameraFile loadCameraFile(const std::string& path, const std::string& name, double range_m = 2.0);
-
-enum class CameraFileFormat { visp_xml, opencv_yaml };
 
 /// Same, in the given format whatever the file's name (a descriptor path such as /proc/self/fd/N).
 CameraFile loadCameraFileAs(const std::string& path, CameraFileFormat format, const std::string& name,

@@ -27,12 +27,19 @@ enum class MarkerType { sphere, apriltag };
 const char* toString(MarkerType type);
 bool parseMarkerType(const std::string& name, MarkerType& type);
 
+/// The AprilTag families the renderer draws and the tracker detects ("36h11", "25h9", "16h5",
+/// "standard41h12").
+enum class TagFamily { tag36h11, tag25h9, tag16h5, tagStandard41h12 };
+const char* toString(TagFamily family);
+/// @throws ConfigError(key, "unknown AprilTag family 'name' (36h11, 25h9, 16h5, standard41h12)").
+TagFamily parseTagFamily(const std::string& name, const std::string& key);
+
 /// The marker every vehicle carries for its follower.
 struct MarkerSpec {
   MarkerType type{MarkerType::sphere};
   double sphere_radius_m{0.05};   ///< sphere radius R [m]
   double tag_size_m{0.16};        ///< AprilTag black-square edge [m] (not the printed sheet)
-  std::string tag_family{"36h11"};
+  TagFamily tag_family{TagFamily::tag36h11};
   double forward_m{0.0};          ///< marker centre along the carrier's body x [m] (< 0: behind); 0 for a sphere
   double height_m{0.0};           ///< marker centre above the carrier's reference point [m]
 };

@@ -64,13 +64,21 @@ class MarkerTracker {
   virtual std::string name() const = 0;
 };
 
+/// How the AprilTag tracker's detector turns corners into a pose (vpDetectorAprilTag's
+/// HOMOGRAPHY, HOMOGRAPHY_VIRTUAL_VS, HOMOGRAPHY_ORTHOGONAL_ITERATION): "homography", "vvs",
+/// "ortho_iteration".
+enum class PoseMethod { homography, vvs, ortho_iteration };
+const char* toString(PoseMethod method);
+/// @throws ConfigError(key, "unknown pose method 'name' (homography, vvs, ortho_iteration)").
+PoseMethod parsePoseMethod(const std::string& name, const std::string& key);
+
 struct TrackerOptions {
   /// Camera response of the frames: "srgb" (real cameras, ray tracers), "linear", or a gamma number
   /// ("2.2"). Both trackers invert it before locating edges (camera/camera_response.hpp).
   std::string response{"srgb"};
   // AprilTag
   int tag_id{0};                    ///< the predecessor's id (other ids are ignored)
-  std::string pose_method{"vvs"};   ///< homography | vvs | ortho_iteration
+  PoseMethod pose_method{PoseMethod::vvs};
   double quad_decimate{2.0};        ///< >= 1; 2 keeps noisy 640x480 frames near 2 ms
   double quad_sigma{0.8};           ///< Gaussian blur before quad detection [px]
   bool refine_corners{true};        ///< re-locate the tag's 4 edges with a linear-intensity edge model

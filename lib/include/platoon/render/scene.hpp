@@ -122,10 +122,10 @@ class SceneTextures {
   explicit SceneTextures(const SceneSpec& spec);
   std::shared_ptr<const GreyTexture> floor, walls, door, painting;  ///< null: uniform
   /// The bitmap of tag `id` (one texel per module), made on first use.
-  const AprilTagBitmap& tag(const std::string& family, int id) const;
+  const AprilTagBitmap& tag(TagFamily family, int id) const;
 
  private:
-  mutable std::map<std::pair<std::string, int>, AprilTagBitmap> tags_;  // a node map: references stay valid
+  mutable std::map<std::pair<TagFamily, int>, AprilTagBitmap> tags_;  // a node map: references stay valid
 };
 
 /// One instant of the world seen from one camera: the primitives in the camera frame, binned by

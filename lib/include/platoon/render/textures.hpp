@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "platoon/camera/mounting.hpp"
+
 namespace platoon {
 
 /// An AprilTag bitmap from the system AprilTag library, with its white border.
@@ -20,17 +22,15 @@ struct AprilTagBitmap {
   double plateSize(double tag_size_m) const { return tag_size_m * total_width / width_at_border; }
 };
 
-/// The bitmap of `id` in `family` ("36h11", "25h9", "16h5", "standard41h12").
-/// @throws ConfigError for an unknown family or an id outside it.
-AprilTagBitmap aprilTagTexture(const std::string& family, int id, int pixels_per_module = 8);
+/// The bitmap of `id` in `family`. @throws ConfigError (marker.tag_id) for an id outside it.
+AprilTagBitmap aprilTagTexture(TagFamily family, int id, int pixels_per_module = 8);
 
 /// How many codes (ids 0..n-1) `family` holds: 30 for 16h5, 587 for 36h11.
-/// @throws ConfigError for an unknown family.
-int aprilTagCodes(const std::string& family);
+int aprilTagCodes(TagFamily family);
 
 /// Side of the whole bitmap (white border included) over the black square's, for `family`
-/// (1.25 for 36h11). Cached. @throws ConfigError for an unknown family.
-double aprilTagPlateRatio(const std::string& family);
+/// (1.25 for 36h11). Cached.
+double aprilTagPlateRatio(TagFamily family);
 
 /// A grey reflectance map, texel values in [0, 1] (8-bit grey / 255), row-major.
 struct GreyTexture {

@@ -3,21 +3,26 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "platoon/camera/camera_response.hpp"
 #include "platoon/core/config_error.hpp"
+#include "platoon/core/enum_names.hpp"
 #include "platoon/render/textures.hpp"
 
 namespace platoon {
 namespace {
+
+constexpr std::array<EnumName<SensorType>, 2> kSensorTypes{{{SensorType::ideal, "ideal"}, {SensorType::image, "image"}}};
 
 std::string joinKey(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
@@ -76,6 +81,18 @@ class MapReader {
     const YAML::Node n = node_[key];
     if (!n.IsScalar()) fail(joinKey(prefix_, key), "expected a string");
     return n.Scalar();
+  }
+
+  /// One of an enum's names, read by its `parse` function (which throws ConfigError naming the key).
+  template <typename E>
+  E named(const std::string& key, E fallback, E (*parse)(const std::string&, const std::string&)) {
+    if (!has(key)) return fallback;
+    const std::string name = text(key, "");
+    try {
+      return parse(name, joinKey(prefix_, key));
+    } catch (const ConfigError& e) {
+      fail(e.field(), e.reason());
+    }
   }
 
   /// A whole number in [lo, hi], checked before it is narrowed to any smaller type.
@@ -395,8 +412,6 @@ void validateRun(const Scenario& sc, const Fail& fail) {
   if (sc.name.size() > 200) fail("name", "at most 200 characters");
   for (const char ch : sc.name)
     if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) fail("name", "must be one line without control characters");
-  if (sc.sensor != "ideal" && sc.sensor != "image")
-    fail("sensor", "unknown sensor '" + sc.sensor + "' (available: ideal, image)");
 }
 
 template <typename Fail>
@@ -404,15 +419,12 @@ void validateMarker(const Scenario& sc, const Fail& fail) {
   const MarkerSpec& mk = sc.marker;
   if (!(mk.sphere_radius_m > 0.0)) fail("marker.sphere_radius_m", "must be > 0");
   if (!(mk.tag_size_m > 0.0)) fail("marker.tag_size_m", "must be > 0");
-  static const char* families[] = {"36h11", "25h9", "16h5", "standard41h12"};
-  if (std::find(std::begin(families), std::end(families), mk.tag_family) == std::end(families))
-    fail("marker.tag_family", "unknown AprilTag family '" + mk.tag_family + "' (36h11, 25h9, 16h5, standard41h12)");
   // Vehicle k carries tag id k, and followers 1..N see the tags of vehicles 0..N-1.
   const std::size_t followers = sc.sim.followers;
-  if (sc.sensor == "image" && mk.type == MarkerType::apriltag) {
+  if (sc.sensor == SensorType::image && mk.type == MarkerType::apriltag) {
     const int codes = aprilTagCodes(mk.tag_family);
     if (followers > static_cast<std::size_t>(codes))
-      fail("marker.tag_family", mk.tag_family + " has " + std::to_string(codes) + " codes, too few for " +
+      fail("marker.tag_family", std::string(toString(mk.tag_family)) + " has " + std::to_string(codes) + " codes, too few for " +
                                     std::to_string(followers) + " followers (tag ids 0.." +
                                     std::to_string(followers - 1) + "): use fewer followers or 36h11");
   }
@@ -430,9 +442,6 @@ void validateTracker(const Scenario& sc, const Fail& fail) {
   if (!(sc.tracker.min_contrast > 0.0)) fail("tracker.min_contrast", "must be > 0");
   if (!(sc.tracker.quad_decimate >= 1.0)) fail("tracker.quad_decimate", "must be >= 1");
   if (!(sc.tracker.quad_sigma >= 0.0)) fail("tracker.quad_sigma", "must be >= 0");
-  const std::string& pm = sc.tracker.pose_method;
-  if (pm != "homography" && pm != "vvs" && pm != "ortho_iteration")
-    fail("tracker.pose_method", "unknown pose method '" + pm + "' (homography, vvs, ortho_iteration)");
 }
 
 // The PPC's own checks, reported under the scenario's key names; the constraints against the
@@ -503,7 +512,7 @@ void readTopLevel(MapReader& top, Scenario& sc) {
   c.duration_s = top.number("duration_s", 60.0);
   c.control_rate_hz = top.number("control_rate_hz", 30.0);
   sc.seed = static_cast<unsigned long long>(top.integer("seed", 1, 0, std::numeric_limits<long long>::max()));
-  sc.sensor = top.text("sensor", "ideal");
+  sc.sensor = top.named("sensor", SensorType::ideal, parseSensorType);
   sc.steady_state_from_s = top.number("steady_state_from_s", -1.0);
 
   p.d_des = top.number("d_des", p.d_des);
@@ -557,7 +566,7 @@ void readMarker(MapReader& top, Scenario& sc, const std::string& source) {
   if (!parseMarkerType(type, m.type)) r.fail("marker.type", "expected sphere or apriltag (got '" + type + "')");
   m.sphere_radius_m = r.number("sphere_radius_m", m.sphere_radius_m);
   m.tag_size_m = r.number("tag_size_m", m.tag_size_m);
-  m.tag_family = r.text("tag_family", m.tag_family);
+  m.tag_family = r.named("tag_family", m.tag_family, parseTagFamily);
   // Each marker has its own mount, so --marker switches both the marker and where it sits.
   sc.sphere_height_m = r.number("sphere_height_m", sc.sphere_height_m);
   sc.tag_forward_m = r.number("tag_forward_m", sc.tag_forward_m);
@@ -569,7 +578,7 @@ void readMarker(MapReader& top, Scenario& sc, const std::string& source) {
 
 void readTracker(MapReader& top, TrackerOptions& o, const std::string& source) {
   MapReader r(top.child("tracker"), "tracker", source);
-  o.pose_method = r.text("pose_method", o.pose_method);
+  o.pose_method = r.named("pose_method", o.pose_method, parsePoseMethod);
   o.quad_decimate = r.number("quad_decimate", o.quad_decimate);
   o.quad_sigma = r.number("quad_sigma", o.quad_sigma);
   o.max_fit_rms_px = r.number("max_fit_rms_px", o.max_fit_rms_px);
@@ -672,6 +681,15 @@ std::string aovDegrees(const CameraModel& camera) {
 
 }  // namespace
 
+const char* toString(SensorType sensor) { return nameIn(kSensorTypes, sensor); }
+
+SensorType parseSensorType(const std::string& name, const std::string& key) {
+  if (const std::optional<SensorType> s = valueIn(kSensorTypes, name)) return *s;
+  throw ConfigError(key, "unknown sensor '" + name + "' (available: " + listOf(kSensorTypes) + ")");
+}
+
+std::vector<std::string> sensorTypeNames() { return namesIn(kSensorTypes); }
+
 LeaderManeuver makeLeaderManeuver(const Scenario& sc) {
   return LeaderManeuver(sc.leader.segments, sc.leader.ramp_s, sc.leader.start_speed);
 }
@@ -703,7 +721,7 @@ void emitRun(YAML::Emitter& out, const Scenario& sc) {
   out << YAML::Key << "duration_s" << YAML::Value << number(c.duration_s);
   out << YAML::Key << "control_rate_hz" << YAML::Value << number(c.control_rate_hz);
   out << YAML::Key << "seed" << YAML::Value << sc.seed;
-  out << YAML::Key << "sensor" << YAML::Value << sc.sensor;
+  out << YAML::Key << "sensor" << YAML::Value << toString(sc.sensor);
   out << YAML::Key << "sensor_noise" << YAML::Value << YAML::Flow << YAML::BeginMap
       << YAML::Key << "range_sigma_m" << YAML::Value << number(sc.sensor_noise.range_sigma_m)
       << YAML::Key << "bearing_sigma_deg" << YAML::Value << degrees(sc.sensor_noise.bearing_sigma_rad)
@@ -727,7 +745,7 @@ void emitMarker(YAML::Emitter& out, const Scenario& sc) {
       << YAML::Key << "type" << YAML::Value << toString(sc.marker.type)
       << YAML::Key << "sphere_radius_m" << YAML::Value << number(sc.marker.sphere_radius_m)
       << YAML::Key << "tag_size_m" << YAML::Value << number(sc.marker.tag_size_m)
-      << YAML::Key << "tag_family" << YAML::Value << sc.marker.tag_family
+      << YAML::Key << "tag_family" << YAML::Value << toString(sc.marker.tag_family)
       << YAML::Key << "sphere_height_m" << YAML::Value << number(sc.sphere_height_m)
       << YAML::Key << "tag_forward_m" << YAML::Value << number(sc.tag_forward_m)
       << YAML::Key << "tag_height_m" << YAML::Value << number(sc.tag_height_m) << YAML::EndMap;
@@ -799,7 +817,7 @@ void emitRender(YAML::Emitter& out, const RenderOptions& ro) {
 
 void emitTracker(YAML::Emitter& out, const TrackerOptions& o) {
   out << YAML::Key << "tracker" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "pose_method" << YAML::Value << o.pose_method
+      << YAML::Key << "pose_method" << YAML::Value << toString(o.pose_method)
       << YAML::Key << "quad_decimate" << YAML::Value << number(o.quad_decimate)
       << YAML::Key << "quad_sigma" << YAML::Value << number(o.quad_sigma)
       << YAML::Key << "max_fit_rms_px" << YAML::Value << number(o.max_fit_rms_px)

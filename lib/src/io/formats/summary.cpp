@@ -14,8 +14,8 @@ std::string summaryJson(const Scenario& sc, const RunMetrics& m, const LoopGainR
   j["followers"] = sc.sim.followers;
   j["duration_s"] = sc.sim.duration_s;
   j["control_rate_hz"] = sc.sim.control_rate_hz;
-  j["sensor"] = sc.sensor;
-  j["marker"] = sc.sensor == "image" ? toString(sc.marker.type) : "none";
+  j["sensor"] = toString(sc.sensor);
+  j["marker"] = sc.sensor == SensorType::image ? toString(sc.marker.type) : "none";
   j["seed"] = sc.seed;
   j["k_d"] = sc.sim.gains.k_d;
   j["k_beta"] = sc.sim.gains.k_beta;

@@ -50,7 +50,7 @@ FrameRecorder::FrameRecorder(const std::string& dir, const Scenario& sc, bool fo
   std::ostringstream marker;
   marker << "# The marker on every vehicle and the camera mount of every follower (platoon-sim --record).\n"
          << "marker: {type: " << toString(sc.marker.type) << ", sphere_radius_m: " << sc.marker.sphere_radius_m
-         << ", tag_size_m: " << sc.marker.tag_size_m << ", tag_family: " << sc.marker.tag_family
+         << ", tag_size_m: " << sc.marker.tag_size_m << ", tag_family: " << toString(sc.marker.tag_family)
          << ", forward_m: " << sc.marker.forward_m << ", height_m: " << sc.marker.height_m << "}\n"
          << "camera_mount: {forward_m: " << sc.camera_mount.forward_m << ", height_m: " << sc.camera_mount.height_m << "}\n"
          << "# AprilTag ids: vehicle k carries id k (the leader 0); follower i looks for id i - 1.\n";

@@ -22,12 +22,10 @@ const std::vector<std::string>& experimentOutputs() {
 }
 
 std::unique_ptr<Sensor> makeSensor(const Scenario& sc, unsigned threads) {
-  if (sc.sensor == "ideal") return std::make_unique<IdealSensor>(sc.camera, sc.sensor_noise, sc.seed);
-  if (sc.sensor == "image")
-    return std::make_unique<ImageSensor>(
-        ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker, true, threads},
-        sc.sim.followers);
-  throw ConfigError("sensor", "unknown sensor '" + sc.sensor + "'", sc.source);
+  if (sc.sensor == SensorType::ideal) return std::make_unique<IdealSensor>(sc.camera, sc.sensor_noise, sc.seed);
+  return std::make_unique<ImageSensor>(
+      ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker, true, threads},
+      sc.sim.followers);
 }
 
 

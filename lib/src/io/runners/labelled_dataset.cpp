@@ -29,8 +29,9 @@ class VispDefaultTagTracker final : public MarkerTracker {
  public:
   VispDefaultTagTracker(const CameraModel& camera, const CameraMount& mount, const MarkerSpec& marker, int tag_id)
       : camera_(camera), mount_(mount), marker_(marker), tag_id_(tag_id) {
-    if (marker.tag_family != "36h11")
-      throw ConfigError("tag_family", "the vpDetectorAprilTag baseline runs on 36h11 only, not '" + marker.tag_family + "'");
+    if (marker.tag_family != TagFamily::tag36h11)
+      throw ConfigError("tag_family", "the vpDetectorAprilTag baseline runs on 36h11 only, not '" +
+                                          std::string(toString(marker.tag_family)) + "'");
   }
   MarkerMeasurement acquire(const vpImage<unsigned char>& I) override {
     vpDetectorAprilTag detector;  // TAG_36h11, HOMOGRAPHY_VIRTUAL_VS, default decimation and blur
@@ -89,7 +90,11 @@ LabelledDataset loadLabelledDataset(const std::string& dir, const std::string& c
     f.marker.height_m = row.number("marker_height_m");
     f.marker.sphere_radius_m = positive(row, "sphere_radius_m");
     f.marker.tag_size_m = positive(row, "tag_size_m");
-    f.marker.tag_family = row.text("tag_family");
+    try {
+      f.marker.tag_family = parseTagFamily(row.text("tag_family"), "tag_family");
+    } catch (const ConfigError& e) {
+      throw row.error("tag_family", e.reason());
+    }
     f.tag_id = static_cast<int>(row.integer("tag_id"));
     f.fully_in_view = row.number("fully_in_view") != 0.0;
     set.frames.push_back(f);

@@ -229,8 +229,8 @@ std::unique_ptr<MarkerTracker> trackerFor(const TrackOptions& o, const CameraFil
   try {
     return makeTracker(camera.pinhole, o.mount, o.marker, o.tracker);
   } catch (const ConfigError& e) {
-    static const std::map<std::string, std::string> option{
-        {"marker.tag_family", "--tag-family"}, {"tracker.response", "--response"}, {"tracker.min_range_m", "--range"}};
+    static const std::map<std::string, std::string> option{{"tracker.response", "--response"},
+                                                           {"tracker.min_range_m", "--range"}};
     const auto it = option.find(e.field());
     throw ConfigError(it == option.end() ? e.field() : it->second, e.reason(), e.source());
   }
@@ -470,7 +470,7 @@ nlohmann::ordered_json trackSummary(const TrackOptions& o, const TrackInputs& in
   j["input_kind"] = seq.kind();
   j["camera_file"] = o.camera_file;
   if (o.camera_file.empty()) j["camera_source"] = seq.kind();  // the input's own camera
-  j["camera_format"] = in.camera.format;
+  j["camera_format"] = toString(in.camera.format);
   if (!in.camera.name.empty()) j["camera_name"] = in.camera.name;
   j["range_gate_m"] = o.range_m;
   j["undistorted"] = in.camera.distorted;

@@ -18,6 +18,15 @@
 
 namespace platoon {
 
+/// What measures the predecessor: the geometry itself ("ideal", with noise) or rendered images
+/// tracked by the marker tracker ("image").
+enum class SensorType { ideal, image };
+const char* toString(SensorType sensor);
+/// @throws ConfigError(key, "unknown sensor 'name' (available: ideal, image)").
+SensorType parseSensorType(const std::string& name, const std::string& key);
+/// The names parseSensorType accepts, in order (for a command line's choices).
+std::vector<std::string> sensorTypeNames();
+
 struct LeaderSpec {
   std::vector<ManeuverSegment> segments;
   double ramp_s{2.0};       ///< blend time between segments [s]
@@ -29,7 +38,7 @@ struct Scenario {
   std::string name;          ///< label for plots and summaries
   SimulationConfig sim;      ///< platoon, PPC and timing
   LeaderSpec leader;
-  std::string sensor{"ideal"};     ///< "ideal" or "image"
+  SensorType sensor{SensorType::ideal};
   FieldOfView camera;              ///< range and AoV of camera_model (what the ideal sensor uses)
   CameraModel camera_model;        ///< intrinsics: calib file or 640 x 480 at camera.aov_deg
   std::string camera_file;         ///< ViSP camera XML as an absolute path, empty = built from camera.aov_deg

@@ -21,24 +21,8 @@
 #include "platoon/core/types.hpp"
 #include "platoon/render/sensor_response.hpp"
 #include "platoon/render/scene.hpp"
-#include "platoon/render/textured_plane.hpp"
-#include "platoon/render/textures.hpp"
 
 namespace platoon {
-
-/// Look of the scene and the sensor.
-struct RenderOptions {
-  SceneSpec scene;               ///< what is in the world
-  SensorResponseSpec response;   ///< exposure, vignetting, noise, encoding
-  int supersampling{3};          ///< s: s^2 samples per edge pixel, >= 1 (3: edges to ~0.06 px)
-  double blur_sigma{0.0};        ///< optical Gaussian blur [px] (on the linear image), 0 = none
-  double exposure_s{0.003};      ///< integration time [s], 0 = an instant (no motion blur)
-  unsigned long long seed{1};    ///< noise seed
-};
-
-/// The grey void seen through a linear, vignetting-free response: the markers alone on a uniform
-/// background, as the unit tests and the void accuracy grid use it.
-RenderOptions voidTestPattern();
 
 /// The camera's view widened by this share on each side (viewBounds): what a frame looks at. A
 /// vehicle wholly outside it may be left out of `ahead` (culled) without changing the frame's

@@ -26,74 +26,10 @@
 
 #include "platoon/camera/camera_model.hpp"
 #include "platoon/camera/mounting.hpp"
+#include "platoon/render/render_options.hpp"
 #include "platoon/render/textures.hpp"
 
 namespace platoon {
-
-enum class SceneType { room, grey_void };
-enum class FloorPattern { uniform, checker, image };
-const char* toString(SceneType type);
-const char* toString(FloorPattern pattern);
-
-/// A directional light: the direction towards the light (world frame, any length) and its
-/// irradiance on a surface facing it, relative to the ambient scale.
-struct Light {
-  double x{0.0}, y{0.0}, z{1.0};
-  double intensity{0.4};
-};
-
-struct FloorSpec {
-  FloorPattern pattern{FloorPattern::checker};
-  double square_m{0.25};  ///< checker square side [m]
-  double albedo_a{0.30};  ///< reflectance of the checker square at the world origin, or of the uniform floor [0, 1]
-  double albedo_b{0.55};  ///< reflectance of the other checker squares [0, 1]
-  std::string texture;    ///< image file for `image`: its grey times albedo_a
-  double tile_m{1.0};     ///< side of one texture tile on the floor [m]
-};
-
-struct WallSpec {
-  double distance_m{3.0};      ///< from the camera to each wall, along world x and y [m]
-  double height_m{2.5};        ///< ceiling height [m]
-  double albedo{0.75};         ///< reflectance, times the texture's grey [0, 1]
-  std::string texture;         ///< tiled image file, empty = uniform
-  double tile_m{1.0};          ///< side of one texture tile on the wall [m]
-};
-
-/// A rectangle on every wall (a door, a painting), in front of the wall's own texture.
-struct PanelSpec {
-  bool enabled{true};
-  double width_m{0.9}, height_m{2.0};
-  double bottom_m{0.0};        ///< height of its lower edge above the floor [m]
-  double offset_m{0.0};        ///< centre along the wall from the wall's centre [m] (world x or y)
-  double albedo{0.95};         ///< reflectance, times the texture's grey [0, 1]
-  std::string texture;         ///< image file stretched over the panel, empty = uniform
-};
-
-/// A small lab robot: a box body on four wheels, centred on the reference point.
-struct BodySpec {
-  bool enabled{true};
-  double length_m{0.30}, width_m{0.24}, height_m{0.22};  ///< body box [m]
-  double clearance_m{0.03};                               ///< floor to the body's underside [m]
-  double albedo{0.12};
-  double wheel_radius_m{0.045}, wheel_width_m{0.03};      ///< at x = +-(length / 2 - radius), outside the body
-  double wheel_albedo{0.04};
-  double mast_radius_m{0.006};                            ///< sphere mast, from the body top to the sphere
-  double mast_albedo{0.35};
-};
-
-struct SceneSpec {
-  SceneType type{SceneType::room};
-  double background{60.0};      ///< void: uniform background grey level (linear, 0..255 at exposure 1)
-  FloorSpec floor;
-  WallSpec walls;
-  PanelSpec door;
-  PanelSpec painting{true, 1.2, 0.8, 1.0, -1.4, 0.8, ""};
-  BodySpec bodies;
-  double ambient{0.5};          ///< irradiance every surface gets whatever its orientation
-  std::vector<Light> lights{{-0.3, 0.2, 1.0, 0.45}, {-1.0, -0.5, 0.5, 0.3}};
-  double sphere_albedo{0.95};
-  double tag_black{0.05}, tag_white{0.9};  ///< reflectance of the printed tag's black and white modules
-};
 
 /// A vehicle ahead of the camera, in the world.
 struct VehicleInWorld {

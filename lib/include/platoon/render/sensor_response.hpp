@@ -16,15 +16,9 @@
 #include "platoon/camera/camera_model.hpp"
 #include "platoon/camera/camera_response.hpp"
 #include "platoon/core/types.hpp"
+#include "platoon/render/render_options.hpp"
 
 namespace platoon {
-
-struct SensorResponseSpec {
-  double exposure{1.0};     ///< gain on the radiance, > 0
-  double vignetting{0.25};  ///< light lost at the image corners: falloff 1 - k (r / r_corner)^2, k in [0, 1)
-  double noise_sigma{2.0};  ///< Gaussian noise [grey levels of the linear signal, 0..255], 0 = none
-  CameraResponse curve{CameraResponse::srgb()};  ///< encoding curve (sRGB, as real cameras; or a gamma, or linear)
-};
 
 class SensorResponse {
  public:

@@ -17,6 +17,7 @@
 #include "platoon/camera/camera_response.hpp"
 #include "platoon/core/config_error.hpp"
 #include "platoon/core/enum_names.hpp"
+#include "platoon/render/scene.hpp"
 #include "platoon/render/textures.hpp"
 
 namespace platoon {

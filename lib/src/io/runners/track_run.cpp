@@ -23,6 +23,7 @@
 #include "platoon/io/output/plots.hpp"
 #include "platoon/io/formats/scenario.hpp"
 #include "platoon/control/follower_controller.hpp"
+#include "platoon/perception/marker_tracker.hpp"
 #include "platoon/version.hpp"
 
 namespace fs = std::filesystem;

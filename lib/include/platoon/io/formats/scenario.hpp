@@ -10,11 +10,11 @@
 #include "platoon/camera/camera_model.hpp"
 #include "platoon/camera/mounting.hpp"
 #include "platoon/core/field_of_view.hpp"
-#include "platoon/perception/marker_tracker.hpp"
-#include "platoon/render/renderer.hpp"
 #include "platoon/kinematics/leader_maneuver.hpp"
+#include "platoon/perception/tracker_options.hpp"
+#include "platoon/render/render_options.hpp"
 #include "platoon/sim/ideal_sensor.hpp"
-#include "platoon/sim/platoon_simulation.hpp"
+#include "platoon/sim/simulation_config.hpp"
 
 namespace platoon {
 

@@ -10,6 +10,7 @@
 #include "platoon/io/formats/scenario.hpp"
 #include "platoon/io/formats/summary.hpp"
 #include "platoon/sim/image_sensor.hpp"
+#include "platoon/sim/platoon_simulation.hpp"
 #include "platoon/sim/run_metrics.hpp"
 
 namespace platoon {

@@ -26,7 +26,7 @@
 
 #include "platoon/camera/mounting.hpp"
 #include "platoon/io/sources/frame_source.hpp"
-#include "platoon/perception/marker_tracker.hpp"
+#include "platoon/perception/tracker_options.hpp"
 
 namespace platoon {
 

@@ -9,8 +9,8 @@ set(PLATOON_ROS AUTO CACHE STRING "Build the ROS 1 nodes and rosbag support (ros
 set_property(CACHE PLATOON_ROS PROPERTY STRINGS AUTO ON OFF)
 
 # ViSP first and once: its config sets CMAKE_CXX_STANDARD and appends -fopenmp -fPIC to the global
-# flags (CONVENTIONS.md section 3).
-find_package(VISP REQUIRED COMPONENTS visp_core visp_io visp_detection visp_robot)
+# flags (docs/conventions.md "ViSP facts").
+find_package(VISP REQUIRED COMPONENTS visp_core visp_io visp_detection)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
 find_package(apriltag REQUIRED)  # the system library: tag bitmaps ViSP's bundled copy does not expose
 

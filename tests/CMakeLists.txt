@@ -77,8 +77,9 @@ if(PLATOON_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # As for lib/src/io/sources/image_sequence.cpp (lib/CMakeLists.txt): GCC 12's false positive in <regex>.
   set_source_files_properties(validation/real_negatives_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
-# Issue 8's accuracy targets on that set, apart (label `targets`, not run by scripts/test.sh while
-# they are not met; `ctest -L targets` runs them). test_validation holds the guard against regressions.
+# The accuracy targets on that set (docs/perception.md "Independent validation"), apart: label
+# `targets`, which scripts/test.sh leaves out as they are not all met; `ctest -L targets` runs them.
+# test_validation holds the guard against regressions.
 platoon_add_test(test_validation_targets LABEL targets
   validation/povray_targets_test.cpp)
 # The set's scene generator (tests/validation/render_povray_set.sh drives it around povray).
@@ -105,7 +106,7 @@ add_test(NAME app.platoon_calibrate_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_calibrate_cli_test.sh $<TARGET_FILE:platoon-calibrate>
           $<TARGET_FILE:platoon-track> ${PROJECT_SOURCE_DIR}/data)
 
-# The bad-input catalogue (tests/app/bad_inputs.sh): one test per entry, and the README's table.
+# The bad-input catalogue (tests/app/bad_inputs.sh): one test per entry, and docs/testing.md's table.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs.sh platoon_bad_inputs)
 string(REGEX MATCHALL "\nbad_input [a-z0-9_]+" platoon_bad_inputs "${platoon_bad_inputs}")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_inputs.sh)
@@ -168,3 +169,13 @@ else()
   set_tests_properties(app.sim_record_bag_without_ros PROPERTIES
     PASS_REGULAR_EXPRESSION "--record-bag: needs platoon-sim built with ROS")
 endif()
+
+# The installed package: cmake --install, a consumer of platoon::control alone, the examples, the
+# installed platoon-sim (tests/install/package_test.sh). Label `install`: the Release build runs it.
+add_test(NAME install.package
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/install-package)
+set_tests_properties(install.package PROPERTIES LABELS install TIMEOUT 600)
+
+# Every relative link of README.md and docs/ leads to a file and heading that exist.
+add_test(NAME docs.links COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_doc_links.sh)

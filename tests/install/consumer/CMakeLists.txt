@@ -1,0 +1,51 @@
+# A project that wants the PPC law alone: find_package(platoon COMPONENTS control) must find it
+# without ViSP, OpenCV or AprilTag being looked for, and platoon::control must bring none of them.
+# tests/install/package_test.sh configures and builds it against an installed platoon.
+cmake_minimum_required(VERSION 3.16)
+project(platoon_control_consumer LANGUAGES CXX)
+
+find_package(platoon 0.1 REQUIRED COMPONENTS control)
+foreach(other VISP OpenCV apriltag)
+  if(${other}_FOUND OR DEFINED ${other}_DIR AND ${other}_DIR)
+    message(FATAL_ERROR "find_package(platoon COMPONENTS control) looked for ${other}")
+  endif()
+endforeach()
+foreach(target visp_core opencv_core apriltag::apriltag platoon::vision)
+  if(TARGET ${target})
+    message(FATAL_ERROR "find_package(platoon COMPONENTS control) defined ${target}")
+  endif()
+endforeach()
+
+# platoon::control's interface, followed through every target it names: no ViSP or OpenCV
+# target, include directory or flag (a look at /usr/include would not tell, as ViSP is there).
+function(collect_interface target out)
+  set(seen ${${out}})
+  if(NOT TARGET ${target} OR ${target} IN_LIST seen)
+    set(${out} ${seen} PARENT_SCOPE)
+    return()
+  endif()
+  list(APPEND seen ${target})
+  foreach(property INTERFACE_LINK_LIBRARIES INTERFACE_INCLUDE_DIRECTORIES INTERFACE_COMPILE_OPTIONS)
+    get_target_property(values ${target} ${property})
+    if(values)
+      foreach(value IN LISTS values)
+        string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" value "${value}")
+        list(APPEND seen "${property}=${value}")
+        collect_interface("${value}" seen)
+      endforeach()
+    endif()
+  endforeach()
+  set(${out} ${seen} PARENT_SCOPE)
+endfunction()
+set(interface "")
+collect_interface(platoon::control interface)
+foreach(item IN LISTS interface)
+  if(item MATCHES "[Vv][Ii][Ss][Pp]|[Oo]pen[Cc][Vv]|opencv|fopenmp|apriltag")
+    message(FATAL_ERROR "platoon::control's interface reaches ViSP/OpenCV/AprilTag: ${item}")
+  endif()
+endforeach()
+message(STATUS "platoon::control's interface: ${interface}")
+
+# The library's own example of the law; it links if libplatoon_control needs no ViSP symbol.
+add_executable(ppc_two_unicycles ${CMAKE_CURRENT_SOURCE_DIR}/../../../examples/ppc_two_unicycles.cpp)
+target_link_libraries(ppc_two_unicycles PRIVATE platoon::control)

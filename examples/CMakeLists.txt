@@ -4,6 +4,7 @@ cmake_minimum_required(VERSION 3.16)
 project(platoon_examples LANGUAGES CXX)
 
 find_package(platoon 0.1 REQUIRED COMPONENTS control vision)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion)
 
 # The PPC law and the kinematics alone: no ViSP, no OpenCV on this program's include path or link line.
 add_executable(ppc_two_unicycles ppc_two_unicycles.cpp)

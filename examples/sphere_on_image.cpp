@@ -19,6 +19,7 @@
 #include <visp3/core/vpImageDraw.h>
 #include <visp3/io/vpImageIo.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
       const double D = std::sqrt(m.marker_x * m.marker_x + m.marker_y * m.marker_y + m.marker_z * m.marker_z);
       const double radius_px = camera.pinhole.cam.get_px() * std::tan(std::asin(std::min(1.0, marker.sphere_radius_m / D)));
       const vpColor colour = m.valid() ? vpColor::green : vpColor::red;
-      vpImageDraw::drawCircle(overlay, vpImagePoint(m.v, m.u), radius_px, colour, 1);
+      vpImageDraw::drawCircle(overlay, vpImagePoint(m.v, m.u), static_cast<unsigned>(std::lround(radius_px)), colour, 2);
       vpImageDraw::drawCross(overlay, vpImagePoint(m.v, m.u), 9, colour, 1);
     }
     vpImageIo::write(overlay, argv[3]);

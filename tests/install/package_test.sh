@@ -26,7 +26,8 @@ run cmake --build "$work/consumer"
 grep -q "both errors stayed inside their funnels" "$work/ppc.log" || fail "ppc_two_unicycles printed no verdict"
 echo "control-only consumer: built and ran; $(tail -2 "$work/ppc.log" | head -1)"
 
-run cmake -S "$src/examples" -B "$work/examples" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release
+run cmake -S "$src/examples" -B "$work/examples" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_COMPILE_WARNING_AS_ERROR=ON
 run cmake --build "$work/examples" -j 2
 footage=$prefix/share/platoon/data/sequences/apriltag
 "$work/examples/follow_tag_video" "$footage/follower-1/image-%06d.jpg" "$footage/camera.xml" 0.16 15 > "$work/tag.log" ||

@@ -65,6 +65,8 @@ add_library(platoon_io
   src/io/output/output_dir.cpp
   src/io/output/plots.cpp
   src/io/output/frame_recorder.cpp
+  src/io/output/run_view.cpp
+  src/io/output/run_video.cpp
   src/io/runners/experiment.cpp
   src/io/runners/track_run.cpp
   src/io/runners/calibration_run.cpp

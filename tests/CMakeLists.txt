@@ -52,6 +52,7 @@ platoon_add_test(test_calib
 platoon_add_test(test_io
   io/formats/scenario_test.cpp
   io/output/output_dir_test.cpp
+  io/output/run_video_test.cpp
   io/runners/experiment_test.cpp
   io/runners/track_run_test.cpp
   io/formats/csv_table_test.cpp

@@ -102,11 +102,13 @@ MarkerMeasurement ImageSensor::see(const std::vector<Pose2>& poses, const std::v
   // ROI readout while tracking: the window first, the whole frame only if the marker is not there.
   const PixelWindow window = config_.roi_readout && !hook_ ? cam.tracker->window() : PixelWindow{};
   std::optional<MarkerMeasurement> m;
+  bool read_window_only = false;
   if (!window.empty()) {
     renderWindow(cam, poses, commands, follower, window);
     render_ms += msSince(t0);
     t0 = std::chrono::steady_clock::now();
     m = cam.tracker->trackWindow(cam.frame);
+    read_window_only = m.has_value();
     track_ms += msSince(t0);
     t0 = std::chrono::steady_clock::now();
   }
@@ -120,6 +122,8 @@ MarkerMeasurement ImageSensor::see(const std::vector<Pose2>& poses, const std::v
   cam.timing.render_ms.push_back(render_ms);
   cam.timing.track_ms.push_back(track_ms);
   ++cam.frames;
+  cam.read = read_window_only && config_.render.blur_sigma <= 0.0 ? window : PixelWindow{};  // blur: whole frames
+  cam.measured = *m;
   return *m;
 }
 
@@ -144,6 +148,11 @@ void ImageSensor::measureAll(const std::vector<Pose2>& poses, const std::vector<
     return;
   }
   pool_.run(out.size(), [&](std::size_t k) { out[k] = measurementOf(see(poses, commands, k + 1)); });
+}
+
+ImageSensor::LastFrame ImageSensor::lastFrame(std::size_t follower) const {
+  const Camera& cam = cameras_.at(follower - 1);
+  return LastFrame{cam.frame, cam.read, cam.measured};
 }
 
 SensorTiming ImageSensor::timing() const {

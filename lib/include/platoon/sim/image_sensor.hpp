@@ -58,6 +58,16 @@ class ImageSensor final : public Sensor {
   /// measure().
   const vpImage<unsigned char>& render(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
                                        std::size_t follower);
+  /// What follower `follower`'s camera read out at its last frame, as it is (a run video draws it).
+  /// With ROI readout only `read` holds that frame's pixels; the rest of `image` is from the
+  /// camera's last whole frame. Valid until the next measure for that follower.
+  struct LastFrame {
+    const vpImage<unsigned char>& image;
+    PixelWindow read;             ///< empty: the whole frame
+    const MarkerMeasurement& measured;
+  };
+  LastFrame lastFrame(std::size_t follower) const;
+
   std::string name() const override { return "image"; }
 
   void setFrameHook(FrameHook hook) { hook_ = std::move(hook); }
@@ -74,6 +84,8 @@ class ImageSensor final : public Sensor {
     std::unique_ptr<SceneRenderer> renderer;
     std::unique_ptr<MarkerTracker> tracker;
     vpImage<unsigned char> frame;
+    PixelWindow read;                 // the pixels of the last frame (empty: all)
+    MarkerMeasurement measured;       // the last frame's
     std::vector<VehicleState> ahead;  // what it may see, this frame
     std::size_t frames{0};
     double pixels{0.0};               // rendered so far

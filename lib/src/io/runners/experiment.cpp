@@ -4,6 +4,7 @@
 #include <chrono>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "platoon/core/config_error.hpp"
 #include "platoon/io/output/frame_recorder.hpp"
@@ -43,12 +44,15 @@ ExperimentResult runExperiment(const Scenario& sc, PlatoonSimulation& sim, Image
   const double ss_from = sc.steady_state_from_s >= 0.0 ? sc.steady_state_from_s : defaultSteadyStateStart(controller);
 
   if (!opt.record_dir.empty() && !camera) throw ConfigError("--record", "needs the image sensor (--sensor image)", sc.source);
-  // Both directories are checked before either is touched.
+  // Every output is checked before any is touched.
   checkOutputDir(opt.output_dir, opt.force);
   if (!opt.record_dir.empty()) FrameRecorder::check(opt.record_dir, opt.force);
+  if (!opt.video.path.empty()) checkVideoOptions(opt.video, sc.sim.followers, camera != nullptr, opt.output_dir);
   prepareOutputDir(opt.output_dir, opt.force, experimentOutputs());
   std::unique_ptr<FrameRecorder> recorder;
   if (!opt.record_dir.empty()) recorder = std::make_unique<FrameRecorder>(opt.record_dir, sc, opt.force, opt.record_format);
+  std::optional<RunVideo> video;
+  if (!opt.video.path.empty()) video.emplace(opt.video, sc, controller, camera != nullptr);
   if (camera && (recorder || opt.on_frame))
     camera->setFrameHook([&](const ImageSensor::FrameInfo& info, const vpImage<unsigned char>& I) {
       if (recorder) recorder->record(info, I);
@@ -77,12 +81,14 @@ ExperimentResult runExperiment(const Scenario& sc, PlatoonSimulation& sim, Image
     const PlatoonStep& step = sim.step();
     writer.write(step);
     metrics.add(step);
+    if (video) video->add(step, camera);
     if (opt.on_step) opt.on_step(step);
     if (opt.progress && step.index % every == 0)
       opt.progress(static_cast<double>(step.index) / static_cast<double>(sim.totalSteps()), step.t);
   }
   log.commit();
   if (recorder) recorder->finish();
+  if (video) video->finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (opt.progress) opt.progress(1.0, sc.sim.duration_s);
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "platoon/io/output/plots.hpp"
+#include "platoon/io/output/run_video.hpp"
 #include "platoon/io/formats/scenario.hpp"
 #include "platoon/io/formats/summary.hpp"
 #include "platoon/sim/image_sensor.hpp"
@@ -25,6 +26,9 @@ struct ExperimentOptions {
   /// Called after every control step (a bag recorder, say), and with every rendered frame (image sensor).
   std::function<void(const PlatoonStep&)> on_step;
   ImageSensor::FrameHook on_frame;
+  /// A video of the run (run_video.hpp); path empty: none. Checked with the other outputs, before
+  /// anything is written.
+  VideoOptions video;
   /// Image sensor: threads rendering and tracking the followers (0: the cores available). With
   /// --record or on_frame the frames are made one after another, in order.
   unsigned threads{0};

@@ -1,0 +1,147 @@
+#pragma once
+// A video of a run, written while it runs (platoon-sim --video, platoon-track --video):
+//   FILE             .mp4 (MPEG-4 part 2) or .avi (Motion JPEG), whichever this machine's OpenCV
+//                    writes (videoFormats()); 1280 x 720
+//   <stem>.csv       one row per video frame: its time and, for a simulation, where the top view
+//                    put the world (TopViewMapping), so that a frame can be matched to log.csv
+//   <stem>-still-<k>.png   with stills > 0: that many evenly spaced frames
+// Video frame k shows the run at time k * speed / fps: the last control step (or footage frame) at
+// or before it. Nothing appears under these names before finish(): a run that fails leaves none.
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "platoon/io/formats/scenario.hpp"
+#include "platoon/io/output/run_view.hpp"
+#include "platoon/sim/image_sensor.hpp"
+
+namespace platoon {
+
+struct VideoOptions {
+  std::string path;                  ///< the video file, .mp4 or .avi (empty: no video)
+  double fps{30.0};                  ///< video frame rate [frames/s], in (0, 240]
+  double speed{1.0};                 ///< run seconds per second of video, in (0, 1000]
+  std::vector<std::size_t> cameras;  ///< followers whose frames the mosaic shows; empty: all (image sensor)
+  std::size_t follower{1};           ///< whose funnels the strip shows
+  std::size_t stills{0};             ///< also write this many evenly spaced frames as PNG, <= 100
+  bool force{false};                 ///< replace the video's files if they exist
+};
+
+/// The containers this machine's OpenCV writes, probed once: "mp4" and/or "avi".
+const std::vector<std::string>& videoFormats();
+
+/// The files a video writes: FILE, <stem>.csv, and the stills.
+std::vector<std::string> videoOutputs(const VideoOptions& options);
+
+/// Checks the options before a run touches anything: the extension is a format videoFormats()
+/// lists, the directory exists, no file is in the way (unless force), fps, speed and stills are in
+/// range, and the followers named exist (1..followers; cameras only with the image sensor).
+/// `created_dir`: a directory the run creates before it opens the video (its results directory),
+/// which may not exist yet. @throws ConfigError naming the option ("--video", "--video-fps", ...).
+void checkVideoOptions(const VideoOptions& options, std::size_t followers, bool image_sensor,
+                       const std::string& created_dir = "");
+
+/// Which video frames fall into a stretch of run time.
+class VideoTimeline {
+ public:
+  VideoTimeline(double fps, double speed) : frame_s_(speed / fps) {}
+  /// How many frames from the next one on have their time in [., t_end) [s]; they are then taken.
+  std::size_t take(double t_end);
+  std::size_t next() const { return next_; }        ///< the next frame's index
+  double timeOf(std::size_t k) const { return static_cast<double>(k) * frame_s_; }  ///< [s]
+  /// Frames whose time is below duration_s [s].
+  std::size_t framesBefore(double duration_s) const;
+
+ private:
+  double frame_s_;
+  std::size_t next_{0};
+};
+
+/// Encodes frames on a thread of its own into a temporary file, renamed to `path` by finish().
+class VideoFile {
+ public:
+  /// @throws ConfigError if OpenCV cannot open a writer for `path`.
+  VideoFile(const std::string& path, double fps, cv::Size size);
+  ~VideoFile();  ///< without finish(): the temporary file is removed
+  VideoFile(const VideoFile&) = delete;
+  VideoFile& operator=(const VideoFile&) = delete;
+  /// Queues `frame` (copied) to be written `repeat` times. @throws what the encoder threw.
+  void write(const cv::Mat& frame, std::size_t repeat = 1);
+  /// Writes what is queued, closes and renames the file. @throws ConfigError on a write error.
+  void finish();
+  std::size_t framesWritten() const { return written_; }
+
+ private:
+  void encode();
+  void stop();
+  std::string path_, part_;
+  struct Job {
+    cv::Mat frame;
+    std::size_t repeat;
+  };
+  std::unique_ptr<cv::VideoWriter> writer_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Job> queue_;
+  bool closing_{false};
+  std::exception_ptr error_;
+  std::size_t written_{0};
+  std::thread worker_;
+};
+
+/// The frames of a video, with their index file and stills (both written by finish()).
+class VideoRecording {
+ public:
+  /// @param frames how many frames the run will have (for the stills' spacing)
+  /// @param mapping_columns whether the index has the top view's mapping columns
+  VideoRecording(const VideoOptions& options, std::size_t frames, bool mapping_columns);
+  /// Writes `frame` as the timeline's frames that fall before t_end [s]; returns how many.
+  std::size_t write(const cv::Mat& frame, double t_end, const TopViewMapping* mapping = nullptr);
+  /// Frames left before t_end [s], without taking them.
+  bool due(double t_end) const;
+  void finish();
+
+ private:
+  VideoOptions options_;
+  VideoTimeline timeline_;
+  std::vector<std::size_t> still_frames_;  // increasing
+  std::vector<std::pair<std::size_t, cv::Mat>> stills_;
+  std::string index_;  // the CSV's text
+  std::optional<VideoFile> file_;
+};
+
+/// A platoon-sim run as video: the platoon from above, the followers' camera frames (image sensor)
+/// and one follower's funnels.
+class RunVideo {
+ public:
+  /// @throws ConfigError as checkVideoOptions, or if the video cannot be opened.
+  RunVideo(const VideoOptions& options, const Scenario& scenario, const PpcController& law, bool image_sensor);
+  /// After every control step, in order; `camera` is the image sensor (null for the ideal one).
+  void add(const PlatoonStep& step, const ImageSensor* camera);
+  /// Writes what is left and renames the files into place.
+  void finish();
+
+ private:
+  const PpcController& law_;
+  double period_s_, duration_s_;
+  std::vector<std::size_t> cameras_;
+  std::size_t follower_;
+  TopView top_;
+  std::optional<FunnelStrip> strip_;
+  std::vector<cv::Rect> tiles_;
+  std::vector<FollowerState> states_;
+  cv::Mat frame_;
+  VideoRecording recording_;
+};
+
+}  // namespace platoon

@@ -1,0 +1,285 @@
+#include "platoon/io/output/run_video.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
+#include "platoon/core/config_error.hpp"
+#include "platoon/core/silenced_output.hpp"
+#include "platoon/io/formats/grey_image.hpp"
+#include "platoon/io/output/output_dir.hpp"
+
+namespace fs = std::filesystem;
+
+namespace platoon {
+namespace {
+
+const cv::Size kFrameSize(1280, 720);
+constexpr int kStripHeight = 180;
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext.empty() ? ext : ext.substr(1);
+}
+
+int fourccOf(const std::string& format) {
+  return format == "mp4" ? cv::VideoWriter::fourcc('m', 'p', '4', 'v') : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+}
+
+// OpenCV's FFmpeg backend reports on stderr; our own errors say what failed.
+std::unique_ptr<cv::VideoWriter> openWriter(const std::string& path, const std::string& format, double fps, cv::Size size) {
+  const SilencedOutput quiet(StdStream::err);
+  auto w = std::make_unique<cv::VideoWriter>(path, cv::CAP_FFMPEG, fourccOf(format), fps, size);
+  if (!w->isOpened()) w = std::make_unique<cv::VideoWriter>(path, fourccOf(format), fps, size);
+  return w->isOpened() ? std::move(w) : nullptr;
+}
+
+fs::path stemPath(const std::string& video, const std::string& suffix) {
+  const fs::path p(video);
+  return p.parent_path() / (p.stem().string() + suffix);
+}
+
+std::string stillPath(const std::string& video, std::size_t k) {
+  char s[32];
+  std::snprintf(s, sizeof s, "-still-%zu.png", k);
+  return stemPath(video, s).string();
+}
+
+std::vector<std::size_t> evenlySpaced(std::size_t n, std::size_t frames) {
+  std::vector<std::size_t> out;
+  if (frames == 0) return out;
+  for (std::size_t k = 0; k < n; ++k)
+    out.push_back(n == 1 ? frames / 2
+                         : static_cast<std::size_t>(std::lround(static_cast<double>(k * (frames - 1)) / static_cast<double>(n - 1))));
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// The same as checkVideoOptions once the run's directories exist.
+const VideoOptions& checked(const VideoOptions& o, std::size_t followers, bool image_sensor) {
+  checkVideoOptions(o, followers, image_sensor);
+  return o;
+}
+
+// The extent the top view spans: the platoon as it starts, one camera range, and a margin.
+double topViewSpan(const Scenario& sc) {
+  double length = 0.0;
+  for (const RelativeState& r : sc.sim.initial) length += r.d;
+  return std::max(4.0, length + sc.camera.range_m + 1.0);
+}
+
+}  // namespace
+
+const std::vector<std::string>& videoFormats() {
+  static const std::vector<std::string> formats = [] {
+    std::vector<std::string> out;
+    std::error_code ec;
+    const fs::path dir = fs::temp_directory_path(ec);
+    for (const std::string format : {"mp4", "avi"}) {
+      const std::string probe = (dir / ("platoon-video-probe-" + std::to_string(::getpid()) + "." + format)).string();
+      if (auto w = openWriter(probe, format, 30.0, cv::Size(64, 48))) {
+        w->write(cv::Mat(48, 64, CV_8UC3, cv::Scalar(0, 0, 0)));
+        w->release();
+        if (fs::file_size(probe, ec) > 0 && !ec) out.push_back(format);
+      }
+      fs::remove(probe, ec);
+    }
+    return out;
+  }();
+  return formats;
+}
+
+std::vector<std::string> videoOutputs(const VideoOptions& o) {
+  std::vector<std::string> out{o.path, stemPath(o.path, ".csv").string()};
+  for (std::size_t k = 1; k <= o.stills; ++k) out.push_back(stillPath(o.path, k));
+  return out;
+}
+
+void checkVideoOptions(const VideoOptions& o, std::size_t followers, bool image_sensor, const std::string& created_dir) {
+  const std::vector<std::string>& formats = videoFormats();
+  const std::string ext = lowerExtension(o.path);
+  if (std::find(formats.begin(), formats.end(), ext) == formats.end()) {
+    std::string list;
+    for (const std::string& f : formats) list += (list.empty() ? "." : ", .") + f;
+    throw ConfigError("--video", "must end in " + (list.empty() ? std::string("(none: this OpenCV writes no video)") : list), o.path);
+  }
+  std::error_code ec;
+  const auto absolute = [&](const fs::path& p) { return fs::absolute(p, ec).lexically_normal(); };
+  const fs::path dir = absolute(fs::path(o.path).parent_path());
+  const bool created = !created_dir.empty() && dir == absolute(created_dir) && !fs::exists(dir, ec);
+  if (!created)
+    for (const std::string& f : videoOutputs(o)) try {
+        checkOutputFile(f, o.force);
+      } catch (const ConfigError& e) {
+        throw ConfigError("--video", e.reason(), e.source());
+      }
+  if (!(o.fps > 0.0 && o.fps <= 240.0)) throw ConfigError("--video-fps", "must be in (0, 240]");
+  if (!(o.speed > 0.0 && o.speed <= 1000.0)) throw ConfigError("--video-speed", "must be in (0, 1000]");
+  if (o.stills > 100) throw ConfigError("--video-stills", "must be at most 100");
+  if (o.follower < 1 || o.follower > followers)
+    throw ConfigError("--video-follower", "no follower " + std::to_string(o.follower) + " (1.." + std::to_string(followers) + ")");
+  if (!o.cameras.empty() && !image_sensor) throw ConfigError("--video-cameras", "needs the image sensor (--sensor image)");
+  for (std::size_t i : o.cameras)
+    if (i < 1 || i > followers)
+      throw ConfigError("--video-cameras", "no follower " + std::to_string(i) + " (1.." + std::to_string(followers) + ")");
+}
+
+std::size_t VideoTimeline::take(double t_end) {
+  std::size_t n = 0;
+  while (timeOf(next_) < t_end - 1e-9) ++next_, ++n;
+  return n;
+}
+
+std::size_t VideoTimeline::framesBefore(double duration_s) const {
+  std::size_t n = 0;
+  while (timeOf(n) < duration_s - 1e-9) ++n;
+  return n;
+}
+
+VideoFile::VideoFile(const std::string& path, double fps, cv::Size size)
+    : path_(path), part_(stemPath(path, ".part." + lowerExtension(path)).string()) {
+  writer_ = openWriter(part_, lowerExtension(path), fps, size);
+  if (!writer_) throw ConfigError("--video", "OpenCV cannot write this video", path);
+  worker_ = std::thread([this] { encode(); });
+}
+
+VideoFile::~VideoFile() {
+  stop();
+  writer_.reset();
+  std::error_code ec;
+  fs::remove(part_, ec);  // nothing after finish(): renamed
+}
+
+void VideoFile::stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+void VideoFile::encode() {
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [this] { return closing_ || !queue_.empty(); });
+      if (queue_.empty()) return;
+      job = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    changed_.notify_all();
+    try {
+      for (std::size_t k = 0; k < job.repeat; ++k) writer_->write(job.frame);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      error_ = std::current_exception();
+      queue_.clear();
+      return;
+    }
+  }
+}
+
+void VideoFile::write(const cv::Mat& frame, std::size_t repeat) {
+  if (repeat == 0) return;
+  std::unique_lock<std::mutex> lock(mutex_);
+  // Two frames in flight at most: the run waits for the encoder rather than fill memory.
+  changed_.wait(lock, [this] { return queue_.size() < 2 || error_; });
+  if (error_) std::rethrow_exception(error_);
+  queue_.push_back(Job{frame.clone(), repeat});
+  written_ += repeat;
+  lock.unlock();
+  changed_.notify_all();
+}
+
+void VideoFile::finish() {
+  stop();
+  if (error_) std::rethrow_exception(error_);
+  writer_->release();
+  std::error_code ec;
+  fs::rename(part_, path_, ec);
+  if (ec) throw ConfigError("--video", "cannot write: " + ec.message(), path_);
+}
+
+VideoRecording::VideoRecording(const VideoOptions& options, std::size_t frames, bool mapping_columns)
+    : options_(options), timeline_(options.fps, options.speed), still_frames_(evenlySpaced(options.stills, frames)) {
+  index_ = mapping_columns ? "frame,t_s,still,view_centre_x_m,view_centre_y_m,px_per_m,view_origin_u_px,view_origin_v_px\n"
+                           : "frame,t_s,still\n";
+  file_.emplace(options.path, options.fps, kFrameSize);
+}
+
+bool VideoRecording::due(double t_end) const { return timeline_.timeOf(timeline_.next()) < t_end - 1e-9; }
+
+std::size_t VideoRecording::write(const cv::Mat& frame, double t_end, const TopViewMapping* mapping) {
+  const std::size_t first = timeline_.next(), n = timeline_.take(t_end);
+  for (std::size_t k = first; k < first + n; ++k) {
+    const auto still = std::find(still_frames_.begin(), still_frames_.end(), k);
+    const std::size_t still_index = still == still_frames_.end() ? 0 : static_cast<std::size_t>(still - still_frames_.begin()) + 1;
+    if (still_index > 0) stills_.emplace_back(still_index, frame.clone());
+    char row[256];
+    const int len = mapping ? std::snprintf(row, sizeof row, "%zu,%.6f,%zu,%.6f,%.6f,%.6f,%.3f,%.3f\n", k, timeline_.timeOf(k),
+                                            still_index, mapping->centre_x_m, mapping->centre_y_m, mapping->px_per_m,
+                                            mapping->origin_u_px, mapping->origin_v_px)
+                            : std::snprintf(row, sizeof row, "%zu,%.6f,%zu\n", k, timeline_.timeOf(k), still_index);
+    index_.append(row, static_cast<std::size_t>(len));
+  }
+  file_->write(frame, n);
+  return n;
+}
+
+void VideoRecording::finish() {
+  file_->finish();
+  writeTextFile(stemPath(options_.path, ".csv").string(), index_);
+  for (const auto& [k, image] : stills_) writeImageFile(stillPath(options_.path, k), image);
+}
+
+RunVideo::RunVideo(const VideoOptions& o, const Scenario& sc, const PpcController& law, bool image_sensor)
+    : law_(law),
+      period_s_(1.0 / sc.sim.control_rate_hz),
+      duration_s_(sc.sim.duration_s),
+      follower_(checked(o, sc.sim.followers, image_sensor).follower),
+      top_(TopViewConfig{image_sensor ? cv::Rect(0, 0, kFrameSize.width / 2, kFrameSize.height - kStripHeight)
+                                      : cv::Rect(0, 0, kFrameSize.width, kFrameSize.height - kStripHeight),
+                         topViewSpan(sc), 5.0, sc.render.scene.bodies.length_m, sc.render.scene.bodies.width_m,
+                         sc.camera_model, sc.camera_mount, law.spec().d_des}),
+      frame_(kFrameSize, CV_8UC3, cv::Scalar(0, 0, 0)),
+      recording_(o, VideoTimeline(o.fps, o.speed).framesBefore(sc.sim.duration_s), true) {
+  if (image_sensor) {
+    cameras_ = o.cameras;
+    if (cameras_.empty())
+      for (std::size_t i = 1; i <= sc.sim.followers; ++i) cameras_.push_back(i);
+    tiles_ = mosaicRegions(cv::Rect(kFrameSize.width / 2, 0, kFrameSize.width / 2, kFrameSize.height - kStripHeight),
+                           cameras_.size());
+  }
+  strip_.emplace(cv::Rect(0, kFrameSize.height - kStripHeight, kFrameSize.width, kStripHeight), law, duration_s_,
+                 "follower " + std::to_string(follower_));
+}
+
+void RunVideo::add(const PlatoonStep& step, const ImageSensor* camera) {
+  top_.add(step);
+  const FollowerStep& f = step.followers.at(follower_ - 1);
+  strip_->add(step.t, f.truth.range - law_.spec().d_des, f.truth.bearing);
+  const double t_end = step.t + period_s_;
+  if (!recording_.due(t_end)) return;
+  states_.clear();
+  for (const FollowerStep& g : step.followers) states_.push_back(followerState(g, law_, step.t));
+  top_.draw(frame_, states_);
+  if (camera)
+    for (std::size_t j = 0; j < cameras_.size(); ++j) {
+      const ImageSensor::LastFrame last = camera->lastFrame(cameras_[j]);
+      drawCamera(frame_, tiles_[j], CameraTile{cameras_[j], &last.image, last.read, last.measured, ""});
+    }
+  strip_->draw(frame_, step.t);
+  recording_.write(frame_, t_end, &top_.mapping());
+}
+
+void RunVideo::finish() { recording_.finish(); }
+
+}  // namespace platoon

@@ -6,11 +6,14 @@
 
 #include <chrono>
 #include <cstring>
+#include <filesystem>
+#include <unistd.h>
 #include <random>
 
 #include "platoon/core/stats.hpp"
 #include "platoon/io/formats/grey_image.hpp"
 #include "platoon/io/formats/scenario.hpp"
+#include "platoon/io/runners/experiment.hpp"
 #include "platoon/io/runners/labelled_dataset.hpp"
 #include "platoon/kinematics/unicycle.hpp"
 #include "platoon/sim/image_sensor.hpp"
@@ -214,5 +217,37 @@ void BM_ImageLoopPerFollowerStep(benchmark::State& state) {
   state.SetLabel(std::to_string(state.range(0)) + " followers");
 }
 BENCHMARK(BM_ImageLoopPerFollowerStep)->Arg(1)->Arg(7)->Arg(25)->Arg(50)->ArgName("followers")->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// What a run video costs (issue 13: at most twice the run): the paper scenario through the room's
+// images (7 followers, 10 s, the cores available), run by platoon-sim's runner with log.csv and no
+// figures, without and then with --video (all cameras in the mosaic), in the same iteration.
+void BM_ImageLoopVideoCost(benchmark::State& state) {
+  const char* type = state.range(0) == 0 ? "sphere" : "apriltag";
+  const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
+                                   {"sensor=image", std::string("marker.type=") + type, "duration_s=10"});
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("platoon-bench-video-" + std::to_string(::getpid()));
+  const auto wall = [&](bool video) {
+    std::filesystem::remove_all(dir);
+    ExperimentOptions opt;
+    opt.output_dir = (dir / "out").string();
+    opt.plots = false;
+    if (video) opt.video.path = (dir / "out" / ("run." + videoFormats().front())).string();
+    const auto t0 = std::chrono::steady_clock::now();
+    runExperiment(sc, opt);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  double without = 0.0, with = 0.0;
+  for (auto _ : state) {
+    without = wall(false);
+    with = wall(true);
+  }
+  std::filesystem::remove_all(dir);
+  state.counters["without_video_s"] = without;
+  state.counters["with_video_s"] = with;
+  state.counters["video_cost_ratio"] = with / without;
+  state.SetLabel(std::string(type) + ", room, 7 followers, 10 s, " + videoFormats().front());
+}
+BENCHMARK(BM_ImageLoopVideoCost)->Arg(0)->Arg(1)->ArgName("marker")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "platoon/io/output/run_video.hpp"
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include <algorithm>
@@ -281,5 +282,52 @@ void RunVideo::add(const PlatoonStep& step, const ImageSensor* camera) {
 }
 
 void RunVideo::finish() { recording_.finish(); }
+
+TrackVideo::TrackVideo(const VideoOptions& o, double duration_s, const PpcController* law)
+    : law_(law),
+      frame_(kFrameSize, CV_8UC3, cv::Scalar(0, 0, 0)),
+      frame_s_(o.speed / o.fps),
+      recording_(checked(o, 1, true), VideoTimeline(o.fps, o.speed).framesBefore(duration_s), false) {
+  if (law) strip_.emplace(cv::Rect(0, kFrameSize.height - kStripHeight, kFrameSize.width, kStripHeight), *law, duration_s, "measured");
+}
+
+void TrackVideo::flush(double t_end) {
+  if (composed_) recording_.write(frame_, t_end);
+}
+
+void TrackVideo::add(double t, const vpImage<unsigned char>& image, const MarkerMeasurement& m, const Command* command) {
+  flush(t);  // the previous frame shows until this one
+  t_ = t;
+  if (strip_ && m.valid()) strip_->add(t, m.range - law_->spec().d_des, m.bearing);
+  frame_.setTo(cv::Scalar(38, 38, 38));
+  const int h = strip_ ? kFrameSize.height - kStripHeight : kFrameSize.height;
+  const cv::Rect camera(0, 0, h * 4 / 3, h);
+  char caption[96];
+  if (command) std::snprintf(caption, sizeof caption, "v %.3f m/s  omega %+.4f rad/s", command->v, command->omega);
+  else caption[0] = '\0';
+  drawCamera(frame_, camera, CameraTile{0, &image, {}, m, caption});
+  // Beside it, the same in large type.
+  std::vector<std::string> lines{toString(m.status)};
+  char line[64];
+  if (m.status == TrackStatus::ok || m.status == TrackStatus::out_of_range) {
+    std::snprintf(line, sizeof line, "d     %.3f m", m.range), lines.emplace_back(line);
+    std::snprintf(line, sizeof line, "beta  %+.2f deg", rad2deg(m.bearing)), lines.emplace_back(line);
+  }
+  if (command) {
+    std::snprintf(line, sizeof line, "v     %.3f m/s", command->v), lines.emplace_back(line);
+    std::snprintf(line, sizeof line, "omega %+.4f rad/s", command->omega), lines.emplace_back(line);
+  }
+  std::snprintf(line, sizeof line, "t     %.2f s", t), lines.emplace_back(line);
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    cv::putText(frame_, lines[k], {camera.width + 24, 48 + 40 * static_cast<int>(k)}, cv::FONT_HERSHEY_SIMPLEX, 0.9,
+                k == 0 && !m.valid() ? cv::Scalar(120, 120, 255) : cv::Scalar(235, 235, 235), 2, cv::LINE_AA);
+  if (strip_) strip_->draw(frame_, t);
+  composed_ = true;
+}
+
+void TrackVideo::finish() {
+  flush(t_ + frame_s_);  // the last frame, once at least
+  recording_.finish();
+}
 
 }  // namespace platoon

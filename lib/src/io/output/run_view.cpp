@@ -46,6 +46,26 @@ double scaleBarLength(double span_m) {
   return 100.0;
 }
 
+// `image` resized to `size`: halved by area averaging while it stays at least twice as large (fast
+// and alias-free at integer factors), then interpolated (OpenCV's area resize at a non-integer
+// factor costs ten times more).
+cv::Mat shrink(const cv::Mat& image, cv::Size size) {
+  cv::Mat out = image;
+  while (out.cols >= 2 * size.width && out.rows >= 2 * size.height) {
+    cv::Mat half;
+    cv::resize(out, half, cv::Size(out.cols / 2, out.rows / 2), 0.0, 0.0, cv::INTER_AREA);
+    out = half;
+  }
+  if (out.size() != size) {
+    cv::Mat sized;
+    cv::resize(out, sized, size, 0.0, 0.0, cv::INTER_LINEAR);
+    out = sized;
+  } else if (out.data == image.data) {
+    out = image.clone();
+  }
+  return out;
+}
+
 }  // namespace
 
 const char* toString(FollowerState state) {
@@ -166,8 +186,7 @@ void drawCamera(cv::Mat& frame, const cv::Rect& region, const CameraTile& tile) 
   const vpImage<unsigned char>& I = *tile.image;
   const cv::Mat grey(static_cast<int>(I.getHeight()), static_cast<int>(I.getWidth()), CV_8UC1,
                      const_cast<unsigned char*>(I.bitmap));
-  cv::Mat small;
-  cv::resize(grey, small, region.size(), 0.0, 0.0, cv::INTER_AREA);
+  cv::Mat small = shrink(grey, region.size());
   const double sx = static_cast<double>(region.width) / grey.cols, sy = static_cast<double>(region.height) / grey.rows;
   const PixelWindow read = tile.read.within(grey.cols, grey.rows);
   const bool whole = read.left == 0 && read.top == 0 && read.right == grey.cols && read.bottom == grey.rows;
@@ -198,10 +217,11 @@ void drawCamera(cv::Mat& frame, const cv::Rect& region, const CameraTile& tile) 
     cv::polylines(out, quad, true, colour, 1, cv::LINE_AA);
   }
   char s[96];
+  const std::string who = tile.follower > 0 ? std::to_string(tile.follower) + ": " : "";
   if (m.status == TrackStatus::ok || m.status == TrackStatus::out_of_range)
-    std::snprintf(s, sizeof s, "%zu: %s d %.3f m b %+.2f deg", tile.follower, toString(m.status), m.range, rad2deg(m.bearing));
+    std::snprintf(s, sizeof s, "%s%s d %.3f m b %+.2f deg", who.c_str(), toString(m.status), m.range, rad2deg(m.bearing));
   else
-    std::snprintf(s, sizeof s, "%zu: %s", tile.follower, toString(m.status));
+    std::snprintf(s, sizeof s, "%s%s", who.c_str(), toString(m.status));
   const double scale = std::clamp(region.width / 560.0, 0.32, 0.6);
   cv::rectangle(out, cv::Rect(0, 0, region.width, static_cast<int>(30 * scale) + 4), cv::Scalar(0, 0, 0), cv::FILLED);
   text(out, s, {4, static_cast<int>(24 * scale)}, scale, m.valid() ? kText : cv::Scalar(120, 120, 255));

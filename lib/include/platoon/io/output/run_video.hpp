@@ -144,4 +144,27 @@ class RunVideo {
   VideoRecording recording_;
 };
 
+/// A platoon-track replay as video: the footage with the tracker's result, the measurement and,
+/// with a controller, the commanded (v, omega) and the funnel strip of the measured errors.
+class TrackVideo {
+ public:
+  /// @param duration_s the footage's length as far as known [s] (the strip's time axis, the stills' spacing)
+  /// @param law the controller's law, or null without --controller (no strip)
+  /// @throws ConfigError as checkVideoOptions (follower and cameras are not used), or if the video cannot be opened.
+  TrackVideo(const VideoOptions& options, double duration_s, const PpcController* law);
+  /// One footage frame at t [s] (increasing), as the tracker saw it; `command` null without a controller.
+  void add(double t, const vpImage<unsigned char>& image, const MarkerMeasurement& measured, const Command* command);
+  /// Writes the last frame and renames the files into place.
+  void finish();
+
+ private:
+  void flush(double t_end);  // the composed frame, as the frames before t_end [s]
+  const PpcController* law_;
+  std::optional<FunnelStrip> strip_;
+  cv::Mat frame_;
+  bool composed_{false};
+  double t_{0.0}, frame_s_;
+  VideoRecording recording_;
+};
+
 }  // namespace platoon

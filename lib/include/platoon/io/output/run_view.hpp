@@ -86,7 +86,7 @@ class TopView {
 
 /// What one camera read out at a step, for drawCamera.
 struct CameraTile {
-  std::size_t follower{0};                      ///< i
+  std::size_t follower{0};                      ///< i (0: not shown)
   const vpImage<unsigned char>* image{nullptr}; ///< the camera's frame buffer
   PixelWindow read;                             ///< the pixels of this frame (empty: all)
   MarkerMeasurement measured;                   ///< what its tracker measured

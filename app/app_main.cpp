@@ -93,6 +93,21 @@ std::string dataDir() {
   return dir.lexically_normal().string();
 }
 
+CLI::Option* addVideoOptions(CLI::App& app, VideoOptions& video, const std::string& what) {
+  std::string formats;
+  for (const std::string& f : videoFormats()) formats += (formats.empty() ? "." : " or .") + f;
+  CLI::Option* file = app.add_option("--video", video.path,
+                                     "Write a video: " + what + "; 1280 x 720, with its frame index <stem>.csv. This machine writes " +
+                                         (formats.empty() ? std::string("no video format") : formats) +
+                                         " (.mp4: MPEG-4 part 2, .avi: Motion JPEG)");
+  app.add_option("--video-fps", video.fps, "Video frame rate [frames/s], up to 240")->capture_default_str()->needs(file);
+  app.add_option("--video-speed", video.speed, "Run seconds per second of video (2: twice as fast as real time)")
+      ->capture_default_str()->needs(file);
+  app.add_option("--video-stills", video.stills, "Also write this many evenly spaced frames as <stem>-still-<k>.png")
+      ->needs(file);
+  return file;
+}
+
 int runMain(const char* app_name, const std::function<int()>& body) noexcept {
   ExitReport report;
   try {

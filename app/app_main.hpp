@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "platoon/io/output/run_video.hpp"
+
 #include <exception>
 #include <functional>
 #include <optional>
@@ -44,6 +46,10 @@ std::optional<int> parseCommandLine(CLI::App& cli, int argc, char** argv);
 /// installed binary and a built one find theirs the same way. @throws ConfigError naming where it
 /// looked.
 std::string dataDir();
+
+/// --video FILE (what the video shows: `what`) with --video-fps, --video-speed and --video-stills,
+/// which need it. Returns the --video option.
+CLI::Option* addVideoOptions(CLI::App& app, platoon::VideoOptions& video, const std::string& what);
 
 /// Runs `body` and returns its exit code, or reports what it threw on stderr as one line.
 int runMain(const char* app_name, const std::function<int()>& body) noexcept;

@@ -51,7 +51,9 @@ struct SimCommandLine {
   std::string sensor, marker, record_dir, record_format = "png", record_bag;
   std::vector<std::string> overrides;
   unsigned threads = platoon::ThreadPool::hardwareThreads();
+  platoon::VideoOptions video;
 };
+
 
 void addOptions(CLI::App& app, SimCommandLine& c) {
   app.add_option("scenario", c.scenario_file, "Scenario YAML file")->default_str("<data>/scenarios/paper.yaml");
@@ -74,8 +76,14 @@ void addOptions(CLI::App& app, SimCommandLine& c) {
                  "Image sensor: threads rendering and tracking the followers (default: the cores available; "
                  "the results do not depend on it)")
       ->check(CLI::Range(1u, 256u))->capture_default_str();
+  CLI::Option* video = platoon::app::addVideoOptions(
+      app, c.video, "the platoon from above, the cameras' frames (image sensor) and one follower's funnels");
+  app.add_option("--video-cameras", c.video.cameras, "Followers whose camera frames the video shows, e.g. 1,3 (default: all)")
+      ->delimiter(',')->needs(video);
+  app.add_option("--video-follower", c.video.follower, "Follower whose funnels the video's strip shows")
+      ->capture_default_str()->needs(video);
   app.add_flag("--no-plots", c.no_plots, "Do not draw the figures");
-  app.add_flag("--force", c.force, "Replace results already in the output directory");
+  app.add_flag("--force", c.force, "Replace results already in the output directory (and the video's files)");
   app.add_flag("-q,--quiet", c.quiet, "No progress on stderr");
   app.add_flag("--strict", c.strict, "Exit with code 3 if a guarantee was broken");
 }
@@ -97,7 +105,7 @@ std::vector<std::string> scenarioOverrides(const SimCommandLine& c) {
 }
 
 void printResults(const platoon::Scenario& sc, const platoon::ExperimentResult& res, const std::string& output_dir,
-                  const std::string& record_bag) {
+                  const std::string& record_bag, const std::string& video) {
   const auto& m = res.metrics;
   const bool image = sc.sensor == "image";
   std::cout << "scenario            " << sc.name << " (" << sc.source << ")\n"
@@ -122,7 +130,8 @@ void printResults(const platoon::Scenario& sc, const platoon::ExperimentResult& 
               << res.timing.track_ms_median << " ms (medians)\n";
   std::cout
             << "results             " << output_dir << "/ (log.csv, summary.json, scenario.yaml"
-            << (res.plots.ok ? ", fig_*.png" : "") << ")" << (record_bag.empty() ? "" : ", " + record_bag) << "\n";
+            << (res.plots.ok ? ", fig_*.png" : "") << ")" << (record_bag.empty() ? "" : ", " + record_bag)
+            << (video.empty() ? "" : ", " + video) << "\n";
 }
 
 int run(int argc, char** argv) {
@@ -142,6 +151,8 @@ int run(int argc, char** argv) {
   opt.record_dir = cl.record_dir;
   opt.record_format = cl.record_format;
   opt.threads = cl.threads;
+  opt.video = cl.video;
+  opt.video.force = cl.force;
 #ifdef PLATOON_WITH_ROS
   std::unique_ptr<platoon::BagRecorder> bag;
   if (!cl.record_bag.empty()) {
@@ -177,7 +188,7 @@ int run(int argc, char** argv) {
   if (bag) bag->finish();
 #endif
   if (opt.plots && !res.plots.ok) std::cerr << "platoon-sim: warning: " << res.plots.message << "\n";
-  printResults(sc, res, opt.output_dir, cl.record_bag);
+  printResults(sc, res, opt.output_dir, cl.record_bag, cl.video.path);
   const auto& m = res.metrics;
   const bool broken = m.funnel_violations || m.collisions || m.connectivity_breaks || m.nan_commands;
   return cl.strict && broken ? kGuaranteeBroken : 0;

@@ -84,6 +84,7 @@ int run(int argc, char** argv) {
   app.add_option("--ground-truth", o.ground_truth_file, "CSV with frame,range_m,bearing_rad[,visible] (as platoon-sim --record writes)");
   app.add_option("-o,--output", o.output_dir, "Results directory (default: results/track-<input name>)");
   app.add_flag("--overlay", o.overlay, "Write annotated frames to <output>/overlay/");
+  platoon::app::addVideoOptions(app, o.video, "the footage with the tracker's result and, with --controller, v, omega and the funnels");
   app.add_flag("--no-plots", no_plots, "Do not draw the plots");
   app.add_flag("--force", o.force, "Replace results already in the output directory");
   app.add_flag("-q,--quiet", quiet, "Only errors on stderr");
@@ -100,6 +101,7 @@ int run(int argc, char** argv) {
     const std::string stem = (in.has_filename() && in.filename() != "." ? in : in.parent_path()).filename().string();
     o.output_dir = "results/track-" + (stem.find('%') != std::string::npos ? in.parent_path().filename().string() : stem);
   }
+  o.video.force = o.force;
   if (!quiet) o.log = [](const std::string& line) { std::fprintf(stderr, "platoon-track: %s\n", line.c_str()); };
   const platoon::TrackResult r = platoon::runTrack(o);
   std::cout << "frames              " << r.frames << " (" << r.detected << " detected, " << r.not_detected
@@ -113,7 +115,8 @@ int run(int argc, char** argv) {
               << r.range_error_max_pct << " %; bearing error median " << r.bearing_error_median_deg << " deg, max "
               << r.bearing_error_max_deg << " deg (" << r.compared << " frames)\n";
   std::cout << "results             " << o.output_dir << "/ (track.csv, summary.json"
-            << (o.plots ? ", fig_*.png" : "") << (o.overlay ? ", overlay/" : "") << ")\n";
+            << (o.plots ? ", fig_*.png" : "") << (o.overlay ? ", overlay/" : "") << ")"
+            << (o.video.path.empty() ? "" : ", " + o.video.path) << "\n";
   return 0;
 }
 

@@ -120,6 +120,27 @@ bad_input cli_sim_followers_zero platoon-sim '`--followers 0`' \
 bad_input cli_sim_threads_zero platoon-sim '`--threads 0`' \
   '--threads: Value 0 not in range 1 to 256' 2 '' \
   --threads 0 --sensor image -o out -q
+bad_input cli_sim_video_no_directory platoon-sim '`--video` in a directory that does not exist' \
+  'nowhere: --video: directory does not exist' 2 '' \
+  --video nowhere/run.mp4 --duration 1 -o out -q
+bad_input cli_sim_video_fps_zero platoon-sim '`--video-fps 0`' \
+  '--video-fps: must be in (0, 240]' 2 '' \
+  --video run.mp4 --video-fps 0 --duration 1 -o out -q
+bad_input cli_sim_video_unknown_follower platoon-sim '`--video-follower 9` with 7 followers' \
+  '--video-follower: no follower 9 (1..7)' 2 '' \
+  --video run.mp4 --video-follower 9 --duration 1 -o out -q
+bad_input cli_sim_video_unknown_camera platoon-sim '`--video-cameras 1,8` with 7 followers' \
+  '--video-cameras: no follower 8 (1..7)' 2 '' \
+  --video run.mp4 --video-cameras 1,8 --sensor image --duration 1 -o out -q
+bad_input cli_sim_video_cameras_ideal platoon-sim '`--video-cameras` with the ideal sensor (no camera frames)' \
+  '--video-cameras: needs the image sensor (--sensor image)' 2 '' \
+  --video run.mp4 --video-cameras 1 --duration 1 -o out -q
+bad_input cli_sim_video_container platoon-sim '`--video run.mkv` (a container this build does not write)' \
+  'run.mkv: --video: must end in' 2 '' \
+  --video run.mkv --duration 1 -o out -q
+bad_input cli_sim_video_option_alone platoon-sim '`--video-stills 3` without `--video`' \
+  '--video-stills requires --video' 2 '' \
+  --video-stills 3 --duration 1 -o out -q
 bad_input cli_sim_duration_nan platoon-sim '`--duration nan` (an error, not a fallback to the scenario duration)' \
   "--duration: must be a finite number > 0 (got 'nan')" 2 '' \
   --duration nan -o out -q
@@ -135,6 +156,12 @@ bad_input cli_track_bad_response platoon-track '`--response` that is no camera r
 bad_input cli_track_mount_nan platoon-track '`--camera-height nan`' \
   "--camera-height: must be a finite number (got 'nan')" 2 '' \
   -i "$data/sequences/apriltag/follower-1" --camera "$data/sequences/apriltag/camera.xml" --camera-height nan -o out -q
+bad_input cli_track_video_speed_zero platoon-track '`--video-speed 0`' \
+  '--video-speed: must be in (0, 1000]' 2 '' \
+  -i "$data/sequences/apriltag/follower-1" --camera "$data/sequences/apriltag/camera.xml" --video r.mp4 --video-speed 0 -o out -q
+bad_input cli_track_video_is_directory platoon-track '`--video` naming a directory' \
+  'out2.mp4: --video: is a directory' 2 'mkdir out2.mp4' \
+  -i "$data/sequences/apriltag/follower-1" --camera "$data/sequences/apriltag/camera.xml" --video out2.mp4 -o out -q
 bad_input cli_accuracy_noise_nan platoon-accuracy '`--noise nan`' \
   "--noise: must be a finite number >= 0 (got 'nan')" 2 '' \
   --noise nan

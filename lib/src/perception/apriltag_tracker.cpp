@@ -15,6 +15,14 @@
 namespace platoon {
 namespace {
 
+// The corners as an overlay draws them.
+ImageOutline quadOutline(const std::array<vpImagePoint, 4>& c) {
+  ImageOutline o;
+  o.shape = ImageOutline::Shape::quad;
+  for (std::size_t k = 0; k < 4; ++k) o.corners[k] = {c[k].get_u(), c[k].get_v()};
+  return o;
+}
+
 vpDetectorAprilTag::vpAprilTagFamily family(const std::string& f) {
   if (f == "36h11") return vpDetectorAprilTag::TAG_36h11;
   if (f == "25h9") return vpDetectorAprilTag::TAG_25h9;
@@ -408,6 +416,7 @@ MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, cons
       c[k].set_uv(corners[i][k].get_u() - 0.5 + left, corners[i][k].get_v() - 0.5 + top);
     out.u = 0.25 * (c[0].get_u() + c[1].get_u() + c[2].get_u() + c[3].get_u());
     out.v = 0.25 * (c[0].get_v() + c[1].get_v() + c[2].get_v() + c[3].get_v());
+    out.outline = quadOutline(c);
     if (cutByBorder(c, opt_.border_margin_px, I.getWidth(), I.getHeight())) {
       out.status = TrackStatus::cut_by_border;
       return out;
@@ -432,6 +441,7 @@ MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, cons
         pose.computePose(vpPose::VIRTUAL_VS, s.alt);
         s.e2 = pose.computeResidual(s.alt);
       }
+      out.outline = quadOutline(c);
     }
     return measurementOf(s, out);
   }

@@ -810,6 +810,9 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
   const Outline& o = s.o;
   const EllipseFit& fit = s.fit;
   out.u = s.cu, out.v = s.cv;
+  out.outline.shape = ImageOutline::Shape::ellipse;
+  out.outline.u = fit.box.center.x, out.outline.v = fit.box.center.y;
+  out.outline.semi_major = fit.a, out.outline.semi_minor = fit.b, out.outline.angle = std::atan2(fit.sa, fit.ca);
   out.status = TrackStatus::implausible_shape;
   // A sphere found afresh must be the outline of most rays that stayed on the image: with a few
   // edges per ray, clutter (a box corner, bricks) lines up with a cone on fewer by chance. A

@@ -12,6 +12,7 @@
 
 #include "platoon/core/config_error.hpp"
 #include "platoon/io/runners/experiment.hpp"
+#include "platoon/io/runners/track_run.hpp"
 #include "temp_dir.hpp"
 #include "test_helpers.hpp"
 
@@ -214,4 +215,37 @@ TEST(RunVideo, BadOptionsAreRefusedBeforeAnythingIsWritten) {
     EXPECT_EQ(e.field(), "--video");
   }
   EXPECT_EQ(fileText(ok.path), before);
+}
+
+TEST(TrackVideo, TheReplayAtItsOwnTimeWithTheSameTrackCsvAsWithout) {
+  const test::TempDir tmp("video-track");
+  const std::string seq = std::string(PLATOON_DATA_DIR) + "/sequences/apriltag";
+  TrackOptions o;
+  o.input = seq + "/follower-1/image-%06d.jpg";  // 120 frames at 15 fps: 8 s
+  o.camera_file = seq + "/camera.xml";
+  o.marker.type = MarkerType::apriltag;
+  o.tracker.response = "linear";
+  o.fps = 15.0;
+  o.controller_file = kPaper;
+  o.plots = false;
+  o.output_dir = (tmp.path() / "without").string();
+  runTrack(o);
+  o.output_dir = (tmp.path() / "with").string();
+  o.video.path = (tmp.path() / "with" / videoName()).string();
+  o.video.stills = 2;
+  runTrack(o);
+  EXPECT_EQ(fileText(tmp.path() / "with" / "track.csv"), fileText(tmp.path() / "without" / "track.csv"));
+
+  cv::VideoCapture cap(o.video.path);
+  ASSERT_TRUE(cap.isOpened());
+  std::size_t n = 0;
+  cv::Mat last;
+  for (cv::Mat f; cap.read(f);) ++n, last = f.clone();
+  EXPECT_EQ(n, 240u);  // 8 s at 30 frames/s: each footage frame shows twice
+  EXPECT_EQ(last.size(), cv::Size(1280, 720));
+  const fs::path index = fs::path(o.video.path).replace_extension(".csv");
+  EXPECT_EQ(csvRow(index, 240)[0], "239");
+  EXPECT_EQ(csvRow(index, 240)[2], "2");  // the second still is the last frame
+  EXPECT_TRUE(fs::exists(tmp.path() / "with" / "run-still-1.png"));
+  EXPECT_TRUE(fs::exists(tmp.path() / "with" / "run-still-2.png"));
 }

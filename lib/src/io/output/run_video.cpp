@@ -287,6 +287,7 @@ TrackVideo::TrackVideo(const VideoOptions& o, double duration_s, const PpcContro
     : law_(law),
       frame_(kFrameSize, CV_8UC3, cv::Scalar(0, 0, 0)),
       frame_s_(o.speed / o.fps),
+      duration_s_(duration_s),
       recording_(checked(o, 1, true), VideoTimeline(o.fps, o.speed).framesBefore(duration_s), false) {
   if (law) strip_.emplace(cv::Rect(0, kFrameSize.height - kStripHeight, kFrameSize.width, kStripHeight), *law, duration_s, "measured");
 }
@@ -298,7 +299,8 @@ void TrackVideo::flush(double t_end) {
 void TrackVideo::add(double t, const vpImage<unsigned char>& image, const MarkerMeasurement& m, const Command* command) {
   flush(t);  // the previous frame shows until this one
   t_ = t;
-  if (strip_ && m.valid()) strip_->add(t, m.range - law_->spec().d_des, m.bearing);
+  if (strip_)  // a frame without a measurement leaves a gap
+    strip_->add(t, m.valid() ? m.range - law_->spec().d_des : NAN, m.valid() ? m.bearing : NAN);
   frame_.setTo(cv::Scalar(38, 38, 38));
   const int h = strip_ ? kFrameSize.height - kStripHeight : kFrameSize.height;
   const cv::Rect camera(0, 0, h * 4 / 3, h);
@@ -326,7 +328,7 @@ void TrackVideo::add(double t, const vpImage<unsigned char>& image, const Marker
 }
 
 void TrackVideo::finish() {
-  flush(t_ + frame_s_);  // the last frame, once at least
+  flush(std::max(t_ + frame_s_, duration_s_));  // the last frame, once at least, and for its whole period
   recording_.finish();
 }
 

@@ -21,6 +21,7 @@
 #include "platoon/io/sources/image_sequence.hpp"
 #include "platoon/io/output/output_dir.hpp"
 #include "platoon/io/output/plots.hpp"
+#include "platoon/io/output/run_video.hpp"
 #include "platoon/io/formats/scenario.hpp"
 #include "platoon/control/follower_controller.hpp"
 #include "platoon/version.hpp"
@@ -381,8 +382,8 @@ double commandPeriod(const TrackOptions& o, const TrackInputs& in, FrameReader& 
 
 // The controller's columns of the row (e_d, e_beta, v, omega and the funnels at tc, the time since
 // the first frame); returns the overlay's line about it.
-std::string controllerColumns(std::ostream& csv, FollowerController& follower, const MarkerMeasurement& m, double tc,
-                              double period, TrackStats& stats) {
+FollowerDecision controllerColumns(std::ostream& csv, FollowerController& follower, const MarkerMeasurement& m, double tc,
+                                   double period, TrackStats& stats) {
   const FollowerDecision decision =
       follower.decide(m.valid() ? Measurement{true, m.range, m.bearing} : Measurement{}, tc, period);
   const PpcOutput& out = decision.ppc;
@@ -394,8 +395,24 @@ std::string controllerColumns(std::ostream& csv, FollowerController& follower, c
   const PpcController& law = follower.law();
   csv << num(cmd.v) << ',' << num(cmd.omega) << ',' << num(law.funnelD().lower(tc)) << ',' << num(law.funnelD().upper(tc))
       << ',' << num(law.funnelBeta().lower(tc)) << ',' << num(law.funnelBeta().upper(tc));
-  return std::string(seen ? toString(out.status) : toString(decision.mode)) + "  v = " + num(cmd.v).substr(0, 6) +
-         " m/s  omega = " + num(cmd.omega).substr(0, 6) + " rad/s";
+  return decision;
+}
+
+// The overlay's line about the controller's decision.
+std::string decisionText(const FollowerDecision& d) {
+  const bool seen = d.mode == FollowerMode::tracking;
+  return std::string(seen ? toString(d.ppc.status) : toString(d.mode)) + "  v = " + num(d.command.v).substr(0, 6) +
+         " m/s  omega = " + num(d.command.omega).substr(0, 6) + " rad/s";
+}
+
+// The footage's length as far as it is known before it is read [s]: from the timestamps, else
+// from the frame count at --fps (or 30 Hz).
+double footageDuration(const TrackOptions& o, const TrackInputs& in) {
+  if (in.stamps.size() > 1) {
+    const double span = in.stamps.rbegin()->second - in.stamps.begin()->second;
+    return span * static_cast<double>(in.stamps.size()) / static_cast<double>(in.stamps.size() - 1);
+  }
+  return static_cast<double>(in.source->size()) / (o.fps > 0.0 ? o.fps : 30.0);
 }
 
 // The ground-truth columns of the row: the file's truth for the frame, else the frame's own.
@@ -523,6 +540,7 @@ TrackResult runTrack(const TrackOptions& o) {
   const Undistorter undistort(in.camera);
   FrameReader reader(seq, in.camera, in.files != nullptr);
   reader.checkFirstFrame(o, in.files);
+  if (!o.video.path.empty()) checkVideoOptions(o.video, 1, true, o.output_dir);
 
   const std::vector<std::string> outputs{"track.csv", "summary.json", "figures.gp", "figures.log",
                                          "fig_range_bearing.png", "fig_funnels.png", "overlay"};
@@ -541,6 +559,9 @@ TrackResult runTrack(const TrackOptions& o) {
   if (!csv) throw ConfigError("", "cannot open for writing", res.track_csv);
   writeCsvHeader(csv, in);
 
+  std::optional<TrackVideo> video;
+  if (!o.video.path.empty())
+    video.emplace(o.video, footageDuration(o, in), in.follower ? &in.follower->law() : nullptr);
   TrackStats stats;
   double t0 = NAN, t_prev = NAN;
   SequenceFrame f;
@@ -564,9 +585,9 @@ TrackResult runTrack(const TrackOptions& o) {
             (f.reason.empty() ? "" : ": " + f.reason));
     csv << f.index << ',' << exact(t) << ',' << f.file << ',' << status << ',';
     measurementColumns(csv, m);
-    std::string extra;
+    std::optional<FollowerDecision> decision;
     if (in.follower)  // the funnel starts at the first frame
-      extra = controllerColumns(csv, *in.follower, m, t - t0, commandPeriod(o, in, reader, f, t, t_prev), stats);
+      decision = controllerColumns(csv, *in.follower, m, t - t0, commandPeriod(o, in, reader, f, t, t_prev), stats);
     else
       csv << ",,,";
     if (in.with_truth) truthColumns(csv, in, f, m, stats);
@@ -575,12 +596,14 @@ TrackResult runTrack(const TrackOptions& o) {
     if (o.overlay && f.status == FrameStatus::ok) {
       char name[64];
       std::snprintf(name, sizeof name, "/overlay/overlay-%06zu.png", f.index);
-      drawOverlay(o.output_dir + name, image, m, status, extra);
+      drawOverlay(o.output_dir + name, image, m, status, decision ? decisionText(*decision) : std::string());
     }
+    if (video && f.status == FrameStatus::ok) video->add(t - t0, image, m, decision ? &decision->command : nullptr);
     if (o.log && res.frames % 100 == 0)
       o.log("progress: " + std::to_string(res.frames) + (seq.size() ? " of " + std::to_string(seq.size()) : "") + " frames");
   }
   if (!csv) throw ConfigError("", "write error", res.track_csv);
+  if (video) video->finish();
   summarize(res, stats, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   writeTextFile(res.summary_json, trackSummary(o, in, res, stats).dump(2) + "\n");
   if (o.plots) drawFigures(o, in, res, stats);

@@ -163,7 +163,7 @@ class TrackVideo {
   std::optional<FunnelStrip> strip_;
   cv::Mat frame_;
   bool composed_{false};
-  double t_{0.0}, frame_s_;
+  double t_{0.0}, frame_s_, duration_s_;
   VideoRecording recording_;
 };
 

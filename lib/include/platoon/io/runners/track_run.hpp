@@ -25,6 +25,7 @@
 #include <string>
 
 #include "platoon/camera/mounting.hpp"
+#include "platoon/io/output/run_video.hpp"
 #include "platoon/io/sources/frame_source.hpp"
 #include "platoon/perception/marker_tracker.hpp"
 
@@ -47,6 +48,7 @@ struct TrackOptions {
   std::string ground_truth_file;      ///< CSV with frame, range_m, bearing_rad [, visible]
   std::string output_dir;
   bool overlay{false};
+  VideoOptions video;                 ///< a video of the replay (path empty: none); follower and cameras unused
   bool plots{true};
   bool force{false};
   /// Called for each frame that is not ok or not detected (reason) and every ~100 frames (progress).

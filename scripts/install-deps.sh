@@ -14,6 +14,7 @@ packages=(
   # The sanitizer and fuzzing build (PLATOON_SANITIZE=ON scripts/test.sh): clang with its
   # sanitizer runtimes, libFuzzer, and LLVM's OpenMP (ViSP's config adds -fopenmp).
   clang libclang-rt-14-dev libfuzzer-14-dev libomp-14-dev
+  clang-format-14    # the code style, checked by the test format.check (scripts/check_format.sh)
   # ROS 1 (Debian's own, roscpp 1.15): the follower and simulator nodes (ros/) and rosbag footage.
   libroscpp-dev librosbag-dev librosbag-storage-dev libsensor-msgs-dev libgeometry-msgs-dev
   libstd-msgs-dev libdiagnostic-msgs-dev libcv-bridge-dev libimage-transport-dev

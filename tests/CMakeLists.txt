@@ -180,3 +180,6 @@ set_tests_properties(install.package PROPERTIES LABELS install TIMEOUT 600)
 
 # Every relative link of README.md and docs/ leads to a file and heading that exist.
 add_test(NAME docs.links COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_doc_links.sh)
+
+# The sources follow .clang-format.
+add_test(NAME format.check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)

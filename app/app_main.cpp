@@ -3,10 +3,10 @@
 #include <yaml-cpp/exceptions.h>
 
 #include <charconv>
-#include <cstdlib>
-#include <filesystem>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <opencv2/core.hpp>
 #include <stdexcept>
 
@@ -88,21 +88,24 @@ std::string dataDir() {
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   const fs::path dir = ec ? fs::path() : exe.parent_path().parent_path() / "share" / "platoon" / "data";
   if (ec || !fs::is_directory(dir, ec))
-    throw ConfigError("", "cannot find platoon's data directory (looked in " + (dir.empty() ? std::string("?") : dir.string()) +
-                              "); set PLATOON_DATA_DIR");
+    throw ConfigError("", "cannot find platoon's data directory (looked in " +
+                              (dir.empty() ? std::string("?") : dir.string()) + "); set PLATOON_DATA_DIR");
   return dir.lexically_normal().string();
 }
 
 CLI::Option* addVideoOptions(CLI::App& app, VideoOptions& video, const std::string& what) {
   std::string formats;
   for (const std::string& f : videoFormats()) formats += (formats.empty() ? "." : " or .") + f;
-  CLI::Option* file = app.add_option("--video", video.path,
-                                     "Write a video: " + what + "; 1280 x 720, with its frame index <stem>.csv. This machine writes " +
-                                         (formats.empty() ? std::string("no video format") : formats) +
-                                         " (.mp4: MPEG-4 part 2, .avi: Motion JPEG)");
-  app.add_option("--video-fps", video.fps, "Video frame rate [frames/s], up to 240")->capture_default_str()->needs(file);
+  CLI::Option* file = app.add_option(
+      "--video", video.path,
+      "Write a video: " + what + "; 1280 x 720, with its frame index <stem>.csv. This machine writes " +
+          (formats.empty() ? std::string("no video format") : formats) + " (.mp4: MPEG-4 part 2, .avi: Motion JPEG)");
+  app.add_option("--video-fps", video.fps, "Video frame rate [frames/s], up to 240")
+      ->capture_default_str()
+      ->needs(file);
   app.add_option("--video-speed", video.speed, "Run seconds per second of video (2: twice as fast as real time)")
-      ->capture_default_str()->needs(file);
+      ->capture_default_str()
+      ->needs(file);
   app.add_option("--video-stills", video.stills, "Also write this many evenly spaced frames as <stem>-still-<k>.png")
       ->needs(file);
   return file;

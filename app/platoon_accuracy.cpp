@@ -19,8 +19,8 @@
 
 #include "app_main.hpp"
 #include "platoon/core/config_error.hpp"
-#include "platoon/io/output/output_dir.hpp"
 #include "platoon/io/formats/scenario.hpp"
+#include "platoon/io/output/output_dir.hpp"
 #include "platoon/io/runners/accuracy_grid.hpp"
 #include "platoon/io/runners/labelled_dataset.hpp"
 
@@ -43,7 +43,9 @@ std::string bearingErr(const platoon::AccuracyStats& st) {
 
 void printDatasetRow(const char* who, const platoon::AccuracyStats& st) {
   char pct[32] = "-";
-  if (st.in_view) std::snprintf(pct, sizeof pct, "%.1f", 100.0 * static_cast<double>(st.valid_in_view) / static_cast<double>(st.in_view));
+  if (st.in_view)
+    std::snprintf(pct, sizeof pct, "%.1f",
+                  100.0 * static_cast<double>(st.valid_in_view) / static_cast<double>(st.in_view));
   std::printf("| %s | %zu | %zu | %s | %s | %s | %zu | %zu |\n", who, st.samples, st.in_view, pct, rangeErr(st).c_str(),
               bearingErr(st).c_str(), st.gross_errors_in_view, st.valid_not_in_view);
 }
@@ -60,8 +62,10 @@ void writePerFrame(std::ostream& out, const char* who, const platoon::LabelledDa
     const auto& s = run.samples[i];
     out << who << ',' << set.frames[run.frame[i]].image_path << ',' << s.fully_in_view << ',' << exact(s.range_m) << ','
         << exact(s.bearing_rad) << ',' << platoon::toString(s.measured.status) << ',';
-    if (s.measured.valid()) out << exact(s.measured.range) << ',' << exact(s.measured.bearing);
-    else out << ',';
+    if (s.measured.valid())
+      out << exact(s.measured.range) << ',' << exact(s.measured.bearing);
+    else
+      out << ',';
     out << '\n';
   }
 }
@@ -70,7 +74,8 @@ int runDataset(const std::string& dir, const std::string& camera_name, double no
                const platoon::TrackerOptions& tracker, const std::string& per_frame) {
   if (!per_frame.empty()) {  // checked before the run: never replaced, and writable
     if (std::filesystem::exists(per_frame))
-      throw platoon::ConfigError("", "exists (platoon-accuracy does not replace it: remove it or name another)", per_frame);
+      throw platoon::ConfigError("", "exists (platoon-accuracy does not replace it: remove it or name another)",
+                                 per_frame);
     platoon::checkOutputFile(per_frame, false);
   }
   const platoon::LabelledDataset set = platoon::loadLabelledDataset(dir, camera_name);
@@ -88,13 +93,15 @@ int runDataset(const std::string& dir, const std::string& camera_name, double no
   }
   std::printf("\n%s: %zu frames, noise sigma %.1f (seed %u), each frame tracked on its own\n\n", dir.c_str(),
               set.frames.size(), noise, seed);
-  std::printf("| detector | frames | fully in view | detected [%%] | range err median / max [%%] | "
-              "bearing err median / max [deg] | wrong (> 10 %%) | valid while not in view |\n");
+  std::printf(
+      "| detector | frames | fully in view | detected [%%] | range err median / max [%%] | "
+      "bearing err median / max [deg] | wrong (> 10 %%) | valid while not in view |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
   printDatasetRow("platoon", platoon::summarize(ours.samples));
   if (any_tag) printDatasetRow("vpDetectorAprilTag defaults (AprilTag frames)", platoon::summarize(visp.samples));
-  std::printf("\nOver the fully-in-view frames; wrong = valid with range off by more than 10 %%; "
-              "- = nothing detected.\n");
+  std::printf(
+      "\nOver the fully-in-view frames; wrong = valid with range off by more than 10 %%; "
+      "- = nothing detected.\n");
   return 0;
 }
 
@@ -113,16 +120,23 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"sphere", "apriltag", "both"}))
       ->excludes(dataset_opt);
   app.add_option("--noise", noise, "Sensor noise sigma [grey levels]")->check(platoon::app::NonNegativeFinite);
-  app.add_option("--frames", frames, "Noise draws per grid point (grid)")->check(CLI::Range(1, 100))->excludes(dataset_opt);
-  app.add_option("--quad-decimate", decimate, "AprilTag quad_decimate")->check(platoon::app::FiniteNumber & CLI::Range(1.0, 8.0));
+  app.add_option("--frames", frames, "Noise draws per grid point (grid)")
+      ->check(CLI::Range(1, 100))
+      ->excludes(dataset_opt);
+  app.add_option("--quad-decimate", decimate, "AprilTag quad_decimate")
+      ->check(platoon::app::FiniteNumber & CLI::Range(1.0, 8.0));
   app.add_option("--camera-name", camera_name, "Camera in DIR/camera.xml; default: the file's only camera")
       ->needs(dataset_opt);
   app.add_option("--seed", seed, "Noise seed (--dataset)")->needs(dataset_opt);
   app.add_option("--per-frame", per_frame, "Write one CSV row per frame and detector (--dataset)")->needs(dataset_opt);
   app.add_option("--scene", scene, "void (markers on grey, linear) or room (the scenario's world and mounts) (grid)")
-      ->check(CLI::IsMember({"void", "room"}))->capture_default_str()->excludes(dataset_opt);
-  app.add_option("--scenario", scenario_file, "Scenario giving the room, the camera response and the mounts (--scene room)")
-      ->default_str("<data>/scenarios/paper.yaml")->excludes(dataset_opt);
+      ->check(CLI::IsMember({"void", "room"}))
+      ->capture_default_str()
+      ->excludes(dataset_opt);
+  app.add_option("--scenario", scenario_file,
+                 "Scenario giving the room, the camera response and the mounts (--scene room)")
+      ->default_str("<data>/scenarios/paper.yaml")
+      ->excludes(dataset_opt);
   if (const auto done = platoon::app::parseCommandLine(app, argc, argv)) return *done;
   if (!dataset.empty()) {
     platoon::TrackerOptions tracker;

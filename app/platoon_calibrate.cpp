@@ -13,8 +13,8 @@
 #include "platoon/calib/patterns.hpp"
 #include "platoon/calib/synthetic_views.hpp"
 #include "platoon/core/config_error.hpp"
-#include "platoon/io/runners/calibration_run.hpp"
 #include "platoon/io/formats/grey_image.hpp"
+#include "platoon/io/runners/calibration_run.hpp"
 #include "platoon/io/sources/image_sequence.hpp"
 
 namespace {
@@ -28,7 +28,8 @@ cv::Size parseBoard(const std::string& s) {
   const char* end = s.data() + s.size();
   const auto a = std::from_chars(s.data(), s.data() + x, w);
   const auto b = std::from_chars(s.data() + x + 1, end, h);
-  if (x == 0 || a.ec != std::errc() || a.ptr != s.data() + x || b.ec != std::errc() || b.ptr != end || b.ptr == s.data() + x + 1)
+  if (x == 0 || a.ec != std::errc() || a.ptr != s.data() + x || b.ec != std::errc() || b.ptr != end ||
+      b.ptr == s.data() + x + 1)
     throw bad();
   return cv::Size(w, h);
 }
@@ -45,28 +46,40 @@ int run(int argc, char** argv) {
   int tag_id = 0;
   std::string tag_family = platoon::toString(platoon::TagFamily::tag36h11);
   bool quiet = false;
-  app.add_option("-i,--input", o.input, "Views: printf pattern (views/img-%02d.png: consecutive files at most " +
-                                          std::to_string(platoon::kMaxIndexGap) + " apart) or directory");
+  app.add_option("-i,--input", o.input,
+                 "Views: printf pattern (views/img-%02d.png: consecutive files at most " +
+                     std::to_string(platoon::kMaxIndexGap) + " apart) or directory");
   app.add_option("--pattern", pattern, "chessboard, circles or acircles (asymmetric circles)")
-      ->check(CLI::IsMember({"chessboard", "circles", "acircles"}))->capture_default_str();
-  app.add_option("--board", board, "Inner corners (chessboard) or circles, WxH; 9x6 = a 10x7-square board")->capture_default_str();
+      ->check(CLI::IsMember({"chessboard", "circles", "acircles"}))
+      ->capture_default_str();
+  app.add_option("--board", board, "Inner corners (chessboard) or circles, WxH; 9x6 = a 10x7-square board")
+      ->capture_default_str();
   app.add_option("--square", o.target.square_m, "Square side or circle spacing [m]")->capture_default_str();
   app.add_option("-o,--output", output, "ViSP camera XML to write (default camera.xml; with --make-pattern, the PNG)");
   app.add_option("--yaml", o.yaml_out, "Also write an OpenCV calibration YAML");
   app.add_option("--camera-name", o.camera_name, "Camera name in the XML")->capture_default_str();
   app.add_flag("--fix-aspect-ratio", o.fix_aspect_ratio, "Estimate one focal length (fx = fy)");
-  app.add_option("--marker-size", o.marker_size_m, "Marker size [m] for the feasibility report")->check(platoon::app::PositiveFinite);
-  app.add_option("--range", o.range_m, "Range [m] for the feasibility report (the paper: 2)")->check(platoon::app::PositiveFinite);
-  app.add_option("--beta-con", o.beta_con_deg, "Connectivity bearing [deg] to check against AoV / 2")->capture_default_str()->check(platoon::app::FiniteNumber);
+  app.add_option("--marker-size", o.marker_size_m, "Marker size [m] for the feasibility report")
+      ->check(platoon::app::PositiveFinite);
+  app.add_option("--range", o.range_m, "Range [m] for the feasibility report (the paper: 2)")
+      ->check(platoon::app::PositiveFinite);
+  app.add_option("--beta-con", o.beta_con_deg, "Connectivity bearing [deg] to check against AoV / 2")
+      ->capture_default_str()
+      ->check(platoon::app::FiniteNumber);
   app.add_flag("--force", o.force, "Replace existing output files");
-  app.add_option("--make-pattern", make_pattern, "Write a printable target instead: chessboard, circles, acircles or apriltag")
+  app.add_option("--make-pattern", make_pattern,
+                 "Write a printable target instead: chessboard, circles, acircles or apriltag")
       ->check(CLI::IsMember({"chessboard", "circles", "acircles", "apriltag"}));
-  app.add_option("--make-views", make_views,
-                 "Write 15 synthetic chessboard views (a 640x480 camera, px 400, k1 -0.12) to DIR, to try the workflow");
-  app.add_option("--dpi", dpi, "Printer resolution for --make-pattern")->check(platoon::app::FiniteNumber & CLI::Range(50.0, 2400.0))->capture_default_str();
+  app.add_option(
+      "--make-views", make_views,
+      "Write 15 synthetic chessboard views (a 640x480 camera, px 400, k1 -0.12) to DIR, to try the workflow");
+  app.add_option("--dpi", dpi, "Printer resolution for --make-pattern")
+      ->check(platoon::app::FiniteNumber & CLI::Range(50.0, 2400.0))
+      ->capture_default_str();
   app.add_option("--tag-family", tag_family, "AprilTag family for --make-pattern apriltag")->capture_default_str();
   app.add_option("--tag-id", tag_id, "AprilTag id for --make-pattern apriltag")->capture_default_str();
-  app.add_option("--tag-size", tag_size, "AprilTag black-square edge [m] for --make-pattern apriltag")->capture_default_str();
+  app.add_option("--tag-size", tag_size, "AprilTag black-square edge [m] for --make-pattern apriltag")
+      ->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "Only errors on stderr");
   if (const auto done = platoon::app::parseCommandLine(app, argc, argv)) return *done;
   if (!make_pattern.empty()) {
@@ -82,8 +95,8 @@ int run(int argc, char** argv) {
     }
     platoon::writeImageFile(output, img);
     if (!quiet)
-      std::cout << "wrote " << output << ": " << img.cols << " x " << img.rows << " px = " << img.cols * 25.4 / dpi << " x "
-                << img.rows * 25.4 / dpi << " mm at " << dpi << " dpi (print at 100 %)\n";
+      std::cout << "wrote " << output << ": " << img.cols << " x " << img.rows << " px = " << img.cols * 25.4 / dpi
+                << " x " << img.rows * 25.4 / dpi << " mm at " << dpi << " dpi (print at 100 %)\n";
     return 0;
   }
   o.target.board = parseBoard(board);

@@ -14,9 +14,9 @@
 #include "app_main.hpp"
 #include "platoon/core/config_error.hpp"
 #include "platoon/core/thread_pool.hpp"
-#include "platoon/io/runners/experiment.hpp"
 #include "platoon/io/output/frame_recorder.hpp"
 #include "platoon/io/output/output_dir.hpp"
+#include "platoon/io/runners/experiment.hpp"
 #ifdef PLATOON_WITH_ROS
 #include "platoon_ros/bag_recorder.hpp"
 #endif
@@ -28,15 +28,15 @@ constexpr int kGuaranteeBroken = 3;
 void warnAboutGains(const platoon::LoopGainReport& g, const platoon::Scenario& sc) {
   // A discrete loop x[k+1] = (1 - gT) x[k] oscillates for gT > 1 and diverges for gT > 2.
   if (g.bearing_gain_per_step > 1.0)
-    std::cerr << "platoon-sim: warning: bearing loop gain per step " << g.bearing_gain_per_step
-              << " > 1 at " << sc.sim.control_rate_hz << " Hz: expect oscillation; lower k_beta\n";
+    std::cerr << "platoon-sim: warning: bearing loop gain per step " << g.bearing_gain_per_step << " > 1 at "
+              << sc.sim.control_rate_hz << " Hz: expect oscillation; lower k_beta\n";
   if (g.distance_gain_per_step > 1.0)
-    std::cerr << "platoon-sim: warning: distance loop gain per step " << g.distance_gain_per_step
-              << " > 1 at " << sc.sim.control_rate_hz << " Hz: expect oscillation; lower k_d\n";
+    std::cerr << "platoon-sim: warning: distance loop gain per step " << g.distance_gain_per_step << " > 1 at "
+              << sc.sim.control_rate_hz << " Hz: expect oscillation; lower k_d\n";
   platoon::LeaderManeuver m = platoon::makeLeaderManeuver(sc);
   if (m.maxSpeed() > g.max_follow_speed)
-    std::cerr << "platoon-sim: warning: leader speed up to " << m.maxSpeed() << " m/s, but with k_d = "
-              << sc.sim.gains.k_d << " a follower reaches only " << g.max_follow_speed
+    std::cerr << "platoon-sim: warning: leader speed up to " << m.maxSpeed()
+              << " m/s, but with k_d = " << sc.sim.gains.k_d << " a follower reaches only " << g.max_follow_speed
               << " m/s at 90% of its funnel: raise k_d\n";
 }
 
@@ -54,12 +54,13 @@ struct SimCommandLine {
   platoon::VideoOptions video;
 };
 
-
 void addOptions(CLI::App& app, SimCommandLine& c) {
   app.add_option("scenario", c.scenario_file, "Scenario YAML file")->default_str("<data>/scenarios/paper.yaml");
   app.add_option("-o,--output", c.output_dir, "Results directory (default: results/<scenario file name>)");
-  app.add_option("--followers", c.followers, "Number of followers N (overrides the scenario)")->check(CLI::Range(1, 1000));
-  app.add_option("--duration", c.duration, "Simulated time [s] (overrides the scenario)")->check(platoon::app::PositiveFinite);
+  app.add_option("--followers", c.followers, "Number of followers N (overrides the scenario)")
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--duration", c.duration, "Simulated time [s] (overrides the scenario)")
+      ->check(platoon::app::PositiveFinite);
   app.add_option("--seed", c.seed, "Random seed, a whole number >= 0 (overrides the scenario)");
   app.add_option("--set", c.overrides, "Override a scenario key, e.g. --set k_d=0.3 --set leader.segments.0.v=0.2")
       ->allow_extra_args(false);  // one KEY=VALUE per --set, so a scenario file after it is not swallowed
@@ -69,19 +70,25 @@ void addOptions(CLI::App& app, SimCommandLine& c) {
       ->check(CLI::IsMember({"sphere", "apriltag"}));
   app.add_option("--record", c.record_dir, "Record every camera frame and its ground truth in DIR (image sensor)");
   app.add_option("--record-format", c.record_format, "png (lossless) or jpg (quality 80)")
-      ->check(CLI::IsMember({"png", "jpg"}))->capture_default_str();
-  app.add_option("--record-bag", c.record_bag,
-                 "Record the cameras, CameraInfo, ground truth and commands in a rosbag (image sensor; /robotN/... topics)");
+      ->check(CLI::IsMember({"png", "jpg"}))
+      ->capture_default_str();
+  app.add_option(
+      "--record-bag", c.record_bag,
+      "Record the cameras, CameraInfo, ground truth and commands in a rosbag (image sensor; /robotN/... topics)");
   app.add_option("--threads", c.threads,
                  "Image sensor: threads rendering and tracking the followers (default: the cores available; "
                  "the results do not depend on it)")
-      ->check(CLI::Range(1u, 256u))->capture_default_str();
+      ->check(CLI::Range(1u, 256u))
+      ->capture_default_str();
   CLI::Option* video = platoon::app::addVideoOptions(
       app, c.video, "the platoon from above, the cameras' frames (image sensor) and one follower's funnels");
-  app.add_option("--video-cameras", c.video.cameras, "Followers whose camera frames the video shows, e.g. 1,3 (default: all)")
-      ->delimiter(',')->needs(video);
+  app.add_option("--video-cameras", c.video.cameras,
+                 "Followers whose camera frames the video shows, e.g. 1,3 (default: all)")
+      ->delimiter(',')
+      ->needs(video);
   app.add_option("--video-follower", c.video.follower, "Follower whose funnels the video's strip shows")
-      ->capture_default_str()->needs(video);
+      ->capture_default_str()
+      ->needs(video);
   app.add_flag("--no-plots", c.no_plots, "Do not draw the figures");
   app.add_flag("--force", c.force, "Replace results already in the output directory (and the video's files)");
   app.add_flag("-q,--quiet", c.quiet, "No progress on stderr");
@@ -128,8 +135,7 @@ void printResults(const platoon::Scenario& sc, const platoon::ExperimentResult& 
               << "frames lost         " << m.frames_marker_lost << " of " << m.follower_steps << "\n"
               << "per frame           render " << res.timing.render_ms_median << " ms, track "
               << res.timing.track_ms_median << " ms (medians)\n";
-  std::cout
-            << "results             " << output_dir << "/ (log.csv, summary.json, scenario.yaml"
+  std::cout << "results             " << output_dir << "/ (log.csv, summary.json, scenario.yaml"
             << (res.plots.ok ? ", fig_*.png" : "") << ")" << (record_bag.empty() ? "" : ", " + record_bag)
             << (video.empty() ? "" : ", " + video) << "\n";
 }
@@ -156,12 +162,15 @@ int run(int argc, char** argv) {
 #ifdef PLATOON_WITH_ROS
   std::unique_ptr<platoon::BagRecorder> bag;
   if (!cl.record_bag.empty()) {
-    if (sc.sensor != platoon::SensorType::image) throw platoon::ConfigError("--record-bag", "needs the image sensor (--sensor image)", sc.source);
+    if (sc.sensor != platoon::SensorType::image)
+      throw platoon::ConfigError("--record-bag", "needs the image sensor (--sensor image)", sc.source);
     // Every output is checked before any is written.
     platoon::checkOutputDir(opt.output_dir, cl.force);
     if (!cl.record_dir.empty()) platoon::FrameRecorder::check(cl.record_dir, cl.force);
     bag = std::make_unique<platoon::BagRecorder>(cl.record_bag, sc.camera_model, cl.force);
-    opt.on_frame = [&](const platoon::ImageSensor::FrameInfo& info, const vpImage<unsigned char>& I) { bag->frame(info, I); };
+    opt.on_frame = [&](const platoon::ImageSensor::FrameInfo& info, const vpImage<unsigned char>& I) {
+      bag->frame(info, I);
+    };
     opt.on_step = [&](const platoon::PlatoonStep& step) { bag->step(step); };
   }
 #else
@@ -180,9 +189,8 @@ int run(int argc, char** argv) {
       std::fprintf(stderr, "platoon-sim: %5.1f%%  t = %.1f / %.1f s\n", 100.0 * fraction, t, sc.sim.duration_s);
     };
   }
-  warnAboutGains(platoon::analyzeLoopGains(platoon::PpcController(sc.sim.spec, sc.sim.gains),
-                                           1.0 / sc.sim.control_rate_hz),
-                 sc);
+  warnAboutGains(
+      platoon::analyzeLoopGains(platoon::PpcController(sc.sim.spec, sc.sim.gains), 1.0 / sc.sim.control_rate_hz), sc);
   const auto res = platoon::runExperiment(sc, opt);
 #ifdef PLATOON_WITH_ROS
   if (bag) bag->finish();

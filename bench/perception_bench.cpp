@@ -4,10 +4,10 @@
 // (1 and 2 threads); and the image loop's cost per follower-step for 1 to 50 followers.
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
-#include <unistd.h>
 #include <random>
 
 #include "platoon/core/stats.hpp"
@@ -74,7 +74,10 @@ void BM_RenderRoomFrame(benchmark::State& state) {
   state.counters["subframes"] = scene.lastSubframes();
   state.SetLabel(std::string(toString(sc.marker.type)) + ", room" + (moving ? ", moving" : ""));
 }
-BENCHMARK(BM_RenderRoomFrame)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"marker", "moving"})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RenderRoomFrame)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"marker", "moving"})
+    ->Unit(benchmark::kMicrosecond);
 
 // range(1) = 0: each frame on its own (whole-image search); 1: tracking from frame to frame.
 void BM_TrackFrame(benchmark::State& state) {
@@ -94,7 +97,10 @@ void BM_TrackFrame(benchmark::State& state) {
   state.counters["lost"] = static_cast<double>(lost);
   state.SetLabel(std::string(toString(m.type)) + (tracking ? ", tracking" : ", whole frame"));
 }
-BENCHMARK(BM_TrackFrame)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"marker", "tracking"})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TrackFrame)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"marker", "tracking"})
+    ->Unit(benchmark::kMicrosecond);
 
 // Whole-frame AprilTag acquisition (no track) on noisy (sigma 2) 640x480 realistic frames:
 // range(0) = 0, our room (follower 2's view, its predecessor 0.75 m ahead, the leader behind it);
@@ -106,7 +112,8 @@ void BM_AcquireTag(benchmark::State& state) {
   if (state.range(0) == 0) {
     const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml", {"marker.type=apriltag"});
     SceneRenderer scene(sc.camera_model, sc.render, sc.camera_mount, sc.marker);
-    const std::vector<VehicleState> ahead{{Pose2{1.5, 0.05, 0.0}, Command{}, 0}, {Pose2{0.75, 0.02, 0.05}, Command{}, 1}};
+    const std::vector<VehicleState> ahead{{Pose2{1.5, 0.05, 0.0}, Command{}, 0},
+                                          {Pose2{0.75, 0.02, 0.05}, Command{}, 1}};
     for (int k = 0; k < 16; ++k) scene.render(frames.emplace_back(), VehicleState{Pose2{}, Command{}, 2}, ahead);
     opt = sc.tracker;
     opt.tag_id = 1;
@@ -204,7 +211,8 @@ void BM_ImageLoopPerFollowerStep(benchmark::State& state) {
   std::size_t follower_steps = 0;
   for (auto _ : state) {
     auto sensor = std::make_shared<ImageSensor>(
-        ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker, true, 1}, sc.sim.followers);
+        ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker, true, 1},
+        sc.sim.followers);
     PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
     while (!sim.done()) benchmark::DoNotOptimize(sim.step().followers.back().command);
     follower_steps += sim.totalSteps() * sc.sim.followers;
@@ -212,11 +220,18 @@ void BM_ImageLoopPerFollowerStep(benchmark::State& state) {
     state.counters["vehicles_drawn"] = sensor->meanVehiclesDrawn();
   }
   state.SetItemsProcessed(static_cast<int64_t>(follower_steps));
-  state.counters["s_per_follower_step"] =
-      benchmark::Counter(static_cast<double>(follower_steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["s_per_follower_step"] = benchmark::Counter(static_cast<double>(follower_steps),
+                                                             benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.SetLabel(std::to_string(state.range(0)) + " followers");
 }
-BENCHMARK(BM_ImageLoopPerFollowerStep)->Arg(1)->Arg(7)->Arg(25)->Arg(50)->ArgName("followers")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ImageLoopPerFollowerStep)
+    ->Arg(1)
+    ->Arg(7)
+    ->Arg(25)
+    ->Arg(50)
+    ->ArgName("followers")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 // What a run video costs (issue 13: at most twice the run): the paper scenario through the room's
 // images (7 followers, 10 s, the cores available), run by platoon-sim's runner with log.csv and no
@@ -248,6 +263,12 @@ void BM_ImageLoopVideoCost(benchmark::State& state) {
   state.counters["video_cost_ratio"] = with / without;
   state.SetLabel(std::string(type) + ", room, 7 followers, 10 s, " + videoFormats().front());
 }
-BENCHMARK(BM_ImageLoopVideoCost)->Arg(0)->Arg(1)->ArgName("marker")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_ImageLoopVideoCost)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("marker")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace

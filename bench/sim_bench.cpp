@@ -21,7 +21,8 @@ void BM_SimulatorThroughput(benchmark::State& state) {
   const platoon::Scenario& sc = paper();
   std::size_t follower_steps = 0;
   for (auto _ : state) {
-    platoon::PlatoonSimulation sim(sc.sim, platoon::makeLeaderManeuver(sc), std::make_shared<platoon::IdealSensor>(sc.camera));
+    platoon::PlatoonSimulation sim(sc.sim, platoon::makeLeaderManeuver(sc),
+                                   std::make_shared<platoon::IdealSensor>(sc.camera));
     platoon::RunMetricsAccumulator metrics(sim.controller(), sc.sim.followers, 12.0);
     std::ostringstream sink;
     platoon::StepLogWriter log(sink, sim.controller());
@@ -34,8 +35,8 @@ void BM_SimulatorThroughput(benchmark::State& state) {
     benchmark::DoNotOptimize(metrics.metrics().funnel_violations);
   }
   state.SetItemsProcessed(static_cast<int64_t>(follower_steps));
-  state.counters["real_time_factor"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * sc.sim.duration_s, benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * sc.sim.duration_s, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SimulatorThroughput)->Arg(0)->Arg(1)->ArgName("log")->Unit(benchmark::kMillisecond);
 

@@ -27,8 +27,9 @@
 int main(int argc, char** argv) {
   using namespace platoon;
   if (argc < 4) {
-    std::fprintf(stderr, "usage: %s IMAGE CAMERA_FILE OVERLAY_PNG [RADIUS_M CAMERA_FORWARD_M CAMERA_HEIGHT_M MARKER_HEIGHT_M]\n",
-                 argv[0]);
+    std::fprintf(
+        stderr, "usage: %s IMAGE CAMERA_FILE OVERLAY_PNG [RADIUS_M CAMERA_FORWARD_M CAMERA_HEIGHT_M MARKER_HEIGHT_M]\n",
+        argv[0]);
     return 2;
   }
   try {
@@ -51,9 +52,11 @@ int main(int argc, char** argv) {
     vpImageConvert::convert(I, overlay);
     if (m.status != TrackStatus::not_found) {
       const double D = std::sqrt(m.marker_x * m.marker_x + m.marker_y * m.marker_y + m.marker_z * m.marker_z);
-      const double radius_px = camera.pinhole.cam.get_px() * std::tan(std::asin(std::min(1.0, marker.sphere_radius_m / D)));
+      const double radius_px =
+          camera.pinhole.cam.get_px() * std::tan(std::asin(std::min(1.0, marker.sphere_radius_m / D)));
       const vpColor colour = m.valid() ? vpColor::green : vpColor::red;
-      vpImageDraw::drawCircle(overlay, vpImagePoint(m.v, m.u), static_cast<unsigned>(std::lround(radius_px)), colour, 2);
+      vpImageDraw::drawCircle(overlay, vpImagePoint(m.v, m.u), static_cast<unsigned>(std::lround(radius_px)), colour,
+                              2);
       vpImageDraw::drawCross(overlay, vpImagePoint(m.v, m.u), 9, colour, 1);
     }
     vpImageIo::write(overlay, argv[3]);

@@ -14,7 +14,6 @@ namespace fs = std::filesystem;
 namespace platoon {
 namespace {
 
-
 std_msgs::Header header(double t, const std::string& frame_id, std::size_t seq) {
   std_msgs::Header h;
   h.stamp = rosmsg::simStamp(t);

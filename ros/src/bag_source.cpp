@@ -49,8 +49,9 @@ ros::Time stampOf(const std_msgs::Header& header, const rosbag::MessageInstance&
 
 // The pose nearest in time to t (track not empty).
 const Pose2& nearest(const std::vector<std::pair<ros::Time, Pose2>>& track, const ros::Time& t) {
-  const auto after = std::lower_bound(track.begin(), track.end(), t,
-                                      [](const std::pair<ros::Time, Pose2>& p, const ros::Time& s) { return p.first < s; });
+  const auto after =
+      std::lower_bound(track.begin(), track.end(), t,
+                       [](const std::pair<ros::Time, Pose2>& p, const ros::Time& s) { return p.first < s; });
   if (after == track.begin()) return after->second;
   const auto before = std::prev(after);
   if (after == track.end() || (t - before->first) <= (after->first - t)) return before->second;
@@ -72,11 +73,12 @@ BagFrameSource::BagFrameSource(const std::string& bag_file, const std::string& i
   openBag(bag_, file_);
   const std::map<std::string, std::string> types = topicTypes(bag_);
   const auto it = types.find(image_topic);
-  if (it == types.end()) throw ConfigError("--topic", "'" + image_topic + "' is not in the bag; " + imageTopicList(types), file_);
+  if (it == types.end())
+    throw ConfigError("--topic", "'" + image_topic + "' is not in the bag; " + imageTopicList(types), file_);
   if (it->second != kImageType)
-    throw ConfigError("--topic", "'" + image_topic + "' is a " + it->second + ", not a " + kImageType + "; " +
-                                     imageTopicList(types),
-                      file_);
+    throw ConfigError(
+        "--topic", "'" + image_topic + "' is a " + it->second + ", not a " + kImageType + "; " + imageTopicList(types),
+        file_);
   view_ = std::make_unique<rosbag::View>(bag_, rosbag::TopicQuery(image_topic));
   size_ = view_->size();
   it_ = view_->begin();
@@ -115,7 +117,8 @@ BagFrameSource::BagFrameSource(const std::string& bag_file, const std::string& i
       try {
         track.emplace_back(stampOf(msg->header, m), rosmsg::fromPoseMsg(*msg));
       } catch (const ConfigError& e) {
-        throw ConfigError(topic, e.field() + ": " + e.reason() + " at " + std::to_string(m.getTime().toSec()) + " s", file_);
+        throw ConfigError(topic, e.field() + ": " + e.reason() + " at " + std::to_string(m.getTime().toSec()) + " s",
+                          file_);
       }
     }
     std::stable_sort(track.begin(), track.end(), [](const auto& a, const auto& b) { return a.first < b.first; });

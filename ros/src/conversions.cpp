@@ -1,8 +1,8 @@
 #include "platoon_ros/conversions.hpp"
 
 #include <cv_bridge/cv_bridge.h>
-#include <opencv2/imgproc.hpp>
 #include <sensor_msgs/image_encodings.h>
+#include <opencv2/imgproc.hpp>
 
 #include <charconv>
 #include <cmath>
@@ -92,8 +92,8 @@ void toGrey(const sensor_msgs::Image& msg, vpImage<unsigned char>& grey) {
   // cv_bridge trusts step and the data's size: a truncated message must not be read past its end.
   const std::size_t channels = (e == enc::BGR8 || e == enc::RGB8) ? 3 : (e == enc::BGRA8 || e == enc::RGBA8) ? 4 : 1;
   if (msg.step < msg.width * channels)
-    throw ConfigError("step", std::to_string(msg.step) + " bytes per row, " + e + " needs " +
-                                  std::to_string(msg.width * channels));
+    throw ConfigError(
+        "step", std::to_string(msg.step) + " bytes per row, " + e + " needs " + std::to_string(msg.width * channels));
   if (msg.data.size() < static_cast<std::size_t>(msg.step) * msg.height)
     throw ConfigError("data", std::to_string(msg.data.size()) + " bytes, " + std::to_string(msg.height) + " rows of " +
                                   std::to_string(msg.step) + " need " +
@@ -124,7 +124,8 @@ sensor_msgs::Image toImageMsg(const vpImage<unsigned char>& grey, const std_msgs
 
 CameraFile fromCameraInfo(const sensor_msgs::CameraInfo& info, double range_m, bool rectified) {
   if (info.width == 0 || info.height == 0 || info.width > kMaxImageSide || info.height > kMaxImageSide)
-    throw ConfigError("width", "CameraInfo of " + std::to_string(info.width) + "x" + std::to_string(info.height) + " px");
+    throw ConfigError("width",
+                      "CameraInfo of " + std::to_string(info.width) + "x" + std::to_string(info.height) + " px");
   const char* matrix = rectified ? "P" : "K";
   const double fx = rectified ? info.P[0] : info.K[0], fy = rectified ? info.P[5] : info.K[4];
   const double cx = rectified ? info.P[2] : info.K[2], cy = rectified ? info.P[6] : info.K[5];
@@ -147,7 +148,8 @@ CameraFile fromCameraInfo(const sensor_msgs::CameraInfo& info, double range_m, b
   }
   if (any) {
     if (info.distortion_model != "plumb_bob" && info.distortion_model != "rational_polynomial")
-      throw ConfigError("distortion_model", "'" + info.distortion_model + "' is not handled (plumb_bob, rational_polynomial)");
+      throw ConfigError("distortion_model",
+                        "'" + info.distortion_model + "' is not handled (plumb_bob, rational_polynomial)");
     c.D = cv::Mat(info.D, true).reshape(1, 1);
     c.distorted = true;
   }
@@ -158,8 +160,9 @@ sensor_msgs::CameraInfo toCameraInfo(const CameraModel& camera, const std_msgs::
   const vpCameraParameters& cam = camera.cam;
   if (cam.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion &&
       (cam.get_kud() != 0.0 || cam.get_kdu() != 0.0))
-    throw ConfigError("camera.distortion", "ViSP's kud/kdu distortion has no sensor_msgs/CameraInfo model: "
-                                           "use the camera without it");
+    throw ConfigError("camera.distortion",
+                      "ViSP's kud/kdu distortion has no sensor_msgs/CameraInfo model: "
+                      "use the camera without it");
   sensor_msgs::CameraInfo info;
   info.header = header;
   info.width = camera.width;
@@ -215,7 +218,7 @@ diagnostic_msgs::DiagnosticArray measurementMsg(const MarkerMeasurement& m, cons
   s.hardware_id = header.frame_id;
   s.message = toString(m.status);
   s.values = {kv("valid", m.valid() ? "1" : "0"), kv("range_m", exact(m.range)), kv("bearing_rad", exact(m.bearing)),
-              kv("quality", exact(m.quality)), kv("u", exact(m.u)), kv("v", exact(m.v))};
+              kv("quality", exact(m.quality)),    kv("u", exact(m.u)),           kv("v", exact(m.v))};
   msg.status.push_back(std::move(s));
   return msg;
 }
@@ -226,9 +229,9 @@ diagnostic_msgs::DiagnosticArray funnelMsg(const FollowerDecision& d, const PpcC
   msg.header = header;
   diagnostic_msgs::DiagnosticStatus s;
   const bool tracking = d.mode == FollowerMode::tracking;
-  s.level = d.mode == FollowerMode::lost_stop                     ? diagnostic_msgs::DiagnosticStatus::ERROR
+  s.level = d.mode == FollowerMode::lost_stop                ? diagnostic_msgs::DiagnosticStatus::ERROR
             : !tracking || d.ppc.status != ControlStatus::ok ? diagnostic_msgs::DiagnosticStatus::WARN
-                                                                  : diagnostic_msgs::DiagnosticStatus::OK;
+                                                             : diagnostic_msgs::DiagnosticStatus::OK;
   s.name = "platoon/funnel";
   s.hardware_id = header.frame_id;
   s.message = tracking ? toString(d.ppc.status) : toString(d.mode);

@@ -43,10 +43,11 @@ using namespace platoon;
 class FollowerNode {
  public:
   FollowerNode(::ros::NodeHandle& nh, ::ros::NodeHandle& pnh)
-      : scenario_(rosmsg::loadScenarioFromParameters(pnh, {"scenario", "index", "camera_file", "camera_name",
-                                                           "rectified"})),
+      : scenario_(
+            rosmsg::loadScenarioFromParameters(pnh, {"scenario", "index", "camera_file", "camera_name", "rectified"})),
         index_(rosmsg::vehicleIndex(pnh)),
-        follower_(scenario_.sim.spec, scenario_.sim.gains, scenario_.sim.marker_loss), it_(nh) {
+        follower_(scenario_.sim.spec, scenario_.sim.gains, scenario_.sim.marker_loss),
+        it_(nh) {
     std::string camera_file, camera_name;
     pnh.param<std::string>("camera_file", camera_file, "");
     pnh.param<std::string>("camera_name", camera_name, "");
@@ -65,10 +66,11 @@ class FollowerNode {
   ~FollowerNode() {
     // On stdout, not through rosconsole: this runs after ros::shutdown(), when rosconsole is gone.
     if (latency_ms_.empty()) return;
-    std::printf("platoon_follower: vehicle %zu, %zu frames; image in -> cmd_vel out %.3f ms median, %.3f ms p99; "
-                "tracker %.3f ms median\n",
-                index_, latency_ms_.size(), rosmsg::percentile(latency_ms_, 50.0), rosmsg::percentile(latency_ms_, 99.0),
-                rosmsg::percentile(track_ms_, 50.0));
+    std::printf(
+        "platoon_follower: vehicle %zu, %zu frames; image in -> cmd_vel out %.3f ms median, %.3f ms p99; "
+        "tracker %.3f ms median\n",
+        index_, latency_ms_.size(), rosmsg::percentile(latency_ms_, 50.0), rosmsg::percentile(latency_ms_, 99.0),
+        rosmsg::percentile(track_ms_, 50.0));
     std::fflush(stdout);
   }
 
@@ -118,11 +120,12 @@ class FollowerNode {
     last_stamp_ = stamp;
     last_image_time_ = ::ros::Time::now();
     stopped_announced_ = false;
-    const FollowerDecision d = follower_.decide(m.valid() ? Measurement{true, m.range, m.bearing} : Measurement{}, t,
-                                                period);
+    const FollowerDecision d =
+        follower_.decide(m.valid() ? Measurement{true, m.range, m.bearing} : Measurement{}, t, period);
     publish(d, m, image->header, t);
     if (latency_ms_.size() < kMaxSamples) {
-      latency_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - received).count());
+      latency_ms_.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - received).count());
       track_ms_.push_back(std::chrono::duration<double, std::milli>(tracked - tracked_from).count());
     }
   }

@@ -55,7 +55,8 @@ std::vector<std::string> parameterOverrides(const ::ros::NodeHandle& pnh, const 
       }
       if (v.getType() != XmlRpc::XmlRpcValue::TypeArray) throw ConfigError("~set", "must be a list of \"key=value\"");
       for (int i = 0; i < v.size(); ++i) {
-        if (v[i].getType() != XmlRpc::XmlRpcValue::TypeString) throw ConfigError("~set", "must be a list of \"key=value\"");
+        if (v[i].getType() != XmlRpc::XmlRpcValue::TypeString)
+          throw ConfigError("~set", "must be a list of \"key=value\"");
         overrides.push_back(static_cast<std::string>(v[i]));
       }
       continue;

@@ -32,8 +32,8 @@
 
 #include "app_main.hpp"
 #include "platoon/core/config_error.hpp"
-#include "platoon/io/runners/experiment.hpp"
 #include "platoon/io/output/output_dir.hpp"
+#include "platoon/io/runners/experiment.hpp"
 #include "platoon_ros/conversions.hpp"
 #include "platoon_ros/parameters.hpp"
 
@@ -96,14 +96,16 @@ class RemoteFleet final : public FollowerFleet {
     for (;;) {
       std::size_t ready = 0;
       for (const Link& l : links_)
-        ready += l.image_pub.getNumSubscribers() > 0 && l.info_pub.getNumSubscribers() > 0 && l.cmd_sub.getNumPublishers() > 0 &&
-                 l.measurement_sub.getNumPublishers() > 0 && l.funnel_sub.getNumPublishers() > 0;
+        ready += l.image_pub.getNumSubscribers() > 0 && l.info_pub.getNumSubscribers() > 0 &&
+                 l.cmd_sub.getNumPublishers() > 0 && l.measurement_sub.getNumPublishers() > 0 &&
+                 l.funnel_sub.getNumPublishers() > 0;
       if (ready == links_.size()) return;
       if (!::ros::ok()) throw std::runtime_error("interrupted while waiting for the followers");
       if (::ros::SteadyTime::now() > until)
         throw ConfigError("~connect_timeout_s", std::to_string(links_.size() - ready) + " of " +
                                                     std::to_string(links_.size()) + " followers not connected after " +
-                                                    std::to_string(timeout_s) + " s (start one platoon_follower per /robotN)");
+                                                    std::to_string(timeout_s) +
+                                                    " s (start one platoon_follower per /robotN)");
       ::ros::spinOnce();
       ::ros::WallDuration(0.01).sleep();
     }
@@ -155,7 +157,7 @@ class RemoteFleet final : public FollowerFleet {
     bool waited{true};  // this frame was published: lockstep waits for its answer
     Command command{};  // the last cmd_vel (zero before the first)
     std::size_t commands{0}, commands_before{0};
-    rosmsg::ReportedStep report;  // from the last measurement and funnel messages
+    rosmsg::ReportedStep report;           // from the last measurement and funnel messages
     std_msgs::Header measurement, funnel;  // of the last measurement and funnel messages
   };
 
@@ -225,10 +227,10 @@ class RemoteFleet final : public FollowerFleet {
 
 int run() {
   ::ros::NodeHandle nh, pnh("~");
-  static const std::vector<std::string> own{"scenario",        "output",          "force",
-                                            "plots",           "lockstep",        "real_time_factor",
-                                            "reply_timeout_s", "connect_timeout_s", "outage_follower",
-                                            "outage_from_s",   "outage_to_s"};
+  static const std::vector<std::string> own{
+      "scenario",        "output",           "force",           "plots",
+      "lockstep",        "real_time_factor", "reply_timeout_s", "connect_timeout_s",
+      "outage_follower", "outage_from_s",    "outage_to_s"};
   const Scenario sc = rosmsg::loadScenarioFromParameters(pnh, own, {"sensor=image"});
   const std::string& scenario_file = sc.source;
 
@@ -286,8 +288,7 @@ int run() {
     std::cout << "lockstep round trip " << rosmsg::percentile(remote.roundTripMs(), 50.0) << " ms median, "
               << rosmsg::percentile(remote.roundTripMs(), 99.0)
               << " ms p99 (frames out -> every follower's answer in, per step)\n";
-  std::cout
-            << "results             " << opt.output_dir << "/ (log.csv, summary.json, scenario.yaml)\n";
+  std::cout << "results             " << opt.output_dir << "/ (log.csv, summary.json, scenario.yaml)\n";
   return 0;
 }
 

@@ -34,7 +34,8 @@ TEST(AppMain, InputErrorsExitWithTwo) {
     EXPECT_EQ(yaml.code, kInputError);
     EXPECT_NE(yaml.message.find("yaml-cpp"), std::string::npos) << yaml.message;
   }
-  const ExitReport cv = reportOf(cv::Exception(cv::Error::StsBadSize, "negative size", "cv::Mat::create", "matrix.cpp", 1));
+  const ExitReport cv =
+      reportOf(cv::Exception(cv::Error::StsBadSize, "negative size", "cv::Mat::create", "matrix.cpp", 1));
   EXPECT_EQ(cv.code, kInputError);
   EXPECT_EQ(cv.message, "OpenCV: negative size (in cv::Mat::create)");
   EXPECT_EQ(reportOf(std::invalid_argument("stoul")).message, "invalid value: stoul");
@@ -53,11 +54,11 @@ TEST(AppMain, AnythingElseIsAnInternalError) {
 
 TEST(AppMain, RunMainPrintsOneLineAndReturnsTheCode) {
   testing::internal::CaptureStderr();
-  const int code = runMain("platoon-test", [] () -> int { throw platoon::ConfigError("f", "first\nsecond", "x.yaml"); });
+  const int code = runMain("platoon-test", []() -> int { throw platoon::ConfigError("f", "first\nsecond", "x.yaml"); });
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "platoon-test: error: x.yaml: f: first second\n");
   EXPECT_EQ(code, kInputError);
   testing::internal::CaptureStderr();
-  EXPECT_EQ(runMain("platoon-test", [] () -> int { throw std::runtime_error("oops"); }), kInternalError);
+  EXPECT_EQ(runMain("platoon-test", []() -> int { throw std::runtime_error("oops"); }), kInternalError);
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "platoon-test: error: internal error: oops\n");
   testing::internal::CaptureStderr();
   EXPECT_EQ(runMain("platoon-test", [] { return 3; }), 3);

@@ -29,7 +29,8 @@ const double kPx = kCam.px, kPy = kCam.py, kU0 = kCam.u0, kV0 = kCam.v0, kK1 = k
 struct Views {
   fs::path dir;
   std::vector<vpHomogeneousMatrix> poses;
-  Views() : dir(fs::temp_directory_path() / ("platoon-calib-" + std::to_string(::getpid()))), poses(syntheticBoardPoses()) {
+  Views()
+      : dir(fs::temp_directory_path() / ("platoon-calib-" + std::to_string(::getpid()))), poses(syntheticBoardPoses()) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     for (std::size_t k = 0; k < poses.size(); ++k) {
@@ -158,7 +159,8 @@ TEST(Calibration, BadInputsAreClearErrors) {
 
   const fs::path blank = views().dir / "blank";
   fs::create_directories(blank);
-  for (int k = 0; k < 6; ++k) cv::imwrite((blank / ("b" + std::to_string(k) + ".png")).string(), cv::Mat(480, 640, CV_8UC1, cv::Scalar(90)));
+  for (int k = 0; k < 6; ++k)
+    cv::imwrite((blank / ("b" + std::to_string(k) + ".png")).string(), cv::Mat(480, 640, CV_8UC1, cv::Scalar(90)));
   CalibrateOptions b = options(out);
   b.input = blank.string();
   EXPECT_NE(error(b).find("was found in none of 6 images"), std::string::npos);
@@ -211,17 +213,27 @@ TEST(Patterns, BadTargetsAndHugeImagesAreRefusedBeforeAnyAllocation) {
     return std::string();
   };
   // A negative board made cv::Mat throw (an abort in platoon-calibrate).
-  EXPECT_EQ(error([] { makeTargetImage({PatternType::chessboard, cv::Size(-5, 6), 0.025}, 300.0); }),
+  EXPECT_EQ(error([] {
+              makeTargetImage({PatternType::chessboard, cv::Size(-5, 6), 0.025}, 300.0);
+            }),
             "--board: needs 2..200 points a side (got -5x6)");
-  EXPECT_EQ(error([] { makeTargetImage({PatternType::circles, cv::Size(7, 1), 0.025}, 300.0); }),
+  EXPECT_EQ(error([] {
+              makeTargetImage({PatternType::circles, cv::Size(7, 1), 0.025}, 300.0);
+            }),
             "--board: needs 2..200 points a side (got 7x1)");
-  EXPECT_EQ(error([] { makeTargetImage({PatternType::chessboard, cv::Size(9, 6), -0.025}, 300.0); }).rfind("--square: must be > 0", 0),
+  EXPECT_EQ(error([] {
+              makeTargetImage({PatternType::chessboard, cv::Size(9, 6), -0.025}, 300.0);
+            }).rfind("--square: must be > 0", 0),
             0u);
   // 10 squares of 1 m at 2400 dpi: 945,000 px a side.
-  EXPECT_EQ(error([] { makeTargetImage({PatternType::chessboard, cv::Size(9, 6), 1.0}, 2400.0); }).rfind(
-                "--square: the pattern would be wider than 30000 px", 0),
+  EXPECT_EQ(error([] {
+              makeTargetImage({PatternType::chessboard, cv::Size(9, 6), 1.0}, 2400.0);
+            }).rfind("--square: the pattern would be wider than 30000 px", 0),
             0u);
-  EXPECT_EQ(error([] { makeAprilTagImage(TagFamily::tag36h11, 0, 5.0, 2400.0); }).rfind("--tag-size: the pattern would be wider", 0), 0u);
+  EXPECT_EQ(error([] {
+              makeAprilTagImage(TagFamily::tag36h11, 0, 5.0, 2400.0);
+            }).rfind("--tag-size: the pattern would be wider", 0),
+            0u);
   EXPECT_EQ(error([] { makeAprilTagImage(TagFamily::tag36h11, 0, -0.1, 300.0); }), "--tag-size: must be > 0");
   // The largest board is a valid target.
   EXPECT_EQ(error([] { validateTarget({PatternType::chessboard, cv::Size(200, 200), 0.001}); }), "");

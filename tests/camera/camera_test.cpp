@@ -119,7 +119,8 @@ TEST(CameraModel, StdoutComesBackWhenViSPThrowsWhileSilenced) {
     loadCameraXml(path.string(), "c");
     ADD_FAILURE() << "px abc accepted";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": camera 'c': not a readable ViSP camera file", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": camera 'c': not a readable ViSP camera file", 0), 0u)
+        << e.what();
   }
   std::cout << "after";
   EXPECT_EQ(testing::internal::GetCapturedStdout(), "after");
@@ -150,10 +151,12 @@ namespace {
 // An OpenCV calibration YAML with the given camera_matrix and image_width entries.
 std::string openCvYaml(const std::string& matrix, const std::string& width = "640") {
   return "%YAML:1.0\n---\nimage_width: " + width + "\nimage_height: 480\ncamera_matrix: " + matrix +
-         "\ndistortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 5\n   dt: d\n   data: [ 0., 0., 0., 0., 0. ]\n";
+         "\ndistortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 5\n   dt: d\n   data: [ 0., 0., 0., 0., 0. "
+         "]\n";
 }
 
-const char* kGoodMatrix = "!!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 400., 0., 320., 0., 400., 240., 0., 0., 1. ]";
+const char* kGoodMatrix =
+    "!!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 400., 0., 320., 0., 400., 240., 0., 0., 1. ]";
 
 }  // namespace
 
@@ -170,13 +173,14 @@ TEST(CameraFile, OpenCvYamlErrorsNameTheKey) {
   };
   EXPECT_EQ(what(openCvYaml(kGoodMatrix)), "");
   // Fewer numbers than rows x cols: OpenCV threw from outside any handler, an abort.
-  EXPECT_EQ(what(openCvYaml("!!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1., 2. ]")).rfind(
-                path + ": camera_matrix: malformed matrix", 0),
+  EXPECT_EQ(what(openCvYaml("!!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1., 2. ]"))
+                .rfind(path + ": camera_matrix: malformed matrix", 0),
             0u);
-  EXPECT_EQ(what(openCvYaml("!!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: q\n   data: [ 1. ]")).rfind(
-                path + ": camera_matrix: malformed matrix", 0),
+  EXPECT_EQ(what(openCvYaml("!!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: q\n   data: [ 1. ]"))
+                .rfind(path + ": camera_matrix: malformed matrix", 0),
             0u);
-  EXPECT_EQ(what(openCvYaml("[ 1, 2, 3 ]")), path + ": camera_matrix: expected an opencv-matrix (rows, cols, dt, data)");
+  EXPECT_EQ(what(openCvYaml("[ 1, 2, 3 ]")),
+            path + ": camera_matrix: expected an opencv-matrix (rows, cols, dt, data)");
   EXPECT_EQ(what(openCvYaml(kGoodMatrix, "abc")), path + ": image_width: expected a whole number");
   EXPECT_EQ(what(openCvYaml(kGoodMatrix, "99999")), path + ": image_width: image size must be at most 32768");
   EXPECT_EQ(what(openCvYaml("!!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ .nan, 0., 320., 0., 400., "
@@ -188,13 +192,13 @@ TEST(CameraFile, OpenCvYamlErrorsNameTheKey) {
 TEST(CameraModel, SeesInsideViewAndRangeOnly) {
   const CameraModel c = defaultCamera();
   EXPECT_TRUE(c.sees(0.0, 0.0, 1.0));
-  EXPECT_FALSE(c.sees(0.0, 0.0, 2.0));     // at range
-  EXPECT_FALSE(c.sees(0.0, 0.0, -1.0));    // behind
-  EXPECT_TRUE(c.sees(0.99, 0.0, 1.0));     // 44.7 deg
-  EXPECT_FALSE(c.sees(1.01, 0.0, 1.0));    // 45.3 deg
-  EXPECT_FALSE(c.sees(0.0, 0.8, 1.0));     // below the image (v = 496)
-  EXPECT_FALSE(c.sees(1.3, 0.0, 1.6));     // in view (u = 580), but hypot(X, Z) = 2.06 > 2 m
-  EXPECT_TRUE(c.sees(1.2, 0.0, 1.55));     // hypot = 1.96
+  EXPECT_FALSE(c.sees(0.0, 0.0, 2.0));   // at range
+  EXPECT_FALSE(c.sees(0.0, 0.0, -1.0));  // behind
+  EXPECT_TRUE(c.sees(0.99, 0.0, 1.0));   // 44.7 deg
+  EXPECT_FALSE(c.sees(1.01, 0.0, 1.0));  // 45.3 deg
+  EXPECT_FALSE(c.sees(0.0, 0.8, 1.0));   // below the image (v = 496)
+  EXPECT_FALSE(c.sees(1.3, 0.0, 1.6));   // in view (u = 580), but hypot(X, Z) = 2.06 > 2 m
+  EXPECT_TRUE(c.sees(1.2, 0.0, 1.55));   // hypot = 1.96
 }
 
 TEST(EnumNames, TagFamiliesCameraFormatsAndMarkersReadBackTheirNames) {

@@ -33,7 +33,9 @@ TEST(FollowerController, SharedPerformanceAtDecidesAsTheTime) {
   // A platoon step evaluates rho_d(t), rho_beta(t) once for all its followers.
   FollowerController by_time(PpcSpec{}, guardedGains(), MarkerLossParams{0.5});
   FollowerController by_rho(PpcSpec{}, guardedGains(), MarkerLossParams{0.5});
-  for (auto [m, t] : {std::pair{Measurement{true, 0.9, 0.1}, 2.0}, {Measurement{}, 2.4}, {Measurement{}, 2.6},
+  for (auto [m, t] : {std::pair{Measurement{true, 0.9, 0.1}, 2.0},
+                      {Measurement{}, 2.4},
+                      {Measurement{}, 2.6},
                       {Measurement{true, 0.75, 0.0195}, 30.0}}) {
     const FollowerDecision a = by_time.decide(m, t);
     const FollowerDecision b = by_rho.decide(m, by_rho.law().performanceAt(t));
@@ -59,8 +61,7 @@ TEST(FollowerController, LostMarkerHoldsThenStops) {
 
 TEST(FollowerController, InvalidMeasurementCountsAsNotSeen) {
   FollowerController follower(PpcSpec{}, paperScenarioGains(), MarkerLossParams{0.0});
-  const FollowerDecision d =
-      follower.decide(Measurement{true, std::numeric_limits<double>::quiet_NaN(), 0.0}, 1.0);
+  const FollowerDecision d = follower.decide(Measurement{true, std::numeric_limits<double>::quiet_NaN(), 0.0}, 1.0);
   EXPECT_EQ(d.ppc.status, ControlStatus::invalid_measurement);
   EXPECT_EQ(d.mode, FollowerMode::lost_stop);
   EXPECT_EQ(d.command.v, 0.0);

@@ -52,7 +52,7 @@ TEST(PerformanceFunction, SettlingTime) {
 TEST(Funnel, BoundsAreMarginsTimesRho) {
   EXPECT_DOUBLE_EQ(kFunnelD.lower(0.0), -0.7125);
   EXPECT_DOUBLE_EQ(kFunnelD.upper(0.0), 1.25);
-  EXPECT_NEAR(kFunnelD.upper(1e3), 0.0625, 1e-15);   // steady-state bound on e_d
+  EXPECT_NEAR(kFunnelD.upper(1e3), 0.0625, 1e-15);  // steady-state bound on e_d
   EXPECT_NEAR(kFunnelD.lower(1e3), -0.035625, 1e-15);
 }
 

@@ -26,17 +26,13 @@ constexpr double kMl = 0.7125, kMu = 1.25, kMb = kPi / 4;
 
 }  // namespace
 
-TEST(TransformedError, ZeroAtZero) {
-  EXPECT_EQ(transformedError(0.0, kMl, kMu), 0.0);
-}
+TEST(TransformedError, ZeroAtZero) { EXPECT_EQ(transformedError(0.0, kMl, kMu), 0.0); }
 
 TEST(TransformedError, DerivativeAtZeroIsSumOfInverseMargins) {
   EXPECT_DOUBLE_EQ(transformedErrorDerivative(0.0, kMl, kMu), 1.0 / kMl + 1.0 / kMu);
 }
 
-TEST(TransformedError, HandComputedValue) {
-  EXPECT_NEAR(transformedError(0.25, kMl, kMu), 0.523897705333343, 1e-14);
-}
+TEST(TransformedError, HandComputedValue) { EXPECT_NEAR(transformedError(0.25, kMl, kMu), 0.523897705333343, 1e-14); }
 
 TEST(TransformedError, DerivativeMatchesFiniteDifference) {
   const double h = 1e-7;
@@ -156,8 +152,13 @@ TEST(PpcController, JustInsideTheEdgeIsOk) {
 TEST(PpcController, InvalidMeasurementGivesZeroCommand) {
   const double nan = std::nan("");
   const double inf = std::numeric_limits<double>::infinity();
-  for (auto [d, beta, t] : {std::tuple{nan, 0.0, 0.0}, {0.8, nan, 0.0}, {inf, 0.0, 0.0}, {0.8, -inf, 0.0},
-                            {0.0, 0.0, 0.0}, {-1.0, 0.0, 0.0}, {0.8, 0.0, nan}}) {
+  for (auto [d, beta, t] : {std::tuple{nan, 0.0, 0.0},
+                            {0.8, nan, 0.0},
+                            {inf, 0.0, 0.0},
+                            {0.8, -inf, 0.0},
+                            {0.0, 0.0, 0.0},
+                            {-1.0, 0.0, 0.0},
+                            {0.8, 0.0, nan}}) {
     const PpcOutput out = kPpc.compute(d, beta, t);
     EXPECT_EQ(out.status, ControlStatus::invalid_measurement);
     EXPECT_EQ(out.command.v, 0.0);

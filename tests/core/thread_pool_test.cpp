@@ -4,8 +4,8 @@
 
 #include <atomic>
 #include <chrono>
-#include <thread>
 #include <stdexcept>
+#include <thread>
 
 using namespace platoon;
 
@@ -16,7 +16,8 @@ TEST(ThreadPool, RunsEveryTaskOnceForAnyThreadCount) {
     for (std::size_t n : {0u, 1u, 7u, 50u}) {
       std::vector<std::atomic<int>> calls(n);
       for (int round = 0; round < 3; ++round) pool.run(n, [&](std::size_t k) { ++calls[k]; });
-      for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(calls[k].load(), 3) << "task " << k << ", " << threads << " threads";
+      for (std::size_t k = 0; k < n; ++k)
+        EXPECT_EQ(calls[k].load(), 3) << "task " << k << ", " << threads << " threads";
     }
   }
 }

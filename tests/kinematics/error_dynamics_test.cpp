@@ -19,12 +19,10 @@ TEST(ErrorDynamics, MatchFiniteDifferencesOfTheKinematics) {
     const RangeBearing rb{1.2 + u(rng), 0.7 * u(rng)};
     const double gamma0 = 0.8 * u(rng);
     const Pose2 self = poseBehind(pred, rb, gamma0);
-    const Command ci{0.5 * u(rng), u(rng)};    // follower i
-    const Command cp{0.5 * u(rng), u(rng)};    // predecessor i-1
+    const Command ci{0.5 * u(rng), u(rng)};  // follower i
+    const Command cp{0.5 * u(rng), u(rng)};  // predecessor i-1
 
-    auto at = [&](double dt) {
-      return rangeBearing(integrateUnicycle(self, ci, dt), integrateUnicycle(pred, cp, dt));
-    };
+    auto at = [&](double dt) { return rangeBearing(integrateUnicycle(self, ci, dt), integrateUnicycle(pred, cp, dt)); };
     const RangeBearing plus = at(h), minus = at(-h);
     const double dd_fd = (plus.range - minus.range) / (2 * h);
     const double db_fd = wrapAngle(plus.bearing - minus.bearing) / (2 * h);

@@ -105,7 +105,7 @@ TEST(UnicycleIntegrator, RemembersNothingOfAnotherZeroSignOrOfNaN) {
   UnicycleIntegrator integrator;
   EXPECT_TRUE(std::isnan(integrator.step(Pose2{}, Command{0.3, nan}, 0.1).x));  // a fresh one has no NaN to reuse
   EXPECT_TRUE(std::isnan(integrator.step(Pose2{}, Command{0.3, nan}, 0.1).x));
-  integrator.step(Pose2{}, Command{0.3, 0.0}, 0.1);  // chord heading +0
+  integrator.step(Pose2{}, Command{0.3, 0.0}, 0.1);                                   // chord heading +0
   const Pose2 p = integrator.step(Pose2{-0.0, -0.0, -0.0}, Command{0.3, -0.0}, 0.1);  // chord heading -0
   EXPECT_TRUE(std::signbit(p.y));  // -0 + 0.03 sin(-0) = -0, as integrateUnicycle gives
   EXPECT_TRUE(std::signbit(integrateUnicycle(Pose2{-0.0, -0.0, -0.0}, Command{0.3, -0.0}, 0.1).y));

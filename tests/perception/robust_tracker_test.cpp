@@ -54,7 +54,8 @@ struct DrawnScene {
     std::normal_distribution<double> noise(0.0, 2.0);
     vpImage<unsigned char> out(I.getHeight(), I.getWidth());
     for (unsigned k = 0; k < I.getSize(); ++k)
-      out.bitmap[k] = static_cast<unsigned char>(std::clamp(std::lround(srgb.encode(I.bitmap[k]) + noise(rng)), 0L, 255L));
+      out.bitmap[k] =
+          static_cast<unsigned char>(std::clamp(std::lround(srgb.encode(I.bitmap[k]) + noise(rng)), 0L, 255L));
     return out;
   }
 };
@@ -110,7 +111,8 @@ TEST(SphereTracker, IgnoresAWhitePanelAsBrightAsTheSphere) {
 TEST(SphereTracker, IgnoresABrightCheckerFloor) {
   DrawnScene s;
   for (int y = 260; y < 480; y += 40)
-    for (int x = (y / 40) % 2 * 40; x < 640; x += 80) cv::rectangle(s.view(), cv::Rect(x, y, 40, 40), cv::Scalar(230), cv::FILLED);
+    for (int x = (y / 40) % 2 * 40; x < 640; x += 80)
+      cv::rectangle(s.view(), cv::Rect(x, y, 40, 40), cv::Scalar(230), cv::FILLED);
   const MarkerMeasurement r = trackSphere(s.encoded());
   EXPECT_EQ(r.status, TrackStatus::implausible_shape);
 }
@@ -247,12 +249,14 @@ TEST(Trackers, ReportNothingOnRealFootageWithoutMarkers) {
     for (MarkerType type : {MarkerType::sphere, MarkerType::apriltag}) {
       CameraModel cam = defaultCamera();  // a 90 deg camera of the image's size
       cam.width = I.getWidth(), cam.height = I.getHeight();
-      cam.cam.initPersProjWithoutDistortion(0.5 * I.getWidth(), 0.5 * I.getWidth(), 0.5 * I.getWidth() - 0.5, 0.5 * I.getHeight() - 0.5);
+      cam.cam.initPersProjWithoutDistortion(0.5 * I.getWidth(), 0.5 * I.getWidth(), 0.5 * I.getWidth() - 0.5,
+                                            0.5 * I.getHeight() - 0.5);
       MarkerSpec m;
       m.type = type;
       auto tracker = makeTracker(cam, CameraMount{}, m, TrackerOptions{});
       const MarkerMeasurement r = tracker->track(I);
-      EXPECT_FALSE(r.valid() || r.status == TrackStatus::out_of_range) << f << " " << toString(type) << ": " << toString(r.status);
+      EXPECT_FALSE(r.valid() || r.status == TrackStatus::out_of_range)
+          << f << " " << toString(type) << ": " << toString(r.status);
     }
   }
   if (read == 0) GTEST_SKIP() << "visp-images-data is not installed";

@@ -2,10 +2,10 @@
 // measured accuracy, well inside the targets, is guarded on a representative subset of the grid
 // platoon-accuracy prints.
 #include "platoon/core/config_error.hpp"
-#include "platoon/perception/apriltag_tracker.hpp"
-#include "platoon/perception/sphere_tracker.hpp"
 #include "platoon/io/runners/accuracy_grid.hpp"
 #include "platoon/kinematics/unicycle.hpp"
+#include "platoon/perception/apriltag_tracker.hpp"
+#include "platoon/perception/sphere_tracker.hpp"
 #include "test_helpers.hpp"
 
 using namespace platoon;
@@ -63,8 +63,8 @@ TEST(AprilTagTracker, PoseMethodNamesReadBack) {
 }
 
 TEST(AprilTagTracker, MeetsTheAccuracyTargets) {
-  const auto st = summarize(runAccuracyGrid(defaultCamera(), marker(MarkerType::apriltag), voidTestPattern(),
-                                            linearFrames(), subset()));
+  const auto st = summarize(
+      runAccuracyGrid(defaultCamera(), marker(MarkerType::apriltag), voidTestPattern(), linearFrames(), subset()));
   ASSERT_GT(st.in_view, 40u);
   // Measured on this subset: 48 of 48 found, range error median / max 0.032 / 0.48 %, bearing
   // error 0.0019 / 0.158 deg (docs/perception.md "Accuracy against ground truth", whole grid: 652 of 652,
@@ -79,8 +79,8 @@ TEST(AprilTagTracker, MeetsTheAccuracyTargets) {
 }
 
 TEST(SphereTracker, MeetsTheAccuracyTargets) {
-  const auto st = summarize(runAccuracyGrid(defaultCamera(), marker(MarkerType::sphere), voidTestPattern(),
-                                            linearFrames(), subset()));
+  const auto st = summarize(
+      runAccuracyGrid(defaultCamera(), marker(MarkerType::sphere), voidTestPattern(), linearFrames(), subset()));
   ASSERT_GT(st.in_view, 15u);
   // Measured on this subset: 18 of 18 found, range error median / max 0.091 / 1.34 %, bearing
   // error 0.0026 / 0.0141 deg (docs/perception.md "Accuracy against ground truth", whole grid: 136 of 136,

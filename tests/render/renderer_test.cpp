@@ -29,7 +29,7 @@ RenderOptions flat(SceneType scene = SceneType::grey_void) {
   o.scene.ambient = 1.0;
   o.scene.lights.clear();
   o.scene.sphere_albedo = 1.0;
-  o.scene.door.enabled = false;   // nothing in the room as bright as the markers
+  o.scene.door.enabled = false;  // nothing in the room as bright as the markers
   o.scene.walls.albedo = 0.3;
   o.scene.floor.pattern = FloorPattern::uniform;
   o.scene.floor.albedo_a = 0.2;
@@ -121,7 +121,8 @@ TEST(SphereShading, FollowsTheLight) {
   RenderOptions opt = flat();
   opt.scene.ambient = 0.2;
   opt.scene.lights = {Light{0.0, 1.0, 0.0, 0.8}};  // world +y: the image's left for a camera facing world x
-  const vpImage<unsigned char> I = render(opt, {MarkerInView{vpHomogeneousMatrix(0, 0, 0.5, 0, 0, 0), sphereOf(0.05), 0}});
+  const vpImage<unsigned char> I =
+      render(opt, {MarkerInView{vpHomogeneousMatrix(0, 0, 0.5, 0, 0, 0), sphereOf(0.05), 0}});
   // Image radius ~ 32 px: the left limb is lit, the right one gets ambient light only.
   EXPECT_GT(I[240][300], I[240][340] + 100);
   EXPECT_NEAR(I[240][340], 0.2 * 255, 3.0);
@@ -262,7 +263,7 @@ TEST(SensorResponse, NoiseIsAddedBeforeEncoding) {
     for (unsigned i = 0; i < I.getSize(); ++i) m += I.bitmap[i];
     m /= I.getSize();
     for (unsigned i = 0; i < I.getSize(); ++i) s2 += std::pow(I.bitmap[i] - m, 2);
-    const double slope = (r.encode(x + 1e-4) - r.encode(x - 1e-4)) / 2e-4;  // d(encoded) / d(linear)
+    const double slope = (r.encode(x + 1e-4) - r.encode(x - 1e-4)) / 2e-4;     // d(encoded) / d(linear)
     const double expected = std::sqrt(std::pow(2.0 * slope, 2) + 1.0 / 12.0);  // + 8-bit rounding
     EXPECT_NEAR(std::sqrt(s2 / I.getSize()), expected, 0.08 * expected) << "linear " << x;
   }
@@ -274,7 +275,7 @@ TEST(SensorResponse, VignettingDarkensTheCorners) {
   SensorResponse r(spec, defaultCamera(), 1);
   vpImage<unsigned char> I;
   r.apply(std::vector<float>(640 * 480, 0.8f), I);
-  EXPECT_EQ(I[240][320], 204);                       // the principal point: 0.8 x 255
+  EXPECT_EQ(I[240][320], 204);                         // the principal point: 0.8 x 255
   EXPECT_NEAR(I[0][0], 204 * (1 - 0.3 * 0.997), 1.0);  // pixel centre (0, 0) is just inside the corner
 }
 
@@ -367,8 +368,8 @@ TEST(AprilTagTexture, BitmapHasTheFamilyLayout) {
   EXPECT_EQ(tag.width_at_border, 8);
   EXPECT_EQ(tag.texture.getWidth(), 80u);
   EXPECT_DOUBLE_EQ(tag.plateSize(0.16), 0.2);
-  EXPECT_EQ(tag.texture[2][2], 255);    // white border
-  EXPECT_EQ(tag.texture[12][12], 0);    // black border
+  EXPECT_EQ(tag.texture[2][2], 255);  // white border
+  EXPECT_EQ(tag.texture[12][12], 0);  // black border
   EXPECT_THROW(aprilTagTexture(TagFamily::tag36h11, 100000), ConfigError);
   EXPECT_EQ(aprilTagCodes(TagFamily::tag16h5), 30);
   EXPECT_EQ(aprilTagCodes(TagFamily::tag36h11), 587);
@@ -390,8 +391,8 @@ TEST(GreyTexture, TilesBilinearlyAndReportsUnreadableFiles) {
 
 // A scene refers to the renderer's textures (large, shared by every frame): a temporary is refused
 // at compile time, and the spec and camera are copied.
-static_assert(std::is_constructible_v<Scene, const SceneSpec&, const SceneTextures&, const CameraModel&, const MarkerSpec&,
-                                      const vpHomogeneousMatrix&, const std::vector<VehicleInWorld>&,
+static_assert(std::is_constructible_v<Scene, const SceneSpec&, const SceneTextures&, const CameraModel&,
+                                      const MarkerSpec&, const vpHomogeneousMatrix&, const std::vector<VehicleInWorld>&,
                                       const std::vector<MarkerInView>&>);
 static_assert(!std::is_constructible_v<Scene, const SceneSpec&, SceneTextures&&, const CameraModel&, const MarkerSpec&,
                                        const vpHomogeneousMatrix&, const std::vector<VehicleInWorld>&,
@@ -424,8 +425,10 @@ TEST_P(RoiReadout, WindowPixelsEqualTheWholeFrame) {
     for (int v = 0; v < 480; ++v)
       for (int u = 0; u < 640; ++u) {
         const bool in = u >= w.left && u < w.right && v >= w.top && v < w.bottom;
-        if (in) mismatches += A[v][u] != B[v][u];
-        else touched_outside += B[v][u] != 7;
+        if (in)
+          mismatches += A[v][u] != B[v][u];
+        else
+          touched_outside += B[v][u] != 7;
       }
     EXPECT_EQ(mismatches, 0u) << "window " << w.left << "," << w.top << " - " << w.right << "," << w.bottom;
     EXPECT_EQ(touched_outside, 0u);

@@ -170,8 +170,8 @@ TEST(BagFrameSource, GroundTruthFromTheNearestPoses) {
   EXPECT_EQ(source.truthTopics().second, "/robot0/ground_truth");
   // Frames at 10.0 and 10.5 s: the poses at 10 s (1 m ahead); at 11.25 s and later: those at 11 s
   // (1 m ahead, 1 m left: sqrt(2) m at +45 deg).
-  const std::vector<RangeBearing> expected{{1.0, 0.0}, {1.0, 0.0}, {std::sqrt(2.0), M_PI / 4}, {std::sqrt(2.0), M_PI / 4},
-                                           {std::sqrt(2.0), M_PI / 4}};
+  const std::vector<RangeBearing> expected{
+      {1.0, 0.0}, {1.0, 0.0}, {std::sqrt(2.0), M_PI / 4}, {std::sqrt(2.0), M_PI / 4}, {std::sqrt(2.0), M_PI / 4}};
   std::size_t n = 0;
   for (SequenceFrame f; source.next(f); ++n) {
     ASSERT_TRUE(f.truth.has_value()) << n;

@@ -36,8 +36,7 @@ Scenario randomScenario(std::mt19937_64& rng, const Domain& dom) {
   sc.sim.followers = 1 + static_cast<std::size_t>(u(rng) * 7.0);
   sc.sim.initial.clear();
   for (std::size_t i = 0; i < sc.sim.followers; ++i)
-    sc.sim.initial.push_back(RelativeState{in(dom.d_min, dom.d_max),
-                                           deg2rad(in(-dom.beta_max_deg, dom.beta_max_deg)),
+    sc.sim.initial.push_back(RelativeState{in(dom.d_min, dom.d_max), deg2rad(in(-dom.beta_max_deg, dom.beta_max_deg)),
                                            deg2rad(in(-dom.gamma_max_deg, dom.gamma_max_deg))});
   sc.leader.segments.clear();
   const int n = 3 + static_cast<int>(u(rng) * 3.0);
@@ -63,8 +62,8 @@ TEST(FunnelProperty, RandomA1StatesAndManeuversKeepTheFunnel) {
     RunMetricsAccumulator acc(sim.controller(), sc.sim.followers, defaultSteadyStateStart(sim.controller()));
     while (!sim.done()) acc.add(sim.step());
     const RunMetrics& m = acc.metrics();
-    EXPECT_EQ(m.funnel_violations, 0u) << "trial " << trial << " first violation at t = " << m.first_violation_t
-                                       << "\n" << toYaml(sc);
+    EXPECT_EQ(m.funnel_violations, 0u) << "trial " << trial << " first violation at t = " << m.first_violation_t << "\n"
+                                       << toYaml(sc);
     EXPECT_EQ(m.nan_commands, 0u) << "trial " << trial;
     EXPECT_EQ(m.collisions, 0u) << "trial " << trial;
   }

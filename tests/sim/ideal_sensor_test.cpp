@@ -44,7 +44,8 @@ TEST(IdealSensor, SeededNoiseIsReproducibleAndHasTheRightSpread) {
   double sum2 = 0.0;
   const int n = 20000;
   for (int i = 0; i < n; ++i) {
-    const Measurement ma = a.measure(poses, {Command{}, Command{}}, 1, 0.0), mb = b.measure(poses, {Command{}, Command{}}, 1, 0.0);
+    const Measurement ma = a.measure(poses, {Command{}, Command{}}, 1, 0.0),
+                      mb = b.measure(poses, {Command{}, Command{}}, 1, 0.0);
     ASSERT_EQ(ma.range, mb.range);
     sum2 += (ma.range - 1.0) * (ma.range - 1.0);
   }

@@ -14,13 +14,14 @@ namespace {
 // The paper scenario in the grey void, linear and static (the test pattern these tests were made
 // for), plus `overrides`.
 Scenario paper(std::vector<std::string> overrides) {
-  overrides.insert(overrides.begin(), {"render.scene=void", "render.gamma=linear", "render.vignetting=0", "render.exposure_s=0"});
+  overrides.insert(overrides.begin(),
+                   {"render.scene=void", "render.gamma=linear", "render.vignetting=0", "render.exposure_s=0"});
   return loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml", overrides);
 }
 
 std::shared_ptr<ImageSensor> sensorFor(const Scenario& sc) {
-  return std::make_shared<ImageSensor>(ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker},
-                                       sc.sim.followers);
+  return std::make_shared<ImageSensor>(
+      ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker}, sc.sim.followers);
 }
 
 // Runs the scenario through its image sensor; the paper's guarantees must all hold.
@@ -81,12 +82,12 @@ TEST_P(ImageLoop, MarkerOnTheLeftMeansPositiveBearingAndALeftTurn) {
   PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
   const PlatoonStep& s0 = sim.step();
   ASSERT_TRUE(s0.followers[0].measured.visible);
-  EXPECT_LT(first_u, 320.0);                                       // left half of the image
-  EXPECT_GT(s0.followers[0].measured.bearing, deg2rad(14.0));      // beta > 0
-  EXPECT_GT(s0.followers[0].command.omega, 0.0);                   // turn left
+  EXPECT_LT(first_u, 320.0);                                   // left half of the image
+  EXPECT_GT(s0.followers[0].measured.bearing, deg2rad(14.0));  // beta > 0
+  EXPECT_GT(s0.followers[0].command.omega, 0.0);               // turn left
   const double phi0 = s0.followers[0].pose.phi;
   while (!sim.done()) sim.step();
-  EXPECT_GT(sim.poses()[1].phi, phi0 + deg2rad(5));               // it did turn left
+  EXPECT_GT(sim.poses()[1].phi, phi0 + deg2rad(5));  // it did turn left
   const double beta_end = rangeBearing(sim.poses()[1], sim.poses()[0]).bearing;
   EXPECT_GT(beta_end, 0.0);
   EXPECT_LT(beta_end, deg2rad(15));

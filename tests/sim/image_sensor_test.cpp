@@ -24,7 +24,8 @@ LoopRun runWith(const Scenario& sc, bool roi_readout, unsigned threads) {
   PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
   LoopRun r;
   while (!sim.done())
-    for (const FollowerStep& f : sim.step().followers) r.measured.push_back(f.measured), r.commands.push_back(f.command);
+    for (const FollowerStep& f : sim.step().followers)
+      r.measured.push_back(f.measured), r.commands.push_back(f.command);
   r.pixels_per_frame = sensor->meanPixelsRendered();
   return r;
 }
@@ -46,9 +47,9 @@ class ImageSensorSpeedups : public ::testing::TestWithParam<const char*> {};
 TEST_P(ImageSensorSpeedups, RoiReadoutAndThreadsChangeNoMeasurement) {
   // The shipped room scene, 3 followers, 2 s: the vehicles move (motion blur), the trackers acquire
   // and then track.
-  const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
-                                   {"sensor=image", std::string("marker.type=") + GetParam(), "followers=3",
-                                    "duration_s=2"});
+  const Scenario sc =
+      loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
+                   {"sensor=image", std::string("marker.type=") + GetParam(), "followers=3", "duration_s=2"});
   const LoopRun reference = runWith(sc, false, 1);
   const LoopRun roi = runWith(sc, true, 1);
   const LoopRun roi_threads = runWith(sc, true, 2);
@@ -69,9 +70,9 @@ TEST(ImageSensorCulling, LeavesOutOnlyWhatTheCameraCannotSee) {
   // some ahead in view, some behind it and some beyond the room's walls (3 m along world x and y).
   // Untextured walls and painting: an empty tile of a textured wall interpolates its texture across
   // the tile, a tile with a vehicle's box in it samples it per pixel, a few grey levels apart.
-  const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
-                                   {"sensor=image", "marker.type=apriltag", "render.walls.texture=\"\"",
-                                    "render.painting.texture=\"\""});
+  const Scenario sc = loadScenario(
+      std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
+      {"sensor=image", "marker.type=apriltag", "render.walls.texture=\"\"", "render.painting.texture=\"\""});
   const std::size_t n = 12;
   std::vector<Pose2> poses;
   std::vector<Command> commands(n, Command{0.5, 0.25});  // moving: motion blur

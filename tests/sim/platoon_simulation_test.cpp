@@ -13,7 +13,8 @@ using namespace platoon;
 namespace {
 
 RunMetrics run(const Scenario& sc) {
-  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), std::make_shared<IdealSensor>(sc.camera, sc.sensor_noise, sc.seed));
+  PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc),
+                        std::make_shared<IdealSensor>(sc.camera, sc.sensor_noise, sc.seed));
   RunMetricsAccumulator acc(sim.controller(), sc.sim.followers, defaultSteadyStateStart(sim.controller()));
   const PpcSpec& p = sc.sim.spec;
   while (!sim.done()) {
@@ -108,15 +109,16 @@ TEST(ClosedLoop, FollowersMoveContinuouslyOnArcsBetweenSamples) {
   PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), std::make_shared<IdealSensor>(sc.camera));
   const PlatoonStep s = sim.step();
   for (std::size_t i = 1; i <= 2; ++i)
-    EXPECT_POSE_NEAR(sim.poses()[i], integrateUnicycle(s.followers[i - 1].pose, s.followers[i - 1].command, sim.period()),
-                     1e-15);
+    EXPECT_POSE_NEAR(sim.poses()[i],
+                     integrateUnicycle(s.followers[i - 1].pose, s.followers[i - 1].command, sim.period()), 1e-15);
 }
 
 TEST(SimulationConfig, RejectsMismatchedInitialStates) {
   SimulationConfig c;
   c.followers = 3;
   c.initial.resize(2);
-  EXPECT_THROW(PlatoonSimulation(c, LeaderManeuver({}, 1.0), std::make_shared<IdealSensor>(FieldOfView{})), ConfigError);
+  EXPECT_THROW(PlatoonSimulation(c, LeaderManeuver({}, 1.0), std::make_shared<IdealSensor>(FieldOfView{})),
+               ConfigError);
 }
 
 TEST(Ownership, SimulationSensorAndMetricsControllerMayBeTemporaries) {
@@ -138,5 +140,6 @@ TEST(Ownership, SimulationSensorAndMetricsControllerMayBeTemporaries) {
   EXPECT_EQ(a.steady_state_max_abs_e_d_m, b.steady_state_max_abs_e_d_m);
   EXPECT_EQ(a.steady_state_max_abs_e_beta_rad, b.steady_state_max_abs_e_beta_rad);
   EXPECT_THROW(PlatoonSimulation(sc.sim, makeLeaderManeuver(sc), std::shared_ptr<Sensor>()), std::invalid_argument);
-  EXPECT_THROW(PlatoonSimulation(sc.sim, makeLeaderManeuver(sc), std::unique_ptr<FollowerFleet>()), std::invalid_argument);
+  EXPECT_THROW(PlatoonSimulation(sc.sim, makeLeaderManeuver(sc), std::unique_ptr<FollowerFleet>()),
+               std::invalid_argument);
 }

@@ -11,7 +11,6 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -69,8 +68,8 @@ struct Disc {
   double v() const { return kCam.v0() + kCam.py() * centre_cam.y / centre_cam.z; }
   double radiusPx() const { return kCam.px() * radius_m / centre_cam.z; }
   std::string pov() const {
-    const Vec3 w = kPose.position + centre_cam.x * kPose.right() + centre_cam.y * kPose.down() +
-                   centre_cam.z * kPose.forward();
+    const Vec3 w =
+        kPose.position + centre_cam.x * kPose.right() + centre_cam.y * kPose.down() + centre_cam.z * kPose.forward();
     return "disc { " + povset::pov(w) + ", " + povset::pov(-1.0 * kPose.forward()) + ", " + std::to_string(radius_m) +
            " pigment { rgb 1 } finish { " + kEmissive + " } }\n";
   }
@@ -79,7 +78,7 @@ struct Disc {
 /// Discs at image positions off the pixel lattice, on axis and towards every corner, 12 px radius.
 std::vector<Disc> discs() {
   const double targets[][3] = {{319.5, 239.5, 1.0}, {100.3, 239.5, 1.5}, {545.27, 80.61, 0.8},
-                               {33.4, 420.85, 2.0}, {600.1, 30.2, 1.2}, {250.77, 300.13, 0.6}};
+                               {33.4, 420.85, 2.0}, {600.1, 30.2, 1.2},  {250.77, 300.13, 0.6}};
   std::vector<Disc> out;
   for (const auto& t : targets) {
     const double Z = t[2];
@@ -175,8 +174,8 @@ TEST_F(PovrayCamera, DiscCentroidsAreTheVispProjectionWithTheSetsAntialiasing) {
 TEST(PovrayWorld, HandednessAndBearingSignMatchOurFrames) {
   const double bearing = 30.0 * M_PI / 180.0, dist = 1.2, rise = 0.15;
   const Vec3 body_left{-std::sin(kPose.heading), std::cos(kPose.heading), 0};
-  const Vec3 target = kPose.position + dist * std::cos(bearing) * kPose.forward() + dist * std::sin(bearing) * body_left +
-                      Vec3{0, 0, rise};
+  const Vec3 target = kPose.position + dist * std::cos(bearing) * kPose.forward() +
+                      dist * std::sin(bearing) * body_left + Vec3{0, 0, rise};
   const double radius = 0.02;
   const std::string disc = "disc { " + povset::pov(target) + ", " + povset::pov(-1.0 * kPose.forward()) + ", " +
                            std::to_string(radius) + " pigment { rgb 1 } finish { " + kEmissive + " } }\n";
@@ -192,9 +191,9 @@ TEST(PovrayWorld, HandednessAndBearingSignMatchOurFrames) {
   EXPECT_NEAR(cv_, kCam.v0() + kCam.py() * c.y / c.z, 0.05);
   // Back through our frames: the measured pixel, at the true depth, is a marker at bearing +30 deg.
   const double Z = c.z;
-  const platoon::RangeBearing rb = platoon::predecessorFromMarkerCentre(
-      (cu - kCam.u0()) / kCam.px() * Z, (cv_ - kCam.v0()) / kCam.py() * Z, Z, platoon::CameraMount{},
-      platoon::MarkerSpec{});
+  const platoon::RangeBearing rb =
+      platoon::predecessorFromMarkerCentre((cu - kCam.u0()) / kCam.px() * Z, (cv_ - kCam.v0()) / kCam.py() * Z, Z,
+                                           platoon::CameraMount{}, platoon::MarkerSpec{});
   EXPECT_NEAR(rb.bearing, bearing, 0.05 / kCam.px());
   EXPECT_NEAR(rb.range, dist, 1e-3);
 }
@@ -215,8 +214,8 @@ TEST(PovrayWorld, TagPlateImageMapIsExactAndUnmirrored) {
   const Vec3 ex = std::cos(yaw) * kPose.right() + std::sin(yaw) * kPose.forward();
   const Vec3 ez = -std::sin(yaw) * kPose.right() + std::cos(yaw) * kPose.forward();
   const Vec3 ey{0, 0, 1};
-  const std::string object = "object {\n" + povset::povTagPlate(png.string(), plate, 0.004, 0.0, 1.0, kEmissive) + "  " +
-                             povset::povMatrix(ex, ey, ez, centre) + "\n}\n";
+  const std::string object = "object {\n" + povset::povTagPlate(png.string(), plate, 0.004, 0.0, 1.0, kEmissive) +
+                             "  " + povset::povMatrix(ex, ey, ez, centre) + "\n}\n";
   const cv::Mat I = render("plate", object, false);
   int on_plate = 0, mismatched = 0;
   for (int r = 0; r < I.rows; ++r)

@@ -130,7 +130,8 @@ bool fullyInView(Marker type, const Pose& follower, const Pose& carrier) {
   const Vec3 centre = cam.toCamera(face);
   if (!(std::hypot(centre.x, centre.z) < kInRangeFraction * kRange)) return false;
   const Vec3 to_camera = cam.position - face;
-  if (povset::dot(-1.0 * carrier.ahead(), to_camera) / povset::norm(to_camera) < std::cos(deg(kMaxFacingDeg))) return false;
+  if (povset::dot(-1.0 * carrier.ahead(), to_camera) / povset::norm(to_camera) < std::cos(deg(kMaxFacingDeg)))
+    return false;
   const double h = 0.5 * kPlateSize;
   for (int k = 0; k < 4; ++k) {
     const double side = (k & 1) ? h : -h, up = (k & 2) ? h : -h;
@@ -150,7 +151,8 @@ std::string roomInclude(Marker type) {
   s += "light_source { <1.5, 2.4, 1.0> rgb 0.55 }\n";
   s += "light_source { <-2.2, 2.4, -1.3> rgb 0.40 }\n";
   // Floor: 0.5 m checker, the pattern's cube boundary moved off the plane y = 0.
-  s += "plane { y, 0 pigment { checker rgb 0.10, rgb 0.55 scale 0.5 translate <0, 0.1, 0> } finish { specular 0.15 roughness 0.02 } }\n";
+  s += "plane { y, 0 pigment { checker rgb 0.10, rgb 0.55 scale 0.5 translate <0, 0.1, 0> } finish { specular 0.15 "
+       "roughness 0.02 } }\n";
   s += "plane { y, " + std::to_string(kRoomHeight) + " pigment { rgb 0.6 } }\n";
   const std::string plaster = "pigment { rgb 0.45 }";
   s += "plane { x, -" + std::to_string(kRoomHalfX) + " " + plaster + " }\n";
@@ -165,11 +167,11 @@ std::string roomInclude(Marker type) {
   s += "box { <-2.5, 0, -2.99>, <-1.6, 2.05, -3.0> " + door + " }\n";
   const std::string frame_pig = "pigment { rgb 0.05 }";
   const std::string painting1 =
-      "pigment { granite turbulence 0.4 color_map { [0 rgb 0.05] [0.3 rgb 0.7] [0.5 rgb 0.25] [0.7 rgb 0.9] [1 rgb 0.15] } scale 0.5 }";
+      "pigment { granite turbulence 0.4 color_map { [0 rgb 0.05] [0.3 rgb 0.7] [0.5 rgb 0.25] [0.7 rgb 0.9] [1 rgb "
+      "0.15] } scale 0.5 }";
   const std::string painting2 =
       "pigment { marble turbulence 1.2 color_map { [0 rgb 0.9] [0.4 rgb 0.2] [0.7 rgb 0.6] [1 rgb 0.95] } scale 0.3 }";
-  const std::string painting3 =
-      "pigment { wrinkles color_map { [0 rgb 0.1] [0.5 rgb 0.8] [1 rgb 0.3] } scale 0.15 }";
+  const std::string painting3 = "pigment { wrinkles color_map { [0 rgb 0.1] [0.5 rgb 0.8] [1 rgb 0.3] } scale 0.15 }";
   s += "box { <-1.55, 0.95, 2.97>, <-0.25, 1.95, 3.0> " + frame_pig + " }\n";
   s += "box { <-1.5, 1.0, 2.96>, <-0.3, 1.9, 2.97> " + painting1 + " }\n";
   s += "box { <3.97, 0.35, -2.05>, <4.0, 1.05, -0.85> " + frame_pig + " }\n";
@@ -199,9 +201,10 @@ std::string roomInclude(Marker type) {
   } else {
     // Plate local axes in the robot's frame: x = -body y, y = body z, z = body x (into the plate).
     s += "#macro Robot(TagFile)\n  union {\n    object { Robot_Body }\n";
-    s += "    box { " + b(kBodyRear - 0.001, -0.02, kBodyTop - 0.01) + ", " + b(kPlateForward + kPlateThickness, 0.02, kPlateHeight) +
-         " pigment { rgb 0.1 } }\n";
-    s += "    object {\n" + povset::povTagPlate("TAGFILE", kPlateSize, kPlateThickness, 0.04, 0.85, "ambient 0.12 diffuse 0.75");
+    s += "    box { " + b(kBodyRear - 0.001, -0.02, kBodyTop - 0.01) + ", " +
+         b(kPlateForward + kPlateThickness, 0.02, kPlateHeight) + " pigment { rgb 0.1 } }\n";
+    s += "    object {\n" +
+         povset::povTagPlate("TAGFILE", kPlateSize, kPlateThickness, 0.04, 0.85, "ambient 0.12 diffuse 0.75");
     s += "      " + povset::povMatrix({0, -1, 0}, {0, 0, 1}, {1, 0, 0}, {kPlateForward, 0, kPlateHeight}) + "\n    }\n";
     s += "  }\n#end\n";
     const std::string quoted = "\"TAGFILE\"";
@@ -232,11 +235,12 @@ Frame sampleFrame(Marker type, std::mt19937& g, int index) {
   std::snprintf(name, sizeof name, "frame_%04d.png", index);
   f.file = name;
   const double heading = uniform(g, -kPi, kPi);
-  f.follower = {-2.0 * std::cos(heading) + uniform(g, -0.4, 0.4), -1.5 * std::sin(heading) + uniform(g, -0.4, 0.4), heading};
+  f.follower = {-2.0 * std::cos(heading) + uniform(g, -0.4, 0.4), -1.5 * std::sin(heading) + uniform(g, -0.4, 0.4),
+                heading};
   const double dist = uniform(g, 0.4, 2.15), bearing = deg(uniform(g, -42, 42)), yaw = deg(uniform(g, -30, 30));
   const povset::CameraPose cam = cameraOf(f.follower);
-  const Vec3 marker_xy = cam.position + dist * std::cos(bearing) * f.follower.ahead() +
-                         dist * std::sin(bearing) * f.follower.left();
+  const Vec3 marker_xy =
+      cam.position + dist * std::cos(bearing) * f.follower.ahead() + dist * std::sin(bearing) * f.follower.left();
   Pose pred{0, 0, heading + yaw};
   const double offset = type == Marker::sphere ? 0.0 : kPlateForward;  // marker along the carrier's x
   pred.x = marker_xy.x - offset * std::cos(pred.phi), pred.y = marker_xy.y - offset * std::sin(pred.phi);
@@ -328,7 +332,8 @@ int makeScenes(const fs::path& root, unsigned seed) {
         cv::Mat m(im->height, im->width, CV_8UC1);
         for (int r = 0; r < im->height; ++r)
           for (int c = 0; c < im->width; ++c) m.at<unsigned char>(r, c) = im->buf[r * im->stride + c];
-        if (!cv::imwrite((dir / tagFile(id)).string(), m)) throw std::runtime_error((dir / tagFile(id)).string() + ": cannot write");
+        if (!cv::imwrite((dir / tagFile(id)).string(), m))
+          throw std::runtime_error((dir / tagFile(id)).string() + ": cannot write");
         image_u8_destroy(im);
       }
       tag36h11_destroy(tf);
@@ -341,7 +346,8 @@ int makeScenes(const fs::path& root, unsigned seed) {
     }
     std::ofstream csv = openForWriting(dir / "ground_truth.csv");
     csv << "file,marker,range_m,bearing_rad,camera_forward_m,camera_height_m,marker_forward_m,marker_height_m,"
-           "sphere_radius_m,tag_family,tag_size_m,tag_id,marker_yaw_rad,marker_distance_m,fully_in_view,other_vehicles\n";
+           "sphere_radius_m,tag_family,tag_size_m,tag_id,marker_yaw_rad,marker_distance_m,fully_in_view,other_"
+           "vehicles\n";
     int in_view = 0;
     for (int i = 0; i < n; ++i) {
       const Frame f = sampleFrame(type, g, i);
@@ -349,8 +355,8 @@ int makeScenes(const fs::path& root, unsigned seed) {
       {
         const fs::path pov_path = dir / (f.file.substr(0, f.file.size() - 4) + ".pov");
         std::ofstream pov = openForWriting(pov_path);
-        pov << "#include \"room.inc\"\n" << povset::povCameraStatement(kCam, cameraOf(f.follower))
-            << vehicleStatement(type, f.predecessor);
+        pov << "#include \"room.inc\"\n"
+            << povset::povCameraStatement(kCam, cameraOf(f.follower)) << vehicleStatement(type, f.predecessor);
         for (const Vehicle& o : f.others) pov << vehicleStatement(type, o);
         finish(pov, pov_path);
       }
@@ -358,7 +364,8 @@ int makeScenes(const fs::path& root, unsigned seed) {
       const double dx = p.x - f.follower.x, dy = p.y - f.follower.y;
       const double fx = dx * std::cos(f.follower.phi) + dy * std::sin(f.follower.phi);
       const double fy = -dx * std::sin(f.follower.phi) + dy * std::cos(f.follower.phi);
-      const Vec3 marker_c = cameraOf(f.follower).toCamera(sphere ? p.at(0, 0, kSphereHeight) : p.at(kPlateForward, 0, kPlateHeight));
+      const Vec3 marker_c =
+          cameraOf(f.follower).toCamera(sphere ? p.at(0, 0, kSphereHeight) : p.at(kPlateForward, 0, kPlateHeight));
       const bool full = fullyInView(type, f.follower, p);
       in_view += full;
       char row[512];

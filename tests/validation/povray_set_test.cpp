@@ -4,10 +4,10 @@
 // targets on it are in povray_targets_test.cpp.
 
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
 #include <visp3/core/vpMeterPixelConversion.h>
 #include <visp3/core/vpPoint.h>
 #include <visp3/detection/vpDetectorAprilTag.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <cstdlib>

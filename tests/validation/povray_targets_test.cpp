@@ -15,6 +15,8 @@ using platoon::test::povrayStats;
 TEST(PovrayTargets, SphereTrackerMeetsTheTargets) { expectWithin(povrayStats("sphere"), {95.0, 1.0, 3.0, 0.05, 0.2}); }
 
 // detected >= 97 %, range error median / max <= 0.4 % / 1.0 %, bearing <= 0.03 / 0.1 deg, 0 wrong.
-TEST(PovrayTargets, AprilTagTrackerMeetsTheTargets) { expectWithin(povrayStats("apriltag"), {97.0, 0.4, 1.0, 0.03, 0.1}); }
+TEST(PovrayTargets, AprilTagTrackerMeetsTheTargets) {
+  expectWithin(povrayStats("apriltag"), {97.0, 0.4, 1.0, 0.03, 0.1});
+}
 
 }  // namespace

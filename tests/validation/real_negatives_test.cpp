@@ -22,9 +22,9 @@
 
 #include "platoon/camera/camera_response.hpp"
 #include "platoon/io/formats/grey_image.hpp"
+#include "platoon/io/runners/labelled_dataset.hpp"
 #include "platoon/perception/marker_tracker.hpp"
 #include "platoon/render/renderer.hpp"
-#include "platoon/io/runners/labelled_dataset.hpp"
 
 namespace {
 
@@ -114,7 +114,8 @@ TEST(RealNegatives, NoTrackerReportsAMeasurementOnMarkerFreeFootage) {
     const auto mt = platoon::makeTracker(cam, {}, tagSpec(), kOptions)->track(I);
     if (claimsAMarker(mt)) {
       ++tag_claims;
-      ADD_FAILURE() << "apriltag tracker: " << f << ": " << platoon::toString(mt.status) << ", d = " << mt.range << " m";
+      ADD_FAILURE() << "apriltag tracker: " << f << ": " << platoon::toString(mt.status) << ", d = " << mt.range
+                    << " m";
     }
     for (const auto& msg : decodedTags(I)) ++tags_decoded, ADD_FAILURE() << f << ": " << msg;
   }
@@ -139,9 +140,11 @@ TEST(RealNegatives, NoMeasurementFromOneTrackerOverTheWholeSequence) {
     const vpImage<unsigned char> I = readFrame(f);
     ASSERT_EQ(I.getWidth(), cam.width) << f;
     const auto ms = sphere->track(I);
-    if (claimsAMarker(ms)) ++sphere_claims, ADD_FAILURE() << "sphere tracker: " << f << ": " << platoon::toString(ms.status);
+    if (claimsAMarker(ms))
+      ++sphere_claims, ADD_FAILURE() << "sphere tracker: " << f << ": " << platoon::toString(ms.status);
     const auto mt = tag->track(I);
-    if (claimsAMarker(mt)) ++tag_claims, ADD_FAILURE() << "apriltag tracker: " << f << ": " << platoon::toString(mt.status);
+    if (claimsAMarker(mt))
+      ++tag_claims, ADD_FAILURE() << "apriltag tracker: " << f << ": " << platoon::toString(mt.status);
   }
   EXPECT_EQ(sphere_claims, 0) << "of " << files.size() << " frames";
   EXPECT_EQ(tag_claims, 0) << "of " << files.size() << " frames";
@@ -155,7 +158,9 @@ const char* const kControlFrames[] = {"mbt/cube/image0000.pgm", "mbt/cube/image0
 // real frame in linear intensity (the frame taken as sRGB, as the trackers assume by default), at a
 // place and distance the tracker is specified for. The same tracker as above must measure it.
 TEST(RealNegatives, PositiveControlFindsASphereDrawnIntoTheSameFrames) {
-  struct Place { double X, Y, Z; };  // sphere centre in the camera frame [m]
+  struct Place {
+    double X, Y, Z;
+  };  // sphere centre in the camera frame [m]
   const Place places[] = {{0.15, 0.05, 1.0}, {-0.35, -0.08, 1.4}, {0.30, 0.10, 0.8}};
   platoon::RenderOptions opt = platoon::voidTestPattern();
   opt.response.noise_sigma = 0;  // the real frame brings its own
@@ -211,8 +216,10 @@ TEST(RealNegatives, PositiveControlFindsATagPastedIntoTheSameFrames) {
       u_min = std::min(u_min, u), u_max = std::max(u_max, u), v_min = std::min(v_min, v), v_max = std::max(v_max, v);
     }
     const int margin = 6;
-    const int r0 = std::max(0, static_cast<int>(v_min) - margin), r1 = std::min<int>(I.getHeight() - 1, static_cast<int>(v_max) + margin);
-    const int c0 = std::max(0, static_cast<int>(u_min) - margin), c1 = std::min<int>(I.getWidth() - 1, static_cast<int>(u_max) + margin);
+    const int r0 = std::max(0, static_cast<int>(v_min) - margin),
+              r1 = std::min<int>(I.getHeight() - 1, static_cast<int>(v_max) + margin);
+    const int c0 = std::max(0, static_cast<int>(u_min) - margin),
+              c1 = std::min<int>(I.getWidth() - 1, static_cast<int>(u_max) + margin);
     for (int r = r0; r <= r1; ++r)
       for (int c = c0; c <= c1; ++c) I[r][c] = src[r][c];
     const std::string what = std::string(kControlFrames[used]) + " + " + f.image_path;

@@ -1,9 +1,9 @@
 #include "platoon/calib/calibration.hpp"
 
+#include <visp3/core/vpPixelMeterConversion.h>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/calib3d.hpp>
-#include <visp3/core/vpPixelMeterConversion.h>
 #include <opencv2/imgproc.hpp>
 
 #include "platoon/core/config_error.hpp"
@@ -67,13 +67,14 @@ std::vector<cv::Point2f> detectTarget(const cv::Mat& grey, const CalibrationTarg
   std::vector<cv::Point2f> pts;
   bool found = false;
   if (target.pattern == PatternType::chessboard) {
-    found = cv::findChessboardCorners(grey, target.board, pts,
-                                      cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK);
+    found = cv::findChessboardCorners(
+        grey, target.board, pts, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK);
     if (found)
       cv::cornerSubPix(grey, pts, cv::Size(5, 5), cv::Size(-1, -1),
                        cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-4));
   } else {
-    const int flags = target.pattern == PatternType::circles ? cv::CALIB_CB_SYMMETRIC_GRID : cv::CALIB_CB_ASYMMETRIC_GRID;
+    const int flags =
+        target.pattern == PatternType::circles ? cv::CALIB_CB_SYMMETRIC_GRID : cv::CALIB_CB_ASYMMETRIC_GRID;
     found = cv::findCirclesGrid(grey, target.board, pts, flags);
   }
   if (!found) pts.clear();
@@ -134,14 +135,15 @@ CalibrationResult calibrate(const std::vector<CalibrationView>& views, cv::Size 
                       aspect | cv::CALIB_USE_INTRINSIC_GUESS | cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2 | cv::CALIB_FIX_K3 |
                           cv::CALIB_ZERO_TANGENT_DIST,
                       crit);
-  r.visp_plain.initPersProjWithoutDistortion(K0.at<double>(0, 0), K0.at<double>(1, 1), K0.at<double>(0, 2), K0.at<double>(1, 2));
+  r.visp_plain.initPersProjWithoutDistortion(K0.at<double>(0, 0), K0.at<double>(1, 1), K0.at<double>(0, 2),
+                                             K0.at<double>(1, 2));
   r.visp_plain_fit = reprojection(obj, views, rv, tv, K0, D0);
 
   // ViSP with kud = k1 (k2 = k3 = p1 = p2 = 0), kdu its least-squares inverse.
   cv::Mat K1 = initialK(), D1 = cv::Mat::zeros(1, 5, CV_64F);
-  cv::calibrateCamera(obj, img, size, K1, D1, r.rvecs, r.tvecs,
-                      aspect | cv::CALIB_USE_INTRINSIC_GUESS | cv::CALIB_FIX_K2 | cv::CALIB_FIX_K3 | cv::CALIB_ZERO_TANGENT_DIST,
-                      crit);
+  cv::calibrateCamera(
+      obj, img, size, K1, D1, r.rvecs, r.tvecs,
+      aspect | cv::CALIB_USE_INTRINSIC_GUESS | cv::CALIB_FIX_K2 | cv::CALIB_FIX_K3 | cv::CALIB_ZERO_TANGENT_DIST, crit);
   const double px = K1.at<double>(0, 0), py = K1.at<double>(1, 1), u0 = K1.at<double>(0, 2), v0 = K1.at<double>(1, 2);
   const double kud = D1.at<double>(0, 0);
   double num = 0.0, den = 0.0;

@@ -31,7 +31,8 @@ cv::Mat makeTargetImage(const CalibrationTarget& t, double dpi, double margin_m)
     // Square edges at rounded cumulative positions: the printed board has its stated size exactly.
     const int cols = t.board.width + 1, rows = t.board.height + 1;
     auto edge = [&](int k) { return px(margin_m + k * t.square_m, dpi); };
-    cv::Mat img(px(2 * margin_m + rows * t.square_m, dpi), px(2 * margin_m + cols * t.square_m, dpi), CV_8UC1, cv::Scalar(255));
+    cv::Mat img(px(2 * margin_m + rows * t.square_m, dpi), px(2 * margin_m + cols * t.square_m, dpi), CV_8UC1,
+                cv::Scalar(255));
     for (int r = 0; r < rows; ++r)
       for (int c = 0; c < cols; ++c)
         if ((r + c) % 2 == 0) img(cv::Rect(edge(c), edge(r), edge(c + 1) - edge(c), edge(r + 1) - edge(r))).setTo(0);
@@ -43,7 +44,8 @@ cv::Mat makeTargetImage(const CalibrationTarget& t, double dpi, double margin_m)
   const int radius = std::max(1, s / 4);
   cv::Mat img(px(h, dpi) + 2 * (m + radius), px(w, dpi) + 2 * (m + radius), CV_8UC1, cv::Scalar(255));
   for (const auto& p : pts)
-    cv::circle(img, cv::Point(m + radius + px(p.x, dpi), m + radius + px(p.y, dpi)), radius, cv::Scalar(0), cv::FILLED, cv::LINE_AA);
+    cv::circle(img, cv::Point(m + radius + px(p.x, dpi), m + radius + px(p.y, dpi)), radius, cv::Scalar(0), cv::FILLED,
+               cv::LINE_AA);
   return img;
 }
 

@@ -19,16 +19,17 @@ vpColVector corner(const CalibrationTarget& t, int c, int r) {
 }  // namespace
 
 std::vector<vpHomogeneousMatrix> syntheticBoardPoses() {
-  const double tilt[][3] = {{0, 0, 0},     {25, 0, 0},     {-25, 0, 0},   {0, 25, 0},   {0, -25, 0},
-                            {20, 20, 10},  {-20, 20, -10}, {20, -20, 5},  {-20, -20, -5}, {0, 0, 30},
-                            {30, 10, 0},   {-10, 30, 15},  {10, -30, -15}, {15, 15, 45}, {-15, -15, -30}};
-  const double off[][3] = {{0, 0, 0.55},       {0.08, 0.05, 0.6},  {-0.08, -0.05, 0.6}, {0.1, -0.07, 0.65},
-                           {-0.1, 0.07, 0.65},  {0.12, 0.08, 0.7},  {-0.12, 0.08, 0.7},  {0.12, -0.08, 0.7},
-                           {-0.12, -0.08, 0.7}, {0.0, 0.0, 0.5},    {0.05, -0.1, 0.75},  {-0.15, 0.02, 0.7},
-                           {0.15, -0.02, 0.7},  {0.0, 0.1, 0.6},    {0.0, -0.1, 0.6}};
+  const double tilt[][3] = {{0, 0, 0},    {25, 0, 0},     {-25, 0, 0},    {0, 25, 0},     {0, -25, 0},
+                            {20, 20, 10}, {-20, 20, -10}, {20, -20, 5},   {-20, -20, -5}, {0, 0, 30},
+                            {30, 10, 0},  {-10, 30, 15},  {10, -30, -15}, {15, 15, 45},   {-15, -15, -30}};
+  const double off[][3] = {{0, 0, 0.55},        {0.08, 0.05, 0.6}, {-0.08, -0.05, 0.6}, {0.1, -0.07, 0.65},
+                           {-0.1, 0.07, 0.65},  {0.12, 0.08, 0.7}, {-0.12, 0.08, 0.7},  {0.12, -0.08, 0.7},
+                           {-0.12, -0.08, 0.7}, {0.0, 0.0, 0.5},   {0.05, -0.1, 0.75},  {-0.15, 0.02, 0.7},
+                           {0.15, -0.02, 0.7},  {0.0, 0.1, 0.6},   {0.0, -0.1, 0.6}};
   std::vector<vpHomogeneousMatrix> p;
   for (int k = 0; k < 15; ++k)
-    p.emplace_back(off[k][0], off[k][1], off[k][2], vpMath::rad(tilt[k][0]), vpMath::rad(tilt[k][1]), vpMath::rad(tilt[k][2]));
+    p.emplace_back(off[k][0], off[k][1], off[k][2], vpMath::rad(tilt[k][0]), vpMath::rad(tilt[k][1]),
+                   vpMath::rad(tilt[k][2]));
   return p;
 }
 
@@ -65,7 +66,8 @@ cv::Mat renderChessboardView(const CalibrationTarget& t, const SyntheticCamera& 
   return out;
 }
 
-cv::Point2d trueCornerPixel(const CalibrationTarget& t, const SyntheticCamera& c, const vpHomogeneousMatrix& cMo, int col, int row) {
+cv::Point2d trueCornerPixel(const CalibrationTarget& t, const SyntheticCamera& c, const vpHomogeneousMatrix& cMo,
+                            int col, int row) {
   const vpColVector p = cMo * corner(t, col, row);
   const double x = p[0] / p[2], y = p[1] / p[2];
   const double g = 1.0 + c.k1 * (x * x + y * y);

@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <optional>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "platoon/core/config_error.hpp"
 #include "platoon/core/enum_names.hpp"
@@ -35,7 +35,8 @@ CameraFileFormat parseCameraFileFormat(const std::string& name, const std::strin
 CameraFile loadCameraFile(const std::string& path, const std::string& name, double range_m) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".xml") return loadCameraFileAs(path, CameraFileFormat::visp_xml, name, range_m);
-  if (ext != ".yml" && ext != ".yaml") throw ConfigError("", "camera file must be ViSP .xml or OpenCV .yml/.yaml", path);
+  if (ext != ".yml" && ext != ".yaml")
+    throw ConfigError("", "camera file must be ViSP .xml or OpenCV .yml/.yaml", path);
   return loadCameraFileAs(path, CameraFileFormat::opencv_yaml, name, range_m);
 }
 
@@ -64,8 +65,10 @@ CameraFile loadCameraFileAs(const std::string& path, CameraFileFormat format, co
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError("", "not an OpenCV calibration file (YAML syntax error at line " +
-                              std::to_string(e.mark.line + 1) + ": " + e.msg + ")", path);
+    throw ConfigError("",
+                      "not an OpenCV calibration file (YAML syntax error at line " + std::to_string(e.mark.line + 1) +
+                          ": " + e.msg + ")",
+                      path);
   }
   if (!root.IsMap()) throw ConfigError("", "not an OpenCV calibration file (expected a map of keys)", path);
   auto need = [&](const YAML::Node& map, const std::string& key) {
@@ -94,7 +97,8 @@ CameraFile loadCameraFileAs(const std::string& path, CameraFileFormat format, co
     cv::Mat m(static_cast<int>(rows), static_cast<int>(cols), CV_64F);
     const YAML::Node data = need(n, "data");
     if (!data.IsSequence() || data.size() != m.total())
-      throw ConfigError(key, "malformed matrix (data must hold rows x cols = " + std::to_string(m.total()) + " numbers)", path);
+      throw ConfigError(
+          key, "malformed matrix (data must hold rows x cols = " + std::to_string(m.total()) + " numbers)", path);
     for (std::size_t k = 0; k < m.total(); ++k)
       if (!number(data[k], m.at<double>(static_cast<int>(k)))) throw ConfigError(key, "must be finite", path);
     return m;
@@ -157,14 +161,16 @@ void saveCameraXml(const std::string& path, const vpCameraParameters& plain, con
     a = parser.save(plain, part, name, width, height, info);
     b = parser.save(distorted, part, name, width, height);
   }
-  if (a == vpXmlParserCamera::SEQUENCE_OK && b == vpXmlParserCamera::SEQUENCE_OK) std::filesystem::rename(part, path, ec);
+  if (a == vpXmlParserCamera::SEQUENCE_OK && b == vpXmlParserCamera::SEQUENCE_OK)
+    std::filesystem::rename(part, path, ec);
   if (a != vpXmlParserCamera::SEQUENCE_OK || b != vpXmlParserCamera::SEQUENCE_OK || ec) {
     std::filesystem::remove(part, ec);
     throw ConfigError("", "cannot write camera file", path);
   }
 }
 
-void saveCameraXml(const std::string& path, const CameraModel& camera, const std::string& name, const std::string& info) {
+void saveCameraXml(const std::string& path, const CameraModel& camera, const std::string& name,
+                   const std::string& info) {
   const vpCameraParameters& c = camera.cam;
   vpCameraParameters plain, distorted;
   plain.initPersProjWithoutDistortion(c.get_px(), c.get_py(), c.get_u0(), c.get_v0());

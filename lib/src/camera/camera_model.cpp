@@ -119,8 +119,8 @@ std::string selectCameraInXml(const std::string& path, const std::string& name) 
   if (names.empty()) throw ConfigError("", "no <camera> element: not a ViSP camera file", path);
   if (name.empty()) {
     if (names.size() == 1) return names.front();
-    throw ConfigError("camera", std::to_string(names.size()) + " cameras in the file (" + quotedList(names) + "): name one",
-                      path);
+    throw ConfigError(
+        "camera", std::to_string(names.size()) + " cameras in the file (" + quotedList(names) + "): name one", path);
   }
   if (std::find(names.begin(), names.end(), name) == names.end())
     throw ConfigError("camera '" + name + "'", "not found; the file holds " + quotedList(names), path);
@@ -158,8 +158,9 @@ CameraModel loadCameraXml(const std::string& path, const std::string& name, bool
     throw ConfigError(field, "not a readable ViSP camera file: " + e.getStringMessage(), path);
   }
   if (status != vpXmlParserCamera::SEQUENCE_OK)
-    throw ConfigError(field, std::string("not found with model ") +
-                                 (with_distortion ? "perspectiveProjWithDistortion" : "perspectiveProjWithoutDistortion"),
+    throw ConfigError(field,
+                      std::string("not found with model ") +
+                          (with_distortion ? "perspectiveProjWithDistortion" : "perspectiveProjWithoutDistortion"),
                       path);
   c.width = parser.getWidth();
   c.height = parser.getHeight();

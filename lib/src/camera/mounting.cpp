@@ -16,13 +16,20 @@ namespace {
 // Columns: the camera (or marker) axes x, y, z expressed in the body frame.
 vpRotationMatrix bodyFromOptical() {
   vpRotationMatrix R;
-  R[0][0] = 0;  R[0][1] = 0;  R[0][2] = 1;
-  R[1][0] = -1; R[1][1] = 0;  R[1][2] = 0;
-  R[2][0] = 0;  R[2][1] = -1; R[2][2] = 0;
+  R[0][0] = 0;
+  R[0][1] = 0;
+  R[0][2] = 1;
+  R[1][0] = -1;
+  R[1][1] = 0;
+  R[1][2] = 0;
+  R[2][0] = 0;
+  R[2][1] = -1;
+  R[2][2] = 0;
   return R;
 }
 
-constexpr std::array<EnumName<MarkerType>, 2> kMarkerTypes{{{MarkerType::sphere, "sphere"}, {MarkerType::apriltag, "apriltag"}}};
+constexpr std::array<EnumName<MarkerType>, 2> kMarkerTypes{
+    {{MarkerType::sphere, "sphere"}, {MarkerType::apriltag, "apriltag"}}};
 
 constexpr std::array<EnumName<TagFamily>, 4> kTagFamilies{{{TagFamily::tag36h11, "36h11"},
                                                            {TagFamily::tag25h9, "25h9"},
@@ -64,7 +71,8 @@ vpHomogeneousMatrix markerInCamera(const Pose2& follower, const Pose2& carrier, 
   return (wMb(follower) * bMc(camera)).inverse() * wMb(carrier) * bMo(marker);
 }
 
-RangeBearing predecessorFromMarker(const vpHomogeneousMatrix& cMo, const CameraMount& camera, const MarkerSpec& marker) {
+RangeBearing predecessorFromMarker(const vpHomogeneousMatrix& cMo, const CameraMount& camera,
+                                   const MarkerSpec& marker) {
   // Predecessor body in the follower body: bMp = bMc cMo (bMo)^-1.
   const vpHomogeneousMatrix bMp = bMc(camera) * cMo * bMo(marker).inverse();
   return RangeBearing{std::hypot(bMp[0][3], bMp[1][3]), std::atan2(bMp[1][3], bMp[0][3])};

@@ -12,10 +12,10 @@ FollowerDecision FollowerController::decide(const Measurement& measured, double 
 FollowerDecision FollowerController::decide(const Measurement& measured, const PerformanceAt& rho,
                                             double step_period_s) {
   // The law's output is built in place (no copy of PpcOutput on the way).
-  FollowerDecision d{measured.visible ? law_.compute(measured.range, measured.bearing, rho,
-                                                     step_period_s > 0.0 ? step_period_s
-                                                                         : law_.gains().bearing_step_period_s)
-                                      : PpcOutput{}};
+  FollowerDecision d{measured.visible
+                         ? law_.compute(measured.range, measured.bearing, rho,
+                                        step_period_s > 0.0 ? step_period_s : law_.gains().bearing_step_period_s)
+                         : PpcOutput{}};
   const bool seen = measured.visible && d.ppc.status != ControlStatus::invalid_measurement;
   d.command = loss_.apply(seen, d.ppc.command, rho.t);
   d.mode = loss_.mode();

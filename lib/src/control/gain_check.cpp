@@ -2,8 +2,7 @@
 
 namespace platoon {
 
-LoopGainReport analyzeLoopGains(const PpcController& c, double control_period_s,
-                                double edge_fraction) {
+LoopGainReport analyzeLoopGains(const PpcController& c, double control_period_s, double edge_fraction) {
   const Funnel& fd = c.funnelD();
   const Funnel& fb = c.funnelBeta();
   const double sum_d = 1.0 / fd.m_lower + 1.0 / fd.m_upper;

@@ -5,8 +5,7 @@
 
 namespace platoon {
 
-PerformanceFunction::PerformanceFunction(double rho_inf, double m_max, double l)
-    : limit_(rho_inf / m_max), l_(l) {}
+PerformanceFunction::PerformanceFunction(double rho_inf, double m_max, double l) : limit_(rho_inf / m_max), l_(l) {}
 
 double PerformanceFunction::operator()(double t) const {
   return (1.0 - limit_) * std::exp(-l_ * std::max(t, 0.0)) + limit_;

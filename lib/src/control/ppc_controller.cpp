@@ -54,20 +54,19 @@ void PpcController::validate(const PpcSpec& s, const PpcGains& g) {
   require(std::isfinite(s.d_col) && s.d_col > 0.0, "d_col", "must be > 0", s.d_col);
   require(std::isfinite(s.d_des) && s.d_des > s.d_col, "d_des", "must be > d_col", s.d_des);
   require(std::isfinite(s.d_con) && s.d_con > s.d_des, "d_con", "must be > d_des", s.d_con);
-  require(std::isfinite(s.beta_con) && s.beta_con > 0.0 && s.beta_con < kPi / 2, "beta_con",
-          "must be in (0, 90) deg", rad2deg(s.beta_con));
+  require(std::isfinite(s.beta_con) && s.beta_con > 0.0 && s.beta_con < kPi / 2, "beta_con", "must be in (0, 90) deg",
+          rad2deg(s.beta_con));
   const double m_max_d = std::max(s.d_des - s.d_col, s.d_con - s.d_des);
   require(std::isfinite(s.rho_inf_d) && s.rho_inf_d > 0.0 && s.rho_inf_d < m_max_d, "rho_inf_d",
           "must be in (0, max(d_des - d_col, d_con - d_des))", s.rho_inf_d);
-  require(std::isfinite(s.rho_inf_beta) && s.rho_inf_beta > 0.0 && s.rho_inf_beta < s.beta_con,
-          "rho_inf_beta", "must be in (0, beta_con)", rad2deg(s.rho_inf_beta));
+  require(std::isfinite(s.rho_inf_beta) && s.rho_inf_beta > 0.0 && s.rho_inf_beta < s.beta_con, "rho_inf_beta",
+          "must be in (0, beta_con)", rad2deg(s.rho_inf_beta));
   require(std::isfinite(s.l_d) && s.l_d > 0.0, "l_d", "must be > 0", s.l_d);
   require(std::isfinite(s.l_beta) && s.l_beta > 0.0, "l_beta", "must be > 0", s.l_beta);
   require(std::isfinite(g.k_d) && g.k_d > 0.0, "k_d", "must be > 0", g.k_d);
   require(std::isfinite(g.k_beta) && g.k_beta > 0.0, "k_beta", "must be > 0", g.k_beta);
   require(std::isfinite(g.v_max) && g.v_max >= 0.0, "v_max", "must be >= 0 (0 = no limit)", g.v_max);
-  require(std::isfinite(g.omega_max) && g.omega_max >= 0.0, "omega_max",
-          "must be >= 0 (0 = no limit)", g.omega_max);
+  require(std::isfinite(g.omega_max) && g.omega_max >= 0.0, "omega_max", "must be >= 0 (0 = no limit)", g.omega_max);
   require(g.xi_margin > 0.0 && g.xi_margin < 1.0, "xi_margin", "must be in (0, 1)", g.xi_margin);
   require(std::isfinite(g.bearing_step_period_s) && g.bearing_step_period_s >= 0.0, "bearing_step_period_s",
           "must be >= 0 (0 = off)", g.bearing_step_period_s);
@@ -76,8 +75,7 @@ void PpcController::validate(const PpcSpec& s, const PpcGains& g) {
 PpcController::PpcController(const PpcSpec& spec, const PpcGains& gains)
     : spec_((validate(spec, gains), spec)),
       gains_(gains),
-      funnel_d_(Funnel::fromMargins(spec.d_des - spec.d_col, spec.d_con - spec.d_des, spec.rho_inf_d,
-                                    spec.l_d)),
+      funnel_d_(Funnel::fromMargins(spec.d_des - spec.d_col, spec.d_con - spec.d_des, spec.rho_inf_d, spec.l_d)),
       funnel_beta_(Funnel::fromMargins(spec.beta_con, spec.beta_con, spec.rho_inf_beta, spec.l_beta)) {}
 
 PpcOutput PpcController::compute(double d, double beta, double t) const {
@@ -106,8 +104,7 @@ PpcOutput PpcController::compute(double d, double beta, const PerformanceAt& rho
   out.xi_d = out.e_d / out.rho_d;
   out.xi_beta = out.e_beta / out.rho_beta;
   const bool out_d = clampInside(out.xi_d, funnel_d_.m_lower, funnel_d_.m_upper, gains_.xi_margin);
-  const bool out_beta =
-      clampInside(out.xi_beta, funnel_beta_.m_lower, funnel_beta_.m_upper, gains_.xi_margin);
+  const bool out_beta = clampInside(out.xi_beta, funnel_beta_.m_lower, funnel_beta_.m_upper, gains_.xi_margin);
   out.status = out_d && out_beta ? ControlStatus::outside_funnel_both
                : out_d           ? ControlStatus::outside_funnel_d
                : out_beta        ? ControlStatus::outside_funnel_beta

@@ -17,10 +17,10 @@ struct Discard : std::streambuf {
 
 /// One standard stream's redirection, shared by every instance alive on it.
 struct Redirection {
-  int depth{0};                                   // instances alive
+  int depth{0};  // instances alive
   Discard discard;
-  std::streambuf* buffers[2]{nullptr, nullptr};   // the C++ streams' own buffers, put back at the end
-  int saved{-1};                                  // the original descriptor, -1 if it could not be redirected
+  std::streambuf* buffers[2]{nullptr, nullptr};  // the C++ streams' own buffers, put back at the end
+  int saved{-1};                                 // the original descriptor, -1 if it could not be redirected
 };
 
 std::mutex g_mutex;
@@ -54,7 +54,7 @@ SilencedOutput::SilencedOutput(StdStream stream) : stream_(stream) {
     if (streams[i]) r.buffers[i] = streams[i]->rdbuf(&r.discard);
   const int fd = stream == StdStream::out ? STDOUT_FILENO : STDERR_FILENO;
   const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-  if (null < 0) return;  // the descriptor stays as it is
+  if (null < 0) return;                       // the descriptor stays as it is
   r.saved = ::fcntl(fd, F_DUPFD_CLOEXEC, 0);  // a child started meanwhile must not inherit it
   if (r.saved >= 0 && ::dup2(null, fd) < 0) {
     ::close(r.saved);

@@ -76,12 +76,8 @@ Command LeaderManeuver::at(double t) const {
   double omega = 0.0;
   switch (s.type) {
     case SegmentType::straight: break;
-    case SegmentType::turn:
-      omega = s.omega * rise * blend(s.duration_s - tau, ramp);
-      break;
-    case SegmentType::s_curve:
-      omega = s.omega * std::sin(2.0 * kPi * tau / s.duration_s);
-      break;
+    case SegmentType::turn: omega = s.omega * rise * blend(s.duration_s - tau, ramp); break;
+    case SegmentType::s_curve: omega = s.omega * std::sin(2.0 * kPi * tau / s.duration_s); break;
   }
   return Command{v, omega};
 }

@@ -35,7 +35,7 @@ RangeBearing rangeBearing(const Pose2& f, const Pose2& pred) {
   const double dy = pred.y - f.y;
   const double c = std::cos(f.phi);
   const double s = std::sin(f.phi);
-  const double px = c * dx + s * dy;   // R(-phi) applied to the world offset
+  const double px = c * dx + s * dy;  // R(-phi) applied to the world offset
   const double py = -s * dx + c * dy;
   return RangeBearing{std::hypot(px, py), std::atan2(py, px)};
 }

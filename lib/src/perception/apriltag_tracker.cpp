@@ -26,8 +26,9 @@ ImageOutline quadOutline(const std::array<vpImagePoint, 4>& c) {
   return o;
 }
 
-constexpr std::array<EnumName<PoseMethod>, 3> kPoseMethods{
-    {{PoseMethod::homography, "homography"}, {PoseMethod::vvs, "vvs"}, {PoseMethod::ortho_iteration, "ortho_iteration"}}};
+constexpr std::array<EnumName<PoseMethod>, 3> kPoseMethods{{{PoseMethod::homography, "homography"},
+                                                            {PoseMethod::vvs, "vvs"},
+                                                            {PoseMethod::ortho_iteration, "ortho_iteration"}}};
 
 vpDetectorAprilTag::vpAprilTagFamily family(TagFamily f) {
   switch (f) {
@@ -126,8 +127,12 @@ const char* toString(TrackStatus s) {
 
 AprilTagTracker::AprilTagTracker(const CameraModel& camera, const CameraMount& mount, const MarkerSpec& marker,
                                  const TrackerOptions& options)
-    : camera_(camera), response_(CameraResponse::parse(options.response)),
-      border_modules_(options.refine_corners ? borderModules(marker.tag_family) : 0), mount_(mount), marker_(marker), opt_(options),
+    : camera_(camera),
+      response_(CameraResponse::parse(options.response)),
+      border_modules_(options.refine_corners ? borderModules(marker.tag_family) : 0),
+      mount_(mount),
+      marker_(marker),
+      opt_(options),
       detector_(family(marker.tag_family), poseMethod(options.pose_method)) {
   if (!(options.quad_decimate >= 1.0)) throw ConfigError("tracker.quad_decimate", "must be >= 1");
   if (!(options.quad_sigma >= 0.0)) throw ConfigError("tracker.quad_sigma", "must be >= 0");
@@ -244,7 +249,8 @@ namespace {
 bool cutByBorder(const std::array<vpImagePoint, 4>& q, double margin, unsigned W, unsigned H) {
   bool cut = false;
   for (const vpImagePoint& p : q)
-    cut = cut || p.get_u() < margin || p.get_v() < margin || p.get_u() > W - 1.0 - margin || p.get_v() > H - 1.0 - margin;
+    cut =
+        cut || p.get_u() < margin || p.get_v() < margin || p.get_u() > W - 1.0 - margin || p.get_v() > H - 1.0 - margin;
   return cut;
 }
 
@@ -272,8 +278,8 @@ bool tagEdges(const std::array<vpImagePoint, 4>& c, int modules, std::array<Edge
     e.nu = -e.tv, e.nv = e.tu;
     if (e.nu * (a.get_u() - cu) + e.nv * (a.get_v() - cv) < 0.0) e.nu = -e.nu, e.nv = -e.nv;
     // A module across this edge: the neighbouring edges' length sets it.
-    e.half_module = 0.5 * std::min(vpImagePoint::distance(c[(k + 3) % 4], a), vpImagePoint::distance(b, c[(k + 2) % 4])) /
-                    modules;
+    e.half_module =
+        0.5 * std::min(vpImagePoint::distance(c[(k + 3) % 4], a), vpImagePoint::distance(b, c[(k + 2) % 4])) / modules;
   }
   return true;
 }
@@ -288,7 +294,8 @@ void profileBase(const Edge& e, int j, int n, double& bu, double& bv) {
 // Mean of 3 samples around distance r along the edge's normal from (bu, bv).
 double mean3(const LinearImage& L, const Edge& e, double bu, double bv, double r) {
   return (L(bu + (r - 0.25) * e.nu, bv + (r - 0.25) * e.nv) + L(bu + r * e.nu, bv + r * e.nv) +
-          L(bu + (r + 0.25) * e.nu, bv + (r + 0.25) * e.nv)) / 3.0;
+          L(bu + (r + 0.25) * e.nu, bv + (r + 0.25) * e.nv)) /
+         3.0;
 }
 
 // Black and white levels of the tag, in the middles of its black ring and of the white ring
@@ -305,7 +312,8 @@ bool tagLevels(const LinearImage& L, const std::array<Edge, 4>& edges, double& b
       for (int j = 0, n = profileCount(e); j < n; ++j) {
         double bu = 0, bv = 0;
         profileBase(e, j, n, bu, bv);
-        if (!L.inside(bu - (w + 0.25) * e.nu, bv - (w + 0.25) * e.nv) || !L.inside(bu + (w + 0.25) * e.nu, bv + (w + 0.25) * e.nv))
+        if (!L.inside(bu - (w + 0.25) * e.nu, bv - (w + 0.25) * e.nv) ||
+            !L.inside(bu + (w + 0.25) * e.nu, bv + (w + 0.25) * e.nv))
           continue;
         blacks.push_back(mean3(L, e, bu, bv, -w));
         whites.push_back(mean3(L, e, bu, bv, w));
@@ -361,8 +369,9 @@ void AprilTagTracker::rememberCorners(const std::array<vpImagePoint, 4>& c) {
   last_bottom_ = std::max({c[0].get_v(), c[1].get_v(), c[2].get_v(), c[3].get_v()});
 }
 
-void AprilTagTracker::addTagCorners(vpPose& pose, const std::array<vpImagePoint, 4>& c, const vpHomogeneousMatrix& detected,
-                                    const vpCameraParameters& cam, int left, int top) const {
+void AprilTagTracker::addTagCorners(vpPose& pose, const std::array<vpImagePoint, 4>& c,
+                                    const vpHomogeneousMatrix& detected, const vpCameraParameters& cam, int left,
+                                    int top) const {
   const double h = 0.5 * marker_.tag_size_m;
   for (const vpImagePoint& p : c) {
     double best = INFINITY, bx = 0, by = 0;
@@ -414,8 +423,8 @@ MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, cons
   // its decimation.
   const int min_side = std::max(8, 5 * static_cast<int>(std::ceil(opt_.quad_decimate)));
   if (right - left < min_side || bottom - top < min_side) return out;
-  const bool whole = left == 0 && top == 0 && right == static_cast<int>(I.getWidth()) &&
-                     bottom == static_cast<int>(I.getHeight());
+  const bool whole =
+      left == 0 && top == 0 && right == static_cast<int>(I.getWidth()) && bottom == static_cast<int>(I.getHeight());
   // detect() takes a non-const image in ViSP 3.5: always hand it our own copy (or crop).
   window_.resize(static_cast<unsigned>(bottom - top), static_cast<unsigned>(right - left));
   for (int r = top; r < bottom; ++r) std::copy(I[r] + left, I[r] + right, window_[r - top]);

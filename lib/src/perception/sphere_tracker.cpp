@@ -9,31 +9,31 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "platoon/core/config_error.hpp"
 #include "linear_image.hpp"
+#include "platoon/core/config_error.hpp"
 
 namespace platoon {
 namespace {
 
-constexpr int kDecimation = 4;         // candidate search on 4x4 blocks
-constexpr int kPreselect = 20;          // blobs looked at cheaply per tracker.max_candidates
-constexpr int kVerified = 20;           // round blobs verified per tracker.max_candidates
-constexpr double kSurroundFloor = 4.0;  // added to the surround's deviation: noise and fine texture [grey levels]
-constexpr double kMaxRoughness = 0.06;  // interior residual to smooth shading, relative to its brightness
+constexpr int kDecimation = 4;               // candidate search on 4x4 blocks
+constexpr int kPreselect = 20;               // blobs looked at cheaply per tracker.max_candidates
+constexpr int kVerified = 20;                // round blobs verified per tracker.max_candidates
+constexpr double kSurroundFloor = 4.0;       // added to the surround's deviation: noise and fine texture [grey levels]
+constexpr double kMaxRoughness = 0.06;       // interior residual to smooth shading, relative to its brightness
 constexpr double kMinRadialGradient = 24.0;  // Sobel response of an outline point [grey levels x 8 / px]
-constexpr int kCircleCandidates = 4;    // gradient circles looked at per tracker.max_candidates
-constexpr double kRowSlackPx = 16.0;    // image rows a candidate may lie off the sphere's expected row [px]
-constexpr double kMinStep = 8.0;        // an outline step along a ray, over the noise [linear grey levels]
-constexpr int kHitsPerRay = 3;          // edges kept per ray, from the inside out
-constexpr double kInlierPx = 0.5;       // an edge on the fitted outline: within this of it [px]
-constexpr int kMaxDraws = 200;          // RANSAC draws at most per outline
+constexpr int kCircleCandidates = 4;         // gradient circles looked at per tracker.max_candidates
+constexpr double kRowSlackPx = 16.0;         // image rows a candidate may lie off the sphere's expected row [px]
+constexpr double kMinStep = 8.0;             // an outline step along a ray, over the noise [linear grey levels]
+constexpr int kHitsPerRay = 3;               // edges kept per ray, from the inside out
+constexpr double kInlierPx = 0.5;            // an edge on the fitted outline: within this of it [px]
+constexpr int kMaxDraws = 200;               // RANSAC draws at most per outline
 
 struct EllipseFit {
   bool ok{false};
   cv::RotatedRect box;
-  double a{0}, b{0};    // semi-axes [px], a >= b
-  double ca{1}, sa{0};  // major-axis direction
-  double rms{0};        // over `scored`
+  double a{0}, b{0};              // semi-axes [px], a >= b
+  double ca{1}, sa{0};            // major-axis direction
+  double rms{0};                  // over `scored`
   std::vector<double> residuals;  // signed radial distance of each scored point to the ellipse [px], > 0 outside
 };
 
@@ -69,11 +69,11 @@ EllipseFit fitEllipse(const std::vector<cv::Point2f>& points, const std::vector<
 }
 
 struct Outline {
-  std::vector<cv::Point2f> edge;              // the outline point of each ray that has one
+  std::vector<cv::Point2f> edge;               // the outline point of each ray that has one
   std::vector<std::vector<cv::Point2f>> hits;  // per such ray, its edges from the inside out (edge = one of them)
   std::vector<cv::Point2f> strongest;          // per such ray, its strongest edge
   std::vector<std::vector<float>> strength;    // per hit, its step over the ray's strongest step, (0, 1]
-  int rays{0}, border_rays{0};                // rays cast; rays that reached the border before an edge
+  int rays{0}, border_rays{0};                 // rays cast; rays that reached the border before an edge
 };
 
 // The sphere's cone: the rays m (unit vectors, camera frame) through its outline satisfy
@@ -81,18 +81,18 @@ struct Outline {
 // linear, m . w = 1: three unknowns, the sphere's image fitted as the camera model predicts it.
 struct ConeFit {
   bool ok{false};
-  cv::Vec3d c;                    // centre direction, unit
-  double cos_a{1}, sin_a{0};      // cone half-angle
-  double rms{0};                  // over the points fitted [px]
-  double strength{1};             // mean step of the edges fitted over their rays' strongest, (0, 1]
+  cv::Vec3d c;                // centre direction, unit
+  double cos_a{1}, sin_a{0};  // cone half-angle
+  double rms{0};              // over the points fitted [px]
+  double strength{1};         // mean step of the edges fitted over their rays' strongest, (0, 1]
 };
 
 struct OutlineRays {
-  std::vector<cv::Vec3d> m;       // per edge, its unit ray
-  std::vector<double> px_per_rad; // per edge, image motion along its ray per radian of cone angle [px]
+  std::vector<cv::Vec3d> m;        // per edge, its unit ray
+  std::vector<double> px_per_rad;  // per edge, image motion along its ray per radian of cone angle [px]
   std::vector<std::size_t> ray_of;
   std::vector<cv::Point2f> point;
-  std::vector<double> weight;     // per edge, its step over its ray's strongest
+  std::vector<double> weight;  // per edge, its step over its ray's strongest
 };
 
 ConeFit fitCone(const OutlineRays& r, const std::vector<std::size_t>& use) {
@@ -252,7 +252,8 @@ double sampleRay(const RayProfile& prof, double r_in, double r_out, double coars
 // Narrows [lo, hi] to the band around where the prior ellipse (centred at the rays' origin) crosses
 // the ray at angle th.
 void narrowToPrior(const EllipseFit& prior, double th, double& lo, double& hi) {
-  const double c = std::cos(th) * prior.ca + std::sin(th) * prior.sa, sn = -std::cos(th) * prior.sa + std::sin(th) * prior.ca;
+  const double c = std::cos(th) * prior.ca + std::sin(th) * prior.sa,
+               sn = -std::cos(th) * prior.sa + std::sin(th) * prior.ca;
   const double expected = 1.0 / std::sqrt(std::pow(c / prior.a, 2) + std::pow(sn / prior.b, 2));
   const double window = 0.2 * prior.a + 2.0;
   lo = std::max(lo, expected - window), hi = std::min(hi, expected + window);
@@ -313,7 +314,8 @@ void findEdges(const RayProfile& prof, const std::vector<double>& p, double r_in
     const double here = std::abs(p[i - 1] - p[i + 1]), e = r_in + coarse * static_cast<double>(i);
     if (e < lo || here < threshold) continue;
     if (e > hi) break;
-    const double prev = i >= 2 ? std::abs(p[i - 2] - p[i]) : 0.0, next = i + 2 < p.size() ? std::abs(p[i] - p[i + 2]) : 0.0;
+    const double prev = i >= 2 ? std::abs(p[i - 2] - p[i]) : 0.0,
+                 next = i + 2 < p.size() ? std::abs(p[i] - p[i + 2]) : 0.0;
     if (here < prev || here < next) continue;
     if (e + 3.5 > reach) {
       out.cut = true;
@@ -372,7 +374,11 @@ double imageRadius(double px, double R, double D) { return px * std::tan(std::as
 
 SphereTracker::SphereTracker(const CameraModel& camera, const CameraMount& mount, const MarkerSpec& marker,
                              const TrackerOptions& options)
-    : camera_(camera), mount_(mount), marker_(marker), opt_(options), response_(CameraResponse::parse(options.response)) {
+    : camera_(camera),
+      mount_(mount),
+      marker_(marker),
+      opt_(options),
+      response_(CameraResponse::parse(options.response)) {
   if (!(options.min_range_m > marker.sphere_radius_m && options.min_range_m < camera.range_m))
     throw ConfigError("tracker.min_range_m", "must be greater than the sphere radius and less than the camera range");
   if (options.max_candidates < 1) throw ConfigError("tracker.max_candidates", "must be >= 1");
@@ -394,7 +400,9 @@ bool SphereTracker::consistentWithTrack(const MarkerMeasurement& m) const {
 }
 
 namespace {
-bool measured(const MarkerMeasurement& m) { return m.status == TrackStatus::ok || m.status == TrackStatus::out_of_range; }
+bool measured(const MarkerMeasurement& m) {
+  return m.status == TrackStatus::ok || m.status == TrackStatus::out_of_range;
+}
 }  // namespace
 
 PixelWindow SphereTracker::window() const {
@@ -515,7 +523,8 @@ void SphereTracker::blockIntegrals(const vpImage<unsigned char>& I, int W, int H
     for (int x = 0; x < W; ++x) {
       const double g = decimated_[static_cast<std::size_t>(y * W + x)] / double(kDecimation * kDecimation);
       acc += g, acc_sq += g * g;
-      const std::size_t at = static_cast<std::size_t>((y + 1) * W1 + x + 1), up = static_cast<std::size_t>(y * W1 + x + 1);
+      const std::size_t at = static_cast<std::size_t>((y + 1) * W1 + x + 1),
+                        up = static_cast<std::size_t>(y * W1 + x + 1);
       integral_[at] = integral_[up] + acc;
       integral_sq_[at] = integral_sq_[up] + acc_sq;
     }
@@ -639,7 +648,8 @@ std::vector<SphereTracker::Candidate> SphereTracker::circleCandidates(const vpIm
   const int W = view.cols, H = view.rows;
   constexpr int kAngles = 24, kMinRadial = 10;  // samples on a circle; radial ones a candidate needs
   double cs[kAngles], sn[kAngles];
-  for (int k = 0; k < kAngles; ++k) cs[k] = std::cos(2.0 * kPi * k / kAngles), sn[k] = std::sin(2.0 * kPi * k / kAngles);
+  for (int k = 0; k < kAngles; ++k)
+    cs[k] = std::cos(2.0 * kPi * k / kAngles), sn[k] = std::sin(2.0 * kPi * k / kAngles);
   std::vector<Candidate> all;
   // Spheres within the range gate only: the vote fires on small arcs (knuckles, cable loops) too,
   // and a sphere beyond the gate is small enough for the box response.
@@ -691,8 +701,8 @@ struct SphereOutline {
   Outline o;
   EllipseFit fit;
   ConeFit cone;
-  double cu{0}, cv{0};         // centre the last rays were cast from [px]
-  std::size_t all_points{0};   // outline points of the last pass, before the cone picked its edges
+  double cu{0}, cv{0};        // centre the last rays were cast from [px]
+  std::size_t all_points{0};  // outline points of the last pass, before the cone picked its edges
 };
 
 // Steps 2 and 3, up to three times: the candidate centre is coarse; the next pass starts at the
@@ -798,7 +808,7 @@ double interiorRoughness(const EllipseInterior& interior) {
 }  // namespace
 
 MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const Candidate& c, Candidate& fitted,
-                                       const PixelWindow& bounds) const {
+                                        const PixelWindow& bounds) const {
   MarkerMeasurement out;
   out.u = c.u, out.v = c.v;
   fitted = Candidate{};
@@ -840,7 +850,8 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
 
   // A verified outline that touches the border is a cut sphere.
   const double mgn = opt_.border_margin_px;
-  const double ext_u = std::sqrt(a * a * ca * ca + bmin * bmin * sa * sa), ext_v = std::sqrt(a * a * sa * sa + bmin * bmin * ca * ca);
+  const double ext_u = std::sqrt(a * a * ca * ca + bmin * bmin * sa * sa),
+               ext_v = std::sqrt(a * a * sa * sa + bmin * bmin * ca * ca);
   if (el.center.x - ext_u < mgn || el.center.y - ext_v < mgn || el.center.x + ext_u > W - 1 - mgn ||
       el.center.y + ext_v > H - 1 - mgn) {
     fitted = Candidate{el.center.x, el.center.y, a, c.score, bmin, std::atan2(sa, ca)};

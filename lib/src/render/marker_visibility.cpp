@@ -30,12 +30,14 @@ bool markerFullyInView(const CameraModel& camera, const vpHomogeneousMatrix& cMo
     vpMeterPixelConversion::convertEllipse(camera.cam, s, c, n20, n11, n02);
     // Extent of the ellipse (p - c)^T S^-1 (p - c) = 4 along u and v: 2 sqrt(n20), 2 sqrt(n02).
     const double du = 2.0 * std::sqrt(n20), dv = 2.0 * std::sqrt(n02);
-    return onImage(camera, c.get_u() - du, c.get_v() - dv, margin) && onImage(camera, c.get_u() + du, c.get_v() + dv, margin);
+    return onImage(camera, c.get_u() - du, c.get_v() - dv, margin) &&
+           onImage(camera, c.get_u() + du, c.get_v() + dv, margin);
   }
   // A plate seen nearly edge-on is not visible: its normal (o z, away from the viewer) must be
   // within 70 deg of the line of sight.
   const double dist = std::sqrt(cMo[0][3] * cMo[0][3] + cMo[1][3] * cMo[1][3] + cMo[2][3] * cMo[2][3]);
-  if ((cMo[0][2] * cMo[0][3] + cMo[1][2] * cMo[1][3] + cMo[2][2] * cMo[2][3]) / dist < std::cos(deg2rad(70))) return false;
+  if ((cMo[0][2] * cMo[0][3] + cMo[1][2] * cMo[1][3] + cMo[2][2] * cMo[2][3]) / dist < std::cos(deg2rad(70)))
+    return false;
   const double h = 0.5 * marker.tag_size_m * aprilTagPlateRatio(marker.tag_family);  // white border included
   for (int k = 0; k < 4; ++k) {
     vpColVector o(4);

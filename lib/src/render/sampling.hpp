@@ -16,8 +16,7 @@ inline std::vector<std::pair<double, double>> samplePattern(int s) {
   int g = static_cast<int>(0.6180339887 * n + 0.5);
   while (g > 1 && std::gcd(g, n) != 1) --g;
   std::vector<std::pair<double, double>> pts;
-  for (int k = 0; k < n; ++k)
-    pts.emplace_back((k + 0.5) / n - 0.5, (static_cast<double>((k * g) % n) + 0.5) / n - 0.5);
+  for (int k = 0; k < n; ++k) pts.emplace_back((k + 0.5) / n - 0.5, (static_cast<double>((k * g) % n) + 0.5) / n - 0.5);
   return pts;
 }
 

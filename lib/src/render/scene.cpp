@@ -46,11 +46,11 @@ constexpr std::uint32_t kSmooth = 1u << 31;  // id flag: a bilinear texture (rad
 struct Scene::Primitive {
   enum class Kind : std::uint8_t { sphere, rect, box, cylinder };
   Kind kind{Kind::box};
-  double M[9]{};     // l from c rotation (row-major): a camera-frame direction d is M d in l
-  double o[3]{};     // camera centre in l
+  double M[9]{};            // l from c rotation (row-major): a camera-frame direction d is M d in l
+  double o[3]{};            // camera centre in l
   double a{0}, b{0}, c{0};  // half extents (cylinder and sphere: radius a)
   float albedo{0};
-  float e[6]{};      // irradiance of the flat faces: box -x +x -y +y -z +z; rect e[0]; cylinder caps e[4] e[5]
+  float e[6]{};         // irradiance of the flat faces: box -x +x -y +y -z +z; rect e[0]; cylinder caps e[4] e[5]
   float light[4][3]{};  // unit light directions in l times their intensity (curved surfaces)
   int lights{0};
   float ambient{0};
@@ -135,8 +135,7 @@ struct Scene::Primitive {
   RayHit shade(const double d[3], double t) const {
     const double p[3] = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
     switch (kind) {
-      case Kind::sphere:
-        return {id, albedo * lambert(p[0] / a, p[1] / a, p[2] / a)};
+      case Kind::sphere: return {id, albedo * lambert(p[0] / a, p[1] / a, p[2] / a)};
       case Kind::rect: {
         if (!tag) return {id, albedo * e[0]};
         const int W = static_cast<int>(tag->texture.getWidth()), H = static_cast<int>(tag->texture.getHeight());
@@ -184,12 +183,14 @@ struct Builder {
     p.ambient = static_cast<float>(spec.ambient);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) p.M[3 * i + j] = cMl[j][i];
-    for (int i = 0; i < 3; ++i) p.o[i] = -(p.M[3 * i] * cMl[0][3] + p.M[3 * i + 1] * cMl[1][3] + p.M[3 * i + 2] * cMl[2][3]);
+    for (int i = 0; i < 3; ++i)
+      p.o[i] = -(p.M[3 * i] * cMl[0][3] + p.M[3 * i + 1] * cMl[1][3] + p.M[3 * i + 2] * cMl[2][3]);
     p.lights = static_cast<int>(std::min<std::size_t>(4, lights_c.size()));
     for (int k = 0; k < p.lights; ++k)
       for (int i = 0; i < 3; ++i)
-        p.light[k][i] = static_cast<float>(lights_c[k][3] * (p.M[3 * i] * lights_c[k][0] + p.M[3 * i + 1] * lights_c[k][1] +
-                                                             p.M[3 * i + 2] * lights_c[k][2]));
+        p.light[k][i] =
+            static_cast<float>(lights_c[k][3] * (p.M[3 * i] * lights_c[k][0] + p.M[3 * i + 1] * lights_c[k][1] +
+                                                 p.M[3 * i + 2] * lights_c[k][2]));
     // Flat faces: -x +x -y +y -z +z; a rectangle is seen from l z < 0, its normal is -z.
     for (int f = 0; f < 6; ++f) {
       double n[3] = {0, 0, 0};
@@ -266,7 +267,8 @@ Scene::Scene(const SceneSpec& spec, const SceneTextures& textures, const CameraM
     const vpHomogeneousMatrix cMb = cMw * wMb(v.pose);
     if (spec.type == SceneType::room && body.enabled) {
       const double top = body.clearance_m + body.height_m;
-      prims_.push_back(B.make(Kind::box, cMb * vpHomogeneousMatrix(0, 0, body.clearance_m + 0.5 * body.height_m, 0, 0, 0),
+      prims_.push_back(B.make(Kind::box,
+                              cMb * vpHomogeneousMatrix(0, 0, body.clearance_m + 0.5 * body.height_m, 0, 0, 0),
                               0.5 * body.length_m, 0.5 * body.width_m, 0.5 * body.height_m, body.albedo));
       vpRotationMatrix bRw;  // wheel frame: its z (the axle) along body y
       bRw[0][0] = 0, bRw[0][1] = 1, bRw[0][2] = 0;
@@ -275,13 +277,15 @@ Scene::Scene(const SceneSpec& spec, const SceneTextures& textures, const CameraM
       const double r = body.wheel_radius_m;
       for (double sx : {-1.0, 1.0})
         for (double sy : {-1.0, 1.0}) {
-          const vpTranslationVector t(sx * (0.5 * body.length_m - r), sy * (0.5 * body.width_m + 0.5 * body.wheel_width_m), r);
+          const vpTranslationVector t(sx * (0.5 * body.length_m - r),
+                                      sy * (0.5 * body.width_m + 0.5 * body.wheel_width_m), r);
           prims_.push_back(B.make(Kind::cylinder, cMb * vpHomogeneousMatrix(t, bRw), r, r, 0.5 * body.wheel_width_m,
                                   body.wheel_albedo));
         }
       const double mast_top = marker.height_m - marker.sphere_radius_m;
       if (marker.type == MarkerType::sphere && mast_top > top)
-        prims_.push_back(B.make(Kind::cylinder, cMb * vpHomogeneousMatrix(marker.forward_m, 0, 0.5 * (top + mast_top), 0, 0, 0),
+        prims_.push_back(B.make(Kind::cylinder,
+                                cMb * vpHomogeneousMatrix(marker.forward_m, 0, 0.5 * (top + mast_top), 0, 0, 0),
                                 body.mast_radius_m, body.mast_radius_m, 0.5 * (mast_top - top), body.mast_albedo));
     }
     addMarker(cMb * bMo(marker), marker, v.tag_id);
@@ -308,12 +312,14 @@ void Scene::bin() {
     int behind = 0;
     bool inside = true;
     for (int k = 0; k < 8; ++k) {
-      const double l[3] = {((k & 1) ? p.a : -p.a) - p.o[0], ((k & 2) ? p.b : -p.b) - p.o[1], ((k & 4) ? p.c : -p.c) - p.o[2]};
+      const double l[3] = {((k & 1) ? p.a : -p.a) - p.o[0], ((k & 2) ? p.b : -p.b) - p.o[1],
+                           ((k & 4) ? p.c : -p.c) - p.o[2]};
       double P[3];
       for (int r = 0; r < 3; ++r) P[r] = p.M[r] * l[0] + p.M[3 + r] * l[1] + p.M[6 + r] * l[2];
       zmin = std::min(zmin, P[2]), zmax = std::max(zmax, P[2]);
       for (int r = 0; r < 3 && inside; ++r) {
-        const double w = wRc_[3 * r] * P[0] + wRc_[3 * r + 1] * P[1] + wRc_[3 * r + 2] * P[2];  // relative to the camera
+        const double w =
+            wRc_[3 * r] * P[0] + wRc_[3 * r + 1] * P[1] + wRc_[3 * r + 2] * P[2];  // relative to the camera
         inside = r < 2 ? std::abs(w) < D : (w + cw_[2] > -1e-9 && w + cw_[2] < Hroom);
       }
       if (P[2] < kNear) {
@@ -339,7 +345,8 @@ void Scene::bin() {
         for (int v = top; v <= bottom; ++v) std::fill(&thin_[v * W + left], &thin_[v * W + right] + 1, 1);
     }
     for (int tv = top / kTile; tv <= bottom / kTile; ++tv)
-      for (int tu = left / kTile; tu <= right / kTile; ++tu) tiles_[tv * tiles_u_ + tu].push_back(static_cast<std::uint16_t>(i));
+      for (int tu = left / kTile; tu <= right / kTile; ++tu)
+        tiles_[tv * tiles_u_ + tu].push_back(static_cast<std::uint16_t>(i));
   }
   // Nearest first; then, in each tile, a primitive whose silhouette holds the whole tile (all four
   // tile corners hit it: silhouettes are convex) hides every primitive wholly behind it.
@@ -365,7 +372,8 @@ void Scene::bin() {
         }
         if (covers) hidden_beyond = std::min(hidden_beyond, p.zmax);
       }
-      t.erase(std::remove_if(t.begin(), t.end(), [&](std::uint16_t idx) { return prims_[idx].zmin > hidden_beyond; }), t.end());
+      t.erase(std::remove_if(t.begin(), t.end(), [&](std::uint16_t idx) { return prims_[idx].zmin > hidden_beyond; }),
+              t.end());
     }
 }
 
@@ -383,8 +391,7 @@ inline RayHit Scene::traceRoom(double x, double y, TexturedPatch* patch) const {
     const FloorSpec& f = spec_.floor;
     const double X = cw_[0] + t * d[0], Y = cw_[1] + t * d[1];
     switch (f.pattern) {
-      case FloorPattern::uniform:
-        return {0, static_cast<float>(f.albedo_a) * e_floor_};
+      case FloorPattern::uniform: return {0, static_cast<float>(f.albedo_a) * e_floor_};
       case FloorPattern::checker: {
         const auto ix = static_cast<long long>(GreyTexture::floorOf(X * inv_square_));
         const auto iy = static_cast<long long>(GreyTexture::floorOf(Y * inv_square_));
@@ -400,7 +407,8 @@ inline RayHit Scene::traceRoom(double x, double y, TexturedPatch* patch) const {
       }
     }
   }
-  if (d[2] > 0.0 && d[2] * D >= am * (w.height_m - cz)) return {kWall | 0x100u, static_cast<float>(w.albedo) * e_ceiling_};
+  if (d[2] > 0.0 && d[2] * D >= am * (w.height_m - cz))
+    return {kWall | 0x100u, static_cast<float>(w.albedo) * e_ceiling_};
   // A wall: s along it from its centre, z above the floor.
   const bool xwall = ax >= ay;
   const double t = D / am;
@@ -409,7 +417,8 @@ inline RayHit Scene::traceRoom(double x, double y, TexturedPatch* patch) const {
   const float E = e_wall_[face];
   const std::uint32_t id = kWall | static_cast<std::uint32_t>(face << 4);
   auto panel = [&](const PanelSpec& p, const std::shared_ptr<const GreyTexture>& tex, std::uint32_t k, RayHit& hit) {
-    if (!p.enabled || std::abs(s - p.offset_m) >= 0.5 * p.width_m || z < p.bottom_m || z >= p.bottom_m + p.height_m) return false;
+    if (!p.enabled || std::abs(s - p.offset_m) >= 0.5 * p.width_m || z < p.bottom_m || z >= p.bottom_m + p.height_m)
+      return false;
     const float scale = static_cast<float>(p.albedo) * E;
     if (!tex) {
       hit = {id | k, scale};
@@ -478,10 +487,13 @@ void Scene::markPanelCorners() {
     if (!p->enabled) continue;
     for (int face = 0; face < 4; ++face)
       for (int k = 0; k < 4; ++k) {
-        const double s = p->offset_m + ((k & 1) ? 0.5 : -0.5) * p->width_m, z = p->bottom_m + ((k & 2) ? p->height_m : 0.0);
+        const double s = p->offset_m + ((k & 1) ? 0.5 : -0.5) * p->width_m,
+                     z = p->bottom_m + ((k & 2) ? p->height_m : 0.0);
         const double sign = face % 2 ? -1.0 : 1.0;
-        const double w[3] = {face < 2 ? sign * D : s, face < 2 ? s : sign * D, z - cw_[2]};  // from the camera, world axes
-        const double c[3] = {wRc_[0] * w[0] + wRc_[3] * w[1] + wRc_[6] * w[2], wRc_[1] * w[0] + wRc_[4] * w[1] + wRc_[7] * w[2],
+        const double w[3] = {face < 2 ? sign * D : s, face < 2 ? s : sign * D,
+                             z - cw_[2]};  // from the camera, world axes
+        const double c[3] = {wRc_[0] * w[0] + wRc_[3] * w[1] + wRc_[6] * w[2],
+                             wRc_[1] * w[0] + wRc_[4] * w[1] + wRc_[7] * w[2],
                              wRc_[2] * w[0] + wRc_[5] * w[1] + wRc_[8] * w[2]};
         if (!(c[2] > kNear)) continue;
         double u = 0, v = 0;
@@ -490,7 +502,8 @@ void Scene::markPanelCorners() {
         for (int dv = -1; dv <= 1; ++dv)
           for (int du = -1; du <= 1; ++du) {
             const int qu = pu + du, qv = pv + dv;
-            if (qu >= 0 && qv >= 0 && qu < width_ && qv < height_) panel_tiles_[(qv / kTile) * tiles_u_ + qu / kTile] = 1;
+            if (qu >= 0 && qv >= 0 && qu < width_ && qv < height_)
+              panel_tiles_[(qv / kTile) * tiles_u_ + qu / kTile] = 1;
           }
       }
   }
@@ -498,8 +511,10 @@ void Scene::markPanelCorners() {
 
 // The normalized ray through pixel (u, v) (x, y on the plane z = 1 of the camera frame).
 inline void Scene::rayThrough(double u, double v, double& x, double& y) const {
-  if (distorted_) vpPixelMeterConversion::convertPoint(camera_.cam, u, v, x, y);
-  else x = (u - u0_) * inv_px_, y = (v - v0_) * inv_py_;
+  if (distorted_)
+    vpPixelMeterConversion::convertPoint(camera_.cam, u, v, x, y);
+  else
+    x = (u - u0_) * inv_px_, y = (v - v0_) * inv_py_;
 }
 
 inline RayHit Scene::hitAt(const Tile& tile, double u, double v) const {
@@ -598,9 +613,11 @@ void Scene::cast(const std::vector<std::pair<double, double>>& pattern, float we
   for (int tv = wt / kTile; tv * kTile < wb; ++tv)
     for (int tu = wl / kTile; tu * kTile < wr; ++tu) {
       TileSpan s;
-      s.left = tu * kTile, s.top = tv * kTile, s.right = std::min(W, s.left + kTile), s.bottom = std::min(H, s.top + kTile);
+      s.left = tu * kTile, s.top = tv * kTile, s.right = std::min(W, s.left + kTile),
+      s.bottom = std::min(H, s.top + kTile);
       // This tile's pixels in the window.
-      s.u0 = std::max(s.left, wl), s.u1 = std::min(s.right, wr), s.v0 = std::max(s.top, wt), s.v1 = std::min(s.bottom, wb);
+      s.u0 = std::max(s.left, wl), s.u1 = std::min(s.right, wr), s.v0 = std::max(s.top, wt),
+      s.v1 = std::min(s.bottom, wb);
       const Tile& tile = tiles_[tv * tiles_u_ + tu];
       if (tile.empty() && !panel_tiles_[tv * tiles_u_ + tu] && castRoomTile(tile, s, weight, radiance)) continue;
       castTilePixels(tile, s, pattern, weight, radiance, grid);

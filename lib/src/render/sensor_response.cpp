@@ -8,8 +8,8 @@
 namespace platoon {
 namespace {
 
-constexpr int kSteps = 16;              // quantization of the linear signal: 1/16 grey level
-constexpr int kFull = 255 * kSteps;     // saturation
+constexpr int kSteps = 16;           // quantization of the linear signal: 1/16 grey level
+constexpr int kFull = 255 * kSteps;  // saturation
 
 // 2^20 pre-drawn N(0, sigma) samples [1/16 grey level], one table per sigma shared by every camera
 // (each reads it from its own seeded random offset every frame).
@@ -49,9 +49,7 @@ SensorResponse::SensorResponse(const SensorResponseSpec& spec, const CameraModel
   if (spec.noise_sigma > 0.0) noise_ = noiseTable(spec.noise_sigma);
 }
 
-double SensorResponse::encode(double x) const {
-  return spec_.curve.encode(255.0 * x) / 255.0;
-}
+double SensorResponse::encode(double x) const { return spec_.curve.encode(255.0 * x) / 255.0; }
 
 void SensorResponse::beginFrame() {
   if (noise_) noise_offset_ = static_cast<std::size_t>(rng_()) & (noise_->size() - 1);

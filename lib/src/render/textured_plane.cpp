@@ -72,7 +72,7 @@ void renderTexturedRect(vpImage<unsigned char>& I, const vpCameraParameters& cam
     const double x = (u - u0) / px, y = (v - v0) / py;
     const double t = nT / (nx * x + ny * y + nz);  // ray (x, y, 1) meets the plane
     if (!(t > 0.0)) return -1;
-    const double dx = t * x - tx, dy = t * y - ty, dz = t - tz;  // P - T, camera frame
+    const double dx = t * x - tx, dy = t * y - ty, dz = t - tz;          // P - T, camera frame
     const double ox = cMo[0][0] * dx + cMo[1][0] * dy + cMo[2][0] * dz;  // R^T (P - T)
     const double oy = cMo[0][1] * dx + cMo[1][1] * dy + cMo[2][1] * dz;
     if (!(ox >= -hw && ox < hw && oy >= -hh && oy < hh)) return -1;

@@ -36,7 +36,8 @@ AprilTagBitmap aprilTagTexture(TagFamily family, int id, int pixels_per_module) 
   out.width_at_border = fam->width_at_border;
   out.texture.resize(n * k, n * k);
   for (unsigned r = 0; r < n * k; ++r)
-    for (unsigned c = 0; c < n * k; ++c) out.texture[r][c] = bits->buf[(r / k) * static_cast<unsigned>(bits->stride) + c / k];
+    for (unsigned c = 0; c < n * k; ++c)
+      out.texture[r][c] = bits->buf[(r / k) * static_cast<unsigned>(bits->stride) + c / k];
   image_u8_destroy(bits);
   destroyAprilTagFamily(family, fam);
   return out;

@@ -76,8 +76,8 @@ void ImageSensor::renderWindow(Camera& cam, const std::vector<Pose2>& poses, con
   cam.renderer->renderWindow(cam.frame, VehicleState{poses[follower], commands[follower], static_cast<int>(follower)},
                              cam.ahead, window);
   const bool whole = window.empty() || config_.render.blur_sigma > 0.0;  // optical blur: whole frames
-  cam.pixels += static_cast<double>(whole ? static_cast<long>(config_.camera.width) * config_.camera.height
-                                          : window.area());
+  cam.pixels +=
+      static_cast<double>(whole ? static_cast<long>(config_.camera.width) * config_.camera.height : window.area());
 }
 
 const vpImage<unsigned char>& ImageSensor::render(const std::vector<Pose2>& poses, const std::vector<Command>& commands,

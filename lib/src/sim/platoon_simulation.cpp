@@ -11,8 +11,7 @@ namespace platoon {
 
 std::vector<Pose2> initialPoses(const Pose2& leader, const std::vector<RelativeState>& initial) {
   std::vector<Pose2> poses{leader};
-  for (const RelativeState& s : initial)
-    poses.push_back(poseBehind(poses.back(), RangeBearing{s.d, s.beta}, s.gamma));
+  for (const RelativeState& s : initial) poses.push_back(poseBehind(poses.back(), RangeBearing{s.d, s.beta}, s.gamma));
   return poses;
 }
 
@@ -61,7 +60,8 @@ const PlatoonStep& PlatoonSimulation::step() {
 
   // All followers sample at t_k before anyone moves, while each still applies its last command.
   commands_[0] = current_.leader_command;
-  for (std::size_t i = 1; i < poses_.size(); ++i) commands_[i] = k_ == 0 ? Command{} : current_.followers[i - 1].command;
+  for (std::size_t i = 1; i < poses_.size(); ++i)
+    commands_[i] = k_ == 0 ? Command{} : current_.followers[i - 1].command;
   for (std::size_t i = 1; i < poses_.size(); ++i) {
     FollowerStep& f = current_.followers[i - 1];
     f.follower = i;
@@ -72,7 +72,8 @@ const PlatoonStep& PlatoonSimulation::step() {
 
   const double h = period_ / config_.leader_substeps;
   UnicycleIntegrator leader;
-  for (int j = 0; j < config_.leader_substeps; ++j) poses_[0] = leader.step(poses_[0], maneuver_.at(t + (j + 0.5) * h), h);
+  for (int j = 0; j < config_.leader_substeps; ++j)
+    poses_[0] = leader.step(poses_[0], maneuver_.at(t + (j + 0.5) * h), h);
   for (std::size_t i = 1; i < poses_.size(); ++i)
     poses_[i] = integrateUnicycle(poses_[i], current_.followers[i - 1].command, period_);
 

@@ -1,5 +1,5 @@
-#include "platoon/core/stats.hpp"
 #include "platoon/sim/run_metrics.hpp"
+#include "platoon/core/stats.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -45,8 +45,7 @@ void RunMetricsAccumulator::add(const PlatoonStep& step) {
     if (!(d < spec.d_con && std::abs(beta) < spec.beta_con)) ++m_.connectivity_breaks;
     if (s.mode != FollowerMode::tracking) ++m_.frames_marker_lost;
     if (s.mode == FollowerMode::tracking && s.ppc.status != ControlStatus::ok) ++m_.clamped_samples;
-    if (s.mode == FollowerMode::tracking && (s.ppc.v_saturated || s.ppc.omega_saturated))
-      ++m_.saturated_commands;
+    if (s.mode == FollowerMode::tracking && (s.ppc.v_saturated || s.ppc.omega_saturated)) ++m_.saturated_commands;
     if (s.mode == FollowerMode::tracking && s.ppc.omega_step_limited) ++m_.step_limited_commands;
     if (!std::isfinite(s.command.v) || !std::isfinite(s.command.omega)) ++m_.nan_commands;
 

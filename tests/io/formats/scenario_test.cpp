@@ -54,10 +54,12 @@ TEST(Scenario, PaperFileHoldsThePaperParameters) {
 
 TEST(Scenario, SensorNamesReadBack) {
   EXPECT_EQ(sensorTypeNames(), (std::vector<std::string>{"ideal", "image"}));
-  for (const SensorType s : {SensorType::ideal, SensorType::image}) EXPECT_EQ(parseSensorType(toString(s), "sensor"), s);
-  const Scenario sc = parseScenario("sensor: image\nmarker: {type: apriltag, tag_family: 16h5}\n"
-                                    "tracker: {pose_method: ortho_iteration}\nleader: {segments: [{type: straight, duration_s: 1}]}\n",
-                                    "test.yaml");
+  for (const SensorType s : {SensorType::ideal, SensorType::image})
+    EXPECT_EQ(parseSensorType(toString(s), "sensor"), s);
+  const Scenario sc = parseScenario(
+      "sensor: image\nmarker: {type: apriltag, tag_family: 16h5}\n"
+      "tracker: {pose_method: ortho_iteration}\nleader: {segments: [{type: straight, duration_s: 1}]}\n",
+      "test.yaml");
   EXPECT_EQ(sc.sensor, SensorType::image);
   EXPECT_EQ(sc.marker.tag_family, TagFamily::tag16h5);
   EXPECT_EQ(sc.tracker.pose_method, PoseMethod::ortho_iteration);
@@ -182,7 +184,8 @@ TEST(Scenario, ErrorsNameTheFileAndTheKey) {
       {{"sensor=Image"}, "test.yaml: sensor: unknown sensor 'Image' (available: ideal, image)"},
       {{"marker.tag_family=99h1"},
        "test.yaml: marker.tag_family: unknown AprilTag family '99h1' (36h11, 25h9, 16h5, standard41h12)"},
-      {{"tracker.pose_method=dlt"}, "test.yaml: tracker.pose_method: unknown pose method 'dlt' (homography, vvs, ortho_iteration)"},
+      {{"tracker.pose_method=dlt"},
+       "test.yaml: tracker.pose_method: unknown pose method 'dlt' (homography, vvs, ortho_iteration)"},
       {{"leader.segments.0.type=zigzag"}, "test.yaml: leader.segments[0].type: expected straight, turn or s_curve"},
       {{"leader.segments.0.duration_s=0"}, "test.yaml: leader.segments[0].duration_s: must be > 0"},
       {{"leader.segments.3.v=1"}, "test.yaml: leader.segments.3.v: list index 3 out of range"},
@@ -192,7 +195,8 @@ TEST(Scenario, ErrorsNameTheFileAndTheKey) {
       {{"render.scene=forest"}, "test.yaml: render.scene: expected room or void (got 'forest')"},
       {{"render.exposure_s=-0.001"}, "test.yaml: render.exposure_s: must be in [0, 1 / control_rate_hz]"},
       {{"render.exposure_s=0.1"}, "test.yaml: render.exposure_s: must be in [0, 1 / control_rate_hz]"},
-      {{"render.gamma=0"}, "test.yaml: render.gamma: '0' is not a camera response (srgb, linear, or a gamma in (0, 10))"},
+      {{"render.gamma=0"},
+       "test.yaml: render.gamma: '0' is not a camera response (srgb, linear, or a gamma in (0, 10))"},
       {{"render.gamma=-2.2"}, "test.yaml: render.gamma: '-2.2' is not a camera response"},
       {{"render.gamma=bright"}, "test.yaml: render.gamma: 'bright' is not a camera response"},
       {{"render.exposure=0"}, "test.yaml: render.exposure: must be > 0"},
@@ -271,10 +275,12 @@ TEST(Scenario, CameraFileWithOneCameraNeedsNoName) {
   const Scenario sc = parseScenario(std::string(kMinimal) + "camera: {file: " + one + "}\n", "test.yaml");
   EXPECT_EQ(sc.camera_name, "Camera");
   EXPECT_DOUBLE_EQ(sc.camera_model.cam.get_px(), 310.0);
-  const Scenario right = parseScenario(std::string(kMinimal) + "camera: {file: " + two + ", name: right}\n", "test.yaml");
+  const Scenario right =
+      parseScenario(std::string(kMinimal) + "camera: {file: " + two + ", name: right}\n", "test.yaml");
   EXPECT_DOUBLE_EQ(right.camera_model.cam.get_px(), 250.0);
   const std::string msg = errorOf(std::string(kMinimal) + "camera: {file: " + two + "}\n");
-  EXPECT_NE(msg.find("test.yaml: camera.file: " + two + ": camera: 2 cameras in the file ('left', 'right')"), std::string::npos)
+  EXPECT_NE(msg.find("test.yaml: camera.file: " + two + ": camera: 2 cameras in the file ('left', 'right')"),
+            std::string::npos)
       << msg;
   std::filesystem::remove(one);
   std::filesystem::remove(two);
@@ -291,7 +297,8 @@ TEST(Scenario, MalformedYamlAndMissingParts) {
             "test.yaml: line 6: a key must be a plain name, not a list or a map");
   EXPECT_EQ(errorOf(std::string(kMinimal) + "render: {{x: 1}: 2}\n"),
             "test.yaml: render: line 6: a key must be a plain name, not a list or a map");
-  EXPECT_EQ(errorOf(std::string(kMinimal) + "k_d:\n"), "test.yaml: k_d: has no value (leave the key out for the default)");
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "k_d:\n"),
+            "test.yaml: k_d: has no value (leave the key out for the default)");
   try {
     loadScenario("/nonexistent/dir/s.yaml");
     FAIL();
@@ -317,13 +324,13 @@ TEST(Scenario, TrackerKeysParseValidateAndRoundTrip) {
   EXPECT_DOUBLE_EQ(b.tracker.min_contrast, 12.0);
   EXPECT_EQ(b.tracker.max_candidates, 4);
   EXPECT_EQ(loadScenario(kPaper).tracker.response, "srgb");
-  for (const auto& [yaml, key] : std::vector<std::pair<std::string, std::string>>{
-           {"tracker: {response: 0}", "tracker.response"},
-           {"tracker: {response: gamma}", "tracker.response"},
-           {"tracker: {refine_corners: maybe}", "tracker.refine_corners"},
-           {"tracker: {min_range_m: 0.01}", "tracker.min_range_m"},
-           {"tracker: {min_contrast: 0}", "tracker.min_contrast"},
-           {"tracker: {max_candidates: 0}", "tracker.max_candidates"}}) {
+  for (const auto& [yaml, key] :
+       std::vector<std::pair<std::string, std::string>>{{"tracker: {response: 0}", "tracker.response"},
+                                                        {"tracker: {response: gamma}", "tracker.response"},
+                                                        {"tracker: {refine_corners: maybe}", "tracker.refine_corners"},
+                                                        {"tracker: {min_range_m: 0.01}", "tracker.min_range_m"},
+                                                        {"tracker: {min_contrast: 0}", "tracker.min_contrast"},
+                                                        {"tracker: {max_candidates: 0}", "tracker.max_candidates"}}) {
     EXPECT_NE(errorOf(std::string(kMinimal) + yaml + "\n").find("test.yaml: " + key + ":"), std::string::npos) << yaml;
   }
 }
@@ -331,8 +338,9 @@ TEST(Scenario, TrackerKeysParseValidateAndRoundTrip) {
 TEST(Scenario, ResolvedCopyIsExactBitForBit) {
   // Values that do not survive 15 digits or a degrees round trip: an AoV whose px is irrational,
   // angles in degrees with no short radian form, a gain with 17 significant digits.
-  const Scenario a = loadScenario(kPaper, {"camera.aov_deg=83.3", "beta_con_deg=41.1", "initial.beta_deg=[3.7, -1.1, 0.1]",
-                                           "k_d=0.30000000000000004", "leader.phi_deg=12.345", "followers=3"});
+  const Scenario a =
+      loadScenario(kPaper, {"camera.aov_deg=83.3", "beta_con_deg=41.1", "initial.beta_deg=[3.7, -1.1, 0.1]",
+                            "k_d=0.30000000000000004", "leader.phi_deg=12.345", "followers=3"});
   const std::string yaml = toYaml(a);
   const Scenario b = parseScenario(yaml, "/tmp/elsewhere/copy.yaml");
   EXPECT_EQ(b.camera_model.cam.get_px(), a.camera_model.cam.get_px());

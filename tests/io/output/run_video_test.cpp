@@ -84,7 +84,7 @@ TEST(VideoTimeline, FramesFallWhereTheirTimeIs) {
   EXPECT_EQ(at_30.take(1.0 / 30.0), 1u);  // frame 0 at t = 0
   EXPECT_EQ(at_30.take(0.5), 14u);        // frames 1..14 (frame 15 is at 0.5 s)
   EXPECT_EQ(at_30.next(), 15u);
-  VideoTimeline fast(30.0, 4.0);           // 4 run seconds per video second
+  VideoTimeline fast(30.0, 4.0);  // 4 run seconds per video second
   EXPECT_EQ(fast.framesBefore(2.0), 15u);
   EXPECT_DOUBLE_EQ(fast.timeOf(3), 0.4);
 }
@@ -129,10 +129,12 @@ TEST(RunVideo, OpensWithTheExpectedFramesAndShowsTheVehiclesWhereTheLogSays) {
     ASSERT_EQ(row.size(), 8u);
     EXPECT_EQ(std::stoul(row[0]), k);
     EXPECT_NEAR(std::stod(row[1]), run.steps[k].t, 1e-6);
-    const TopViewMapping m{std::stod(row[3]), std::stod(row[4]), std::stod(row[5]), std::stod(row[6]), std::stod(row[7])};
+    const TopViewMapping m{std::stod(row[3]), std::stod(row[4]), std::stod(row[5]), std::stod(row[6]),
+                           std::stod(row[7])};
     const PlatoonStep& step = run.steps[k];
     std::vector<std::pair<Pose2, cv::Scalar>> vehicles{{step.leader, leaderColour()}};
-    for (const FollowerStep& f : step.followers) vehicles.emplace_back(f.pose, stateColour(followerState(f, law, step.t)));
+    for (const FollowerStep& f : step.followers)
+      vehicles.emplace_back(f.pose, stateColour(followerState(f, law, step.t)));
     const int r = static_cast<int>(0.5 * std::hypot(0.30, 0.24) * m.px_per_m) + 3;
     for (std::size_t j = 0; j < vehicles.size(); ++j) {
       const cv::Point2d expected = m.toPixel(vehicles[j].first.x, vehicles[j].first.y);

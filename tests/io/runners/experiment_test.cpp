@@ -61,11 +61,11 @@ TEST(Experiment, WritesLogSummaryScenarioAndFigures) {
 
   std::ifstream js(dir / "summary.json");
   const auto j = nlohmann::json::parse(js);
-  for (const char* key : {"followers", "duration_s", "control_rate_hz", "sensor", "funnel_violations", "collisions",
-                          "connectivity_breaks", "min_distance_m", "max_distance_m", "max_abs_bearing_deg",
-                          "steady_state_from_s", "steady_state_max_abs_e_d_m", "steady_state_max_abs_e_beta_deg",
-                          "max_abs_v", "max_abs_omega", "frames_marker_lost", "nan_commands", "wall_time_s",
-                          "real_time_factor"})
+  for (const char* key :
+       {"followers", "duration_s", "control_rate_hz", "sensor", "funnel_violations", "collisions",
+        "connectivity_breaks", "min_distance_m", "max_distance_m", "max_abs_bearing_deg", "steady_state_from_s",
+        "steady_state_max_abs_e_d_m", "steady_state_max_abs_e_beta_deg", "max_abs_v", "max_abs_omega",
+        "frames_marker_lost", "nan_commands", "wall_time_s", "real_time_factor"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["followers"], 3);
   EXPECT_EQ(j["sensor"], "ideal");
@@ -78,8 +78,8 @@ TEST(Experiment, WritesLogSummaryScenarioAndFigures) {
   EXPECT_DOUBLE_EQ(copy.sim.duration_s, 20.0);
 
   if (res.plots.ok) {
-    for (const char* png : {"fig_distance_errors.png", "fig_heading_errors.png", "fig_distances.png",
-                            "fig_trajectories.png"}) {
+    for (const char* png :
+         {"fig_distance_errors.png", "fig_heading_errors.png", "fig_distances.png", "fig_trajectories.png"}) {
       std::ifstream f(dir / png, std::ios::binary);
       char magic[8] = {};
       f.read(magic, 8);
@@ -137,15 +137,16 @@ void expectRerunIsIdentical(const Scenario& sc, const std::string& tag) {
 TEST(Experiment, RerunningTheWrittenScenarioGivesTheSameLog) {
   // An AoV whose px is irrational and angles without a short radian form, and a camera file given
   // relative to a scenario that is not next to the results.
-  expectRerunIsIdentical(loadScenario(kPaper, {"followers=3", "duration_s=10", "camera.aov_deg=83.3",
-                                               "beta_con_deg=41.1", "initial.beta_deg=[3.7, -1.1, 0.1]",
-                                               "sensor_noise.range_sigma_m=0.003", "sensor_noise.bearing_sigma_deg=0.3"}),
-                         "rerun-ideal");
+  expectRerunIsIdentical(
+      loadScenario(kPaper, {"followers=3", "duration_s=10", "camera.aov_deg=83.3", "beta_con_deg=41.1",
+                            "initial.beta_deg=[3.7, -1.1, 0.1]", "sensor_noise.range_sigma_m=0.003",
+                            "sensor_noise.bearing_sigma_deg=0.3"}),
+      "rerun-ideal");
   const fs::path dir = tempDir("rerun-scenario");
   fs::create_directories(dir);
   writeCameraXml((dir / "cam.xml").string(), {{"Camera", 301.7}});
   std::ofstream(dir / "s.yaml") << "followers: 2\nduration_s: 5\ncamera: {file: cam.xml}\n"
-                                  "leader: {segments: [{type: turn, duration_s: 5, v: 0.2, omega: 0.1}]}\n";
+                                   "leader: {segments: [{type: turn, duration_s: 5, v: 0.2, omega: 0.1}]}\n";
   expectRerunIsIdentical(loadScenario((dir / "s.yaml").string()), "rerun-file");
   fs::remove_all(dir);
 }
@@ -158,15 +159,16 @@ TEST(Experiment, ScenarioNameStaysTextInTheFigures) {
   // A quote in the name must not end gnuplot's string, or the rest would run as gnuplot commands
   // (system() included).
   const fs::path dir = tempDir("name");
-  const Scenario sc = loadScenario(kPaper, {"followers=1", "duration_s=1",
-                                            "name=it's' ; system('touch pwned') ; x=' `touch pwned2` @x e_d^2 {z}"});
+  const Scenario sc = loadScenario(
+      kPaper, {"followers=1", "duration_s=1", "name=it's' ; system('touch pwned') ; x=' `touch pwned2` @x e_d^2 {z}"});
   ExperimentOptions opt;
   opt.output_dir = dir.string();
   const ExperimentResult res = runExperiment(sc, opt);
   EXPECT_TRUE(res.plots.ok) << res.plots.message << "\n" << bytes(dir / "figures.log");
   EXPECT_FALSE(fs::exists(dir / "pwned"));
   EXPECT_FALSE(fs::exists(dir / "pwned2"));
-  EXPECT_NE(bytes(dir / "figures.gp").find("(it''s'' ; system(''touch pwned'') ; x='' `touch pwned2` \\@x e\\_d\\^2 \\{z\\})'"),
+  EXPECT_NE(bytes(dir / "figures.gp")
+                .find("(it''s'' ; system(''touch pwned'') ; x='' `touch pwned2` \\@x e\\_d\\^2 \\{z\\})'"),
             std::string::npos);
   fs::remove_all(dir);
 }
@@ -187,7 +189,8 @@ TEST(Experiment, ARecordingDirectoryItCannotUseIsRefusedBeforeTheResultsAreTouch
     runExperiment(sc, opt);
     ADD_FAILURE() << "a recording directory holding another file was accepted";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find((record / "notes.txt").string() + ": not part of a recording"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find((record / "notes.txt").string() + ": not part of a recording"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_EQ(fs::last_write_time(dir / "log.csv"), before);
@@ -198,7 +201,8 @@ TEST(Experiment, ARecordingDirectoryItCannotUseIsRefusedBeforeTheResultsAreTouch
   runExperiment(sc, opt);
   runExperiment(sc, opt);
   const auto xml = lines(record / "camera.xml");
-  EXPECT_EQ(std::count_if(xml.begin(), xml.end(), [](const std::string& l) { return l.find("<type>perspectiveProj") != std::string::npos; }),
+  EXPECT_EQ(std::count_if(xml.begin(), xml.end(),
+                          [](const std::string& l) { return l.find("<type>perspectiveProj") != std::string::npos; }),
             2);
   EXPECT_FALSE(fs::exists(record / "camera.xml.part"));
   EXPECT_TRUE(fs::exists(record / "follower-1" / "image-000000.png"));

@@ -17,7 +17,8 @@ const char* kHeader =
 class LabelledDatasetFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("platoon_dataset_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() /
+           ("platoon_dataset_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::create_directories(dir_);
     fs::copy_file(fs::path(PLATOON_DATA_DIR) / "validation/povray/sphere/camera.xml", dir_ / "camera.xml",
                   fs::copy_options::overwrite_existing);
@@ -37,10 +38,11 @@ class LabelledDatasetFiles : public ::testing::Test {
 
 TEST_F(LabelledDatasetFiles, ReadsEveryColumnByName) {
   // Columns in another order than the generator's, and one it does not know.
-  writeCsv("tag_id,extra,file,marker,range_m,bearing_rad,camera_forward_m,camera_height_m,marker_forward_m,"
-           "marker_height_m,sphere_radius_m,tag_family,tag_size_m,marker_yaw_rad,fully_in_view\n"
-           "7,x,a.png,apriltag,1.25,-0.5,0.1,0.3,-0.26,0.25,0.05,36h11,0.16,0.2,1\n\n"
-           "0,y,b.png,sphere,0.8,0.25,0.12,0.3,0,0.45,0.04,36h11,0.16,0,0\n");
+  writeCsv(
+      "tag_id,extra,file,marker,range_m,bearing_rad,camera_forward_m,camera_height_m,marker_forward_m,"
+      "marker_height_m,sphere_radius_m,tag_family,tag_size_m,marker_yaw_rad,fully_in_view\n"
+      "7,x,a.png,apriltag,1.25,-0.5,0.1,0.3,-0.26,0.25,0.05,36h11,0.16,0.2,1\n\n"
+      "0,y,b.png,sphere,0.8,0.25,0.12,0.3,0,0.45,0.04,36h11,0.16,0,0\n");
   const auto set = platoon::loadLabelledDataset(dir_.string(), "povray");
   EXPECT_EQ(set.camera.width, 640u);
   EXPECT_DOUBLE_EQ(set.camera.cam.get_v0(), 239.5);
@@ -70,13 +72,17 @@ TEST_F(LabelledDatasetFiles, BadInputIsOneLineNamingFileLineAndColumn) {
     EXPECT_EQ(error(), csv + ": " + message) << row;
   };
   expect("a.png,sphere,1.0,abc,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n", "line 3, bearing_rad: not a number: 'abc'");
-  expect("a.png,cube,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n", "line 3, marker: unknown marker 'cube' (sphere, apriltag)");
+  expect("a.png,cube,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n",
+         "line 3, marker: unknown marker 'cube' (sphere, apriltag)");
   expect("a.png,sphere,0,0,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n", "line 3, range_m: must be > 0 (got 0)");
   expect("a.png,sphere,-1.5,0,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n", "line 3, range_m: must be > 0 (got -1.5)");
-  expect("a.png,sphere,1.0,0,0,0.3,0,0.45,-0.05,36h11,0.16,0,0,1\n", "line 3, sphere_radius_m: must be > 0 (got -0.05)");
+  expect("a.png,sphere,1.0,0,0,0.3,0,0.45,-0.05,36h11,0.16,0,0,1\n",
+         "line 3, sphere_radius_m: must be > 0 (got -0.05)");
   expect("a.png,apriltag,1.0,0,0,0.3,0,0.45,0.05,36h11,0,0,0,1\n", "line 3, tag_size_m: must be > 0 (got 0)");
-  expect("a.png,apriltag,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,-1,0,1\n", "line 3, tag_id: not a non-negative integer: '-1'");
-  expect("a.png,apriltag,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,1.5,0,1\n", "line 3, tag_id: not a non-negative integer: '1.5'");
+  expect("a.png,apriltag,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,-1,0,1\n",
+         "line 3, tag_id: not a non-negative integer: '-1'");
+  expect("a.png,apriltag,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,1.5,0,1\n",
+         "line 3, tag_id: not a non-negative integer: '1.5'");
   expect("a.png,apriltag,1.0,0,0,0.3\n", "line 3, marker_yaw_rad: missing value");
   writeCsv("file,marker\na.png,sphere\n");
   EXPECT_EQ(error(), csv + ": range_m: column missing from the header");
@@ -94,7 +100,8 @@ TEST_F(LabelledDatasetFiles, AnUnreadableImageIsAConfigError) {
   writeCsv(std::string(kHeader) + "missing.png,apriltag,1.0,0,0,0.3,0,0.45,0.05,36h11,0.16,0,0,1\n");
   const auto set = platoon::loadLabelledDataset(dir_.string(), "povray");
   EXPECT_THROW(platoon::runOnDataset(set, platoon::DatasetDetector::platoon, {}, 2.0, 1), platoon::ConfigError);
-  EXPECT_THROW(platoon::runOnDataset(set, platoon::DatasetDetector::visp_tag_defaults, {}, 2.0, 1), platoon::ConfigError);
+  EXPECT_THROW(platoon::runOnDataset(set, platoon::DatasetDetector::visp_tag_defaults, {}, 2.0, 1),
+               platoon::ConfigError);
 }
 
 // The vpDetectorAprilTag baseline runs on the AprilTag frames and skips the others (their images

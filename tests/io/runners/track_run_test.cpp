@@ -2,10 +2,10 @@
 // injected faults logged row by row, and the controller replay against the library.
 #include "platoon/io/runners/track_run.hpp"
 
+#include <opencv2/videoio.hpp>
 #include "platoon/camera/camera_file.hpp"
 #include "platoon/io/formats/grey_image.hpp"
 #include "platoon/io/sources/image_sequence.hpp"
-#include <opencv2/videoio.hpp>
 
 #include <unistd.h>
 
@@ -20,11 +20,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "platoon/control/marker_loss_policy.hpp"
 #include "platoon/core/config_error.hpp"
 #include "platoon/io/formats/scenario.hpp"
-#include "platoon/control/marker_loss_policy.hpp"
-#include "test_helpers.hpp"
 #include "temp_dir.hpp"
+#include "test_helpers.hpp"
 
 namespace fs = std::filesystem;
 using namespace platoon;
@@ -80,7 +80,7 @@ struct ShippedCase {
   const char* marker;
   std::size_t min_compared;
   double range_median_pct, range_max_pct, bearing_median_deg, bearing_max_deg;
-  std::size_t misses;     ///< frames not detected
+  std::size_t misses;       ///< frames not detected
   const char* miss_status;  ///< the status of each of them
 };
 
@@ -148,7 +148,8 @@ TEST(TrackRun, InjectedFaultsAreLoggedAndEveryOtherFrameProcessed) {
 
   const auto rows = readRows(out / "track.csv");
   ASSERT_EQ(rows.size(), 21u);  // header + one row per frame, the missing one included
-  const std::map<int, std::string> faults{{3, "unreadable"}, {5, "unreadable"}, {8, "wrong_size"}, {11, "missing"}, {14, "not_found"}};
+  const std::map<int, std::string> faults{
+      {3, "unreadable"}, {5, "unreadable"}, {8, "wrong_size"}, {11, "missing"}, {14, "not_found"}};
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const int frame = std::stoi(rows[i][0]);
     EXPECT_EQ(frame, static_cast<int>(i - 1));
@@ -186,7 +187,8 @@ std::size_t expectLibraryCommands(const std::vector<std::vector<std::string>>& r
     EXPECT_NEAR(std::stod(rows[i][11]), cmd.omega, 1e-8 * (1.0 + std::abs(cmd.omega))) << "row " << i;
     if (detected) {
       // The guard's promise on the footage's own clock: omega turns beta at most to zero by the next frame.
-      EXPECT_LE(std::abs(std::stod(rows[i][11])), std::abs(std::stod(rows[i][6])) / period(i) * (1.0 + 1e-8)) << "row " << i;
+      EXPECT_LE(std::abs(std::stod(rows[i][11])), std::abs(std::stod(rows[i][6])) / period(i) * (1.0 + 1e-8))
+          << "row " << i;
       capped += expected.omega_step_limited ? 1 : 0;
     }
   }
@@ -329,7 +331,8 @@ TEST(TrackRun, RangeGateIsTheReplaysAndAMarkerBeyondItIsStillMeasured) {
 }
 
 TEST(TrackRun, RangeGateMustBePositive) {
-  for (const double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+  for (const double bad :
+       {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     TrackOptions o = shipped("apriltag", tempDir("gate"));
     o.range_m = bad;
     try {
@@ -347,7 +350,8 @@ TEST(TrackRun, NothingDetectedStillDrawsTheFigures) {
   const fs::path in = tempDir("blank-in"), out = tempDir("blank-out");
   fs::create_directories(in);
   for (int k = 0; k < 5; ++k)
-    cv::imwrite((in / ("frame-000" + std::to_string(k) + ".png")).string(), cv::Mat(480, 640, CV_8UC1, cv::Scalar(128)));
+    cv::imwrite((in / ("frame-000" + std::to_string(k) + ".png")).string(),
+                cv::Mat(480, 640, CV_8UC1, cv::Scalar(128)));
   TrackOptions o = shipped("apriltag", out);
   o.input = (in / "frame-%04d.png").string();
   o.ground_truth_file.clear();
@@ -488,9 +492,11 @@ TEST(TrackRun, TimestampsAreOnePerFrameAndStrictlyIncreasing) {
   stampsFile("0,0\n1,0.05\n1,0.1\n");
   EXPECT_EQ(trackError(o), p + ": line 4, frame: duplicate 1 (first on line 3)");
   stampsFile("0,0\n1,0.05\n2,0.05\n");
-  EXPECT_EQ(trackError(o), p + ": line 4, t: must increase with the frame: 0.05 s at frame 2 is not after 0.05 s at frame 1 (line 3)");
+  EXPECT_EQ(trackError(o),
+            p + ": line 4, t: must increase with the frame: 0.05 s at frame 2 is not after 0.05 s at frame 1 (line 3)");
   stampsFile("1,0.05\n0,0.1\n");
-  EXPECT_EQ(trackError(o), p + ": line 2, t: must increase with the frame: 0.05 s at frame 1 is not after 0.1 s at frame 0 (line 3)");
+  EXPECT_EQ(trackError(o),
+            p + ": line 2, t: must increase with the frame: 0.05 s at frame 1 is not after 0.1 s at frame 0 (line 3)");
   stampsFile("0,0.1s\n");
   EXPECT_EQ(trackError(o), p + ": line 2, t: not a number: '0.1s'");
   stampsFile("-1,0\n");
@@ -500,7 +506,8 @@ TEST(TrackRun, TimestampsAreOnePerFrameAndStrictlyIncreasing) {
   std::string gap = all.str();
   gap.erase(gap.find("\n7,") + 1, gap.find("\n6,") - gap.find("\n7,"));  // frame 7 has no time
   stampsFile(gap);
-  EXPECT_EQ(trackError(o), p + ": frame 7: no time for this frame (image-000007.jpg): the file needs a row for every frame");
+  EXPECT_EQ(trackError(o),
+            p + ": frame 7: no time for this frame (image-000007.jpg): the file needs a row for every frame");
 
   stampsFile(all.str() + "500,99\n");  // a row for a frame the footage does not have is harmless
   runTrack(o);
@@ -518,7 +525,9 @@ TEST(TrackRun, GroundTruthIsOnePlausibleRowPerFrame) {
   TrackOptions o = shipped("apriltag", dir / "out");
   o.ground_truth_file = truth.string();
   const std::string p = truth.string();
-  auto truthFile = [&](const std::string& body) { std::ofstream(truth) << "frame,t,range_m,bearing_rad,visible\n" << body; };
+  auto truthFile = [&](const std::string& body) {
+    std::ofstream(truth) << "frame,t,range_m,bearing_rad,visible\n" << body;
+  };
   truthFile("0,0,1,0,1\n0,0.1,1,0,1\n");
   EXPECT_EQ(trackError(o), p + ": line 3, frame: duplicate 0 (first on line 2)");
   truthFile("0,0,1,0,1\n1.5,0.1,1,0,1\n");
@@ -556,22 +565,26 @@ TEST(TrackRun, TheFirstFrameMustFitTheCameraALaterOneIsSkipped) {
   ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(rows[2][3], "wrong_depth");
   EXPECT_EQ(rows[4][3], "wrong_size");
-  EXPECT_NE(std::find(log.begin(), log.end(), "frame 1 (frame-0001.png): wrong_depth: more than 8 bits per sample, frames must be 8-bit"),
+  EXPECT_NE(std::find(log.begin(), log.end(),
+                      "frame 1 (frame-0001.png): wrong_depth: more than 8 bits per sample, frames must be 8-bit"),
             log.end());
   fs::remove_all(dir / "out");
 
   // The same frames first: the camera does not fit the footage, an error before anything is written.
   fs::copy_file(in / "frame-0001.png", in / "frame-0000.png", fs::copy_options::overwrite_existing);
-  EXPECT_EQ(trackError(o), (in / "frame-0000.png").string() +
-                               ": first frame: more than 8 bits per sample, frames must be 8-bit (every frame must fit the camera)");
+  EXPECT_EQ(trackError(o),
+            (in / "frame-0000.png").string() +
+                ": first frame: more than 8 bits per sample, frames must be 8-bit (every frame must fit the camera)");
   fs::copy_file(in / "frame-0003.png", in / "frame-0000.png", fs::copy_options::overwrite_existing);
-  EXPECT_EQ(trackError(o), (in / "frame-0000.png").string() + ": first frame: 320x240 but the camera is 640x480 (every frame must fit the camera)");
+  EXPECT_EQ(trackError(o), (in / "frame-0000.png").string() +
+                               ": first frame: 320x240 but the camera is 640x480 (every frame must fit the camera)");
   // What decides is the first frame that decodes: an empty file and a missing index before it are
   // skipped as usual.
   std::ofstream(in / "frame-0000.png", std::ios::trunc).close();
   fs::remove(in / "frame-0001.png");
   fs::copy_file(in / "frame-0003.png", in / "frame-0002.png", fs::copy_options::overwrite_existing);
-  EXPECT_EQ(trackError(o), (in / "frame-0002.png").string() + ": first frame: 320x240 but the camera is 640x480 (every frame must fit the camera)");
+  EXPECT_EQ(trackError(o), (in / "frame-0002.png").string() +
+                               ": first frame: 320x240 but the camera is 640x480 (every frame must fit the camera)");
 }
 
 TEST(TrackRun, NoFrameThatDecodesIsAnError) {
@@ -581,7 +594,10 @@ TEST(TrackRun, NoFrameThatDecodesIsAnError) {
   std::ofstream(dir / "in" / "b.jpg") << "not a JPEG";
   TrackOptions o = shipped("apriltag", dir / "out");
   o.input = (dir / "in").string();
-  EXPECT_EQ(trackError(o), o.input + ": no frame decodes (2 files, the first a.png: cannot decode the file (empty, truncated or not an image))");
+  EXPECT_EQ(
+      trackError(o),
+      o.input +
+          ": no frame decodes (2 files, the first a.png: cannot decode the file (empty, truncated or not an image))");
 }
 
 TEST(TrackRun, AVideoFrameWithoutATimeFailsAndTakesItsPartialOutputsWithIt) {
@@ -603,7 +619,8 @@ TEST(TrackRun, AVideoFrameWithoutATimeFailsAndTakesItsPartialOutputsWithIt) {
     runTrack(o);
     ADD_FAILURE() << "frame 3 had no time";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), o.timestamps_file + ": frame 3: no time for this frame: the file needs a row for every frame");
+    EXPECT_EQ(std::string(e.what()),
+              o.timestamps_file + ": frame 3: no time for this frame: the file needs a row for every frame");
   }
   EXPECT_FALSE(fs::exists(dir / "out")) << "the run made it, and the run failed";
 }
@@ -629,9 +646,10 @@ TEST(ImageSequence, APatternBoundsItsIndicesAndTheGapBetweenFiles) {
     return std::string("no error");
   };
   cv::imwrite((dir / "image-99999999.png").string(), img);
-  EXPECT_EQ(error(), (dir / "image-99999999.png").string() +
-                         ": frame index 99999999 is 99998998 after the previous file's (image-1001.png); a pattern allows a "
-                         "step of at most 1000 (a stray file?)");
+  EXPECT_EQ(error(),
+            (dir / "image-99999999.png").string() +
+                ": frame index 99999999 is 99998998 after the previous file's (image-1001.png); a pattern allows a "
+                "step of at most 1000 (a stray file?)");
   fs::remove(dir / "image-99999999.png");
   cv::imwrite((dir / "image-123456789012345678901234567890.png").string(), img);  // beyond std::stoul
   EXPECT_EQ(error(), (dir / "image-123456789012345678901234567890.png").string() +

@@ -13,8 +13,8 @@
 //               image (a linear fit).
 // At least kMinViews usable views are needed.
 
-#include <opencv2/core.hpp>
 #include <visp3/core/vpCameraParameters.h>
+#include <opencv2/core.hpp>
 
 #include <string>
 #include <vector>
@@ -29,8 +29,8 @@ constexpr int kMinViews = 5;
 
 struct CalibrationTarget {
   PatternType pattern{PatternType::chessboard};
-  cv::Size board{9, 6};   ///< inner corners (chessboard) or circles, columns x rows
-  double square_m{0.025}; ///< square side or circle spacing [m], > 0
+  cv::Size board{9, 6};    ///< inner corners (chessboard) or circles, columns x rows
+  double square_m{0.025};  ///< square side or circle spacing [m], > 0
 };
 
 constexpr int kMaxBoardSide = 200;  ///< most inner corners or circles along one side of a target
@@ -46,8 +46,8 @@ std::vector<cv::Point2f> detectTarget(const cv::Mat& grey, const CalibrationTarg
 std::vector<cv::Point3f> targetPoints(const CalibrationTarget& target);
 
 struct ModelFit {
-  double rms_px{0.0};                  ///< RMS reprojection error over all points [px]
-  std::vector<double> per_view_rms_px; ///< per view [px]
+  double rms_px{0.0};                   ///< RMS reprojection error over all points [px]
+  std::vector<double> per_view_rms_px;  ///< per view [px]
 };
 
 struct CalibrationResult {
@@ -59,8 +59,8 @@ struct CalibrationResult {
   ModelFit opencv;
   vpCameraParameters visp_plain, visp_distorted;
   ModelFit visp_plain_fit, visp_distorted_fit;
-  std::vector<cv::Mat> rvecs, tvecs;        ///< board poses of the distorted ViSP model's fit
-  std::vector<bool> outlier_views;          ///< OpenCV per-view error above 3x the median
+  std::vector<cv::Mat> rvecs, tvecs;  ///< board poses of the distorted ViSP model's fit
+  std::vector<bool> outlier_views;    ///< OpenCV per-view error above 3x the median
 };
 
 struct CalibrationView {

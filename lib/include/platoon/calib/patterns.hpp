@@ -13,7 +13,6 @@ namespace platoon {
 
 constexpr int kMaxPatternSidePx = 30000;  ///< widest pattern image: A0 (1.19 m) at 600 dpi fits
 
-
 /// Chessboard with target.board inner corners ((W+1) x (H+1) squares of target.square_m), or a
 /// circle grid (dark circles of diameter square_m / 2 on white), with a white margin [m].
 /// @throws ConfigError for a bad target (validateTarget) or an image wider than kMaxPatternSidePx.

@@ -3,8 +3,8 @@
 // camera, then resampled through radial distortion u = u0 + px x (1 + k1 r^2) (ViSP's kud model,
 // OpenCV's k1). For testing the calibration, and for trying the workflow without a camera.
 
-#include <opencv2/core.hpp>
 #include <visp3/core/vpHomogeneousMatrix.h>
+#include <opencv2/core.hpp>
 
 #include <vector>
 
@@ -23,10 +23,11 @@ std::vector<vpHomogeneousMatrix> syntheticBoardPoses();
 
 /// One grey view of the chessboard `target` (with a one-square white border) at pose cMo
 /// (the board frame's origin at its centre, x along its columns).
-cv::Mat renderChessboardView(const CalibrationTarget& target, const SyntheticCamera& camera, const vpHomogeneousMatrix& cMo);
+cv::Mat renderChessboardView(const CalibrationTarget& target, const SyntheticCamera& camera,
+                             const vpHomogeneousMatrix& cMo);
 
 /// Where the inner corner (column c, row r) of the board lands in the distorted image [px].
-cv::Point2d trueCornerPixel(const CalibrationTarget& target, const SyntheticCamera& camera, const vpHomogeneousMatrix& cMo,
-                            int c, int r);
+cv::Point2d trueCornerPixel(const CalibrationTarget& target, const SyntheticCamera& camera,
+                            const vpHomogeneousMatrix& cMo, int c, int r);
 
 }  // namespace platoon

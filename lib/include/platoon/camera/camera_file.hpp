@@ -4,10 +4,10 @@
 // k1 k2 p1 p2 [k3], image_width, image_height). A frame from a camera with distortion is undistorted
 // once per frame with maps computed once per sequence; trackers then see an ideal pinhole camera.
 
-#include <opencv2/core.hpp>
-#include <opencv2/core/persistence.hpp>
 #include <visp3/core/vpArray2D.h>
 #include <visp3/core/vpImage.h>
+#include <opencv2/core.hpp>
+#include <opencv2/core/persistence.hpp>
 
 #include <functional>
 #include <string>
@@ -23,12 +23,12 @@ const char* toString(CameraFileFormat format);
 CameraFileFormat parseCameraFileFormat(const std::string& name, const std::string& key);
 
 struct CameraFile {
-  CameraModel pinhole;       ///< intrinsics without distortion: what trackers use after undistortion
-  vpCameraParameters visp;   ///< as read, for a ViSP file (may carry kud, kdu)
-  cv::Mat K, D;              ///< as read, for an OpenCV file (D empty for ViSP)
-  bool distorted{false};     ///< frames need undistortion
+  CameraModel pinhole;      ///< intrinsics without distortion: what trackers use after undistortion
+  vpCameraParameters visp;  ///< as read, for a ViSP file (may carry kud, kdu)
+  cv::Mat K, D;             ///< as read, for an OpenCV file (D empty for ViSP)
+  bool distorted{false};    ///< frames need undistortion
   CameraFileFormat format{CameraFileFormat::visp_xml};
-  std::string name;          ///< the camera's name in a ViSP file (empty for OpenCV)
+  std::string name;  ///< the camera's name in a ViSP file (empty for OpenCV)
 };
 
 /// Loads by extension (.xml: ViSP, .yml/.yaml: OpenCV). For a ViSP file `name` selects the camera
@@ -49,9 +49,9 @@ class Undistorter {
 
  private:
   bool distorted_;
-  bool opencv_;                            // OpenCV model (else ViSP's)
-  cv::Mat map1_, map2_;                    // OpenCV model
-  vpArray2D<int> mapU_, mapV_;             // ViSP model
+  bool opencv_;                 // OpenCV model (else ViSP's)
+  cv::Mat map1_, map2_;         // OpenCV model
+  vpArray2D<int> mapU_, mapV_;  // ViSP model
   vpArray2D<float> mapDu_, mapDv_;
 };
 

@@ -11,10 +11,10 @@ namespace platoon {
 constexpr unsigned kMaxImageSide = 32768;  ///< widest and tallest image a camera file may declare [px]
 
 struct CameraModel {
-  vpCameraParameters cam;     ///< intrinsics (with or without distortion)
-  unsigned int width{640};    ///< [px]
-  unsigned int height{480};   ///< [px]
-  double range_m{2.0};        ///< detection range D [m]
+  vpCameraParameters cam;    ///< intrinsics (with or without distortion)
+  unsigned int width{640};   ///< [px]
+  unsigned int height{480};  ///< [px]
+  double range_m{2.0};       ///< detection range D [m]
 
   /// Horizontal angle of view [rad], from the image borders (u = -0.5 and u = width - 0.5).
   double horizontalAov() const;
@@ -52,8 +52,8 @@ bool xmlCameraHasDistortionModel(const std::string& path, const std::string& nam
 /// Loads camera `name` (chosen as selectCameraInXml does) from a ViSP camera XML file
 /// (vpXmlParserCamera). ViSP's own console output is suppressed. @throws ConfigError
 /// "file: camera 'name': reason" if the file, the camera or the model is missing or unreadable, or
-/// the image size is not given or larger than kMaxImageSide. `chosen_name`, when given, receives the selected camera's name as soon as it is
-/// known (before the model is parsed), so a caller need not select it again.
+/// the image size is not given or larger than kMaxImageSide. `chosen_name`, when given, receives the selected camera's
+/// name as soon as it is known (before the model is parsed), so a caller need not select it again.
 CameraModel loadCameraXml(const std::string& path, const std::string& name, bool with_distortion = false,
                           double range_m = 2.0, std::string* chosen_name = nullptr);
 

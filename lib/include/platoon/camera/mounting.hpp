@@ -37,16 +37,16 @@ TagFamily parseTagFamily(const std::string& name, const std::string& key);
 /// The marker every vehicle carries for its follower.
 struct MarkerSpec {
   MarkerType type{MarkerType::sphere};
-  double sphere_radius_m{0.05};   ///< sphere radius R [m]
-  double tag_size_m{0.16};        ///< AprilTag black-square edge [m] (not the printed sheet)
+  double sphere_radius_m{0.05};  ///< sphere radius R [m]
+  double tag_size_m{0.16};       ///< AprilTag black-square edge [m] (not the printed sheet)
   TagFamily tag_family{TagFamily::tag36h11};
-  double forward_m{0.0};          ///< marker centre along the carrier's body x [m] (< 0: behind); 0 for a sphere
-  double height_m{0.0};           ///< marker centre above the carrier's reference point [m]
+  double forward_m{0.0};  ///< marker centre along the carrier's body x [m] (< 0: behind); 0 for a sphere
+  double height_m{0.0};   ///< marker centre above the carrier's reference point [m]
 };
 
-vpHomogeneousMatrix wMb(const Pose2& pose);              ///< body frame in the world
-vpHomogeneousMatrix bMc(const CameraMount& mount);       ///< camera frame on the follower
-vpHomogeneousMatrix bMo(const MarkerSpec& marker);       ///< marker frame on its carrier
+vpHomogeneousMatrix wMb(const Pose2& pose);         ///< body frame in the world
+vpHomogeneousMatrix bMc(const CameraMount& mount);  ///< camera frame on the follower
+vpHomogeneousMatrix bMo(const MarkerSpec& marker);  ///< marker frame on its carrier
 
 /// Marker of `carrier` seen by the camera of `follower`: cMo = (wMb bMc)^-1 wMb' bMo.
 vpHomogeneousMatrix markerInCamera(const Pose2& follower, const Pose2& carrier, const CameraMount& camera,

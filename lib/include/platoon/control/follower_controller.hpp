@@ -10,9 +10,9 @@ namespace platoon {
 
 /// What a follower decided at one sample.
 struct FollowerDecision {
-  PpcOutput ppc{};      ///< the law's evaluation (default-constructed when nothing was measured)
+  PpcOutput ppc{};  ///< the law's evaluation (default-constructed when nothing was measured)
   FollowerMode mode{FollowerMode::lost_stop};
-  Command command{};    ///< what to apply until the next sample
+  Command command{};  ///< what to apply until the next sample
 };
 
 class FollowerController {

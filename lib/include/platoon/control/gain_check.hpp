@@ -15,15 +15,14 @@
 namespace platoon {
 
 struct LoopGainReport {
-  double distance_gain{0.0};         ///< g_d [1/s]
-  double bearing_gain{0.0};          ///< g_beta [1/s]
-  double distance_gain_per_step{0.0};///< g_d T [-]; should stay well below 1
-  double bearing_gain_per_step{0.0}; ///< g_beta T [-]; should stay well below 1
-  double max_follow_speed{0.0};      ///< k_d eps_d(edge_fraction Mu_d) [m/s]
-  double max_follow_turn_rate{0.0};  ///< k_beta r eps / rho(inf) at edge_fraction Mu_beta [rad/s]
+  double distance_gain{0.0};           ///< g_d [1/s]
+  double bearing_gain{0.0};            ///< g_beta [1/s]
+  double distance_gain_per_step{0.0};  ///< g_d T [-]; should stay well below 1
+  double bearing_gain_per_step{0.0};   ///< g_beta T [-]; should stay well below 1
+  double max_follow_speed{0.0};        ///< k_d eps_d(edge_fraction Mu_d) [m/s]
+  double max_follow_turn_rate{0.0};    ///< k_beta r eps / rho(inf) at edge_fraction Mu_beta [rad/s]
 };
 
-LoopGainReport analyzeLoopGains(const PpcController& controller, double control_period_s,
-                                double edge_fraction = 0.9);
+LoopGainReport analyzeLoopGains(const PpcController& controller, double control_period_s, double edge_fraction = 0.9);
 
 }  // namespace platoon

@@ -16,8 +16,8 @@ class PerformanceFunction {
   /// @param l         convergence rate l_j [1/s]; > 0
   PerformanceFunction(double rho_inf, double m_max, double l);
 
-  double operator()(double t) const;   ///< rho(t) [-]; t < 0 is treated as t = 0
-  double derivative(double t) const;   ///< d rho / dt [1/s]
+  double operator()(double t) const;       ///< rho(t) [-]; t < 0 is treated as t = 0
+  double derivative(double t) const;       ///< d rho / dt [1/s]
   double limit() const { return limit_; }  ///< rho(inf) = rho_inf / max(Ml, Mu) [-]
   double rate() const { return l_; }       ///< l [1/s]
 

@@ -27,14 +27,14 @@ namespace platoon {
 
 /// Constraint and performance specification (paper Section IV names), SI units.
 struct PpcSpec {
-  double d_des{0.75};          ///< desired distance [m]
-  double d_col{0.0375};        ///< collision distance [m], d must stay above it
-  double d_con{2.0};           ///< connectivity distance [m] (<= camera range), d must stay below it
-  double beta_con{deg2rad(45)};///< connectivity bearing [rad] (<= AoV/2), |beta| must stay below it
-  double rho_inf_d{0.0625};    ///< steady-state bound of e_d [m]
+  double d_des{0.75};                  ///< desired distance [m]
+  double d_col{0.0375};                ///< collision distance [m], d must stay above it
+  double d_con{2.0};                   ///< connectivity distance [m] (<= camera range), d must stay below it
+  double beta_con{deg2rad(45)};        ///< connectivity bearing [rad] (<= AoV/2), |beta| must stay below it
+  double rho_inf_d{0.0625};            ///< steady-state bound of e_d [m]
   double rho_inf_beta{deg2rad(1.15)};  ///< steady-state bound of e_beta [rad]
-  double l_d{0.5};             ///< funnel rate of e_d [1/s]
-  double l_beta{0.5};          ///< funnel rate of e_beta [1/s]
+  double l_d{0.5};                     ///< funnel rate of e_d [1/s]
+  double l_beta{0.5};                  ///< funnel rate of e_beta [1/s]
 };
 
 /// Gains and actuator limits.
@@ -51,31 +51,31 @@ struct PpcGains {
 
 /// Outcome of one control step, in order of severity.
 enum class ControlStatus : std::uint8_t {
-  ok = 0,                  ///< both errors strictly inside their funnels
-  outside_funnel_d,        ///< e_d on or outside its funnel: xi_d clamped
-  outside_funnel_beta,     ///< e_beta on or outside its funnel: xi_beta clamped
-  outside_funnel_both,     ///< both clamped
-  invalid_measurement,     ///< NaN/inf or non-positive range: zero command
+  ok = 0,               ///< both errors strictly inside their funnels
+  outside_funnel_d,     ///< e_d on or outside its funnel: xi_d clamped
+  outside_funnel_beta,  ///< e_beta on or outside its funnel: xi_beta clamped
+  outside_funnel_both,  ///< both clamped
+  invalid_measurement,  ///< NaN/inf or non-positive range: zero command
 };
 
 const char* toString(ControlStatus status);
 
 /// Everything one step computed, for logging and tests.
 struct PpcOutput {
-  Command command;            ///< (v [m/s], omega [rad/s]) after saturation
+  Command command;  ///< (v [m/s], omega [rad/s]) after saturation
   ControlStatus status{ControlStatus::ok};
-  bool v_saturated{false};    ///< |k_d eps_d| exceeded v_max
-  bool omega_saturated{false};///< |omega| exceeded omega_max
+  bool v_saturated{false};         ///< |k_d eps_d| exceeded v_max
+  bool omega_saturated{false};     ///< |omega| exceeded omega_max
   bool omega_step_limited{false};  ///< the sampled-data guard capped |omega| at |beta| / T
-  double e_d{0.0};            ///< distance error d - d_des [m]
-  double e_beta{0.0};         ///< bearing error beta [rad]
-  double rho_d{1.0};          ///< rho_d(t) [-]
-  double rho_beta{1.0};       ///< rho_beta(t) [-]
-  double xi_d{0.0};           ///< normalized error after clamping [m]
-  double xi_beta{0.0};        ///< normalized error after clamping [rad]
-  double eps_d{0.0};          ///< transformed error [-]
-  double eps_beta{0.0};       ///< transformed error [-]
-  double r_beta{0.0};         ///< r_beta(xi_beta) [1/rad]
+  double e_d{0.0};                 ///< distance error d - d_des [m]
+  double e_beta{0.0};              ///< bearing error beta [rad]
+  double rho_d{1.0};               ///< rho_d(t) [-]
+  double rho_beta{1.0};            ///< rho_beta(t) [-]
+  double xi_d{0.0};                ///< normalized error after clamping [m]
+  double xi_beta{0.0};             ///< normalized error after clamping [rad]
+  double eps_d{0.0};               ///< transformed error [-]
+  double eps_beta{0.0};            ///< transformed error [-]
+  double r_beta{0.0};              ///< r_beta(xi_beta) [1/rad]
 };
 
 /// Both performance functions at one sample time (eq. PP_rho). Every follower of a platoon has the

@@ -11,9 +11,7 @@ struct FieldOfView {
   double aov_rad{deg2rad(90)};  ///< horizontal angle of view AoV [rad]
 
   /// Strictly inside: d < D and |beta| < AoV / 2.
-  bool contains(const RangeBearing& rb) const {
-    return rb.range < range_m && std::abs(rb.bearing) < 0.5 * aov_rad;
-  }
+  bool contains(const RangeBearing& rb) const { return rb.range < range_m && std::abs(rb.bearing) < 0.5 * aov_rad; }
 };
 
 }  // namespace platoon

@@ -28,9 +28,9 @@ struct RangeBearing {
 
 /// What a sensor reports about the predecessor at one sample.
 struct Measurement {
-  bool visible{false};   ///< false: predecessor not seen (out of view, out of range, not found)
-  double range{0.0};     ///< d [m]; meaningful only when visible
-  double bearing{0.0};   ///< beta [rad]; meaningful only when visible
+  bool visible{false};  ///< false: predecessor not seen (out of view, out of range, not found)
+  double range{0.0};    ///< d [m]; meaningful only when visible
+  double bearing{0.0};  ///< beta [rad]; meaningful only when visible
 };
 
 /// A rectangle of image pixels, columns [left, right) and rows [top, bottom) (the pixel (u, v) has

@@ -36,10 +36,10 @@ class LeaderManeuver {
   /// @throws ConfigError on a non-positive duration, a non-finite value or a negative ramp.
   LeaderManeuver(std::vector<ManeuverSegment> segments, double ramp_s, double start_speed = 0.0);
 
-  Command at(double t) const;      ///< (v_0(t), omega_0(t)); t beyond the end continues straight
-  double duration() const;         ///< total duration of the segments [s]
-  double maxSpeed() const;         ///< bound on |v_0| [m/s]
-  double maxTurnRate() const;      ///< bound on |omega_0| [rad/s]
+  Command at(double t) const;  ///< (v_0(t), omega_0(t)); t beyond the end continues straight
+  double duration() const;     ///< total duration of the segments [s]
+  double maxSpeed() const;     ///< bound on |v_0| [m/s]
+  double maxTurnRate() const;  ///< bound on |omega_0| [rad/s]
   const std::vector<ManeuverSegment>& segments() const { return segments_; }
   double rampSeconds() const { return ramp_s_; }
 

@@ -21,8 +21,8 @@ class UnicycleIntegrator {
 
  private:
   static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();  // equal to nothing
-  double half_turn_{kNone};      // omega dt / 2 of the last step [rad]
-  double chord_factor_{1.0};     // sin(half_turn) / half_turn [-]
+  double half_turn_{kNone};                                                  // omega dt / 2 of the last step [rad]
+  double chord_factor_{1.0};                                                 // sin(half_turn) / half_turn [-]
   double chord_heading_{kNone};  // phi + omega dt / 2 of the last step [rad]
   double cos_heading_{1.0};
   double sin_heading_{0.0};

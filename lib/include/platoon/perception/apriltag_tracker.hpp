@@ -52,7 +52,7 @@ class AprilTagTracker final : public MarkerTracker {
   /// predecessor's tag, if it is there and at least kCoarseMinSizePx wide (I is not modified).
   bool locateCoarsely(const vpImage<unsigned char>& I, PixelWindow& around);
   static constexpr double kCoarseDecimate = 4.0;
-  static constexpr double kEdgeReachPx = 6.0;  // how far beyond the corners refineCorners reads
+  static constexpr double kEdgeReachPx = 6.0;       // how far beyond the corners refineCorners reads
   static constexpr double kCoarseMinSizePx = 40.0;  // the coarse look's window for tags at least this wide
 
   /// Detects in window w of I, reading nothing outside it; corners in full-image coordinates.
@@ -78,7 +78,7 @@ class AprilTagTracker final : public MarkerTracker {
 
   CameraModel camera_;
   CameraResponse response_;
-  int border_modules_{0};              // modules across the black square (0: no corner refinement)
+  int border_modules_{0};            // modules across the black square (0: no corner refinement)
   vpCameraParameters detector_cam_;  // principal point + 0.5 px
   CameraMount mount_;
   MarkerSpec marker_;

@@ -32,20 +32,20 @@ const char* toString(TrackStatus status);
 struct ImageOutline {
   enum class Shape : std::uint8_t { none, ellipse, quad };
   Shape shape{Shape::none};
-  double u{0.0}, v{0.0};                          ///< ellipse: centre [px]
-  double semi_major{0.0}, semi_minor{0.0};        ///< ellipse: semi-axes [px]
-  double angle{0.0};                              ///< ellipse: major axis from the u axis towards +v [rad]
-  std::array<std::array<double, 2>, 4> corners{}; ///< quad: the tag's corners (u, v) [px], in order around it
+  double u{0.0}, v{0.0};                           ///< ellipse: centre [px]
+  double semi_major{0.0}, semi_minor{0.0};         ///< ellipse: semi-axes [px]
+  double angle{0.0};                               ///< ellipse: major axis from the u axis towards +v [rad]
+  std::array<std::array<double, 2>, 4> corners{};  ///< quad: the tag's corners (u, v) [px], in order around it
 };
 
 /// A measurement is one only when valid() (status ok). With out_of_range, range, bearing and quality
 /// are filled too (a replay shows where the marker was), but no controller may act on them.
 struct MarkerMeasurement {
   TrackStatus status{TrackStatus::not_found};
-  double range{0.0};    ///< d [m], predecessor reference point, follower body frame (ok, out_of_range)
-  double bearing{0.0};  ///< beta [rad], > 0 to the left (ok, out_of_range)
-  double quality{0.0};  ///< [0, 1], 1 = clean fit
-  double u{0.0}, v{0.0};///< image location of the marker centre [px]
+  double range{0.0};      ///< d [m], predecessor reference point, follower body frame (ok, out_of_range)
+  double bearing{0.0};    ///< beta [rad], > 0 to the left (ok, out_of_range)
+  double quality{0.0};    ///< [0, 1], 1 = clean fit
+  double u{0.0}, v{0.0};  ///< image location of the marker centre [px]
   double marker_x{0.0}, marker_y{0.0}, marker_z{0.0};  ///< marker centre, camera frame [m]
   ImageOutline outline;  ///< the fitted outline or the tag's corners (ok, out_of_range, and refused fits)
   bool valid() const { return status == TrackStatus::ok; }

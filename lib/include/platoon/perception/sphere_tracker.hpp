@@ -118,9 +118,9 @@ class SphereTracker final : public MarkerTracker {
   /// Frames after which a lost track no longer gates the search (1 s at 30 Hz).
   static constexpr int kGateFrames = 30;
   bool have_last_{false};
-  Candidate last_;                              // the last verified outline, searched first
-  double track_range_{0}, track_bearing_{0};    // its measurement [m, rad]
-  int lost_frames_{kGateFrames};                // frames since it (kGateFrames: no track)
+  Candidate last_;                            // the last verified outline, searched first
+  double track_range_{0}, track_bearing_{0};  // its measurement [m, rad]
+  int lost_frames_{kGateFrames};              // frames since it (kGateFrames: no track)
 };
 
 }  // namespace platoon

@@ -19,18 +19,18 @@ struct TrackerOptions {
   /// ("2.2"). Both trackers invert it before locating edges (camera/camera_response.hpp).
   std::string response{"srgb"};
   // AprilTag
-  int tag_id{0};                    ///< the predecessor's id (other ids are ignored)
+  int tag_id{0};  ///< the predecessor's id (other ids are ignored)
   PoseMethod pose_method{PoseMethod::vvs};
-  double quad_decimate{2.0};        ///< >= 1; 2 keeps noisy 640x480 frames near 2 ms
-  double quad_sigma{0.8};           ///< Gaussian blur before quad detection [px]
-  bool refine_corners{true};        ///< re-locate the tag's 4 edges with a linear-intensity edge model
+  double quad_decimate{2.0};  ///< >= 1; 2 keeps noisy 640x480 frames near 2 ms
+  double quad_sigma{0.8};     ///< Gaussian blur before quad detection [px]
+  bool refine_corners{true};  ///< re-locate the tag's 4 edges with a linear-intensity edge model
   // Sphere
-  double min_range_m{0.2};          ///< nearest sphere looked for [m]; with the range gate, bounds its image size
-  double min_contrast{8.0};         ///< local contrast of a candidate blob below which it is ignored [grey levels]
-  int max_candidates{8};            ///< sphere search breadth: 20x blobs and 4x gradient circles per whole-frame search
-  double max_fit_rms_px{0.6};       ///< outline fit residual above which the blob is rejected [px]
-  double max_minor_axis_error{0.1}; ///< relative misfit of the minor axis against a sphere's image
-  int border_margin_px{2};          ///< a marker closer than this to the border is "cut"
+  double min_range_m{0.2};     ///< nearest sphere looked for [m]; with the range gate, bounds its image size
+  double min_contrast{8.0};    ///< local contrast of a candidate blob below which it is ignored [grey levels]
+  int max_candidates{8};       ///< sphere search breadth: 20x blobs and 4x gradient circles per whole-frame search
+  double max_fit_rms_px{0.6};  ///< outline fit residual above which the blob is rejected [px]
+  double max_minor_axis_error{0.1};  ///< relative misfit of the minor axis against a sphere's image
+  int border_margin_px{2};           ///< a marker closer than this to the border is "cut"
 };
 
 }  // namespace platoon

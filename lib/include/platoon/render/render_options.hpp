@@ -32,44 +32,44 @@ struct FloorSpec {
 };
 
 struct WallSpec {
-  double distance_m{3.0};      ///< from the camera to each wall, along world x and y [m]
-  double height_m{2.5};        ///< ceiling height [m]
-  double albedo{0.75};         ///< reflectance, times the texture's grey [0, 1]
-  std::string texture;         ///< tiled image file, empty = uniform
-  double tile_m{1.0};          ///< side of one texture tile on the wall [m]
+  double distance_m{3.0};  ///< from the camera to each wall, along world x and y [m]
+  double height_m{2.5};    ///< ceiling height [m]
+  double albedo{0.75};     ///< reflectance, times the texture's grey [0, 1]
+  std::string texture;     ///< tiled image file, empty = uniform
+  double tile_m{1.0};      ///< side of one texture tile on the wall [m]
 };
 
 /// A rectangle on every wall (a door, a painting), in front of the wall's own texture.
 struct PanelSpec {
   bool enabled{true};
   double width_m{0.9}, height_m{2.0};
-  double bottom_m{0.0};        ///< height of its lower edge above the floor [m]
-  double offset_m{0.0};        ///< centre along the wall from the wall's centre [m] (world x or y)
-  double albedo{0.95};         ///< reflectance, times the texture's grey [0, 1]
-  std::string texture;         ///< image file stretched over the panel, empty = uniform
+  double bottom_m{0.0};  ///< height of its lower edge above the floor [m]
+  double offset_m{0.0};  ///< centre along the wall from the wall's centre [m] (world x or y)
+  double albedo{0.95};   ///< reflectance, times the texture's grey [0, 1]
+  std::string texture;   ///< image file stretched over the panel, empty = uniform
 };
 
 /// A small lab robot: a box body on four wheels, centred on the reference point.
 struct BodySpec {
   bool enabled{true};
   double length_m{0.30}, width_m{0.24}, height_m{0.22};  ///< body box [m]
-  double clearance_m{0.03};                               ///< floor to the body's underside [m]
+  double clearance_m{0.03};                              ///< floor to the body's underside [m]
   double albedo{0.12};
-  double wheel_radius_m{0.045}, wheel_width_m{0.03};      ///< at x = +-(length / 2 - radius), outside the body
+  double wheel_radius_m{0.045}, wheel_width_m{0.03};  ///< at x = +-(length / 2 - radius), outside the body
   double wheel_albedo{0.04};
-  double mast_radius_m{0.006};                            ///< sphere mast, from the body top to the sphere
+  double mast_radius_m{0.006};  ///< sphere mast, from the body top to the sphere
   double mast_albedo{0.35};
 };
 
 struct SceneSpec {
   SceneType type{SceneType::room};
-  double background{60.0};      ///< void: uniform background grey level (linear, 0..255 at exposure 1)
+  double background{60.0};  ///< void: uniform background grey level (linear, 0..255 at exposure 1)
   FloorSpec floor;
   WallSpec walls;
   PanelSpec door;
   PanelSpec painting{true, 1.2, 0.8, 1.0, -1.4, 0.8, ""};
   BodySpec bodies;
-  double ambient{0.5};          ///< irradiance every surface gets whatever its orientation
+  double ambient{0.5};  ///< irradiance every surface gets whatever its orientation
   std::vector<Light> lights{{-0.3, 0.2, 1.0, 0.45}, {-1.0, -0.5, 0.5, 0.3}};
   double sphere_albedo{0.95};
   double tag_black{0.05}, tag_white{0.9};  ///< reflectance of the printed tag's black and white modules
@@ -84,12 +84,12 @@ struct SensorResponseSpec {
 
 /// Look of the scene and the sensor.
 struct RenderOptions {
-  SceneSpec scene;               ///< what is in the world
-  SensorResponseSpec response;   ///< exposure, vignetting, noise, encoding
-  int supersampling{3};          ///< s: s^2 samples per edge pixel, >= 1 (3: edges to ~0.06 px)
-  double blur_sigma{0.0};        ///< optical Gaussian blur [px] (on the linear image), 0 = none
-  double exposure_s{0.003};      ///< integration time [s], 0 = an instant (no motion blur)
-  unsigned long long seed{1};    ///< noise seed
+  SceneSpec scene;              ///< what is in the world
+  SensorResponseSpec response;  ///< exposure, vignetting, noise, encoding
+  int supersampling{3};         ///< s: s^2 samples per edge pixel, >= 1 (3: edges to ~0.06 px)
+  double blur_sigma{0.0};       ///< optical Gaussian blur [px] (on the linear image), 0 = none
+  double exposure_s{0.003};     ///< integration time [s], 0 = an instant (no motion blur)
+  unsigned long long seed{1};   ///< noise seed
 };
 
 /// The grey void seen through a linear, vignetting-free response: the markers alone on a uniform

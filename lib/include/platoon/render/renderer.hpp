@@ -19,8 +19,8 @@
 #include "platoon/camera/camera_model.hpp"
 #include "platoon/camera/mounting.hpp"
 #include "platoon/core/types.hpp"
-#include "platoon/render/sensor_response.hpp"
 #include "platoon/render/scene.hpp"
+#include "platoon/render/sensor_response.hpp"
 
 namespace platoon {
 

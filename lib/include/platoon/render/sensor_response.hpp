@@ -40,11 +40,11 @@ class SensorResponse {
  private:
   SensorResponseSpec spec_;
   unsigned width_, height_;
-  std::vector<float> gain_;            // exposure x vignetting x 16 x 255, per pixel
-  std::vector<std::uint8_t> encode_;   // linear sixteenths of a grey level -> 8-bit output
+  std::vector<float> gain_;                                 // exposure x vignetting x 16 x 255, per pixel
+  std::vector<std::uint8_t> encode_;                        // linear sixteenths of a grey level -> 8-bit output
   std::shared_ptr<const std::vector<std::int16_t>> noise_;  // N(0, 16 sigma) samples, shared by all cameras
   std::mt19937_64 rng_;
-  std::size_t noise_offset_{0};        // where the current frame starts reading the noise table
+  std::size_t noise_offset_{0};  // where the current frame starts reading the noise table
 };
 
 }  // namespace platoon

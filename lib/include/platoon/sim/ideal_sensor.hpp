@@ -15,8 +15,7 @@ struct RangeBearingNoise {
 /// Exact d and beta from the poses, "not visible" outside the camera's range or angle of view.
 class IdealSensor final : public Sensor {
  public:
-  explicit IdealSensor(const FieldOfView& fov, const RangeBearingNoise& noise = {},
-                       unsigned long long seed = 1);
+  explicit IdealSensor(const FieldOfView& fov, const RangeBearingNoise& noise = {}, unsigned long long seed = 1);
   Measurement measure(const std::vector<Pose2>& poses, const std::vector<Command>& commands, std::size_t follower,
                       double t) override;
   std::string name() const override { return "ideal"; }

@@ -36,11 +36,11 @@ class ImageSensor final : public Sensor {
  public:
   /// What the hook gets with every rendered frame.
   struct FrameInfo {
-    std::size_t follower{0};   ///< i
-    std::size_t frame{0};      ///< index of this camera's frame, from 0
-    double t{0.0};             ///< [s]
-    RangeBearing truth;        ///< true (d, beta) of the predecessor
-    bool fully_in_view{false}; ///< the predecessor's marker is wholly on the image and within range
+    std::size_t follower{0};    ///< i
+    std::size_t frame{0};       ///< index of this camera's frame, from 0
+    double t{0.0};              ///< [s]
+    RangeBearing truth;         ///< true (d, beta) of the predecessor
+    bool fully_in_view{false};  ///< the predecessor's marker is wholly on the image and within range
     MarkerMeasurement measured;
   };
   /// Called from the simulation's thread, follower by follower, with whole frames.
@@ -63,7 +63,7 @@ class ImageSensor final : public Sensor {
   /// camera's last whole frame. Valid until the next measure for that follower.
   struct LastFrame {
     const vpImage<unsigned char>& image;
-    PixelWindow read;             ///< empty: the whole frame
+    PixelWindow read;  ///< empty: the whole frame
     const MarkerMeasurement& measured;
   };
   LastFrame lastFrame(std::size_t follower) const;
@@ -88,8 +88,8 @@ class ImageSensor final : public Sensor {
     MarkerMeasurement measured;       // the last frame's
     std::vector<VehicleState> ahead;  // what it may see, this frame
     std::size_t frames{0};
-    double pixels{0.0};               // rendered so far
-    double vehicles{0.0};             // drawn so far
+    double pixels{0.0};    // rendered so far
+    double vehicles{0.0};  // drawn so far
     SensorTiming timing;
   };
   /// What a camera may see: a sphere around everything drawn of a vehicle (centre `z` above its

@@ -11,9 +11,9 @@
 #include <memory>
 #include <vector>
 
+#include "platoon/control/marker_loss_policy.hpp"
 #include "platoon/control/ppc_controller.hpp"
 #include "platoon/kinematics/leader_maneuver.hpp"
-#include "platoon/control/marker_loss_policy.hpp"
 #include "platoon/sim/follower_fleet.hpp"
 #include "platoon/sim/simulation_config.hpp"
 
@@ -27,15 +27,15 @@ struct FollowerStep {
   Measurement measured{};   ///< what its sensor reported
   PpcOutput ppc{};          ///< PPC evaluation (meaningful when measured.visible)
   FollowerMode mode{FollowerMode::lost_stop};
-  Command command{};        ///< command applied over [t_k, t_k + T)
+  Command command{};  ///< command applied over [t_k, t_k + T)
 };
 
 /// The whole platoon at one control step.
 struct PlatoonStep {
-  std::size_t index{0};     ///< k
-  double t{0.0};            ///< t_k [s]
-  Pose2 leader{};           ///< leader pose at t_k
-  Command leader_command{}; ///< (v_0, omega_0) at t_k
+  std::size_t index{0};      ///< k
+  double t{0.0};             ///< t_k [s]
+  Pose2 leader{};            ///< leader pose at t_k
+  Command leader_command{};  ///< (v_0, omega_0) at t_k
   std::vector<FollowerStep> followers;
 };
 
@@ -62,8 +62,8 @@ class PlatoonSimulation {
   SimulationConfig config_;
   LeaderManeuver maneuver_;
   std::unique_ptr<FollowerFleet> fleet_;
-  PpcController controller_;  // the followers' law, for the log's funnels
-  std::vector<Pose2> poses_;  // [0] leader, [i] follower i
+  PpcController controller_;       // the followers' law, for the log's funnels
+  std::vector<Pose2> poses_;       // [0] leader, [i] follower i
   std::vector<Command> commands_;  // what each applies at t_k (the followers: their last command)
   double period_;
   std::size_t steps_;

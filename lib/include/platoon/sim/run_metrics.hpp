@@ -24,25 +24,25 @@ struct FollowerMetrics {
 };
 
 struct RunMetrics {
-  std::size_t steps{0};              ///< control steps
+  std::size_t steps{0};  ///< control steps
   std::size_t follower_steps{0};
   std::size_t funnel_violations{0};
   std::size_t collisions{0};
   std::size_t connectivity_breaks{0};
-  std::size_t frames_marker_lost{0}; ///< follower-steps without a valid measurement
-  std::size_t clamped_samples{0};    ///< follower-steps where the PPC clamped xi (measured outside)
-  std::size_t saturated_commands{0}; ///< follower-steps where v or omega hit its limit
+  std::size_t frames_marker_lost{0};     ///< follower-steps without a valid measurement
+  std::size_t clamped_samples{0};        ///< follower-steps where the PPC clamped xi (measured outside)
+  std::size_t saturated_commands{0};     ///< follower-steps where v or omega hit its limit
   std::size_t step_limited_commands{0};  ///< follower-steps where the sampled-data guard capped omega
-  std::size_t nan_commands{0};       ///< follower-steps with a non-finite command
-  double first_violation_t{-1.0};    ///< [s], -1 if none
+  std::size_t nan_commands{0};           ///< follower-steps with a non-finite command
+  double first_violation_t{-1.0};        ///< [s], -1 if none
   double min_distance_m{0.0};
   double max_distance_m{0.0};
   double max_abs_bearing_rad{0.0};
   double steady_state_from_s{0.0};
   double steady_state_max_abs_e_d_m{0.0};
   double steady_state_max_abs_e_beta_rad{0.0};
-  double max_abs_v{0.0};             ///< followers [m/s]
-  double max_abs_omega{0.0};         ///< followers [rad/s]
+  double max_abs_v{0.0};      ///< followers [m/s]
+  double max_abs_omega{0.0};  ///< followers [rad/s]
   // Measured against true (d, beta), over the follower-steps with a measurement.
   double range_error_median_m{0.0};
   double range_error_max_m{0.0};

@@ -20,11 +20,11 @@ struct RelativeState {
 };
 
 struct SimulationConfig {
-  std::size_t followers{7};        ///< N
-  double duration_s{60.0};         ///< simulated time [s]
-  double control_rate_hz{30.0};    ///< camera and control rate [Hz]
-  int leader_substeps{10};         ///< integration sub-steps of the leader per control period
-  Pose2 leader_start{};            ///< leader pose at t = 0
+  std::size_t followers{7};            ///< N
+  double duration_s{60.0};             ///< simulated time [s]
+  double control_rate_hz{30.0};        ///< camera and control rate [Hz]
+  int leader_substeps{10};             ///< integration sub-steps of the leader per control period
+  Pose2 leader_start{};                ///< leader pose at t = 0
   std::vector<RelativeState> initial;  ///< one per follower
   PpcSpec spec{};
   PpcGains gains{};

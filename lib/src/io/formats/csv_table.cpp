@@ -43,7 +43,8 @@ std::map<unsigned long, const CsvTable::Row*> CsvTable::rowsBy(const std::string
   for (const Row& r : rows_) {
     const auto [it, fresh] = by.emplace(r.integer(column), &r);
     if (!fresh)
-      throw r.error(column, "duplicate " + r.text(column) + " (first on line " + std::to_string(it->second->line()) + ")");
+      throw r.error(column,
+                    "duplicate " + r.text(column) + " (first on line " + std::to_string(it->second->line()) + ")");
   }
   return by;
 }

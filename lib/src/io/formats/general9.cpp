@@ -79,7 +79,7 @@ char* formatGeneral9(char* first, double value) {
     first[e + 1] = '.';
     return first + count + 1;
   }
-  if (e >= -4 && e < 0) {  // fixed notation: 0.000ddd
+  if (e >= -4 && e < 0) {                 // fixed notation: 0.000ddd
     store(first, 0x3030303030302E30ull);  // "0.000000"
     char* digits = first + 1 - e;
     digits[0] = d0;

@@ -37,7 +37,8 @@ void writeImageFile(const std::string& path, const cv::Mat& image) {
   if (ext.empty() || !cv::haveImageWriter(path))
     throw ConfigError("", "cannot write an image in this format (use .png, .jpg, .pgm, .ppm or .bmp)", path);
   std::vector<unsigned char> bytes;
-  if (!cv::imencode(ext, image, bytes, {cv::IMWRITE_JPEG_QUALITY, 80})) throw ConfigError("", "cannot encode the image", path);
+  if (!cv::imencode(ext, image, bytes, {cv::IMWRITE_JPEG_QUALITY, 80}))
+    throw ConfigError("", "cannot encode the image", path);
   AtomicFile f(path);
   f.stream().write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   f.commit();

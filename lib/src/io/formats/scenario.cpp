@@ -23,7 +23,8 @@
 namespace platoon {
 namespace {
 
-constexpr std::array<EnumName<SensorType>, 2> kSensorTypes{{{SensorType::ideal, "ideal"}, {SensorType::image, "image"}}};
+constexpr std::array<EnumName<SensorType>, 2> kSensorTypes{
+    {{SensorType::ideal, "ideal"}, {SensorType::image, "image"}}};
 
 std::string joinKey(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
@@ -59,7 +60,8 @@ class MapReader {
     if (node_ && node_.IsMap())
       for (const auto& kv : node_) {
         if (!kv.first.IsScalar())
-          fail(prefix_, "line " + std::to_string(kv.first.Mark().line + 1) + ": a key must be a plain name, not a list or a map");
+          fail(prefix_, "line " + std::to_string(kv.first.Mark().line + 1) +
+                            ": a key must be a plain name, not a list or a map");
         if (!seen.insert(kv.first.Scalar()).second) fail(joinKey(prefix_, kv.first.Scalar()), "duplicate key");
       }
   }
@@ -104,7 +106,8 @@ class MapReader {
     long long v = 0;
     if (!n.IsScalar() || !parseWhole(n.Scalar(), v)) {
       double x = 0.0;  // a whole number too big for long long is out of range, not "not a number"
-      if (n.IsScalar() && n.Scalar().find_first_not_of("+-0123456789") == std::string::npos && parseWhole(n.Scalar(), x))
+      if (n.IsScalar() && n.Scalar().find_first_not_of("+-0123456789") == std::string::npos &&
+          parseWhole(n.Scalar(), x))
         fail(k, range(lo, hi));
       fail(k, "expected a whole number");
     }
@@ -130,8 +133,7 @@ class MapReader {
     if (n.IsScalar()) return std::vector<double>(count, toNumber(n, k));
     if (!n.IsSequence()) fail(k, "expected a number or a list of numbers");
     if (n.size() < count) {
-      fail(k, "has " + std::to_string(n.size()) + " entries but there are " + std::to_string(count) +
-                  " followers");
+      fail(k, "has " + std::to_string(n.size()) + " entries but there are " + std::to_string(count) + " followers");
     }
     std::vector<double> out;
     for (std::size_t i = 0; i < count; ++i) out.push_back(toNumber(n[i], k + "[" + std::to_string(i) + "]"));
@@ -268,9 +270,12 @@ void readRender(MapReader& top, RenderOptions& o, const std::string& source) {
   MapReader r(top.child("render"), "render", source);
   SceneSpec& s = o.scene;
   const std::string scene = r.text("scene", toString(s.type));
-  if (scene == "room") s.type = SceneType::room;
-  else if (scene == "void") s.type = SceneType::grey_void;
-  else r.fail("render.scene", "expected room or void (got '" + scene + "')");
+  if (scene == "room")
+    s.type = SceneType::room;
+  else if (scene == "void")
+    s.type = SceneType::grey_void;
+  else
+    r.fail("render.scene", "expected room or void (got '" + scene + "')");
   o.supersampling = static_cast<int>(r.integer("supersampling", o.supersampling, 1, 16));
   s.background = r.number("background", s.background);
   o.response.noise_sigma = r.number("noise_sigma", o.response.noise_sigma);
@@ -303,10 +308,14 @@ void readRender(MapReader& top, RenderOptions& o, const std::string& source) {
   {
     MapReader f(r.child("floor"), "render.floor", source);
     const std::string pattern = f.text("pattern", toString(s.floor.pattern));
-    if (pattern == "uniform") s.floor.pattern = FloorPattern::uniform;
-    else if (pattern == "checker") s.floor.pattern = FloorPattern::checker;
-    else if (pattern == "image") s.floor.pattern = FloorPattern::image;
-    else f.fail("render.floor.pattern", "expected uniform, checker or image (got '" + pattern + "')");
+    if (pattern == "uniform")
+      s.floor.pattern = FloorPattern::uniform;
+    else if (pattern == "checker")
+      s.floor.pattern = FloorPattern::checker;
+    else if (pattern == "image")
+      s.floor.pattern = FloorPattern::image;
+    else
+      f.fail("render.floor.pattern", "expected uniform, checker or image (got '" + pattern + "')");
     s.floor.square_m = f.number("square_m", s.floor.square_m);
     s.floor.albedo_a = f.number("albedo_a", s.floor.albedo_a);
     s.floor.albedo_b = f.number("albedo_b", s.floor.albedo_b);
@@ -380,12 +389,13 @@ void validateRender(const Scenario& sc, const Fail& fail) {
   if (s.floor.pattern == FloorPattern::image && s.floor.texture.empty())
     fail("render.floor.texture", "required for render.floor.pattern: image");
   if (!(s.walls.distance_m >= sc.camera.range_m))
-    fail("render.walls.distance_m", "must be >= camera.range_m = " + formatNumber(sc.camera.range_m) +
-                                        " (the predecessor stays in the room)");
+    fail("render.walls.distance_m",
+         "must be >= camera.range_m = " + formatNumber(sc.camera.range_m) + " (the predecessor stays in the room)");
   if (!(s.walls.height_m > sc.camera_mount.height_m)) fail("render.walls.height_m", "must be > camera.height_m");
   unit("render.walls.albedo", s.walls.albedo);
   positive("render.walls.tile_m", s.walls.tile_m);
-  for (const auto& [name, p] : {std::pair<const char*, const PanelSpec&>{"render.door", s.door}, {"render.painting", s.painting}}) {
+  for (const auto& [name, p] :
+       {std::pair<const char*, const PanelSpec&>{"render.door", s.door}, {"render.painting", s.painting}}) {
     positive(std::string(name) + ".width_m", p.width_m);
     positive(std::string(name) + ".height_m", p.height_m);
     unit(std::string(name) + ".albedo", p.albedo);
@@ -412,7 +422,8 @@ void validateRun(const Scenario& sc, const Fail& fail) {
   // The name goes into figure titles and summaries: one line, no control characters.
   if (sc.name.size() > 200) fail("name", "at most 200 characters");
   for (const char ch : sc.name)
-    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) fail("name", "must be one line without control characters");
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f)
+      fail("name", "must be one line without control characters");
 }
 
 template <typename Fail>
@@ -425,8 +436,8 @@ void validateMarker(const Scenario& sc, const Fail& fail) {
   if (sc.sensor == SensorType::image && mk.type == MarkerType::apriltag) {
     const int codes = aprilTagCodes(mk.tag_family);
     if (followers > static_cast<std::size_t>(codes))
-      fail("marker.tag_family", std::string(toString(mk.tag_family)) + " has " + std::to_string(codes) + " codes, too few for " +
-                                    std::to_string(followers) + " followers (tag ids 0.." +
+      fail("marker.tag_family", std::string(toString(mk.tag_family)) + " has " + std::to_string(codes) +
+                                    " codes, too few for " + std::to_string(followers) + " followers (tag ids 0.." +
                                     std::to_string(followers - 1) + "): use fewer followers or 36h11");
   }
 }
@@ -459,7 +470,8 @@ void validatePpc(const Scenario& sc, const Fail& fail) {
   }
   // The constraints must fit the camera (paper, after eq. Md_Mbeta).
   if (p.d_con > sc.camera.range_m)
-    fail("d_con", "must be <= camera.range_m = " + formatNumber(sc.camera.range_m) + " (the marker must stay detectable)");
+    fail("d_con",
+         "must be <= camera.range_m = " + formatNumber(sc.camera.range_m) + " (the marker must stay detectable)");
   if (p.beta_con > 0.5 * sc.camera.aov_rad + 1e-5)  // 1e-5 rad: u0 = 320 on 640 px makes AoV 89.99993 deg
     fail("beta_con_deg", "must be <= camera.aov_deg / 2 = " + formatNumber(rad2deg(0.5 * sc.camera.aov_rad)));
 
@@ -472,9 +484,9 @@ void validatePpc(const Scenario& sc, const Fail& fail) {
                                   " m, outside (d_col, d_con) = (" + formatNumber(p.d_col) + ", " +
                                   formatNumber(p.d_con) + "): violates Assumption A1");
     if (!(std::abs(s.beta) < p.beta_con))
-      fail("initial.beta_deg" + idx, "follower " + std::to_string(i + 1) + " starts at beta = " +
-                                         formatNumber(rad2deg(s.beta)) + " deg, not inside +-beta_con = " +
-                                         formatNumber(rad2deg(p.beta_con)) + " deg: violates Assumption A1");
+      fail("initial.beta_deg" + idx,
+           "follower " + std::to_string(i + 1) + " starts at beta = " + formatNumber(rad2deg(s.beta)) +
+               " deg, not inside +-beta_con = " + formatNumber(rad2deg(p.beta_con)) + " deg: violates Assumption A1");
   }
 }
 
@@ -544,7 +556,8 @@ void readCamera(MapReader& top, Scenario& sc, const std::string& source) {
   if (!sc.camera_file.empty()) {
     if (r.has("aov_deg")) r.fail("camera.aov_deg", "give either camera.file or camera.aov_deg, not both");
     try {
-      sc.camera_model = loadCameraXml(sc.camera_file, camera_name, sc.camera_distortion, sc.camera.range_m, &sc.camera_name);
+      sc.camera_model =
+          loadCameraXml(sc.camera_file, camera_name, sc.camera_distortion, sc.camera.range_m, &sc.camera_name);
     } catch (const ConfigError& e) {
       r.fail("camera.file", e.what());
     }
@@ -699,8 +712,11 @@ Scenario parseScenario(const std::string& text, const std::string& source, const
   try {
     return readScenario(text, source, overrides);
   } catch (const YAML::Exception& e) {  // a shape the readers do not expect still ends as one line naming the file
-    throw ConfigError("", "YAML error" + (e.mark.is_null() ? std::string() : " at line " + std::to_string(e.mark.line + 1)) +
-                              ": " + e.msg, source);
+    throw ConfigError("",
+                      "YAML error" +
+                          (e.mark.is_null() ? std::string() : " at line " + std::to_string(e.mark.line + 1)) + ": " +
+                          e.msg,
+                      source);
   }
 }
 
@@ -723,15 +739,14 @@ void emitRun(YAML::Emitter& out, const Scenario& sc) {
   out << YAML::Key << "control_rate_hz" << YAML::Value << number(c.control_rate_hz);
   out << YAML::Key << "seed" << YAML::Value << sc.seed;
   out << YAML::Key << "sensor" << YAML::Value << toString(sc.sensor);
-  out << YAML::Key << "sensor_noise" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "range_sigma_m" << YAML::Value << number(sc.sensor_noise.range_sigma_m)
-      << YAML::Key << "bearing_sigma_deg" << YAML::Value << degrees(sc.sensor_noise.bearing_sigma_rad)
-      << YAML::EndMap;
+  out << YAML::Key << "sensor_noise" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "range_sigma_m"
+      << YAML::Value << number(sc.sensor_noise.range_sigma_m) << YAML::Key << "bearing_sigma_deg" << YAML::Value
+      << degrees(sc.sensor_noise.bearing_sigma_rad) << YAML::EndMap;
 }
 
 void emitCamera(YAML::Emitter& out, const Scenario& sc) {
-  out << YAML::Key << "camera" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "range_m" << YAML::Value << number(sc.camera.range_m);
+  out << YAML::Key << "camera" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "range_m" << YAML::Value
+      << number(sc.camera.range_m);
   if (sc.camera_file.empty())
     out << YAML::Key << "aov_deg" << YAML::Value << aovDegrees(sc.camera_model);
   else
@@ -742,90 +757,71 @@ void emitCamera(YAML::Emitter& out, const Scenario& sc) {
 }
 
 void emitMarker(YAML::Emitter& out, const Scenario& sc) {
-  out << YAML::Key << "marker" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "type" << YAML::Value << toString(sc.marker.type)
-      << YAML::Key << "sphere_radius_m" << YAML::Value << number(sc.marker.sphere_radius_m)
-      << YAML::Key << "tag_size_m" << YAML::Value << number(sc.marker.tag_size_m)
-      << YAML::Key << "tag_family" << YAML::Value << toString(sc.marker.tag_family)
-      << YAML::Key << "sphere_height_m" << YAML::Value << number(sc.sphere_height_m)
-      << YAML::Key << "tag_forward_m" << YAML::Value << number(sc.tag_forward_m)
+  out << YAML::Key << "marker" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value
+      << toString(sc.marker.type) << YAML::Key << "sphere_radius_m" << YAML::Value << number(sc.marker.sphere_radius_m)
+      << YAML::Key << "tag_size_m" << YAML::Value << number(sc.marker.tag_size_m) << YAML::Key << "tag_family"
+      << YAML::Value << toString(sc.marker.tag_family) << YAML::Key << "sphere_height_m" << YAML::Value
+      << number(sc.sphere_height_m) << YAML::Key << "tag_forward_m" << YAML::Value << number(sc.tag_forward_m)
       << YAML::Key << "tag_height_m" << YAML::Value << number(sc.tag_height_m) << YAML::EndMap;
 }
 
 // The room's surfaces, inside the render map.
 void emitRoom(YAML::Emitter& out, const SceneSpec& rs) {
-  out << YAML::Key << "floor" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "pattern" << YAML::Value << toString(rs.floor.pattern)
-      << YAML::Key << "square_m" << YAML::Value << number(rs.floor.square_m)
-      << YAML::Key << "albedo_a" << YAML::Value << number(rs.floor.albedo_a)
-      << YAML::Key << "albedo_b" << YAML::Value << number(rs.floor.albedo_b)
-      << YAML::Key << "texture" << YAML::Value << rs.floor.texture
-      << YAML::Key << "tile_m" << YAML::Value << number(rs.floor.tile_m) << YAML::EndMap;
-  out << YAML::Key << "walls" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "distance_m" << YAML::Value << number(rs.walls.distance_m)
-      << YAML::Key << "height_m" << YAML::Value << number(rs.walls.height_m)
-      << YAML::Key << "albedo" << YAML::Value << number(rs.walls.albedo)
-      << YAML::Key << "texture" << YAML::Value << rs.walls.texture
+  out << YAML::Key << "floor" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "pattern" << YAML::Value
+      << toString(rs.floor.pattern) << YAML::Key << "square_m" << YAML::Value << number(rs.floor.square_m) << YAML::Key
+      << "albedo_a" << YAML::Value << number(rs.floor.albedo_a) << YAML::Key << "albedo_b" << YAML::Value
+      << number(rs.floor.albedo_b) << YAML::Key << "texture" << YAML::Value << rs.floor.texture << YAML::Key << "tile_m"
+      << YAML::Value << number(rs.floor.tile_m) << YAML::EndMap;
+  out << YAML::Key << "walls" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "distance_m" << YAML::Value
+      << number(rs.walls.distance_m) << YAML::Key << "height_m" << YAML::Value << number(rs.walls.height_m) << YAML::Key
+      << "albedo" << YAML::Value << number(rs.walls.albedo) << YAML::Key << "texture" << YAML::Value << rs.walls.texture
       << YAML::Key << "tile_m" << YAML::Value << number(rs.walls.tile_m) << YAML::EndMap;
-  for (const auto& [name, panel] : {std::pair<const char*, const PanelSpec&>{"door", rs.door}, {"painting", rs.painting}})
-    out << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginMap
-        << YAML::Key << "enabled" << YAML::Value << panel.enabled
-        << YAML::Key << "width_m" << YAML::Value << number(panel.width_m)
-        << YAML::Key << "height_m" << YAML::Value << number(panel.height_m)
-        << YAML::Key << "bottom_m" << YAML::Value << number(panel.bottom_m)
-        << YAML::Key << "offset_m" << YAML::Value << number(panel.offset_m)
-        << YAML::Key << "albedo" << YAML::Value << number(panel.albedo)
-        << YAML::Key << "texture" << YAML::Value << panel.texture << YAML::EndMap;
+  for (const auto& [name, panel] :
+       {std::pair<const char*, const PanelSpec&>{"door", rs.door}, {"painting", rs.painting}})
+    out << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "enabled" << YAML::Value
+        << panel.enabled << YAML::Key << "width_m" << YAML::Value << number(panel.width_m) << YAML::Key << "height_m"
+        << YAML::Value << number(panel.height_m) << YAML::Key << "bottom_m" << YAML::Value << number(panel.bottom_m)
+        << YAML::Key << "offset_m" << YAML::Value << number(panel.offset_m) << YAML::Key << "albedo" << YAML::Value
+        << number(panel.albedo) << YAML::Key << "texture" << YAML::Value << panel.texture << YAML::EndMap;
   const BodySpec& B = rs.bodies;
-  out << YAML::Key << "bodies" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "enabled" << YAML::Value << B.enabled
-      << YAML::Key << "length_m" << YAML::Value << number(B.length_m)
-      << YAML::Key << "width_m" << YAML::Value << number(B.width_m)
-      << YAML::Key << "height_m" << YAML::Value << number(B.height_m)
-      << YAML::Key << "clearance_m" << YAML::Value << number(B.clearance_m)
-      << YAML::Key << "albedo" << YAML::Value << number(B.albedo)
-      << YAML::Key << "wheel_radius_m" << YAML::Value << number(B.wheel_radius_m)
-      << YAML::Key << "wheel_width_m" << YAML::Value << number(B.wheel_width_m)
-      << YAML::Key << "wheel_albedo" << YAML::Value << number(B.wheel_albedo)
-      << YAML::Key << "mast_radius_m" << YAML::Value << number(B.mast_radius_m)
-      << YAML::Key << "mast_albedo" << YAML::Value << number(B.mast_albedo) << YAML::EndMap;
+  out << YAML::Key << "bodies" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "enabled" << YAML::Value
+      << B.enabled << YAML::Key << "length_m" << YAML::Value << number(B.length_m) << YAML::Key << "width_m"
+      << YAML::Value << number(B.width_m) << YAML::Key << "height_m" << YAML::Value << number(B.height_m) << YAML::Key
+      << "clearance_m" << YAML::Value << number(B.clearance_m) << YAML::Key << "albedo" << YAML::Value
+      << number(B.albedo) << YAML::Key << "wheel_radius_m" << YAML::Value << number(B.wheel_radius_m) << YAML::Key
+      << "wheel_width_m" << YAML::Value << number(B.wheel_width_m) << YAML::Key << "wheel_albedo" << YAML::Value
+      << number(B.wheel_albedo) << YAML::Key << "mast_radius_m" << YAML::Value << number(B.mast_radius_m) << YAML::Key
+      << "mast_albedo" << YAML::Value << number(B.mast_albedo) << YAML::EndMap;
 }
 
 void emitRender(YAML::Emitter& out, const RenderOptions& ro) {
   const SceneSpec& rs = ro.scene;
-  out << YAML::Key << "render" << YAML::Value << YAML::BeginMap
-      << YAML::Key << "scene" << YAML::Value << toString(rs.type)
-      << YAML::Key << "supersampling" << YAML::Value << ro.supersampling
-      << YAML::Key << "background" << YAML::Value << number(rs.background)
-      << YAML::Key << "noise_sigma" << YAML::Value << number(ro.response.noise_sigma)
-      << YAML::Key << "blur_sigma" << YAML::Value << number(ro.blur_sigma)
-      << YAML::Key << "gamma" << YAML::Value << ro.response.curve.spec()
-      << YAML::Key << "exposure" << YAML::Value << number(ro.response.exposure)
-      << YAML::Key << "vignetting" << YAML::Value << number(ro.response.vignetting)
-      << YAML::Key << "exposure_s" << YAML::Value << number(ro.exposure_s)
-      << YAML::Key << "ambient" << YAML::Value << number(rs.ambient)
-      << YAML::Key << "sphere_albedo" << YAML::Value << number(rs.sphere_albedo)
-      << YAML::Key << "tag_black" << YAML::Value << number(rs.tag_black)
-      << YAML::Key << "tag_white" << YAML::Value << number(rs.tag_white)
-      << YAML::Key << "lights" << YAML::Value << YAML::BeginSeq;
+  out << YAML::Key << "render" << YAML::Value << YAML::BeginMap << YAML::Key << "scene" << YAML::Value
+      << toString(rs.type) << YAML::Key << "supersampling" << YAML::Value << ro.supersampling << YAML::Key
+      << "background" << YAML::Value << number(rs.background) << YAML::Key << "noise_sigma" << YAML::Value
+      << number(ro.response.noise_sigma) << YAML::Key << "blur_sigma" << YAML::Value << number(ro.blur_sigma)
+      << YAML::Key << "gamma" << YAML::Value << ro.response.curve.spec() << YAML::Key << "exposure" << YAML::Value
+      << number(ro.response.exposure) << YAML::Key << "vignetting" << YAML::Value << number(ro.response.vignetting)
+      << YAML::Key << "exposure_s" << YAML::Value << number(ro.exposure_s) << YAML::Key << "ambient" << YAML::Value
+      << number(rs.ambient) << YAML::Key << "sphere_albedo" << YAML::Value << number(rs.sphere_albedo) << YAML::Key
+      << "tag_black" << YAML::Value << number(rs.tag_black) << YAML::Key << "tag_white" << YAML::Value
+      << number(rs.tag_white) << YAML::Key << "lights" << YAML::Value << YAML::BeginSeq;
   for (const Light& L : rs.lights)
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "x" << YAML::Value << number(L.x) << YAML::Key << "y" << YAML::Value << number(L.y)
-        << YAML::Key << "z" << YAML::Value << number(L.z) << YAML::Key << "intensity" << YAML::Value << number(L.intensity) << YAML::EndMap;
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "x" << YAML::Value << number(L.x) << YAML::Key << "y"
+        << YAML::Value << number(L.y) << YAML::Key << "z" << YAML::Value << number(L.z) << YAML::Key << "intensity"
+        << YAML::Value << number(L.intensity) << YAML::EndMap;
   out << YAML::EndSeq;
   emitRoom(out, rs);
   out << YAML::EndMap;
 }
 
 void emitTracker(YAML::Emitter& out, const TrackerOptions& o) {
-  out << YAML::Key << "tracker" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "pose_method" << YAML::Value << toString(o.pose_method)
-      << YAML::Key << "quad_decimate" << YAML::Value << number(o.quad_decimate)
-      << YAML::Key << "quad_sigma" << YAML::Value << number(o.quad_sigma)
-      << YAML::Key << "max_fit_rms_px" << YAML::Value << number(o.max_fit_rms_px)
-      << YAML::Key << "response" << YAML::Value << o.response
-      << YAML::Key << "refine_corners" << YAML::Value << o.refine_corners
-      << YAML::Key << "min_range_m" << YAML::Value << number(o.min_range_m)
-      << YAML::Key << "min_contrast" << YAML::Value << number(o.min_contrast)
+  out << YAML::Key << "tracker" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "pose_method"
+      << YAML::Value << toString(o.pose_method) << YAML::Key << "quad_decimate" << YAML::Value
+      << number(o.quad_decimate) << YAML::Key << "quad_sigma" << YAML::Value << number(o.quad_sigma) << YAML::Key
+      << "max_fit_rms_px" << YAML::Value << number(o.max_fit_rms_px) << YAML::Key << "response" << YAML::Value
+      << o.response << YAML::Key << "refine_corners" << YAML::Value << o.refine_corners << YAML::Key << "min_range_m"
+      << YAML::Value << number(o.min_range_m) << YAML::Key << "min_contrast" << YAML::Value << number(o.min_contrast)
       << YAML::Key << "max_candidates" << YAML::Value << o.max_candidates << YAML::EndMap;
 }
 
@@ -850,8 +846,8 @@ void emitPpc(YAML::Emitter& out, const Scenario& sc) {
   out << YAML::Key << "omega_max" << YAML::Value << number(g.omega_max);
   out << YAML::Key << "xi_margin" << YAML::Value << number(g.xi_margin);
   out << YAML::Key << "bearing_step_limit" << YAML::Value << (g.bearing_step_period_s > 0.0);
-  out << YAML::Key << "marker_loss" << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "hold_s" << YAML::Value << number(c.marker_loss.hold_s) << YAML::EndMap;
+  out << YAML::Key << "marker_loss" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "hold_s"
+      << YAML::Value << number(c.marker_loss.hold_s) << YAML::EndMap;
 }
 
 void emitInitial(YAML::Emitter& out, const SimulationConfig& c) {
@@ -861,25 +857,22 @@ void emitInitial(YAML::Emitter& out, const SimulationConfig& c) {
     beta.push_back(degrees(s.beta));
     gamma.push_back(degrees(s.gamma));
   }
-  out << YAML::Key << "initial" << YAML::Value << YAML::BeginMap
-      << YAML::Key << "d" << YAML::Value << YAML::Flow << d
-      << YAML::Key << "beta_deg" << YAML::Value << YAML::Flow << beta
-      << YAML::Key << "gamma_deg" << YAML::Value << YAML::Flow << gamma << YAML::EndMap;
+  out << YAML::Key << "initial" << YAML::Value << YAML::BeginMap << YAML::Key << "d" << YAML::Value << YAML::Flow << d
+      << YAML::Key << "beta_deg" << YAML::Value << YAML::Flow << beta << YAML::Key << "gamma_deg" << YAML::Value
+      << YAML::Flow << gamma << YAML::EndMap;
 }
 
 void emitLeader(YAML::Emitter& out, const Scenario& sc) {
   const SimulationConfig& c = sc.sim;
-  out << YAML::Key << "leader" << YAML::Value << YAML::BeginMap
-      << YAML::Key << "x" << YAML::Value << number(c.leader_start.x)
-      << YAML::Key << "y" << YAML::Value << number(c.leader_start.y)
-      << YAML::Key << "phi_deg" << YAML::Value << degrees(c.leader_start.phi)
-      << YAML::Key << "substeps" << YAML::Value << c.leader_substeps
-      << YAML::Key << "start_speed" << YAML::Value << number(sc.leader.start_speed)
-      << YAML::Key << "ramp_s" << YAML::Value << number(sc.leader.ramp_s)
-      << YAML::Key << "segments" << YAML::Value << YAML::BeginSeq;
+  out << YAML::Key << "leader" << YAML::Value << YAML::BeginMap << YAML::Key << "x" << YAML::Value
+      << number(c.leader_start.x) << YAML::Key << "y" << YAML::Value << number(c.leader_start.y) << YAML::Key
+      << "phi_deg" << YAML::Value << degrees(c.leader_start.phi) << YAML::Key << "substeps" << YAML::Value
+      << c.leader_substeps << YAML::Key << "start_speed" << YAML::Value << number(sc.leader.start_speed) << YAML::Key
+      << "ramp_s" << YAML::Value << number(sc.leader.ramp_s) << YAML::Key << "segments" << YAML::Value
+      << YAML::BeginSeq;
   for (const ManeuverSegment& s : sc.leader.segments) {
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << toString(s.type)
-        << YAML::Key << "duration_s" << YAML::Value << number(s.duration_s) << YAML::Key << "v" << YAML::Value << number(s.v)
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << toString(s.type) << YAML::Key
+        << "duration_s" << YAML::Value << number(s.duration_s) << YAML::Key << "v" << YAML::Value << number(s.v)
         << YAML::Key << "omega" << YAML::Value << number(s.omega) << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;

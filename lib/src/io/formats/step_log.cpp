@@ -67,8 +67,7 @@ const char* statusText(const FollowerStep& s) {
   return s.mode == FollowerMode::tracking ? toString(s.ppc.status) : toString(s.mode);
 }
 
-StepLogWriter::StepLogWriter(std::ostream& out, const PpcController& controller)
-    : out_(out), controller_(controller) {
+StepLogWriter::StepLogWriter(std::ostream& out, const PpcController& controller) : out_(out), controller_(controller) {
   out_ << "t,follower,x,y,phi,d,beta,d_meas,beta_meas,e_d,e_beta,e_d_lower,e_d_upper,"
           "e_beta_lower,e_beta_upper,v,omega,visible,status\n";
 }
@@ -85,14 +84,28 @@ void StepLogWriter::write(const PlatoonStep& step) {
   const auto funnels_size =
       static_cast<std::size_t>(Row(funnels).num(fd.lower).num(fd.upper).num(fb.lower).num(fb.upper).pos() - funnels);
 
-  p = Row(p).text(t.chars, t.size).num(std::size_t{0}).num(step.leader.x).num(step.leader.y).num(step.leader.phi)
-          .empty(10).num(step.leader_command.v).num(step.leader_command.omega).empty().end("leader");
+  p = Row(p)
+          .text(t.chars, t.size)
+          .num(std::size_t{0})
+          .num(step.leader.x)
+          .num(step.leader.y)
+          .num(step.leader.phi)
+          .empty(10)
+          .num(step.leader_command.v)
+          .num(step.leader_command.omega)
+          .empty()
+          .end("leader");
 
   const double d_des = controller_.spec().d_des;
   for (const FollowerStep& s : step.followers) {
     const NumberText d(s.truth.range), beta(s.truth.bearing);  // beta is also the e_beta column
     Row r(p);
-    r.text(t.chars, t.size).num(s.follower).num(s.pose.x).num(s.pose.y).num(s.pose.phi).text(d.chars, d.size)
+    r.text(t.chars, t.size)
+        .num(s.follower)
+        .num(s.pose.x)
+        .num(s.pose.y)
+        .num(s.pose.phi)
+        .text(d.chars, d.size)
         .text(beta.chars, beta.size);
     if (!s.measured.visible)
       r.empty(2);
@@ -106,8 +119,13 @@ void StepLogWriter::write(const PlatoonStep& step) {
       else
         r.num(s.measured.bearing);
     }
-    p = r.num(s.truth.range - d_des).text(beta.chars, beta.size).text(funnels, funnels_size).num(s.command.v)
-            .num(s.command.omega).num(std::size_t{s.measured.visible ? 1u : 0u}).end(statusText(s));
+    p = r.num(s.truth.range - d_des)
+            .text(beta.chars, beta.size)
+            .text(funnels, funnels_size)
+            .num(s.command.v)
+            .num(s.command.omega)
+            .num(std::size_t{s.measured.visible ? 1u : 0u})
+            .end(statusText(s));
   }
   out_.write(buf_.data(), static_cast<std::streamsize>(p - buf_.data()));
 }

@@ -31,14 +31,16 @@ void FrameRecorder::check(const std::string& dir, bool force) {
   if (!force || !fs::is_directory(dir, ec)) return;
   for (const auto& e : fs::directory_iterator(dir, ec))
     if (!isRecordingEntry(e.path().filename().string()))
-      throw ConfigError("", "not part of a recording: --force replaces a recording only in a directory that holds "
-                            "nothing else",
+      throw ConfigError("",
+                        "not part of a recording: --force replaces a recording only in a directory that holds "
+                        "nothing else",
                         e.path().string());
 }
 
 FrameRecorder::FrameRecorder(const std::string& dir, const Scenario& sc, bool force, const std::string& format)
     : dir_(dir), format_(format) {
-  if (format != "png" && format != "jpg") throw ConfigError("--record-format", "expected png or jpg (got '" + format + "')");
+  if (format != "png" && format != "jpg")
+    throw ConfigError("--record-format", "expected png or jpg (got '" + format + "')");
   check(dir, force);
   std::error_code ec;
   std::vector<fs::path> earlier;  // check() made sure it is all an earlier recording
@@ -52,7 +54,8 @@ FrameRecorder::FrameRecorder(const std::string& dir, const Scenario& sc, bool fo
          << "marker: {type: " << toString(sc.marker.type) << ", sphere_radius_m: " << sc.marker.sphere_radius_m
          << ", tag_size_m: " << sc.marker.tag_size_m << ", tag_family: " << toString(sc.marker.tag_family)
          << ", forward_m: " << sc.marker.forward_m << ", height_m: " << sc.marker.height_m << "}\n"
-         << "camera_mount: {forward_m: " << sc.camera_mount.forward_m << ", height_m: " << sc.camera_mount.height_m << "}\n"
+         << "camera_mount: {forward_m: " << sc.camera_mount.forward_m << ", height_m: " << sc.camera_mount.height_m
+         << "}\n"
          << "# AprilTag ids: vehicle k carries id k (the leader 0); follower i looks for id i - 1.\n";
   writeTextFile(dir + "/marker.yaml", marker.str());
   for (std::size_t i = 1; i <= sc.sim.followers; ++i) {

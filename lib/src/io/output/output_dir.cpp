@@ -1,9 +1,9 @@
 #include "platoon/io/output/output_dir.hpp"
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
-#include <unistd.h>
 
 #include "platoon/core/config_error.hpp"
 
@@ -50,7 +50,8 @@ void prepareOutputDir(const std::string& dir, bool force, const std::vector<std:
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), part_(path_ + ".part") {
   out_.open(part_, std::ios::out | std::ios::trunc | std::ios::binary);
-  if (!out_) throw ConfigError("", "cannot open for writing (its temporary " + fs::path(part_).filename().string() + ")", path_);
+  if (!out_)
+    throw ConfigError("", "cannot open for writing (its temporary " + fs::path(part_).filename().string() + ")", path_);
 }
 
 AtomicFile::~AtomicFile() {

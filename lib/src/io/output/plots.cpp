@@ -23,10 +23,14 @@ std::string shellQuote(const std::string& s) {
 std::string gnuplotTitleText(const std::string& s) {
   std::string q;
   for (char c : s) {
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) q += ' ';
-    else if (c == '\'') q += "''";
-    else if (std::string("^_@&~{}\\").find(c) != std::string::npos) q += std::string("\\") + c;
-    else q += c;
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      q += ' ';
+    else if (c == '\'')
+      q += "''";
+    else if (std::string("^_@&~{}\\").find(c) != std::string::npos)
+      q += std::string("\\") + c;
+    else
+      q += c;
   }
   return q;
 }
@@ -48,19 +52,22 @@ std::string paperFiguresScript(const Scenario& sc, const std::string& log) {
     << "# rows come in blocks of N+1 per step (leader first): 'every N1::i' picks vehicle i\n"
     << "N1 = N + 1\n";
 
-  g << "\nset output 'fig_distance_errors.png'\nset title 'Distance errors e_d inside the funnel ("
-    << name << ")'\nset ylabel 'e_d [m]'\n"
+  g << "\nset output 'fig_distance_errors.png'\nset title 'Distance errors e_d inside the funnel (" << name
+    << ")'\nset ylabel 'e_d [m]'\n"
     << "set yrange [" << -1.2 * (p.d_des - p.d_col) << ":" << 1.2 * (p.d_con - p.d_des) << "]\n"
     << "plot for [i=1:N] log every N1::i using 1:10 with lines lw 1.2 title sprintf('e_{d,%d}', i), \\\n"
     << "     log every N1::1 using 1:12 with lines lw 2 lc rgb 'red' title '-M_l{/Symbol r}_d', \\\n"
     << "     log every N1::1 using 1:13 with lines lw 2 lc rgb 'red' dt 2 title 'M_u{/Symbol r}_d'\n";
 
-  g << "\nset output 'fig_heading_errors.png'\nset title 'Heading errors e_{/Symbol b} inside the funnel ("
-    << name << ")'\nset ylabel 'e_{/Symbol b} [deg]'\n"
+  g << "\nset output 'fig_heading_errors.png'\nset title 'Heading errors e_{/Symbol b} inside the funnel (" << name
+    << ")'\nset ylabel 'e_{/Symbol b} [deg]'\n"
     << "set yrange [" << -1.2 * rad2deg(p.beta_con) << ":" << 1.2 * rad2deg(p.beta_con) << "]\n"
-    << "plot for [i=1:N] log every N1::i using 1:($11 * rad2deg) with lines lw 1.2 title sprintf('e_{{/Symbol b},%d}', i), \\\n"
-    << "     log every N1::1 using 1:($14 * rad2deg) with lines lw 2 lc rgb 'red' title '-M{/Symbol r}_{/Symbol b}', \\\n"
-    << "     log every N1::1 using 1:($15 * rad2deg) with lines lw 2 lc rgb 'red' dt 2 title 'M{/Symbol r}_{/Symbol b}'\n";
+    << "plot for [i=1:N] log every N1::i using 1:($11 * rad2deg) with lines lw 1.2 title sprintf('e_{{/Symbol b},%d}', "
+       "i), \\\n"
+    << "     log every N1::1 using 1:($14 * rad2deg) with lines lw 2 lc rgb 'red' title '-M{/Symbol r}_{/Symbol b}', "
+       "\\\n"
+    << "     log every N1::1 using 1:($15 * rad2deg) with lines lw 2 lc rgb 'red' dt 2 title 'M{/Symbol r}_{/Symbol "
+       "b}'\n";
 
   g << "\nset output 'fig_distances.png'\nset title 'Inter-vehicle distances (" << name << ")'\n"
     << "set ylabel 'd [m]'\nset yrange [0:" << p.d_con * 1.1 << "]\n"
@@ -78,7 +85,9 @@ std::string paperFiguresScript(const Scenario& sc, const std::string& log) {
   return g.str();
 }
 
-PlotResult plotPaperFigures(const std::string& dir, const Scenario& sc) { return runGnuplot(dir, paperFiguresScript(sc)); }
+PlotResult plotPaperFigures(const std::string& dir, const Scenario& sc) {
+  return runGnuplot(dir, paperFiguresScript(sc));
+}
 
 PlotResult runGnuplot(const std::string& dir, const std::string& script) {
   writeTextFile(dir + "/figures.gp", script);

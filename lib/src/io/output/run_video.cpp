@@ -4,11 +4,11 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <unistd.h>
 
 #include "platoon/core/config_error.hpp"
 #include "platoon/core/silenced_output.hpp"
@@ -25,7 +25,8 @@ constexpr int kStripHeight = 180;
 
 std::string lowerExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext.empty() ? ext : ext.substr(1);
 }
 
@@ -34,7 +35,8 @@ int fourccOf(const std::string& format) {
 }
 
 // OpenCV's FFmpeg backend reports on stderr; our own errors say what failed.
-std::unique_ptr<cv::VideoWriter> openWriter(const std::string& path, const std::string& format, double fps, cv::Size size) {
+std::unique_ptr<cv::VideoWriter> openWriter(const std::string& path, const std::string& format, double fps,
+                                            cv::Size size) {
   const SilencedOutput quiet(StdStream::err);
   auto w = std::make_unique<cv::VideoWriter>(path, cv::CAP_FFMPEG, fourccOf(format), fps, size);
   if (!w->isOpened()) w = std::make_unique<cv::VideoWriter>(path, fourccOf(format), fps, size);
@@ -57,7 +59,8 @@ std::vector<std::size_t> evenlySpaced(std::size_t n, std::size_t frames) {
   if (frames == 0) return out;
   for (std::size_t k = 0; k < n; ++k)
     out.push_back(n == 1 ? frames / 2
-                         : static_cast<std::size_t>(std::lround(static_cast<double>(k * (frames - 1)) / static_cast<double>(n - 1))));
+                         : static_cast<std::size_t>(
+                               std::lround(static_cast<double>(k * (frames - 1)) / static_cast<double>(n - 1))));
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
@@ -102,13 +105,15 @@ std::vector<std::string> videoOutputs(const VideoOptions& o) {
   return out;
 }
 
-void checkVideoOptions(const VideoOptions& o, std::size_t followers, bool image_sensor, const std::string& created_dir) {
+void checkVideoOptions(const VideoOptions& o, std::size_t followers, bool image_sensor,
+                       const std::string& created_dir) {
   const std::vector<std::string>& formats = videoFormats();
   const std::string ext = lowerExtension(o.path);
   if (std::find(formats.begin(), formats.end(), ext) == formats.end()) {
     std::string list;
     for (const std::string& f : formats) list += (list.empty() ? "." : ", .") + f;
-    throw ConfigError("--video", "must end in " + (list.empty() ? std::string("(none: this OpenCV writes no video)") : list), o.path);
+    throw ConfigError(
+        "--video", "must end in " + (list.empty() ? std::string("(none: this OpenCV writes no video)") : list), o.path);
   }
   std::error_code ec;
   const auto absolute = [&](const fs::path& p) { return fs::absolute(p, ec).lexically_normal(); };
@@ -124,11 +129,14 @@ void checkVideoOptions(const VideoOptions& o, std::size_t followers, bool image_
   if (!(o.speed > 0.0 && o.speed <= 1000.0)) throw ConfigError("--video-speed", "must be in (0, 1000]");
   if (o.stills > 100) throw ConfigError("--video-stills", "must be at most 100");
   if (o.follower < 1 || o.follower > followers)
-    throw ConfigError("--video-follower", "no follower " + std::to_string(o.follower) + " (1.." + std::to_string(followers) + ")");
-  if (!o.cameras.empty() && !image_sensor) throw ConfigError("--video-cameras", "needs the image sensor (--sensor image)");
+    throw ConfigError("--video-follower",
+                      "no follower " + std::to_string(o.follower) + " (1.." + std::to_string(followers) + ")");
+  if (!o.cameras.empty() && !image_sensor)
+    throw ConfigError("--video-cameras", "needs the image sensor (--sensor image)");
   for (std::size_t i : o.cameras)
     if (i < 1 || i > followers)
-      throw ConfigError("--video-cameras", "no follower " + std::to_string(i) + " (1.." + std::to_string(followers) + ")");
+      throw ConfigError("--video-cameras",
+                        "no follower " + std::to_string(i) + " (1.." + std::to_string(followers) + ")");
 }
 
 std::size_t VideoTimeline::take(double t_end) {
@@ -211,8 +219,9 @@ void VideoFile::finish() {
 
 VideoRecording::VideoRecording(const VideoOptions& options, std::size_t frames, bool mapping_columns)
     : options_(options), timeline_(options.fps, options.speed), still_frames_(evenlySpaced(options.stills, frames)) {
-  index_ = mapping_columns ? "frame,t_s,still,view_centre_x_m,view_centre_y_m,px_per_m,view_origin_u_px,view_origin_v_px\n"
-                           : "frame,t_s,still\n";
+  index_ = mapping_columns
+               ? "frame,t_s,still,view_centre_x_m,view_centre_y_m,px_per_m,view_origin_u_px,view_origin_v_px\n"
+               : "frame,t_s,still\n";
   file_.emplace(options.path, options.fps, kFrameSize);
 }
 
@@ -222,12 +231,13 @@ std::size_t VideoRecording::write(const cv::Mat& frame, double t_end, const TopV
   const std::size_t first = timeline_.next(), n = timeline_.take(t_end);
   for (std::size_t k = first; k < first + n; ++k) {
     const auto still = std::find(still_frames_.begin(), still_frames_.end(), k);
-    const std::size_t still_index = still == still_frames_.end() ? 0 : static_cast<std::size_t>(still - still_frames_.begin()) + 1;
+    const std::size_t still_index =
+        still == still_frames_.end() ? 0 : static_cast<std::size_t>(still - still_frames_.begin()) + 1;
     if (still_index > 0) stills_.emplace_back(still_index, frame.clone());
     char row[256];
-    const int len = mapping ? std::snprintf(row, sizeof row, "%zu,%.6f,%zu,%.6f,%.6f,%.6f,%.3f,%.3f\n", k, timeline_.timeOf(k),
-                                            still_index, mapping->centre_x_m, mapping->centre_y_m, mapping->px_per_m,
-                                            mapping->origin_u_px, mapping->origin_v_px)
+    const int len = mapping ? std::snprintf(row, sizeof row, "%zu,%.6f,%zu,%.6f,%.6f,%.6f,%.3f,%.3f\n", k,
+                                            timeline_.timeOf(k), still_index, mapping->centre_x_m, mapping->centre_y_m,
+                                            mapping->px_per_m, mapping->origin_u_px, mapping->origin_v_px)
                             : std::snprintf(row, sizeof row, "%zu,%.6f,%zu\n", k, timeline_.timeOf(k), still_index);
     index_.append(row, static_cast<std::size_t>(len));
   }
@@ -289,14 +299,17 @@ TrackVideo::TrackVideo(const VideoOptions& o, double duration_s, const PpcContro
       frame_s_(o.speed / o.fps),
       duration_s_(duration_s),
       recording_(checked(o, 1, true), VideoTimeline(o.fps, o.speed).framesBefore(duration_s), false) {
-  if (law) strip_.emplace(cv::Rect(0, kFrameSize.height - kStripHeight, kFrameSize.width, kStripHeight), *law, duration_s, "measured");
+  if (law)
+    strip_.emplace(cv::Rect(0, kFrameSize.height - kStripHeight, kFrameSize.width, kStripHeight), *law, duration_s,
+                   "measured");
 }
 
 void TrackVideo::flush(double t_end) {
   if (composed_) recording_.write(frame_, t_end);
 }
 
-void TrackVideo::add(double t, const vpImage<unsigned char>& image, const MarkerMeasurement& m, const Command* command) {
+void TrackVideo::add(double t, const vpImage<unsigned char>& image, const MarkerMeasurement& m,
+                     const Command* command) {
   flush(t);  // the previous frame shows until this one
   t_ = t;
   if (strip_)  // a frame without a measurement leaves a gap
@@ -305,8 +318,10 @@ void TrackVideo::add(double t, const vpImage<unsigned char>& image, const Marker
   const int h = strip_ ? kFrameSize.height - kStripHeight : kFrameSize.height;
   const cv::Rect camera(0, 0, h * 4 / 3, h);
   char caption[96];
-  if (command) std::snprintf(caption, sizeof caption, "v %.3f m/s  omega %+.4f rad/s", command->v, command->omega);
-  else caption[0] = '\0';
+  if (command)
+    std::snprintf(caption, sizeof caption, "v %.3f m/s  omega %+.4f rad/s", command->v, command->omega);
+  else
+    caption[0] = '\0';
   drawCamera(frame_, camera, CameraTile{0, &image, {}, m, caption});
   // Beside it, the same in large type.
   std::vector<std::string> lines{toString(m.status)};

@@ -13,7 +13,9 @@ const cv::Scalar kBackground(38, 38, 38), kGrid(58, 58, 58), kTrail(150, 150, 15
     kDesired(200, 200, 0), kText(235, 235, 235), kFunnel(80, 80, 230), kCursor(0, 200, 255);
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
-cv::Point toPoint(const cv::Point2d& p) { return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))}; }
+cv::Point toPoint(const cv::Point2d& p) {
+  return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))};
+}
 
 void text(cv::Mat& frame, const std::string& s, cv::Point at, double scale, const cv::Scalar& colour) {
   cv::putText(frame, s, at, kFont, scale, colour, 1, cv::LINE_AA);
@@ -115,8 +117,8 @@ void TopView::add(const PlatoonStep& step) {
     y_min = std::min(y_min, poses_[k].y), y_max = std::max(y_max, poses_[k].y);
   }
   const cv::Rect& r = config_.region;
-  mapping_ = TopViewMapping{0.5 * (x_min + x_max), 0.5 * (y_min + y_max),
-                            std::min(r.width, r.height) / config_.span_m, r.x + 0.5 * r.width, r.y + 0.5 * r.height};
+  mapping_ = TopViewMapping{0.5 * (x_min + x_max), 0.5 * (y_min + y_max), std::min(r.width, r.height) / config_.span_m,
+                            r.x + 0.5 * r.width, r.y + 0.5 * r.height};
 }
 
 void TopView::draw(cv::Mat& frame, const std::vector<FollowerState>& states) const {
@@ -140,7 +142,8 @@ void TopView::draw(cv::Mat& frame, const std::vector<FollowerState>& states) con
   const double half_aov = 0.5 * config_.camera.horizontalAov(), range = config_.camera.range_m;
   for (std::size_t i = 1; i < poses_.size(); ++i) {
     const Pose2& p = poses_[i];
-    const double cx = p.x + config_.mount.forward_m * std::cos(p.phi), cy = p.y + config_.mount.forward_m * std::sin(p.phi);
+    const double cx = p.x + config_.mount.forward_m * std::cos(p.phi),
+                 cy = p.y + config_.mount.forward_m * std::sin(p.phi);
     std::vector<cv::Point> wedge = arc(m, cx, cy, p.phi, half_aov, range);
     wedge.insert(wedge.begin(), toPoint(m.toPixel(cx, cy)));
     cv::polylines(f, wedge, true, kView, 1, cv::LINE_AA);
@@ -163,7 +166,8 @@ void TopView::draw(cv::Mat& frame, const std::vector<FollowerState>& states) con
   std::snprintf(s, sizeof s, "%g m", bar);
   text(f, s, {b0.x, b0.y - 6}, 0.45, kText);
   int y = 22;
-  for (const FollowerState st : {FollowerState::inside, FollowerState::near_bound, FollowerState::outside, FollowerState::lost}) {
+  for (const FollowerState st :
+       {FollowerState::inside, FollowerState::near_bound, FollowerState::outside, FollowerState::lost}) {
     cv::rectangle(f, cv::Rect(r.width - 120, y - 9, 10, 10), stateColour(st), cv::FILLED);
     text(f, toString(st), {r.width - 104, y}, 0.4, kText);
     y += 16;
@@ -193,7 +197,8 @@ void drawCamera(cv::Mat& frame, const cv::Rect& region, const CameraTile& tile) 
   cv::Rect fresh;
   if (!whole) {  // what this frame did not read is the last whole frame's: dimmed
     fresh = cv::Rect(cv::Point(static_cast<int>(read.left * sx), static_cast<int>(read.top * sy)),
-                     cv::Point(static_cast<int>(std::ceil(read.right * sx)), static_cast<int>(std::ceil(read.bottom * sy)))) &
+                     cv::Point(static_cast<int>(std::ceil(read.right * sx)),
+                               static_cast<int>(std::ceil(read.bottom * sy)))) &
             cv::Rect(0, 0, region.width, region.height);
     cv::Mat keep = small(fresh).clone();
     small.convertTo(small, -1, 0.45);
@@ -207,9 +212,11 @@ void drawCamera(cv::Mat& frame, const cv::Rect& region, const CameraTile& tile) 
   const cv::Scalar colour = m.valid() ? cv::Scalar(0, 220, 0) : cv::Scalar(0, 0, 255);
   const ImageOutline& o = m.outline;
   if (o.shape == ImageOutline::Shape::ellipse) {
-    cv::ellipse(out, cv::RotatedRect(cv::Point2f(static_cast<float>(o.u * sx), static_cast<float>(o.v * sy)),
-                                     cv::Size2f(static_cast<float>(2 * o.semi_major * sx), static_cast<float>(2 * o.semi_minor * sy)),
-                                     static_cast<float>(rad2deg(o.angle))),
+    cv::ellipse(out,
+                cv::RotatedRect(
+                    cv::Point2f(static_cast<float>(o.u * sx), static_cast<float>(o.v * sy)),
+                    cv::Size2f(static_cast<float>(2 * o.semi_major * sx), static_cast<float>(2 * o.semi_minor * sy)),
+                    static_cast<float>(rad2deg(o.angle))),
                 colour, 1, cv::LINE_AA);
   } else if (o.shape == ImageOutline::Shape::quad) {
     std::vector<cv::Point> quad;
@@ -219,7 +226,8 @@ void drawCamera(cv::Mat& frame, const cv::Rect& region, const CameraTile& tile) 
   char s[96];
   const std::string who = tile.follower > 0 ? std::to_string(tile.follower) + ": " : "";
   if (m.status == TrackStatus::ok || m.status == TrackStatus::out_of_range)
-    std::snprintf(s, sizeof s, "%s%s d %.3f m b %+.2f deg", who.c_str(), toString(m.status), m.range, rad2deg(m.bearing));
+    std::snprintf(s, sizeof s, "%s%s d %.3f m b %+.2f deg", who.c_str(), toString(m.status), m.range,
+                  rad2deg(m.bearing));
   else
     std::snprintf(s, sizeof s, "%s%s", who.c_str(), toString(m.status));
   const double scale = std::clamp(region.width / 560.0, 0.32, 0.6);
@@ -254,7 +262,8 @@ FunnelStrip::FunnelStrip(const cv::Rect& region, const PpcController& law, doubl
     const double t = duration_s_ * k / n;
     const FunnelBounds d = fd.at(t), b = fb.at(t);
     du.push_back(toPoint(toPixel(d_, t, d.upper))), dl.push_back(toPoint(toPixel(d_, t, d.lower)));
-    bu.push_back(toPoint(toPixel(beta_, t, rad2deg(b.upper)))), bl.push_back(toPoint(toPixel(beta_, t, rad2deg(b.lower))));
+    bu.push_back(toPoint(toPixel(beta_, t, rad2deg(b.upper)))),
+        bl.push_back(toPoint(toPixel(beta_, t, rad2deg(b.lower))));
   }
   for (const auto* line : {&du, &dl, &bu, &bl}) cv::polylines(strip_, *line, false, kFunnel, 1, cv::LINE_AA);
   text(strip_, title + ": e_d [m]", {d_.box.x, 15}, 0.45, kText);
@@ -272,7 +281,8 @@ void FunnelStrip::add(double t, double e_d, double e_beta) {
   const bool finite = std::isfinite(e_d) && std::isfinite(b);
   if (finite && have_last_) {
     cv::line(strip_, toPoint(toPixel(d_, last_t_, last_e_d_)), toPoint(toPixel(d_, t, e_d)), kText, 1, cv::LINE_AA);
-    cv::line(strip_, toPoint(toPixel(beta_, last_t_, last_e_beta_)), toPoint(toPixel(beta_, t, b)), kText, 1, cv::LINE_AA);
+    cv::line(strip_, toPoint(toPixel(beta_, last_t_, last_e_beta_)), toPoint(toPixel(beta_, t, b)), kText, 1,
+             cv::LINE_AA);
   }
   have_last_ = finite;
   last_t_ = t, last_e_d_ = e_d, last_e_beta_ = b;

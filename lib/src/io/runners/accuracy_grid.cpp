@@ -1,5 +1,5 @@
-#include "platoon/core/stats.hpp"
 #include "platoon/io/runners/accuracy_grid.hpp"
+#include "platoon/core/stats.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +25,8 @@ std::vector<AccuracySample> runAccuracyGrid(const CameraModel& camera, const Mar
           // Predecessor at (r, b) with heading such that the marker's yaw to the follower is y.
           const Pose2 pred{r * std::cos(deg2rad(b)), r * std::sin(deg2rad(b)), deg2rad(y)};
           const vpHomogeneousMatrix cMo = markerInCamera(follower, pred, mount, marker);
-          scene.render(I, VehicleState{follower, Command{}, tracker_opt.tag_id + 1}, {VehicleState{pred, Command{}, tracker_opt.tag_id}});
+          scene.render(I, VehicleState{follower, Command{}, tracker_opt.tag_id + 1},
+                       {VehicleState{pred, Command{}, tracker_opt.tag_id}});
           tracker->reset();  // each frame on its own: no tracking window
           AccuracySample s;
           const RangeBearing truth = rangeBearing(follower, pred);

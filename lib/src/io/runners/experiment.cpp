@@ -1,24 +1,30 @@
-#include "platoon/core/stats.hpp"
 #include "platoon/io/runners/experiment.hpp"
+#include "platoon/core/stats.hpp"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 
 #include "platoon/core/config_error.hpp"
+#include "platoon/io/formats/step_log.hpp"
 #include "platoon/io/output/frame_recorder.hpp"
 #include "platoon/io/output/output_dir.hpp"
-#include "platoon/io/formats/step_log.hpp"
 #include "platoon/sim/ideal_sensor.hpp"
 #include "platoon/sim/image_sensor.hpp"
 
 namespace platoon {
 
 const std::vector<std::string>& experimentOutputs() {
-  static const std::vector<std::string> files{
-      "log.csv", "summary.json", "scenario.yaml", "figures.gp", "figures.log", "fig_distance_errors.png",
-      "fig_heading_errors.png", "fig_distances.png", "fig_trajectories.png"};
+  static const std::vector<std::string> files{"log.csv",
+                                              "summary.json",
+                                              "scenario.yaml",
+                                              "figures.gp",
+                                              "figures.log",
+                                              "fig_distance_errors.png",
+                                              "fig_heading_errors.png",
+                                              "fig_distances.png",
+                                              "fig_trajectories.png"};
   return files;
 }
 
@@ -28,7 +34,6 @@ std::unique_ptr<Sensor> makeSensor(const Scenario& sc, unsigned threads) {
       ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker, true, threads},
       sc.sim.followers);
 }
-
 
 ExperimentResult runExperiment(const Scenario& sc, const ExperimentOptions& opt) {
   const std::shared_ptr<Sensor> sensor = makeSensor(sc, opt.threads);
@@ -41,14 +46,16 @@ ExperimentResult runExperiment(const Scenario& sc, PlatoonSimulation& sim, Image
   const PpcController& controller = sim.controller();
   const double ss_from = sc.steady_state_from_s >= 0.0 ? sc.steady_state_from_s : defaultSteadyStateStart(controller);
 
-  if (!opt.record_dir.empty() && !camera) throw ConfigError("--record", "needs the image sensor (--sensor image)", sc.source);
+  if (!opt.record_dir.empty() && !camera)
+    throw ConfigError("--record", "needs the image sensor (--sensor image)", sc.source);
   // Every output is checked before any is touched.
   checkOutputDir(opt.output_dir, opt.force);
   if (!opt.record_dir.empty()) FrameRecorder::check(opt.record_dir, opt.force);
   if (!opt.video.path.empty()) checkVideoOptions(opt.video, sc.sim.followers, camera != nullptr, opt.output_dir);
   prepareOutputDir(opt.output_dir, opt.force, experimentOutputs());
   std::unique_ptr<FrameRecorder> recorder;
-  if (!opt.record_dir.empty()) recorder = std::make_unique<FrameRecorder>(opt.record_dir, sc, opt.force, opt.record_format);
+  if (!opt.record_dir.empty())
+    recorder = std::make_unique<FrameRecorder>(opt.record_dir, sc, opt.force, opt.record_format);
   std::optional<RunVideo> video;
   if (!opt.video.path.empty()) video.emplace(opt.video, sc, controller, camera != nullptr);
   if (camera && (recorder || opt.on_frame))

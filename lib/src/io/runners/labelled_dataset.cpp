@@ -72,10 +72,10 @@ LabelledDataset loadLabelledDataset(const std::string& dir, const std::string& c
   namespace fs = std::filesystem;
   LabelledDataset set;
   set.camera = loadCameraXml((fs::path(dir) / "camera.xml").string(), camera_name, false, range_m);
-  const CsvTable table((fs::path(dir) / "ground_truth.csv").string(),
-                       {"file", "marker", "range_m", "bearing_rad", "camera_forward_m", "camera_height_m",
-                        "marker_forward_m", "marker_height_m", "sphere_radius_m", "tag_family", "tag_size_m",
-                        "tag_id", "marker_yaw_rad", "fully_in_view"});
+  const CsvTable table(
+      (fs::path(dir) / "ground_truth.csv").string(),
+      {"file", "marker", "range_m", "bearing_rad", "camera_forward_m", "camera_height_m", "marker_forward_m",
+       "marker_height_m", "sphere_radius_m", "tag_family", "tag_size_m", "tag_id", "marker_yaw_rad", "fully_in_view"});
   for (const CsvTable::Row& row : table.rows()) {
     LabelledFrame f;
     f.image_path = (fs::path(dir) / row.text("file")).string();
@@ -106,17 +106,20 @@ DatasetRun runOnDataset(const LabelledDataset& set, DatasetDetector detector, co
                         double noise_sigma, unsigned seed) {
   DatasetRun run;
   for (std::size_t k = 0; k < set.frames.size(); ++k)
-    if (detector == DatasetDetector::platoon || set.frames[k].marker.type == MarkerType::apriltag) run.frame.push_back(k);
+    if (detector == DatasetDetector::platoon || set.frames[k].marker.type == MarkerType::apriltag)
+      run.frame.push_back(k);
   std::vector<vpImage<unsigned char>> images(run.frame.size());
   for (std::size_t i = 0; i < run.frame.size(); ++i) {
     const LabelledFrame& f = set.frames[run.frame[i]];
     ImageFault fault = ImageFault::none;
     const cv::Mat img = readGreyImage(f.image_path, fault);
-    if (fault == ImageFault::not_8_bit) throw ConfigError("", "more than 8 bits per sample, frames must be 8-bit", f.image_path);
+    if (fault == ImageFault::not_8_bit)
+      throw ConfigError("", "more than 8 bits per sample, frames must be 8-bit", f.image_path);
     if (img.empty()) throw ConfigError("", "cannot read the image", f.image_path);
     if (img.cols != static_cast<int>(set.camera.width) || img.rows != static_cast<int>(set.camera.height))
-      throw ConfigError("", "image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) + ", the camera " +
-                                std::to_string(set.camera.width) + "x" + std::to_string(set.camera.height),
+      throw ConfigError("",
+                        "image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) + ", the camera " +
+                            std::to_string(set.camera.width) + "x" + std::to_string(set.camera.height),
                         f.image_path);
     toVispImage(img, images[i]);
   }

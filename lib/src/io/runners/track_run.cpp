@@ -1,8 +1,8 @@
 #include "platoon/io/runners/track_run.hpp"
 
 #include <chrono>
-#include <deque>
 #include <cmath>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -14,16 +14,16 @@
 #include <sstream>
 
 #include "platoon/camera/camera_file.hpp"
+#include "platoon/control/follower_controller.hpp"
 #include "platoon/core/config_error.hpp"
 #include "platoon/core/stats.hpp"
 #include "platoon/io/formats/csv_table.hpp"
 #include "platoon/io/formats/grey_image.hpp"
-#include "platoon/io/sources/image_sequence.hpp"
+#include "platoon/io/formats/scenario.hpp"
 #include "platoon/io/output/output_dir.hpp"
 #include "platoon/io/output/plots.hpp"
 #include "platoon/io/output/run_video.hpp"
-#include "platoon/io/formats/scenario.hpp"
-#include "platoon/control/follower_controller.hpp"
+#include "platoon/io/sources/image_sequence.hpp"
 #include "platoon/perception/marker_tracker.hpp"
 #include "platoon/version.hpp"
 
@@ -86,7 +86,8 @@ std::string plotScript(const PlotContent& c) {
     << "set output 'fig_range_bearing.png'\nset multiplot layout 2,1\n";
   auto measured = [&](const std::string& value, const std::string& name) {
     std::vector<std::string> s;
-    if (c.detected) s.push_back("'track.csv' using 2:(det(" + value + ")) with linespoints pt 7 ps 0.4 title '" + name + "'");
+    if (c.detected)
+      s.push_back("'track.csv' using 2:(det(" + value + ")) with linespoints pt 7 ps 0.4 title '" + name + "'");
     if (c.beyond_range)
       s.push_back("'track.csv' using 2:(far(" + value + ")) with points pt 6 ps 0.6 lc rgb 'orange' title '" + name +
                   " beyond the gate'");
@@ -109,7 +110,8 @@ std::string plotScript(const PlotContent& c) {
     const std::string e_beta = "'track.csv' using 2:(ok(10)*180/pi) with lines lw 1.5 title 'e_{/Symbol b}', ";
     g << "set output 'fig_funnels.png'\nset multiplot layout 2,1\n"
       << "set ylabel 'e_d [m]'\nplot " << (c.controlled ? e_d : "")
-      << "'track.csv' using 2:13 with lines lc rgb 'red' title 'funnel', '' using 2:14 with lines lc rgb 'red' notitle\n"
+      << "'track.csv' using 2:13 with lines lc rgb 'red' title 'funnel', '' using 2:14 with lines lc rgb 'red' "
+         "notitle\n"
       << "set ylabel 'e_{/Symbol b} [deg]'\nplot " << (c.controlled ? e_beta : "")
       << "'track.csv' using 2:($15*180/pi) with lines lc rgb 'red' title 'funnel', "
          "'' using 2:($16*180/pi) with lines lc rgb 'red' notitle\n"
@@ -138,9 +140,10 @@ std::map<std::size_t, double> readTimestamps(const std::string& path) {
 }
 
 ConfigError noTimestamp(const std::string& path, std::size_t frame, const std::string& file) {
-  return ConfigError("frame " + std::to_string(frame), "no time for this frame" + (file.empty() ? "" : " (" + file + ")") +
-                                                           ": the file needs a row for every frame",
-                     path);
+  return ConfigError(
+      "frame " + std::to_string(frame),
+      "no time for this frame" + (file.empty() ? "" : " (" + file + ")") + ": the file needs a row for every frame",
+      path);
 }
 
 // frame -> truth: every frame number once, a range > 0, a bearing in [-pi, pi], visible 0 or 1.
@@ -150,7 +153,8 @@ std::map<std::size_t, Truth> readGroundTruth(const std::string& path) {
   for (const auto& [frame, row] : table.rowsBy("frame")) {
     Truth t{row->number("range_m"), row->number("bearing_rad"), true};
     if (!(t.range > 0.0)) throw row->error("range_m", "must be > 0 (got " + row->text("range_m") + ")");
-    if (std::abs(t.bearing) > kPi) throw row->error("bearing_rad", "must be in [-pi, pi] (got " + row->text("bearing_rad") + ")");
+    if (std::abs(t.bearing) > kPi)
+      throw row->error("bearing_rad", "must be in [-pi, pi] (got " + row->text("bearing_rad") + ")");
     if (row->has("visible")) {
       const std::string& v = row->text("visible");
       if (v != "0" && v != "1") throw row->error("visible", "must be 0 or 1 (got '" + v + "')");
@@ -165,7 +169,8 @@ std::map<std::size_t, Truth> readGroundTruth(const std::string& path) {
 // A run that fails midway takes the outputs it has begun with it, and the directory it made.
 class PartialOutputs {
  public:
-  PartialOutputs(std::vector<fs::path> paths, std::string made_dir) : paths_(std::move(paths)), made_dir_(std::move(made_dir)) {}
+  PartialOutputs(std::vector<fs::path> paths, std::string made_dir)
+      : paths_(std::move(paths)), made_dir_(std::move(made_dir)) {}
   ~PartialOutputs() {
     std::error_code ec;
     if (done_) return;
@@ -187,27 +192,31 @@ bool beyondRange(const MarkerMeasurement& m) { return m.status == TrackStatus::o
 
 void drawOverlay(const std::string& path, const vpImage<unsigned char>& I, const MarkerMeasurement& m,
                  const std::string& status, const std::string& extra) {
-  cv::Mat grey(static_cast<int>(I.getHeight()), static_cast<int>(I.getWidth()), CV_8UC1, const_cast<unsigned char*>(I.bitmap));
+  cv::Mat grey(static_cast<int>(I.getHeight()), static_cast<int>(I.getWidth()), CV_8UC1,
+               const_cast<unsigned char*>(I.bitmap));
   cv::Mat bgr;
   cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
-  const cv::Scalar colour = m.valid() ? cv::Scalar(0, 220, 0) : beyondRange(m) ? cv::Scalar(0, 165, 255) : cv::Scalar(0, 0, 255);
+  const cv::Scalar colour = m.valid()        ? cv::Scalar(0, 220, 0)
+                            : beyondRange(m) ? cv::Scalar(0, 165, 255)
+                                             : cv::Scalar(0, 0, 255);
   char text[160];
   if (m.valid() || beyondRange(m)) {
     cv::circle(bgr, cv::Point2d(m.u, m.v), 6, colour, 2);
-    std::snprintf(text, sizeof text, "%sd = %.3f m  beta = %+.2f deg", m.valid() ? "" : "beyond the range gate: ", m.range,
-                  rad2deg(m.bearing));
+    std::snprintf(text, sizeof text, "%sd = %.3f m  beta = %+.2f deg",
+                  m.valid() ? "" : "beyond the range gate: ", m.range, rad2deg(m.bearing));
   } else {
     std::snprintf(text, sizeof text, "not detected: %s", status.c_str());
   }
   cv::putText(bgr, text, cv::Point(10, 24), cv::FONT_HERSHEY_SIMPLEX, 0.6, colour, 2);
-  if (!extra.empty()) cv::putText(bgr, extra, cv::Point(10, 50), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 200, 255), 2);
+  if (!extra.empty())
+    cv::putText(bgr, extra, cv::Point(10, 50), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 200, 255), 2);
   writeImageFile(path, bgr);
 }
 
 // Everything runTrack reads before it writes anything.
 struct TrackInputs {
   std::unique_ptr<FrameSource> source;
-  std::string stamped;            // where the source's own stamps come from (empty: none)
+  std::string stamped;  // where the source's own stamps come from (empty: none)
   CameraFile camera;
   ImageSequence* files{nullptr};  // the source, when it is image files or a video
   std::map<std::size_t, double> stamps;
@@ -245,7 +254,8 @@ TrackInputs openInputs(const TrackOptions& o) {
   TrackInputs in;
   if (o.open_source) in.source = o.open_source();
   in.stamped = in.source ? in.source->timeSource() : std::string();
-  if (!in.stamped.empty() && o.fps > 0.0) throw ConfigError("--fps", "the frames carry their own stamps (" + in.stamped + ")", o.input);
+  if (!in.stamped.empty() && o.fps > 0.0)
+    throw ConfigError("--fps", "the frames carry their own stamps (" + in.stamped + ")", o.input);
   if (!in.stamped.empty() && !o.timestamps_file.empty())
     throw ConfigError("--timestamps", "the frames carry their own stamps (" + in.stamped + ")", o.input);
   in.camera = trackCamera(o, in.source.get());
@@ -259,7 +269,8 @@ TrackInputs openInputs(const TrackOptions& o) {
     in.stamps = readTimestamps(o.timestamps_file);
     if (in.files)
       for (std::size_t i : in.files->indices())
-        if (!in.stamps.count(i)) throw noTimestamp(o.timestamps_file, i, fs::path(in.files->fileOf(i)).filename().string());
+        if (!in.stamps.count(i))
+          throw noTimestamp(o.timestamps_file, i, fs::path(in.files->fileOf(i)).filename().string());
   }
   if (!o.ground_truth_file.empty()) in.truth = readGroundTruth(o.ground_truth_file);
   in.with_truth = !in.truth.empty() || in.source->hasTruth();  // a ground-truth file wins over the source's
@@ -287,10 +298,12 @@ class FrameReader {
     if (ahead_.empty()) throw ConfigError("", "holds no frames", o.input);
     const SequenceFrame& last = ahead_.back();
     if (unusable(last))
-      throw ConfigError("", "no frame decodes (" + std::to_string(ahead_.size()) +
-                                (ahead_.front().file.empty() ? " frames, the first" : " files, the first " + ahead_.front().file) +
-                                ": " + ahead_.front().reason + ")",
-                        o.input);
+      throw ConfigError(
+          "",
+          "no frame decodes (" + std::to_string(ahead_.size()) +
+              (ahead_.front().file.empty() ? " frames, the first" : " files, the first " + ahead_.front().file) + ": " +
+              ahead_.front().reason + ")",
+          o.input);
     if (last.status == FrameStatus::wrong_size || last.status == FrameStatus::wrong_depth)
       throw ConfigError("", "first frame: " + last.reason + " (every frame must fit the camera)",
                         last.file.empty() || !files ? o.input : files->fileOf(last.index));
@@ -313,7 +326,9 @@ class FrameReader {
   }
 
  private:
-  static bool unusable(const SequenceFrame& f) { return f.status == FrameStatus::unreadable || f.status == FrameStatus::missing; }
+  static bool unusable(const SequenceFrame& f) {
+    return f.status == FrameStatus::unreadable || f.status == FrameStatus::missing;
+  }
   bool read(SequenceFrame& frame) {
     if (!seq_.next(frame)) return false;
     if (!sized_) checkFrameSize(frame, camera_.pinhole.width, camera_.pinhole.height);
@@ -366,13 +381,15 @@ void countUnusable(FrameStatus s, TrackResult& res) {
 // The sampled-data guard's period is the footage's frame interval, not the scenario's control
 // rate: this command is applied until the next frame. The last stamped frame takes the interval
 // before it, a single one the scenario's period.
-double commandPeriod(const TrackOptions& o, const TrackInputs& in, FrameReader& reader, const SequenceFrame& f, double t,
-                     double t_prev) {
+double commandPeriod(const TrackOptions& o, const TrackInputs& in, FrameReader& reader, const SequenceFrame& f,
+                     double t, double t_prev) {
   double period = in.scenario->sim.gains.bearing_step_period_s;
   if (f.stamp) {  // the next frame's stamp: read it ahead
     const std::optional<double> next = reader.nextStamp();
-    if (next && *next > t) period = *next - t;
-    else if (!std::isnan(t_prev) && t > t_prev) period = t - t_prev;
+    if (next && *next > t)
+      period = *next - t;
+    else if (!std::isnan(t_prev) && t > t_prev)
+      period = t - t_prev;
   } else if (in.stamps.empty() || in.stamps.count(f.index + 1)) {
     period = frameTime(o, in.stamps, f.index + 1) - t;
   } else if (!std::isnan(t_prev)) {
@@ -383,19 +400,22 @@ double commandPeriod(const TrackOptions& o, const TrackInputs& in, FrameReader& 
 
 // The controller's columns of the row (e_d, e_beta, v, omega and the funnels at tc, the time since
 // the first frame); returns the overlay's line about it.
-FollowerDecision controllerColumns(std::ostream& csv, FollowerController& follower, const MarkerMeasurement& m, double tc,
-                                   double period, TrackStats& stats) {
+FollowerDecision controllerColumns(std::ostream& csv, FollowerController& follower, const MarkerMeasurement& m,
+                                   double tc, double period, TrackStats& stats) {
   const FollowerDecision decision =
       follower.decide(m.valid() ? Measurement{true, m.range, m.bearing} : Measurement{}, tc, period);
   const PpcOutput& out = decision.ppc;
   const Command& cmd = decision.command;
   const bool seen = decision.mode == FollowerMode::tracking;
   stats.controlled = stats.controlled || seen;
-  if (seen) csv << num(out.e_d) << ',' << num(out.e_beta) << ',';
-  else csv << ",,";
+  if (seen)
+    csv << num(out.e_d) << ',' << num(out.e_beta) << ',';
+  else
+    csv << ",,";
   const PpcController& law = follower.law();
-  csv << num(cmd.v) << ',' << num(cmd.omega) << ',' << num(law.funnelD().lower(tc)) << ',' << num(law.funnelD().upper(tc))
-      << ',' << num(law.funnelBeta().lower(tc)) << ',' << num(law.funnelBeta().upper(tc));
+  csv << num(cmd.v) << ',' << num(cmd.omega) << ',' << num(law.funnelD().lower(tc)) << ','
+      << num(law.funnelD().upper(tc)) << ',' << num(law.funnelBeta().lower(tc)) << ','
+      << num(law.funnelBeta().upper(tc));
   return decision;
 }
 
@@ -446,9 +466,12 @@ void truthColumns(std::ostream& csv, const TrackInputs& in, const SequenceFrame&
 // The row's measurement columns: detected, range_m, bearing_rad, quality.
 void measurementColumns(std::ostream& csv, const MarkerMeasurement& m) {
   csv << (m.valid() ? 1 : 0) << ',';
-  if (m.valid()) csv << exact(m.range) << ',' << exact(m.bearing) << ',' << num(m.quality) << ',';
-  else if (beyondRange(m)) csv << exact(m.range) << ',' << exact(m.bearing) << ",,";
-  else csv << ",,,";
+  if (m.valid())
+    csv << exact(m.range) << ',' << exact(m.bearing) << ',' << num(m.quality) << ',';
+  else if (beyondRange(m))
+    csv << exact(m.range) << ',' << exact(m.bearing) << ",,";
+  else
+    csv << ",,,";
 }
 
 void writeCsvHeader(std::ostream& csv, const TrackInputs& in) {
@@ -543,8 +566,8 @@ TrackResult runTrack(const TrackOptions& o) {
   reader.checkFirstFrame(o, in.files);
   if (!o.video.path.empty()) checkVideoOptions(o.video, 1, true, o.output_dir);
 
-  const std::vector<std::string> outputs{"track.csv", "summary.json", "figures.gp", "figures.log",
-                                         "fig_range_bearing.png", "fig_funnels.png", "overlay"};
+  const std::vector<std::string> outputs{
+      "track.csv", "summary.json", "figures.gp", "figures.log", "fig_range_bearing.png", "fig_funnels.png", "overlay"};
   std::error_code ec;
   const bool fresh = !fs::exists(o.output_dir, ec);
   prepareOutputDir(o.output_dir, o.force, outputs);
@@ -570,7 +593,8 @@ TrackResult runTrack(const TrackOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   while (reader.next(f)) {
     ++res.frames;
-    if (!o.timestamps_file.empty() && !in.stamps.count(f.index)) throw noTimestamp(o.timestamps_file, f.index, f.file);  // a video
+    if (!o.timestamps_file.empty() && !in.stamps.count(f.index))
+      throw noTimestamp(o.timestamps_file, f.index, f.file);  // a video
     const double t = f.stamp ? *f.stamp : frameTime(o, in.stamps, f.index);
     if (std::isnan(t0)) t0 = t;
     MarkerMeasurement m;
@@ -601,7 +625,8 @@ TrackResult runTrack(const TrackOptions& o) {
     }
     if (video && f.status == FrameStatus::ok) video->add(t - t0, image, m, decision ? &decision->command : nullptr);
     if (o.log && res.frames % 100 == 0)
-      o.log("progress: " + std::to_string(res.frames) + (seq.size() ? " of " + std::to_string(seq.size()) : "") + " frames");
+      o.log("progress: " + std::to_string(res.frames) + (seq.size() ? " of " + std::to_string(seq.size()) : "") +
+            " frames");
   }
   if (!csv) throw ConfigError("", "write error", res.track_csv);
   if (video) video->finish();

@@ -44,7 +44,8 @@ ImageSequence::ImageSequence(const std::string& input, unsigned w, unsigned h) :
     if (!std::regex_search(name, m, conv) || m.suffix().str().find('%') != std::string::npos ||
         m.prefix().str().find('%') != std::string::npos)
       throw ConfigError("", "a pattern needs exactly one %d or %0Nd in the file name (and no other %)", input);
-    const std::string digits = m[2].str().empty() ? "\\d+" : (m[1].str().empty() ? " *\\d+" : "\\d{" + m[2].str() + "}");
+    const std::string digits =
+        m[2].str().empty() ? "\\d+" : (m[1].str().empty() ? " *\\d+" : "\\d{" + m[2].str() + "}");
     const std::regex file_re(regexEscape(m.prefix().str()) + "(" + digits + ")" + regexEscape(m.suffix().str()));
     std::map<std::size_t, std::string> found;
     for (const auto& e : fs::directory_iterator(dir, ec)) {
@@ -53,8 +54,9 @@ ImageSequence::ImageSequence(const std::string& input, unsigned w, unsigned h) :
       if (!std::regex_match(fn, fm, file_re)) continue;
       const std::string index = fm[1].str().substr(fm[1].str().find_first_not_of(' '));
       if (index.size() > kMaxIndexDigits)
-        throw ConfigError("", "frame index has " + std::to_string(index.size()) + " digits, at most " +
-                                  std::to_string(kMaxIndexDigits) + " are read",
+        throw ConfigError("",
+                          "frame index has " + std::to_string(index.size()) + " digits, at most " +
+                              std::to_string(kMaxIndexDigits) + " are read",
                           e.path().string());
       found[std::stoul(index)] = e.path().string();
     }
@@ -62,10 +64,11 @@ ImageSequence::ImageSequence(const std::string& input, unsigned w, unsigned h) :
     for (auto it = std::next(found.begin()); it != found.end(); ++it) {
       const auto prev = std::prev(it);
       if (it->first - prev->first > kMaxIndexGap)
-        throw ConfigError("", "frame index " + std::to_string(it->first) + " is " + std::to_string(it->first - prev->first) +
-                                  " after the previous file's (" + fs::path(prev->second).filename().string() +
-                                  "); a pattern allows a step of at most " + std::to_string(kMaxIndexGap) +
-                                  " (a stray file?)",
+        throw ConfigError("",
+                          "frame index " + std::to_string(it->first) + " is " +
+                              std::to_string(it->first - prev->first) + " after the previous file's (" +
+                              fs::path(prev->second).filename().string() + "); a pattern allows a step of at most " +
+                              std::to_string(kMaxIndexGap) + " (a stray file?)",
                           it->second);
     }
     for (std::size_t i = found.begin()->first; i <= found.rbegin()->first; ++i) {
@@ -104,7 +107,8 @@ std::vector<std::size_t> ImageSequence::indices() const {
 
 std::string ImageSequence::fileOf(std::size_t index) const {
   // A pattern's and a directory's indices are consecutive from the first entry's.
-  if (entries_.empty() || index < entries_.front().index || index - entries_.front().index >= entries_.size()) return {};
+  if (entries_.empty() || index < entries_.front().index || index - entries_.front().index >= entries_.size())
+    return {};
   return entries_[index - entries_.front().index].path;
 }
 
@@ -126,8 +130,10 @@ bool ImageSequence::next(SequenceFrame& f) {
       f.reason = "video frame is not 8-bit grey, BGR or BGRA";
       return true;
     }
-    if (raw.channels() == 1) img = raw;
-    else cv::cvtColor(raw, img, raw.channels() == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
+    if (raw.channels() == 1)
+      img = raw;
+    else
+      cv::cvtColor(raw, img, raw.channels() == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
   } else {
     if (pos_ >= entries_.size()) return false;
     const Entry& e = entries_[pos_++];

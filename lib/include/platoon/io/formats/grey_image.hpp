@@ -1,8 +1,8 @@
 #pragma once
 // Image files in, as the trackers take them (8-bit grey vpImage), and out, atomically.
 
-#include <opencv2/core.hpp>
 #include <visp3/core/vpImage.h>
+#include <opencv2/core.hpp>
 
 #include <string>
 
@@ -11,7 +11,8 @@ namespace platoon {
 /// Why readGreyImage returned no image.
 enum class ImageFault {
   none,
-  undecodable,  ///< missing, empty, truncated, not an image format OpenCV reads, or announcing a larger image than it allows
+  undecodable,  ///< missing, empty, truncated, not an image format OpenCV reads, or announcing a larger image than it
+                ///< allows
   not_8_bit,    ///< decodes, but with 16-bit (or float) samples: converting would guess a scale
 };
 

@@ -34,23 +34,23 @@ struct LeaderSpec {
 };
 
 struct Scenario {
-  std::string source;        ///< where it was read from (for messages)
-  std::string name;          ///< label for plots and summaries
-  SimulationConfig sim;      ///< platoon, PPC and timing
+  std::string source;    ///< where it was read from (for messages)
+  std::string name;      ///< label for plots and summaries
+  SimulationConfig sim;  ///< platoon, PPC and timing
   LeaderSpec leader;
   SensorType sensor{SensorType::ideal};
-  FieldOfView camera;              ///< range and AoV of camera_model (what the ideal sensor uses)
-  CameraModel camera_model;        ///< intrinsics: calib file or 640 x 480 at camera.aov_deg
-  std::string camera_file;         ///< ViSP camera XML as an absolute path, empty = built from camera.aov_deg
+  FieldOfView camera;                       ///< range and AoV of camera_model (what the ideal sensor uses)
+  CameraModel camera_model;                 ///< intrinsics: calib file or 640 x 480 at camera.aov_deg
+  std::string camera_file;                  ///< ViSP camera XML as an absolute path, empty = built from camera.aov_deg
   std::string camera_name{"camera-90deg"};  ///< camera.name, else camera_file's only camera; the recorder writes it
-  bool camera_distortion{false};   ///< use the file's perspectiveProjWithDistortion model
+  bool camera_distortion{false};            ///< use the file's perspectiveProjWithDistortion model
   CameraMount camera_mount;
-  MarkerSpec marker;               ///< the chosen marker, on its own mount (below)
-  double sphere_height_m{0.0};     ///< sphere centre above the carrier's reference point [m]
-  double tag_forward_m{0.0};       ///< tag plate centre along the carrier's body x [m] (< 0: behind)
-  double tag_height_m{0.0};        ///< tag plate centre above the carrier's reference point [m]
-  RenderOptions render;            ///< image sensor only
-  TrackerOptions tracker;          ///< image sensor only
+  MarkerSpec marker;            ///< the chosen marker, on its own mount (below)
+  double sphere_height_m{0.0};  ///< sphere centre above the carrier's reference point [m]
+  double tag_forward_m{0.0};    ///< tag plate centre along the carrier's body x [m] (< 0: behind)
+  double tag_height_m{0.0};     ///< tag plate centre above the carrier's reference point [m]
+  RenderOptions render;         ///< image sensor only
+  TrackerOptions tracker;       ///< image sensor only
   RangeBearingNoise sensor_noise;
   unsigned long long seed{1};
   double steady_state_from_s{-1.0};  ///< < 0: computed from the funnels (defaultSteadyStateStart)

@@ -57,7 +57,7 @@ class VideoTimeline {
   VideoTimeline(double fps, double speed) : frame_s_(speed / fps) {}
   /// How many frames from the next one on have their time in [., t_end) [s]; they are then taken.
   std::size_t take(double t_end);
-  std::size_t next() const { return next_; }        ///< the next frame's index
+  std::size_t next() const { return next_; }                                        ///< the next frame's index
   double timeOf(std::size_t k) const { return static_cast<double>(k) * frame_s_; }  ///< [s]
   /// Frames whose time is below duration_s [s].
   std::size_t framesBefore(double duration_s) const;

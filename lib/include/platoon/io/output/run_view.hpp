@@ -8,8 +8,8 @@
 //   FunnelStrip  e_d and e_beta of one follower inside their funnels -Ml rho(t) < e < Mu rho(t)
 //                (paper eq. PP_inequalities), with a cursor at the current time.
 
-#include <opencv2/core.hpp>
 #include <visp3/core/vpImage.h>
+#include <opencv2/core.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -43,9 +43,9 @@ cv::Scalar leaderColour();
 
 /// Where the top view puts the world: pixel = origin + px_per_m (x - centre_x, -(y - centre_y)).
 struct TopViewMapping {
-  double centre_x_m{0.0}, centre_y_m{0.0};  ///< the world point at `origin` [m]
-  double px_per_m{1.0};                     ///< scale [px/m]
-  double origin_u_px{0.0}, origin_v_px{0.0};///< pixel of the centre, in the frame [px]
+  double centre_x_m{0.0}, centre_y_m{0.0};    ///< the world point at `origin` [m]
+  double px_per_m{1.0};                       ///< scale [px/m]
+  double origin_u_px{0.0}, origin_v_px{0.0};  ///< pixel of the centre, in the frame [px]
   cv::Point2d toPixel(double x, double y) const {
     return {origin_u_px + px_per_m * (x - centre_x_m), origin_v_px - px_per_m * (y - centre_y_m)};
   }
@@ -78,19 +78,19 @@ class TopView {
     double t, x, y;
   };
   TopViewConfig config_;
-  std::vector<Pose2> poses_;                   // [0] leader, [i] follower i, at t_
-  std::vector<std::deque<TrailPoint>> trails_; // the same indices
+  std::vector<Pose2> poses_;                    // [0] leader, [i] follower i, at t_
+  std::vector<std::deque<TrailPoint>> trails_;  // the same indices
   double t_{0.0};
   TopViewMapping mapping_;
 };
 
 /// What one camera read out at a step, for drawCamera.
 struct CameraTile {
-  std::size_t follower{0};                      ///< i (0: not shown)
-  const vpImage<unsigned char>* image{nullptr}; ///< the camera's frame buffer
-  PixelWindow read;                             ///< the pixels of this frame (empty: all)
-  MarkerMeasurement measured;                   ///< what its tracker measured
-  std::string caption;                          ///< extra text (platoon-track: the command)
+  std::size_t follower{0};                       ///< i (0: not shown)
+  const vpImage<unsigned char>* image{nullptr};  ///< the camera's frame buffer
+  PixelWindow read;                              ///< the pixels of this frame (empty: all)
+  MarkerMeasurement measured;                    ///< what its tracker measured
+  std::string caption;                           ///< extra text (platoon-track: the command)
 };
 
 /// Draws the camera's frame scaled into `region` of `frame`, with the tracker's result.

@@ -16,23 +16,23 @@
 namespace platoon {
 
 struct CalibrateOptions {
-  std::string input;                 ///< printf pattern or directory of images
+  std::string input;  ///< printf pattern or directory of images
   CalibrationTarget target;
   std::string xml_out{"camera.xml"};
-  std::string yaml_out;              ///< empty = no OpenCV file
+  std::string yaml_out;  ///< empty = no OpenCV file
   std::string camera_name{"camera"};
   bool fix_aspect_ratio{false};
-  double marker_size_m{0.0};         ///< > 0 with range_m: marker size in pixels at that range
+  double marker_size_m{0.0};  ///< > 0 with range_m: marker size in pixels at that range
   double range_m{0.0};
-  double beta_con_deg{45.0};         ///< the paper's connectivity bearing, checked against AoV / 2
+  double beta_con_deg{45.0};  ///< the paper's connectivity bearing, checked against AoV / 2
   bool force{false};
   std::function<void(const std::string&)> log;  ///< skipped views, progress
 };
 
 struct CalibrateOutcome {
   CalibrationResult result;
-  std::string report_text;   ///< what the app prints
-  std::string report_json;   ///< path written
+  std::string report_text;  ///< what the app prints
+  std::string report_json;  ///< path written
 };
 
 /// @throws ConfigError (exit 2, nothing written) for: no images, mixed image sizes, too few views

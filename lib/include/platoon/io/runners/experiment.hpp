@@ -6,10 +6,10 @@
 #include <memory>
 #include <string>
 
-#include "platoon/io/output/plots.hpp"
-#include "platoon/io/output/run_video.hpp"
 #include "platoon/io/formats/scenario.hpp"
 #include "platoon/io/formats/summary.hpp"
+#include "platoon/io/output/plots.hpp"
+#include "platoon/io/output/run_video.hpp"
 #include "platoon/sim/image_sensor.hpp"
 #include "platoon/sim/platoon_simulation.hpp"
 #include "platoon/sim/run_metrics.hpp"
@@ -17,10 +17,10 @@
 namespace platoon {
 
 struct ExperimentOptions {
-  std::string output_dir;   ///< results directory
-  bool force{false};        ///< replace results already in output_dir
-  bool plots{true};         ///< draw the figures with gnuplot
-  std::string record_dir;   ///< image sensor: record every frame there (empty = no)
+  std::string output_dir;            ///< results directory
+  bool force{false};                 ///< replace results already in output_dir
+  bool plots{true};                  ///< draw the figures with gnuplot
+  std::string record_dir;            ///< image sensor: record every frame there (empty = no)
   std::string record_format{"png"};  ///< png or jpg
   /// Called about every simulated second with (fraction done [0, 1], simulated time [s]).
   std::function<void(double, double)> progress;
@@ -39,7 +39,7 @@ struct ExperimentResult {
   RunMetrics metrics;
   LoopGainReport gains;
   RunTiming timing;
-  PlotResult plots;   ///< ok == false with an empty message when plots were not requested
+  PlotResult plots;  ///< ok == false with an empty message when plots were not requested
   std::string log_csv, summary_json, scenario_yaml;  ///< paths written
 };
 

@@ -22,27 +22,27 @@
 #include <string>
 #include <vector>
 
-#include "platoon/perception/marker_tracker.hpp"
 #include "platoon/io/runners/accuracy_grid.hpp"
+#include "platoon/perception/marker_tracker.hpp"
 
 namespace platoon {
 
 /// One labelled frame: the image and the truth it was made with.
 struct LabelledFrame {
-  std::string image_path;    ///< DIR/file
-  double range_m{0};         ///< true d [m], > 0
-  double bearing_rad{0};     ///< true beta [rad], > 0 to the left
-  double yaw_rad{0};         ///< predecessor heading minus follower heading [rad]
-  CameraMount camera_mount;  ///< the follower's camera mount [m]
-  MarkerSpec marker;         ///< the predecessor's marker and its mount [m]
-  int tag_id{0};             ///< the predecessor's tag id (AprilTag frames)
-  bool fully_in_view{false}; ///< the marker wholly on the image and within range: a tracker should find it
+  std::string image_path;     ///< DIR/file
+  double range_m{0};          ///< true d [m], > 0
+  double bearing_rad{0};      ///< true beta [rad], > 0 to the left
+  double yaw_rad{0};          ///< predecessor heading minus follower heading [rad]
+  CameraMount camera_mount;   ///< the follower's camera mount [m]
+  MarkerSpec marker;          ///< the predecessor's marker and its mount [m]
+  int tag_id{0};              ///< the predecessor's tag id (AprilTag frames)
+  bool fully_in_view{false};  ///< the marker wholly on the image and within range: a tracker should find it
 };
 
 /// A labelled set: one camera for every frame.
 struct LabelledDataset {
-  CameraModel camera;                ///< from DIR/camera.xml, range gate from loadLabelledDataset's range_m
-  std::vector<LabelledFrame> frames; ///< in the CSV's order
+  CameraModel camera;                 ///< from DIR/camera.xml, range gate from loadLabelledDataset's range_m
+  std::vector<LabelledFrame> frames;  ///< in the CSV's order
 };
 
 /// Reads DIR/ground_truth.csv and DIR/camera.xml (camera range gate `range_m` [m]).

@@ -32,23 +32,23 @@
 namespace platoon {
 
 struct TrackOptions {
-  std::string input;                  ///< printf pattern, directory or video (or what open_source reads)
+  std::string input;  ///< printf pattern, directory or video (or what open_source reads)
   /// Opens another frame source than image files and videos (a rosbag: ros/), if set; runTrack
   /// calls it once, before it reads any other input. @throws ConfigError.
   std::function<std::unique_ptr<FrameSource>()> open_source;
-  std::string camera_file;            ///< ViSP .xml or OpenCV .yml/.yaml (empty: the source's camera)
-  std::string camera_name;            ///< camera in a ViSP file (empty: the file's only camera)
-  double range_m{2.0};                ///< the camera's range gate D [m], > 0
+  std::string camera_file;  ///< ViSP .xml or OpenCV .yml/.yaml (empty: the source's camera)
+  std::string camera_name;  ///< camera in a ViSP file (empty: the file's only camera)
+  double range_m{2.0};      ///< the camera's range gate D [m], > 0
   MarkerSpec marker;
   CameraMount mount;
-  TrackerOptions tracker;             ///< tracker.tag_id: the predecessor's id
-  double fps{0.0};                    ///< > 0: t = frame / fps
-  std::string timestamps_file;        ///< CSV frame,t
-  std::string controller_file;        ///< scenario YAML: run its PPC law and marker-loss policy
-  std::string ground_truth_file;      ///< CSV with frame, range_m, bearing_rad [, visible]
+  TrackerOptions tracker;         ///< tracker.tag_id: the predecessor's id
+  double fps{0.0};                ///< > 0: t = frame / fps
+  std::string timestamps_file;    ///< CSV frame,t
+  std::string controller_file;    ///< scenario YAML: run its PPC law and marker-loss policy
+  std::string ground_truth_file;  ///< CSV with frame, range_m, bearing_rad [, visible]
   std::string output_dir;
   bool overlay{false};
-  VideoOptions video;                 ///< a video of the replay (path empty: none); follower and cameras unused
+  VideoOptions video;  ///< a video of the replay (path empty: none); follower and cameras unused
   bool plots{true};
   bool force{false};
   /// Called for each frame that is not ok or not detected (reason) and every ~100 frames (progress).
@@ -67,9 +67,10 @@ struct TrackResult {
 };
 
 /// Runs it. @throws ConfigError (nothing written) on a bad input, camera (none given and none in the
-/// source), range, timestamps, ground truth or controller file, --fps or --timestamps for a stamped source, footage whose first decodable frame does not fit the camera (size,
-/// 8-bit) or in which nothing decodes, or an output directory that is not empty without force;
-/// also for a video frame without a timestamp, found as it is read (the partial outputs removed).
+/// source), range, timestamps, ground truth or controller file, --fps or --timestamps for a stamped source, footage
+/// whose first decodable frame does not fit the camera (size, 8-bit) or in which nothing decodes, or an output
+/// directory that is not empty without force; also for a video frame without a timestamp, found as it is read (the
+/// partial outputs removed).
 TrackResult runTrack(const TrackOptions& options);
 
 }  // namespace platoon

@@ -18,12 +18,12 @@ enum class FrameStatus { ok, unreadable, missing, wrong_size, wrong_depth };
 const char* toString(FrameStatus status);
 
 struct SequenceFrame {
-  std::size_t index{0};       ///< frame number (the pattern's index, or the position in the list)
-  std::string file;           ///< file name (empty for a video or a bag)
+  std::size_t index{0};  ///< frame number (the pattern's index, or the position in the list)
+  std::string file;      ///< file name (empty for a video or a bag)
   FrameStatus status{FrameStatus::ok};
-  std::string reason;         ///< why not ok
-  vpImage<unsigned char> image;  ///< grey, valid when ok
-  std::optional<double> stamp;   ///< the source's own time of the frame [s] since its first frame, if it has one
+  std::string reason;                 ///< why not ok
+  vpImage<unsigned char> image;       ///< grey, valid when ok
+  std::optional<double> stamp;        ///< the source's own time of the frame [s] since its first frame, if it has one
   std::optional<RangeBearing> truth;  ///< true (d, beta) of the predecessor at this frame, if the source knows it
 };
 
@@ -32,8 +32,8 @@ class FrameSource {
   virtual ~FrameSource() = default;
   /// Next frame; false at the end. A frame that cannot be decoded comes back with its status.
   virtual bool next(SequenceFrame& frame) = 0;
-  virtual std::size_t size() const = 0;          ///< number of frames (0 if unknown)
-  virtual const std::string& kind() const = 0;   ///< summary.json's input_kind ("pattern", "rosbag", ...)
+  virtual std::size_t size() const = 0;         ///< number of frames (0 if unknown)
+  virtual const std::string& kind() const = 0;  ///< summary.json's input_kind ("pattern", "rosbag", ...)
   /// The camera the footage carries (a bag's CameraInfo), used when no camera file is given.
   /// @throws ConfigError naming the source and field if it carries an unusable one.
   virtual std::optional<CameraFile> camera(double range_m) const {

@@ -9,9 +9,9 @@
 // A file that cannot be decoded comes back as `unreadable`, one of another size than expected as
 // `wrong_size`, one with 16-bit samples as `wrong_depth`; the sequence goes on.
 
+#include <visp3/core/vpImage.h>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
-#include <visp3/core/vpImage.h>
 
 #include <memory>
 #include <string>

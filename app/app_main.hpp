@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "platoon/io/output/run_video.hpp"
+#include "platoon/io/output/video_options.hpp"
 
 #include <exception>
 #include <functional>

@@ -105,6 +105,29 @@ int runDataset(const std::string& dir, const std::string& camera_name, double no
   return 0;
 }
 
+// One marker's grid as a Markdown table, one row per range, and the totals.
+void printGridTable(const std::string& name, const platoon::MarkerSpec& marker, const std::string& scene, double noise,
+                    const std::vector<platoon::AccuracySample>& samples) {
+  // Per range row: median / max |range error| [%] and |bearing error| [deg] over the in-view samples.
+  std::printf("\n%s (%s), %s, noise sigma %.1f, %zu frames\n\n", name.c_str(),
+              marker.type == platoon::MarkerType::sphere ? "R = 0.05 m" : "36h11, 0.16 m black square", scene.c_str(),
+              noise, samples.size());
+  std::printf("| range [m] | in view | detected | range err median / max [%%] | bearing err median / max [deg] |\n");
+  std::printf("|---:|---:|---:|---:|---:|\n");
+  std::map<double, std::vector<platoon::AccuracySample>> rows;
+  for (const auto& s : samples) rows[std::round(s.range_m * 100) / 100].push_back(s);
+  for (const auto& [r, v] : rows) {
+    const auto st = platoon::summarize(v);
+    std::printf("| %.2f | %zu | %zu | %s | %s |\n", r, st.in_view, st.valid_in_view, rangeErr(st).c_str(),
+                bearingErr(st).c_str());
+  }
+  const auto st = platoon::summarize(samples);
+  std::printf("| **all** | %zu | %zu | **%s** | **%s** |\n\n", st.in_view, st.valid_in_view, rangeErr(st).c_str(),
+              bearingErr(st).c_str());
+  std::printf("valid while not fully in view: %zu; valid anywhere off by > 10 %%: %zu (worst %.1f %%)\n",
+              st.valid_not_in_view, st.gross_errors, st.max_range_err_pct_any);
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"Tracker accuracy against ground truth on rendered frames"};
   std::string marker_name = "both";
@@ -166,27 +189,8 @@ int run(int argc, char** argv) {
     if (scene == "room") marker = platoon::loadScenario(scenario_file, {std::string("marker.type=") + name}).marker;
     markers.emplace_back(name, marker);
   }
-  for (const auto& [name, marker] : markers) {
-    const auto samples = platoon::runAccuracyGrid(camera, marker, render, tracker, grid);
-    // Per range row: median / max |range error| [%] and |bearing error| [deg] over the in-view samples.
-    std::printf("\n%s (%s), %s, noise sigma %.1f, %zu frames\n\n", name.c_str(),
-                marker.type == platoon::MarkerType::sphere ? "R = 0.05 m" : "36h11, 0.16 m black square", scene.c_str(),
-                noise, samples.size());
-    std::printf("| range [m] | in view | detected | range err median / max [%%] | bearing err median / max [deg] |\n");
-    std::printf("|---:|---:|---:|---:|---:|\n");
-    std::map<double, std::vector<platoon::AccuracySample>> rows;
-    for (const auto& s : samples) rows[std::round(s.range_m * 100) / 100].push_back(s);
-    for (const auto& [r, v] : rows) {
-      const auto st = platoon::summarize(v);
-      std::printf("| %.2f | %zu | %zu | %s | %s |\n", r, st.in_view, st.valid_in_view, rangeErr(st).c_str(),
-                  bearingErr(st).c_str());
-    }
-    const auto st = platoon::summarize(samples);
-    std::printf("| **all** | %zu | %zu | **%s** | **%s** |\n\n", st.in_view, st.valid_in_view, rangeErr(st).c_str(),
-                bearingErr(st).c_str());
-    std::printf("valid while not fully in view: %zu; valid anywhere off by > 10 %%: %zu (worst %.1f %%)\n",
-                st.valid_not_in_view, st.gross_errors, st.max_range_err_pct_any);
-  }
+  for (const auto& [name, marker] : markers)
+    printGridTable(name, marker, scene, noise, platoon::runAccuracyGrid(camera, marker, render, tracker, grid));
   return 0;
 }
 

@@ -158,7 +158,6 @@ int run(int argc, char** argv) {
   opt.record_format = cl.record_format;
   opt.threads = cl.threads;
   opt.video = cl.video;
-  opt.video.force = cl.force;
 #ifdef PLATOON_WITH_ROS
   std::unique_ptr<platoon::BagRecorder> bag;
   if (!cl.record_bag.empty()) {

@@ -237,6 +237,10 @@ BENCHMARK(BM_ImageLoopPerFollowerStep)
 // images (7 followers, 10 s, the cores available), run by platoon-sim's runner with log.csv and no
 // figures, without and then with --video (all cameras in the mosaic), in the same iteration.
 void BM_ImageLoopVideoCost(benchmark::State& state) {
+  if (videoFormats().empty()) {
+    state.SkipWithError("this OpenCV writes no video");
+    return;
+  }
   const char* type = state.range(0) == 0 ? "sphere" : "apriltag";
   const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
                                    {"sensor=image", std::string("marker.type=") + type, "duration_s=10"});

@@ -1,4 +1,4 @@
-# The examples, built against an installed platoon (scripts/test.sh builds and runs them in CI):
+# The examples, built against an installed platoon (the test install.package builds and runs them):
 #   cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=<install prefix> && cmake --build build-examples
 cmake_minimum_required(VERSION 3.16)
 project(platoon_examples LANGUAGES CXX)

@@ -57,6 +57,12 @@ int main(int argc, char** argv) {
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "%s: error: %s\n", argv[0], e.what());
     return 2;
+  } catch (const vpException& e) {
+    std::fprintf(stderr, "%s: error: %s\n", argv[0], e.getStringMessage().c_str());
+    return 2;
+  } catch (const cv::Exception& e) {
+    std::fprintf(stderr, "%s: error: OpenCV: %s\n", argv[0], e.err.c_str());
+    return 2;
   }
   return 0;
 }

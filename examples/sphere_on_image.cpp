@@ -19,7 +19,6 @@
 #include <visp3/core/vpImageDraw.h>
 #include <visp3/io/vpImageIo.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -50,14 +49,12 @@ int main(int argc, char** argv) {
 
     vpImage<vpRGBa> overlay;
     vpImageConvert::convert(I, overlay);
-    if (m.status != TrackStatus::not_found) {
-      const double D = std::sqrt(m.marker_x * m.marker_x + m.marker_y * m.marker_y + m.marker_z * m.marker_z);
-      const double radius_px =
-          camera.pinhole.cam.get_px() * std::tan(std::asin(std::min(1.0, marker.sphere_radius_m / D)));
+    const ImageOutline& o = m.outline;  // the ellipse the tracker fitted to the sphere's outline
+    if (o.shape == ImageOutline::Shape::ellipse) {
       const vpColor colour = m.valid() ? vpColor::green : vpColor::red;
-      vpImageDraw::drawCircle(overlay, vpImagePoint(m.v, m.u), static_cast<unsigned>(std::lround(radius_px)), colour,
-                              2);
-      vpImageDraw::drawCross(overlay, vpImagePoint(m.v, m.u), 9, colour, 1);
+      vpImageDraw::drawEllipse(overlay, vpImagePoint(o.v, o.u), o.semi_major, o.semi_minor, o.angle, false, colour, 0.0,
+                               2.0 * M_PI, 2);
+      vpImageDraw::drawCross(overlay, vpImagePoint(o.v, o.u), 9, colour, 1);
     }
     vpImageIo::write(overlay, argv[3]);
     return m.valid() ? 0 : 1;

@@ -4,7 +4,7 @@
 #   scripts/check_format.sh --fix   formats them in place
 set -euo pipefail
 cd "$(dirname "$0")/.."
-format=$(command -v clang-format-14 || command -v clang-format || true)
+format=$(command -v clang-format-14 || true)  # another version formats otherwise
 [ -n "$format" ] || { echo "check_format.sh: clang-format-14 is not installed (scripts/install-deps.sh installs it)"; exit 2; }
 mapfile -t files < <(git ls-files -- 'lib/*.cpp' 'lib/*.hpp' 'lib/*.hpp.in' 'app/*.cpp' 'app/*.hpp' 'ros/*.cpp' 'ros/*.hpp' \
   'tests/*.cpp' 'tests/*.hpp' 'bench/*.cpp' 'examples/*.cpp' | grep -v '\.in$')

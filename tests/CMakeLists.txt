@@ -34,7 +34,6 @@ platoon_add_test(test_sim
   sim/ideal_sensor_test.cpp
   sim/platoon_simulation_test.cpp
   sim/funnel_property_test.cpp
-  io/runners/labelled_dataset_test.cpp
   sim/image_sensor_test.cpp)
 # The closed loops through images (label `image_loop`): some 15 minutes each under the sanitizers,
 # so the sanitizer build leaves them to the Release build (scripts/test.sh).
@@ -53,6 +52,7 @@ platoon_add_test(test_io
   io/formats/scenario_test.cpp
   io/output/output_dir_test.cpp
   io/output/run_video_test.cpp
+  io/runners/labelled_dataset_test.cpp
   io/runners/experiment_test.cpp
   io/runners/track_run_test.cpp
   io/formats/csv_table_test.cpp
@@ -183,3 +183,7 @@ add_test(NAME docs.links COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_doc_links.s
 
 # The sources follow .clang-format.
 add_test(NAME format.check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+
+# No function in lib/, app/, ros/ or examples/ is over 80 lines.
+add_test(NAME style.function_length COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_function_length.py 80
+                                            lib app ros examples WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

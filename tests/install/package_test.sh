@@ -19,6 +19,15 @@ run cmake --install "$build" --prefix "$prefix"
 [ -f "$prefix/lib/cmake/platoon/platoonConfig.cmake" ] || fail "no platoonConfig.cmake in $prefix/lib/cmake/platoon"
 [ -f "$prefix/include/platoon/version.hpp" ] || fail "no generated version header"
 
+# The control component's installed headers reach nothing but the standard library and each other.
+for h in "$prefix"/include/platoon/{core,control,kinematics}/*.hpp; do
+  deps=$(g++ -std=c++17 -M -I"$prefix/include" -x c++ "$h") || fail "$h does not compile on its own"
+  if echo "$deps" | tr ' ' '\n' | grep -Eiq 'visp|opencv|apriltag|yaml|nlohmann'; then
+    fail "$h includes $(echo "$deps" | tr ' ' '\n' | grep -Ei 'visp|opencv|apriltag|yaml|nlohmann' | head -1)"
+  fi
+done
+echo "control headers: $(ls "$prefix"/include/platoon/{core,control,kinematics}/*.hpp | wc -l) reach no ViSP, OpenCV, AprilTag, yaml-cpp or JSON header"
+
 run cmake -S "$src/tests/install/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release
 grep -q "platoon::control's interface" "$work/step.log" || fail "the consumer did not check platoon::control's interface"
 run cmake --build "$work/consumer"
@@ -50,12 +59,18 @@ awk '{ for (k = 1; k <= NF; ++k) { if ($k == "d") d = $(k + 2); if ($k == "beta"
            if (e > 0.03 || f > 0.2) { print "sphere_on_image is off the ground truth"; exit 1 } }' "$work/sphere.log" ||
   fail "sphere_on_image's measurement"
 
+version=$(sed -n 's/.*kVersion = "\(.*\)";/\1/p' "$prefix/include/platoon/version.hpp")
+for app in platoon-sim platoon-track platoon-calibrate platoon-accuracy; do
+  [ "$("$prefix/bin/$app" --version)" = "$app $version" ] || fail "$app --version printed '$("$prefix/bin/$app" --version)'"
+done
 sim=$prefix/bin/platoon-sim
-[ "$("$sim" --version)" = "platoon-sim $(sed -n 's/.*kVersion = "\(.*\)";/\1/p' "$prefix/include/platoon/version.hpp")" ] ||
-  fail "platoon-sim --version printed '$("$sim" --version)'"
 (cd "$work/elsewhere" && env -u PLATOON_DATA_DIR "$sim" --duration 1 --no-plots -o out > "$work/sim.log" 2>&1) ||
   { cat "$work/sim.log"; fail "the installed platoon-sim, run from another directory"; }
 grep -q "\"scenario_file\": \"$prefix/share/platoon/data/scenarios/paper.yaml\"" "$work/elsewhere/out/summary.json" ||
   fail "the installed platoon-sim did not run the installed paper scenario"
 grep -q '"platoon_version"' "$work/elsewhere/out/summary.json" || fail "summary.json has no platoon_version"
-echo "installed platoon-sim: $("$sim" --version), ran $prefix/share/platoon/data/scenarios/paper.yaml from another directory"
+# Through images of the room: the textures the scenario names come from the installed data too.
+(cd "$work/elsewhere" && env -u PLATOON_DATA_DIR "$sim" --sensor image --duration 0.2 --no-plots -o out-image > "$work/sim.log" 2>&1) ||
+  { cat "$work/sim.log"; fail "the installed platoon-sim through images, run from another directory"; }
+grep -q '"frames_marker_lost": 0' "$work/elsewhere/out-image/summary.json" || fail "the installed image loop lost its marker"
+echo "installed apps: --version $version; platoon-sim ran $prefix/share/platoon/data/scenarios/paper.yaml from another directory, ideal and through images"

@@ -106,3 +106,50 @@ TEST(ImageSensorCulling, LeavesOutOnlyWhatTheCameraCannotSee) {
   for (unsigned i = 0; i < full.getSize(); ++i) worst = std::max(worst, std::abs(full.bitmap[i] - culled.bitmap[i]));
   EXPECT_LE(worst, 2);
 }
+
+// What a run video draws from a camera: its last frame as read out, and the tracker's outline.
+TEST_P(ImageSensorSpeedups, LastFrameIsWhatTheCameraReadAndTheTrackerSaw) {
+  const Scenario sc = loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml",
+                                   {"sensor=image", std::string("marker.type=") + GetParam(), "followers=1"});
+  ImageSensor sensor(ImageSensorConfig{sc.camera_model, sc.camera_mount, sc.marker, sc.render, sc.tracker}, 1);
+  const std::vector<Pose2> poses{Pose2{1.0, 0.05, 0.02}, Pose2{}};
+  const std::vector<Command> commands{Command{0.2, 0.0}, Command{0.2, 0.0}};
+  for (int k = 0; k < 3; ++k) {
+    const Measurement m = sensor.measure(poses, commands, 1, k / 30.0);
+    const ImageSensor::LastFrame last = sensor.lastFrame(1);
+    ASSERT_TRUE(m.visible);
+    EXPECT_EQ(last.measured.range, m.range);
+    EXPECT_EQ(last.measured.bearing, m.bearing);
+    EXPECT_EQ(last.image.getWidth(), 640u);
+    // The first frame is acquired whole; the next ones read the tracking window only.
+    EXPECT_EQ(last.read.empty(), k == 0) << "frame " << k;
+    if (k > 0) {
+      EXPECT_LT(last.read.area(), 640 * 480 / 4);
+      EXPECT_TRUE(last.read.holds(last.measured.u, last.measured.v, last.measured.u, last.measured.v, 640, 480));
+    }
+    const ImageOutline& o = last.measured.outline;
+    if (std::string(GetParam()) == "sphere") {
+      ASSERT_EQ(o.shape, ImageOutline::Shape::ellipse);
+      EXPECT_NEAR(o.u, last.measured.u, 0.5);
+      EXPECT_NEAR(o.v, last.measured.v, 0.5);
+      // A sphere of radius R at distance D, its centre theta off the optical axis, images as an
+      // ellipse of minor semi-axis f sin(a) / sqrt(cos^2(theta) - sin^2(a)), sin(a) = R / D.
+      const double D =
+          std::sqrt(last.measured.marker_x * last.measured.marker_x + last.measured.marker_y * last.measured.marker_y +
+                    last.measured.marker_z * last.measured.marker_z);
+      const double sin_a = sc.marker.sphere_radius_m / D, cos_theta = last.measured.marker_z / D;
+      EXPECT_NEAR(o.semi_minor, sc.camera_model.cam.get_px() * sin_a / std::sqrt(cos_theta * cos_theta - sin_a * sin_a),
+                  0.3);
+      EXPECT_GE(o.semi_major, o.semi_minor);
+    } else {
+      ASSERT_EQ(o.shape, ImageOutline::Shape::quad);
+      double u = 0.0, v = 0.0;
+      for (const auto& c : o.corners) u += 0.25 * c[0], v += 0.25 * c[1];
+      EXPECT_NEAR(u, last.measured.u, 1.0);  // the centre is the detector's corners' mean, before refinement
+      EXPECT_NEAR(v, last.measured.v, 1.0);
+      // A 0.16 m tag (0.2 m plate) about 0.85 m away spans some 60 px.
+      EXPECT_NEAR(std::hypot(o.corners[0][0] - o.corners[2][0], o.corners[0][1] - o.corners[2][1]),
+                  std::sqrt(2.0) * sc.camera_model.cam.get_px() * sc.marker.tag_size_m / last.measured.marker_z, 3.0);
+    }
+  }
+}

@@ -23,6 +23,11 @@ namespace {
 
 const std::string kPaper = std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml";
 
+fs::path stemPathOf(const std::string& video, const std::string& suffix) {
+  const fs::path p(video);
+  return p.parent_path() / (p.stem().string() + suffix);
+}
+
 std::string fileText(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;
@@ -41,8 +46,10 @@ std::vector<std::string> csvRow(const fs::path& p, std::size_t row) {
   return fields;
 }
 
-// The format this machine writes (mp4 where OpenCV's FFmpeg has it, else avi).
-std::string videoName() { return "run." + videoFormats().front(); }
+// The format this machine writes (mp4 where OpenCV's FFmpeg has it, else avi); tests need one.
+std::string videoName() { return "run." + (videoFormats().empty() ? std::string("none") : videoFormats().front()); }
+
+fs::path indexOf(const std::string& video) { return stemPathOf(video, "-frames.csv"); }
 
 struct RunRecord {
   std::vector<PlatoonStep> steps;
@@ -89,6 +96,81 @@ TEST(VideoTimeline, FramesFallWhereTheirTimeIs) {
   EXPECT_DOUBLE_EQ(fast.timeOf(3), 0.4);
 }
 
+// Frames that show which source step they came from (for step k, a white band at columns
+// [40 k, 40 k + 40) on black): a video of a 2 s run whose steps come at 15 Hz, at 30 frames/s and
+// the given speed, decoded frame by frame.
+std::vector<int> stepsShown(double speed, const fs::path& dir) {
+  VideoOptions o;
+  o.path = (dir / videoName()).string();
+  o.speed = speed;
+  VideoRecording recording(o, VideoContext{1, false, 2.0, true, "", {}}, false);  // force: the second run replaces it
+  for (int k = 0; k < 30; ++k) {
+    cv::Mat frame(720, 1280, CV_8UC3, cv::Scalar::all(0));
+    frame(cv::Rect(40 * k, 0, 40, 720)).setTo(cv::Scalar::all(255));
+    recording.write(frame, (k + 1) / 15.0);
+  }
+  recording.finish();
+  std::vector<int> shown;
+  cv::VideoCapture cap(o.path);
+  for (cv::Mat f; cap.read(f);) {
+    cv::Mat columns;
+    cv::reduce(f, columns, 0, cv::REDUCE_AVG, CV_64F);
+    cv::Point brightest;
+    double best = -1.0;
+    for (int u = 0; u < columns.cols; ++u)
+      if (columns.at<cv::Vec3d>(0, u)[0] > best) best = columns.at<cv::Vec3d>(0, u)[0], brightest.x = u;
+    shown.push_back(brightest.x / 40);
+  }
+  return shown;
+}
+
+TEST(VideoRecording, EachFrameShowsTheLastStepAtOrBeforeItsTime) {
+  const test::TempDir tmp("video-timeline");
+  // Speed 1: frame j at j / 30 s shows step floor(j / 2).
+  const std::vector<int> real_time = stepsShown(1.0, tmp.path());
+  ASSERT_EQ(real_time.size(), 60u);
+  for (std::size_t j = 0; j < real_time.size(); ++j) EXPECT_EQ(real_time[j], static_cast<int>(j / 2)) << j;
+  // Speed 4: frame j at 4 j / 30 s shows step floor(2 j).
+  const std::vector<int> fast = stepsShown(4.0, tmp.path());
+  ASSERT_EQ(fast.size(), 15u);
+  for (std::size_t j = 0; j < fast.size(); ++j) EXPECT_EQ(fast[j], static_cast<int>(2 * j)) << j;
+}
+
+TEST(VideoOptions, CheckedAgainstTheRun) {
+  const test::TempDir tmp("video-check");
+  VideoOptions o;
+  o.path = (tmp.path() / videoName()).string();
+  const auto field = [&](const VideoOptions& v, const VideoContext& c) {
+    try {
+      checkVideoOptions(v, c);
+    } catch (const ConfigError& e) {
+      return e.field() + ": " + e.reason();
+    }
+    return std::string("accepted");
+  };
+  const VideoContext run{3, true, 10.0, false, "", {}};
+  EXPECT_EQ(field(o, run), "accepted");
+  VideoContext own = run;
+  own.reserved = {(tmp.path() / "." / videoName()).string()};  // the same file, spelt otherwise
+  EXPECT_EQ(field(o, own), "--video: is one of the run's own files");
+  VideoOptions slow = o;
+  slow.speed = 1e-4;  // 3e6 frames for 10 s
+  EXPECT_EQ(field(slow, run).substr(0, 30), "--video-speed: gives 3000000 f");
+  VideoOptions stills = o;
+  stills.stills = 2;
+  VideoContext unknown = run;
+  unknown.duration_s = 0.0;
+  EXPECT_EQ(field(stills, unknown).substr(0, 36), "--video-stills: needs a run of known");
+  EXPECT_EQ(field(stills, run), "accepted");
+  // The results directory the run creates, named with a trailing separator.
+  VideoOptions inside = o;
+  inside.path = (tmp.path() / "out" / videoName()).string();
+  VideoContext creates = run;
+  creates.created_dir = (tmp.path() / "out").string() + "/";
+  EXPECT_EQ(field(inside, creates), "accepted");
+  EXPECT_EQ(field(inside, run), "--video: directory does not exist");
+}
+
 TEST(FollowerState, FromTheTrueErrorsAndTheFunnels) {
   const PpcController law(PpcSpec{}, PpcGains{});  // d_des 0.75, d_col 0.0375, d_con 2: e_d in (-0.7125, 1.25) at t = 0
   FollowerStep f;
@@ -125,21 +207,24 @@ TEST(RunVideo, OpensWithTheExpectedFramesAndShowsTheVehiclesWhereTheLogSays) {
 
   const PpcController law(sc.sim.spec, sc.sim.gains);
   for (const std::size_t k : {0u, 30u, 59u}) {  // frame k shows control step k (30 Hz)
-    const std::vector<std::string> row = csvRow(fs::path(video.path).replace_extension(".csv"), k + 1);
+    const std::vector<std::string> row = csvRow(indexOf(video.path), k + 1);
     ASSERT_EQ(row.size(), 8u);
     EXPECT_EQ(std::stoul(row[0]), k);
     EXPECT_NEAR(std::stod(row[1]), run.steps[k].t, 1e-6);
     const TopViewMapping m{std::stod(row[3]), std::stod(row[4]), std::stod(row[5]), std::stod(row[6]),
                            std::stod(row[7])};
     const PlatoonStep& step = run.steps[k];
-    std::vector<std::pair<Pose2, cv::Scalar>> vehicles{{step.leader, leaderColour()}};
-    for (const FollowerStep& f : step.followers)
-      vehicles.emplace_back(f.pose, stateColour(followerState(f, law, step.t)));
+    std::vector<cv::Scalar> colours{leaderColour()};
+    for (const FollowerStep& f : step.followers) colours.push_back(stateColour(followerState(f, law, step.t)));
     const int r = static_cast<int>(0.5 * std::hypot(0.30, 0.24) * m.px_per_m) + 3;
-    for (std::size_t j = 0; j < vehicles.size(); ++j) {
-      const cv::Point2d expected = m.toPixel(vehicles[j].first.x, vehicles[j].first.y);
+    for (std::size_t j = 0; j < colours.size(); ++j) {
+      // log.csv: a header, then t,follower,x,y,... for the leader and the 3 followers at each step.
+      const std::vector<std::string> logged = csvRow(tmp.path() / "out" / "log.csv", 1 + 4 * k + j);
+      ASSERT_EQ(std::stoul(logged[1]), j);
+      EXPECT_NEAR(std::stod(logged[0]), step.t, 1e-6);  // 9 digits
+      const cv::Point2d expected = m.toPixel(std::stod(logged[2]), std::stod(logged[3]));
       int count = 0;
-      const cv::Point2d seen = centroidNear(frames[k], expected, r, vehicles[j].second, count);
+      const cv::Point2d seen = centroidNear(frames[k], expected, r, colours[j], count);
       EXPECT_GT(count, 0.5 * 0.30 * 0.24 * m.px_per_m * m.px_per_m) << "frame " << k << " vehicle " << j;
       EXPECT_NEAR(seen.x, expected.x, 2.0) << "frame " << k << " vehicle " << j;
       EXPECT_NEAR(seen.y, expected.y, 2.0) << "frame " << k << " vehicle " << j;
@@ -170,7 +255,7 @@ TEST(RunVideo, ThroughImagesWithStillsAndTheSameLogAsWithout) {
   }
   EXPECT_FALSE(fs::exists(tmp.path() / "run-still-4.png"));
   // Stills at frames 0, 15 and 29, flagged in the index.
-  const fs::path index = fs::path(video.path).replace_extension(".csv");
+  const fs::path index = indexOf(video.path);
   EXPECT_EQ(csvRow(index, 1)[2], "1");
   EXPECT_EQ(csvRow(index, 16)[2], "2");
   EXPECT_EQ(csvRow(index, 30)[2], "3");
@@ -245,7 +330,7 @@ TEST(TrackVideo, TheReplayAtItsOwnTimeWithTheSameTrackCsvAsWithout) {
   for (cv::Mat f; cap.read(f);) ++n, last = f.clone();
   EXPECT_EQ(n, 240u);  // 8 s at 30 frames/s: each footage frame shows twice
   EXPECT_EQ(last.size(), cv::Size(1280, 720));
-  const fs::path index = fs::path(o.video.path).replace_extension(".csv");
+  const fs::path index = indexOf(o.video.path);
   EXPECT_EQ(csvRow(index, 240)[0], "239");
   EXPECT_EQ(csvRow(index, 240)[2], "2");  // the second still is the last frame
   EXPECT_TRUE(fs::exists(tmp.path() / "with" / "run-still-1.png"));

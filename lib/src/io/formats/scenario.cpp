@@ -266,6 +266,69 @@ PanelSpec readPanel(YAML::Node node, const std::string& prefix, PanelSpec p, con
   return p;
 }
 
+// render.lights: a list of {x, y, z, intensity}; absent or null keeps the defaults.
+void readLights(MapReader& r, SceneSpec& s, const std::string& source) {
+  const YAML::Node lights = r.child("lights");
+  if (lights && !lights.IsNull()) {
+    if (!lights.IsSequence()) r.fail("render.lights", "expected a list of {x, y, z, intensity}");
+    s.lights.clear();
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      MapReader l(lights[i], "render.lights[" + std::to_string(i) + "]", source);
+      Light L;
+      L.x = l.number("x", 0.0), L.y = l.number("y", 0.0), L.z = l.number("z", 0.0);
+      L.intensity = l.number("intensity", L.intensity);
+      l.rejectUnknownKeys();
+      s.lights.push_back(L);
+    }
+  }
+}
+
+void readFloor(MapReader& r, SceneSpec& s, const std::string& source) {
+  MapReader f(r.child("floor"), "render.floor", source);
+  const std::string pattern = f.text("pattern", toString(s.floor.pattern));
+  if (pattern == "uniform")
+    s.floor.pattern = FloorPattern::uniform;
+  else if (pattern == "checker")
+    s.floor.pattern = FloorPattern::checker;
+  else if (pattern == "image")
+    s.floor.pattern = FloorPattern::image;
+  else
+    f.fail("render.floor.pattern", "expected uniform, checker or image (got '" + pattern + "')");
+  s.floor.square_m = f.number("square_m", s.floor.square_m);
+  s.floor.albedo_a = f.number("albedo_a", s.floor.albedo_a);
+  s.floor.albedo_b = f.number("albedo_b", s.floor.albedo_b);
+  s.floor.texture = resolvePath(f.text("texture", s.floor.texture), source);
+  s.floor.tile_m = f.number("tile_m", s.floor.tile_m);
+  f.rejectUnknownKeys();
+}
+
+void readWalls(MapReader& r, SceneSpec& s, const std::string& source) {
+  MapReader w(r.child("walls"), "render.walls", source);
+  s.walls.distance_m = w.number("distance_m", s.walls.distance_m);
+  s.walls.height_m = w.number("height_m", s.walls.height_m);
+  s.walls.albedo = w.number("albedo", s.walls.albedo);
+  s.walls.texture = resolvePath(w.text("texture", s.walls.texture), source);
+  s.walls.tile_m = w.number("tile_m", s.walls.tile_m);
+  w.rejectUnknownKeys();
+}
+
+void readBodies(MapReader& r, SceneSpec& s, const std::string& source) {
+  MapReader b(r.child("bodies"), "render.bodies", source);
+  BodySpec& B = s.bodies;
+  B.enabled = b.flag("enabled", B.enabled);
+  B.length_m = b.number("length_m", B.length_m);
+  B.width_m = b.number("width_m", B.width_m);
+  B.height_m = b.number("height_m", B.height_m);
+  B.clearance_m = b.number("clearance_m", B.clearance_m);
+  B.albedo = b.number("albedo", B.albedo);
+  B.wheel_radius_m = b.number("wheel_radius_m", B.wheel_radius_m);
+  B.wheel_width_m = b.number("wheel_width_m", B.wheel_width_m);
+  B.wheel_albedo = b.number("wheel_albedo", B.wheel_albedo);
+  B.mast_radius_m = b.number("mast_radius_m", B.mast_radius_m);
+  B.mast_albedo = b.number("mast_albedo", B.mast_albedo);
+  b.rejectUnknownKeys();
+}
+
 void readRender(MapReader& top, RenderOptions& o, const std::string& source) {
   MapReader r(top.child("render"), "render", source);
   SceneSpec& s = o.scene;
@@ -292,64 +355,12 @@ void readRender(MapReader& top, RenderOptions& o, const std::string& source) {
   s.sphere_albedo = r.number("sphere_albedo", s.sphere_albedo);
   s.tag_black = r.number("tag_black", s.tag_black);
   s.tag_white = r.number("tag_white", s.tag_white);
-  const YAML::Node lights = r.child("lights");
-  if (lights && !lights.IsNull()) {
-    if (!lights.IsSequence()) r.fail("render.lights", "expected a list of {x, y, z, intensity}");
-    s.lights.clear();
-    for (std::size_t i = 0; i < lights.size(); ++i) {
-      MapReader l(lights[i], "render.lights[" + std::to_string(i) + "]", source);
-      Light L;
-      L.x = l.number("x", 0.0), L.y = l.number("y", 0.0), L.z = l.number("z", 0.0);
-      L.intensity = l.number("intensity", L.intensity);
-      l.rejectUnknownKeys();
-      s.lights.push_back(L);
-    }
-  }
-  {
-    MapReader f(r.child("floor"), "render.floor", source);
-    const std::string pattern = f.text("pattern", toString(s.floor.pattern));
-    if (pattern == "uniform")
-      s.floor.pattern = FloorPattern::uniform;
-    else if (pattern == "checker")
-      s.floor.pattern = FloorPattern::checker;
-    else if (pattern == "image")
-      s.floor.pattern = FloorPattern::image;
-    else
-      f.fail("render.floor.pattern", "expected uniform, checker or image (got '" + pattern + "')");
-    s.floor.square_m = f.number("square_m", s.floor.square_m);
-    s.floor.albedo_a = f.number("albedo_a", s.floor.albedo_a);
-    s.floor.albedo_b = f.number("albedo_b", s.floor.albedo_b);
-    s.floor.texture = resolvePath(f.text("texture", s.floor.texture), source);
-    s.floor.tile_m = f.number("tile_m", s.floor.tile_m);
-    f.rejectUnknownKeys();
-  }
-  {
-    MapReader w(r.child("walls"), "render.walls", source);
-    s.walls.distance_m = w.number("distance_m", s.walls.distance_m);
-    s.walls.height_m = w.number("height_m", s.walls.height_m);
-    s.walls.albedo = w.number("albedo", s.walls.albedo);
-    s.walls.texture = resolvePath(w.text("texture", s.walls.texture), source);
-    s.walls.tile_m = w.number("tile_m", s.walls.tile_m);
-    w.rejectUnknownKeys();
-  }
+  readLights(r, s, source);
+  readFloor(r, s, source);
+  readWalls(r, s, source);
   s.door = readPanel(r.child("door"), "render.door", s.door, source);
   s.painting = readPanel(r.child("painting"), "render.painting", s.painting, source);
-  {
-    MapReader b(r.child("bodies"), "render.bodies", source);
-    BodySpec& B = s.bodies;
-    B.enabled = b.flag("enabled", B.enabled);
-    B.length_m = b.number("length_m", B.length_m);
-    B.width_m = b.number("width_m", B.width_m);
-    B.height_m = b.number("height_m", B.height_m);
-    B.clearance_m = b.number("clearance_m", B.clearance_m);
-    B.albedo = b.number("albedo", B.albedo);
-    B.wheel_radius_m = b.number("wheel_radius_m", B.wheel_radius_m);
-    B.wheel_width_m = b.number("wheel_width_m", B.wheel_width_m);
-    B.wheel_albedo = b.number("wheel_albedo", B.wheel_albedo);
-    B.mast_radius_m = b.number("mast_radius_m", B.mast_radius_m);
-    B.mast_albedo = b.number("mast_albedo", B.mast_albedo);
-    b.rejectUnknownKeys();
-  }
+  readBodies(r, s, source);
   r.rejectUnknownKeys();
 }
 

@@ -9,10 +9,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "platoon/core/config_error.hpp"
 #include "platoon/core/silenced_output.hpp"
-#include "platoon/io/formats/grey_image.hpp"
 #include "platoon/io/output/output_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -65,10 +65,11 @@ std::vector<std::size_t> evenlySpaced(std::size_t n, std::size_t frames) {
   return out;
 }
 
-// The same as checkVideoOptions once the run's directories exist.
-const VideoOptions& checked(const VideoOptions& o, std::size_t followers, bool image_sensor) {
-  checkVideoOptions(o, followers, image_sensor);
-  return o;
+// An absolute, normal path without a trailing separator, for comparing paths.
+fs::path normalPath(const fs::path& p) {
+  std::error_code ec;
+  fs::path n = fs::absolute(p, ec).lexically_normal();
+  return n.has_filename() || !n.has_parent_path() ? n : n.parent_path();
 }
 
 // The extent the top view spans: the platoon as it starts, one camera range, and a margin.
@@ -100,13 +101,12 @@ const std::vector<std::string>& videoFormats() {
 }
 
 std::vector<std::string> videoOutputs(const VideoOptions& o) {
-  std::vector<std::string> out{o.path, stemPath(o.path, ".csv").string()};
+  std::vector<std::string> out{o.path, stemPath(o.path, "-frames.csv").string()};
   for (std::size_t k = 1; k <= o.stills; ++k) out.push_back(stillPath(o.path, k));
   return out;
 }
 
-void checkVideoOptions(const VideoOptions& o, std::size_t followers, bool image_sensor,
-                       const std::string& created_dir) {
+void checkVideoOptions(const VideoOptions& o, const VideoContext& c) {
   const std::vector<std::string>& formats = videoFormats();
   const std::string ext = lowerExtension(o.path);
   if (std::find(formats.begin(), formats.end(), ext) == formats.end()) {
@@ -115,40 +115,53 @@ void checkVideoOptions(const VideoOptions& o, std::size_t followers, bool image_
     throw ConfigError(
         "--video", "must end in " + (list.empty() ? std::string("(none: this OpenCV writes no video)") : list), o.path);
   }
+  if (!(o.fps > 0.0 && o.fps <= 240.0)) throw ConfigError("--video-fps", "must be in (0, 240]");
+  if (!(o.speed > 0.0 && o.speed <= 1000.0)) throw ConfigError("--video-speed", "must be in (0, 1000]");
+  const std::size_t frames = VideoTimeline(o.fps, o.speed).framesBefore(std::min(c.duration_s, 1e9));
+  if (frames > kMaxVideoFrames)
+    throw ConfigError("--video-speed", "gives " + std::to_string(frames) + " frames for this run, more than " +
+                                           std::to_string(kMaxVideoFrames) + ": raise it or lower --video-fps");
+  if (o.stills > 100) throw ConfigError("--video-stills", "must be at most 100");
+  if (o.stills > 0 && !(c.duration_s > 0.0))
+    throw ConfigError("--video-stills",
+                      "needs a run of known length (footage: a frame count with --fps or --timestamps)");
+  if (o.follower < 1 || o.follower > c.followers)
+    throw ConfigError("--video-follower",
+                      "no follower " + std::to_string(o.follower) + " (1.." + std::to_string(c.followers) + ")");
+  if (!o.cameras.empty() && !c.image_sensor)
+    throw ConfigError("--video-cameras", "needs the image sensor (--sensor image)");
+  for (std::size_t i : o.cameras)
+    if (i < 1 || i > c.followers)
+      throw ConfigError("--video-cameras",
+                        "no follower " + std::to_string(i) + " (1.." + std::to_string(c.followers) + ")");
   std::error_code ec;
-  const auto absolute = [&](const fs::path& p) { return fs::absolute(p, ec).lexically_normal(); };
-  const fs::path dir = absolute(fs::path(o.path).parent_path());
-  const bool created = !created_dir.empty() && dir == absolute(created_dir) && !fs::exists(dir, ec);
-  if (!created)
-    for (const std::string& f : videoOutputs(o)) try {
-        checkOutputFile(f, o.force);
+  const fs::path dir = normalPath(fs::path(o.path).parent_path());
+  const bool created = !c.created_dir.empty() && dir == normalPath(c.created_dir) && !fs::exists(dir, ec);
+  for (const std::string& f : videoOutputs(o)) {
+    for (const std::string& r : c.reserved)
+      if (normalPath(f) == normalPath(r)) throw ConfigError("--video", "is one of the run's own files", f);
+    if (!created) try {
+        checkOutputFile(f, c.force);
       } catch (const ConfigError& e) {
         throw ConfigError("--video", e.reason(), e.source());
       }
-  if (!(o.fps > 0.0 && o.fps <= 240.0)) throw ConfigError("--video-fps", "must be in (0, 240]");
-  if (!(o.speed > 0.0 && o.speed <= 1000.0)) throw ConfigError("--video-speed", "must be in (0, 1000]");
-  if (o.stills > 100) throw ConfigError("--video-stills", "must be at most 100");
-  if (o.follower < 1 || o.follower > followers)
-    throw ConfigError("--video-follower",
-                      "no follower " + std::to_string(o.follower) + " (1.." + std::to_string(followers) + ")");
-  if (!o.cameras.empty() && !image_sensor)
-    throw ConfigError("--video-cameras", "needs the image sensor (--sensor image)");
-  for (std::size_t i : o.cameras)
-    if (i < 1 || i > followers)
-      throw ConfigError("--video-cameras",
-                        "no follower " + std::to_string(i) + " (1.." + std::to_string(followers) + ")");
+  }
 }
+
+VideoTimeline::VideoTimeline(double fps, double speed) : frame_s_(fps > 0.0 && speed > 0.0 ? speed / fps : 0.0) {}
 
 std::size_t VideoTimeline::take(double t_end) {
-  std::size_t n = 0;
-  while (timeOf(next_) < t_end - 1e-9) ++next_, ++n;
+  const std::size_t end = std::max(next_, framesBefore(t_end));
+  const std::size_t n = end - next_;
+  next_ = end;
   return n;
 }
 
+// The frames k with k * frame_s < duration_s (1e-9 s of slack for the steps' rounding).
 std::size_t VideoTimeline::framesBefore(double duration_s) const {
-  std::size_t n = 0;
-  while (timeOf(n) < duration_s - 1e-9) ++n;
-  return n;
+  if (!(frame_s_ > 0.0 && std::isfinite(frame_s_)) || !(duration_s > 1e-9)) return 0;
+  const double n = std::ceil((duration_s - 1e-9) / frame_s_);
+  return n < 1e15 ? static_cast<std::size_t>(n) : static_cast<std::size_t>(1e15);
 }
 
 VideoFile::VideoFile(const std::string& path, double fps, cv::Size size)
@@ -159,10 +172,14 @@ VideoFile::VideoFile(const std::string& path, double fps, cv::Size size)
 }
 
 VideoFile::~VideoFile() {
+  {  // without close(): what is queued is dropped, the temporary file removed
+    std::lock_guard<std::mutex> lock(mutex_);
+    queue_.clear();
+  }
   stop();
   writer_.reset();
   std::error_code ec;
-  fs::remove(part_, ec);  // nothing after finish(): renamed
+  fs::remove(part_, ec);  // nothing after commit(): renamed
 }
 
 void VideoFile::stop() {
@@ -188,9 +205,12 @@ void VideoFile::encode() {
     try {
       for (std::size_t k = 0; k < job.repeat; ++k) writer_->write(job.frame);
     } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      error_ = std::current_exception();
-      queue_.clear();
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        error_ = std::current_exception();
+        queue_.clear();
+      }
+      changed_.notify_all();  // a write() waiting for room
       return;
     }
   }
@@ -203,22 +223,30 @@ void VideoFile::write(const cv::Mat& frame, std::size_t repeat) {
   changed_.wait(lock, [this] { return queue_.size() < 2 || error_; });
   if (error_) std::rethrow_exception(error_);
   queue_.push_back(Job{frame.clone(), repeat});
-  written_ += repeat;
   lock.unlock();
   changed_.notify_all();
 }
 
-void VideoFile::finish() {
+void VideoFile::close() {
   stop();
   if (error_) std::rethrow_exception(error_);
   writer_->release();
+  // cv::VideoWriter reports no write error: a file that did not grow past its header failed.
+  std::error_code ec;
+  const auto size = fs::file_size(part_, ec);
+  if (ec || size < 1024) throw ConfigError("--video", "cannot write the video (disk full?)", path_);
+}
+
+void VideoFile::commit() {
   std::error_code ec;
   fs::rename(part_, path_, ec);
   if (ec) throw ConfigError("--video", "cannot write: " + ec.message(), path_);
 }
 
-VideoRecording::VideoRecording(const VideoOptions& options, std::size_t frames, bool mapping_columns)
-    : options_(options), timeline_(options.fps, options.speed), still_frames_(evenlySpaced(options.stills, frames)) {
+VideoRecording::VideoRecording(const VideoOptions& options, const VideoContext& context, bool mapping_columns)
+    : options_(options), timeline_(options.fps, options.speed) {
+  checkVideoOptions(options, context);
+  still_frames_ = evenlySpaced(options.stills, timeline_.framesBefore(context.duration_s));
   index_ = mapping_columns
                ? "frame,t_s,still,view_centre_x_m,view_centre_y_m,px_per_m,view_origin_u_px,view_origin_v_px\n"
                : "frame,t_s,still\n";
@@ -233,7 +261,11 @@ std::size_t VideoRecording::write(const cv::Mat& frame, double t_end, const TopV
     const auto still = std::find(still_frames_.begin(), still_frames_.end(), k);
     const std::size_t still_index =
         still == still_frames_.end() ? 0 : static_cast<std::size_t>(still - still_frames_.begin()) + 1;
-    if (still_index > 0) stills_.emplace_back(still_index, frame.clone());
+    if (still_index > 0) {
+      stills_.emplace_back(still_index, std::vector<unsigned char>());
+      if (!cv::imencode(".png", frame, stills_.back().second))
+        throw ConfigError("--video-stills", "cannot encode a still");
+    }
     char row[256];
     const int len = mapping ? std::snprintf(row, sizeof row, "%zu,%.6f,%zu,%.6f,%.6f,%.6f,%.3f,%.3f\n", k,
                                             timeline_.timeOf(k), still_index, mapping->centre_x_m, mapping->centre_y_m,
@@ -246,30 +278,50 @@ std::size_t VideoRecording::write(const cv::Mat& frame, double t_end, const TopV
 }
 
 void VideoRecording::finish() {
-  file_->finish();
-  writeTextFile(stemPath(options_.path, ".csv").string(), index_);
-  for (const auto& [k, image] : stills_) writeImageFile(stillPath(options_.path, k), image);
+  file_->close();
+  // Everything is written to temporary files first and renamed into place last.
+  std::vector<std::pair<std::string, std::string>> parts;  // (temporary, final)
+  const auto part = [&](const std::string& path, const auto& bytes) {
+    const fs::path p(path);
+    const std::string tmp = (p.parent_path() / (p.stem().string() + ".part" + p.extension().string())).string();
+    std::ofstream out(tmp, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      for (const auto& [t, f] : parts) fs::remove(t, ec);
+      fs::remove(tmp, ec);
+      throw ConfigError("--video", "cannot write", path);
+    }
+    parts.emplace_back(tmp, path);
+  };
+  part(stemPath(options_.path, "-frames.csv").string(), index_);
+  for (const auto& [k, png] : stills_) part(stillPath(options_.path, k), png);
+  file_->commit();
+  std::error_code ec;
+  for (const auto& [tmp, path] : parts) fs::rename(tmp, path, ec);
+  if (ec) throw ConfigError("--video", "cannot write: " + ec.message(), options_.path);
 }
 
-RunVideo::RunVideo(const VideoOptions& o, const Scenario& sc, const PpcController& law, bool image_sensor)
-    : law_(law),
-      period_s_(1.0 / sc.sim.control_rate_hz),
-      duration_s_(sc.sim.duration_s),
-      follower_(checked(o, sc.sim.followers, image_sensor).follower),
-      top_(TopViewConfig{image_sensor ? cv::Rect(0, 0, kFrameSize.width / 2, kFrameSize.height - kStripHeight)
-                                      : cv::Rect(0, 0, kFrameSize.width, kFrameSize.height - kStripHeight),
+RunVideo::RunVideo(const VideoOptions& o, const VideoContext& context, const Scenario& sc, const PlatoonSimulation& sim)
+    : law_(sim.controller()),
+      period_s_(sim.period()),
+      duration_s_(static_cast<double>(sim.totalSteps()) * sim.period()),
+      follower_(o.follower),
+      top_(TopViewConfig{context.image_sensor ? cv::Rect(0, 0, kFrameSize.width / 2, kFrameSize.height - kStripHeight)
+                                              : cv::Rect(0, 0, kFrameSize.width, kFrameSize.height - kStripHeight),
                          topViewSpan(sc), 5.0, sc.render.scene.bodies.length_m, sc.render.scene.bodies.width_m,
-                         sc.camera_model, sc.camera_mount, law.spec().d_des}),
+                         sc.camera_model, sc.camera_mount, law_.spec().d_des}),
       frame_(kFrameSize, CV_8UC3, cv::Scalar(0, 0, 0)),
-      recording_(o, VideoTimeline(o.fps, o.speed).framesBefore(sc.sim.duration_s), true) {
-  if (image_sensor) {
+      recording_(o, context, true) {
+  if (context.image_sensor) {
     cameras_ = o.cameras;
     if (cameras_.empty())
       for (std::size_t i = 1; i <= sc.sim.followers; ++i) cameras_.push_back(i);
     tiles_ = mosaicRegions(cv::Rect(kFrameSize.width / 2, 0, kFrameSize.width / 2, kFrameSize.height - kStripHeight),
                            cameras_.size());
   }
-  strip_.emplace(cv::Rect(0, kFrameSize.height - kStripHeight, kFrameSize.width, kStripHeight), law, duration_s_,
+  strip_.emplace(cv::Rect(0, kFrameSize.height - kStripHeight, kFrameSize.width, kStripHeight), law_, duration_s_,
                  "follower " + std::to_string(follower_));
 }
 
@@ -293,15 +345,15 @@ void RunVideo::add(const PlatoonStep& step, const ImageSensor* camera) {
 
 void RunVideo::finish() { recording_.finish(); }
 
-TrackVideo::TrackVideo(const VideoOptions& o, double duration_s, const PpcController* law)
+TrackVideo::TrackVideo(const VideoOptions& o, const VideoContext& context, const PpcController* law)
     : law_(law),
       frame_(kFrameSize, CV_8UC3, cv::Scalar(0, 0, 0)),
       frame_s_(o.speed / o.fps),
-      duration_s_(duration_s),
-      recording_(checked(o, 1, true), VideoTimeline(o.fps, o.speed).framesBefore(duration_s), false) {
+      duration_s_(context.duration_s),
+      recording_(o, context, false) {
   if (law)
-    strip_.emplace(cv::Rect(0, kFrameSize.height - kStripHeight, kFrameSize.width, kStripHeight), *law, duration_s,
-                   "measured");
+    strip_.emplace(cv::Rect(0, kFrameSize.height - kStripHeight, kFrameSize.width, kStripHeight), *law,
+                   duration_s_ > 0.0 ? duration_s_ : 60.0, "measured");
 }
 
 void TrackVideo::flush(double t_end) {

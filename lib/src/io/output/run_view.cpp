@@ -21,7 +21,8 @@ void text(cv::Mat& frame, const std::string& s, cv::Point at, double scale, cons
   cv::putText(frame, s, at, kFont, scale, colour, 1, cv::LINE_AA);
 }
 
-// The four corners of a body of length l and width w centred on pose p.
+// The four corners of a body of length l and width w centred on pose p: front left, rear left,
+// rear right, front right.
 std::vector<cv::Point> bodyCorners(const TopViewMapping& m, const Pose2& p, double l, double w) {
   const double c = std::cos(p.phi), s = std::sin(p.phi);
   std::vector<cv::Point> out;
@@ -111,11 +112,13 @@ void TopView::add(const PlatoonStep& step) {
   trails_.resize(poses_.size());
   double x_min = poses_[0].x, x_max = x_min, y_min = poses_[0].y, y_max = y_min;
   for (std::size_t k = 0; k < poses_.size(); ++k) {
+    if (!std::isfinite(poses_[k].x) || !std::isfinite(poses_[k].y)) continue;  // a diverged run: not drawn
     trails_[k].push_back({step.t, poses_[k].x, poses_[k].y});
     while (trails_[k].front().t < step.t - config_.trail_s) trails_[k].pop_front();
     x_min = std::min(x_min, poses_[k].x), x_max = std::max(x_max, poses_[k].x);
     y_min = std::min(y_min, poses_[k].y), y_max = std::max(y_max, poses_[k].y);
   }
+  if (!std::isfinite(x_min + x_max + y_min + y_max)) x_min = x_max = y_min = y_max = 0.0;
   const cv::Rect& r = config_.region;
   mapping_ = TopViewMapping{0.5 * (x_min + x_max), 0.5 * (y_min + y_max), std::min(r.width, r.height) / config_.span_m,
                             r.x + 0.5 * r.width, r.y + 0.5 * r.height};
@@ -151,8 +154,9 @@ void TopView::draw(cv::Mat& frame, const std::vector<FollowerState>& states) con
   }
   for (std::size_t k = 0; k < poses_.size(); ++k) {
     const FollowerState state = k > 0 && k <= states.size() ? states[k - 1] : FollowerState::inside;
-    cv::fillConvexPoly(f, bodyCorners(m, poses_[k], config_.body_length_m, config_.body_width_m),
-                       k == 0 ? leaderColour() : stateColour(state), cv::LINE_8);
+    const std::vector<cv::Point> body = bodyCorners(m, poses_[k], config_.body_length_m, config_.body_width_m);
+    cv::fillConvexPoly(f, body, k == 0 ? leaderColour() : stateColour(state), cv::LINE_8);
+    cv::line(f, body[0], body[3], kText, 1);  // the front face
     const double label = 0.5 * std::hypot(config_.body_length_m, config_.body_width_m) + 0.06;
     text(f, std::to_string(k), toPoint(m.toPixel(poses_[k].x + label, poses_[k].y + label)), 0.45, kText);
   }

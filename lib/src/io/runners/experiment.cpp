@@ -10,6 +10,7 @@
 #include "platoon/io/formats/step_log.hpp"
 #include "platoon/io/output/frame_recorder.hpp"
 #include "platoon/io/output/output_dir.hpp"
+#include "platoon/io/output/run_video.hpp"
 #include "platoon/sim/ideal_sensor.hpp"
 #include "platoon/sim/image_sensor.hpp"
 
@@ -35,6 +36,19 @@ std::unique_ptr<Sensor> makeSensor(const Scenario& sc, unsigned threads) {
       sc.sim.followers);
 }
 
+namespace {
+
+// What the run's video is checked against: the run's length and its own files in output_dir.
+VideoContext videoContext(const Scenario& sc, const PlatoonSimulation& sim, bool image_sensor,
+                          const ExperimentOptions& opt) {
+  VideoContext c{sc.sim.followers, image_sensor,   static_cast<double>(sim.totalSteps()) * sim.period(),
+                 opt.force,        opt.output_dir, {}};
+  for (const std::string& f : experimentOutputs()) c.reserved.push_back(opt.output_dir + "/" + f);
+  return c;
+}
+
+}  // namespace
+
 ExperimentResult runExperiment(const Scenario& sc, const ExperimentOptions& opt) {
   const std::shared_ptr<Sensor> sensor = makeSensor(sc, opt.threads);
   PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), sensor);
@@ -51,13 +65,14 @@ ExperimentResult runExperiment(const Scenario& sc, PlatoonSimulation& sim, Image
   // Every output is checked before any is touched.
   checkOutputDir(opt.output_dir, opt.force);
   if (!opt.record_dir.empty()) FrameRecorder::check(opt.record_dir, opt.force);
-  if (!opt.video.path.empty()) checkVideoOptions(opt.video, sc.sim.followers, camera != nullptr, opt.output_dir);
+  const VideoContext video_context = videoContext(sc, sim, camera != nullptr, opt);
+  if (!opt.video.path.empty()) checkVideoOptions(opt.video, video_context);
   prepareOutputDir(opt.output_dir, opt.force, experimentOutputs());
   std::unique_ptr<FrameRecorder> recorder;
   if (!opt.record_dir.empty())
     recorder = std::make_unique<FrameRecorder>(opt.record_dir, sc, opt.force, opt.record_format);
   std::optional<RunVideo> video;
-  if (!opt.video.path.empty()) video.emplace(opt.video, sc, controller, camera != nullptr);
+  if (!opt.video.path.empty()) video.emplace(opt.video, video_context, sc, sim);
   if (camera && (recorder || opt.on_frame))
     camera->setFrameHook([&](const ImageSensor::FrameInfo& info, const vpImage<unsigned char>& I) {
       if (recorder) recorder->record(info, I);
@@ -93,7 +108,6 @@ ExperimentResult runExperiment(const Scenario& sc, PlatoonSimulation& sim, Image
   }
   log.commit();
   if (recorder) recorder->finish();
-  if (video) video->finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (opt.progress) opt.progress(1.0, sc.sim.duration_s);
 
@@ -106,6 +120,7 @@ ExperimentResult runExperiment(const Scenario& sc, PlatoonSimulation& sim, Image
   }
   writeTextFile(res.scenario_yaml, toYaml(sc));
   writeTextFile(res.summary_json, summaryJson(sc, res.metrics, res.gains, res.timing));
+  if (video) video->finish();  // last: a video is there only if the run's own files are
   if (opt.plots) res.plots = plotPaperFigures(opt.output_dir, sc);
   return res;
 }

@@ -426,14 +426,19 @@ std::string decisionText(const FollowerDecision& d) {
          " m/s  omega = " + num(d.command.omega).substr(0, 6) + " rad/s";
 }
 
-// The footage's length as far as it is known before it is read [s]: from the timestamps, else
-// from the frame count at --fps (or 30 Hz).
-double footageDuration(const TrackOptions& o, const TrackInputs& in) {
+// What the replay's video is checked against: the footage's length if it is known before it is read
+// (timestamps, else a frame count at --fps or 30 Hz; not for a source with its own stamps), and the
+// run's own files.
+VideoContext videoContext(const TrackOptions& o, const TrackInputs& in, const std::vector<std::string>& outputs) {
+  VideoContext c{1, true, 0.0, o.force, o.output_dir, {}};
   if (in.stamps.size() > 1) {
     const double span = in.stamps.rbegin()->second - in.stamps.begin()->second;
-    return span * static_cast<double>(in.stamps.size()) / static_cast<double>(in.stamps.size() - 1);
+    c.duration_s = span * static_cast<double>(in.stamps.size()) / static_cast<double>(in.stamps.size() - 1);
+  } else if (in.stamped.empty()) {
+    c.duration_s = static_cast<double>(in.source->size()) / (o.fps > 0.0 ? o.fps : 30.0);
   }
-  return static_cast<double>(in.source->size()) / (o.fps > 0.0 ? o.fps : 30.0);
+  for (const std::string& f : outputs) c.reserved.push_back(o.output_dir + "/" + f);
+  return c;
 }
 
 // The ground-truth columns of the row: the file's truth for the frame, else the frame's own.
@@ -564,10 +569,11 @@ TrackResult runTrack(const TrackOptions& o) {
   const Undistorter undistort(in.camera);
   FrameReader reader(seq, in.camera, in.files != nullptr);
   reader.checkFirstFrame(o, in.files);
-  if (!o.video.path.empty()) checkVideoOptions(o.video, 1, true, o.output_dir);
 
   const std::vector<std::string> outputs{
       "track.csv", "summary.json", "figures.gp", "figures.log", "fig_range_bearing.png", "fig_funnels.png", "overlay"};
+  const VideoContext video_context = videoContext(o, in, outputs);
+  if (!o.video.path.empty()) checkVideoOptions(o.video, video_context);
   std::error_code ec;
   const bool fresh = !fs::exists(o.output_dir, ec);
   prepareOutputDir(o.output_dir, o.force, outputs);
@@ -584,8 +590,7 @@ TrackResult runTrack(const TrackOptions& o) {
   writeCsvHeader(csv, in);
 
   std::optional<TrackVideo> video;
-  if (!o.video.path.empty())
-    video.emplace(o.video, footageDuration(o, in), in.follower ? &in.follower->law() : nullptr);
+  if (!o.video.path.empty()) video.emplace(o.video, video_context, in.follower ? &in.follower->law() : nullptr);
   TrackStats stats;
   double t0 = NAN, t_prev = NAN;
   SequenceFrame f;
@@ -629,10 +634,10 @@ TrackResult runTrack(const TrackOptions& o) {
             " frames");
   }
   if (!csv) throw ConfigError("", "write error", res.track_csv);
-  if (video) video->finish();
   summarize(res, stats, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   writeTextFile(res.summary_json, trackSummary(o, in, res, stats).dump(2) + "\n");
   if (o.plots) drawFigures(o, in, res, stats);
+  if (video) video->finish();  // last: a video is there only if the replay's own files are
   partial.done();
   return res;
 }

@@ -2,11 +2,12 @@
 // A video of a run, written while it runs (platoon-sim --video, platoon-track --video):
 //   FILE             .mp4 (MPEG-4 part 2) or .avi (Motion JPEG), whichever this machine's OpenCV
 //                    writes (videoFormats()); 1280 x 720
-//   <stem>.csv       one row per video frame: its time and, for a simulation, where the top view
+//   <stem>-frames.csv  one row per video frame: its time and, for a simulation, where the top view
 //                    put the world (TopViewMapping), so that a frame can be matched to log.csv
 //   <stem>-still-<k>.png   with stills > 0: that many evenly spaced frames
 // Video frame k shows the run at time k * speed / fps: the last control step (or footage frame) at
-// or before it. Nothing appears under these names before finish(): a run that fails leaves none.
+// or before it. Nothing appears under these names before finish(), which renames them into place
+// last: a run that fails leaves none.
 
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
@@ -23,39 +24,18 @@
 
 #include "platoon/io/formats/scenario.hpp"
 #include "platoon/io/output/run_view.hpp"
+#include "platoon/io/output/video_options.hpp"
 #include "platoon/sim/image_sensor.hpp"
+#include "platoon/sim/platoon_simulation.hpp"
 
 namespace platoon {
-
-struct VideoOptions {
-  std::string path;                  ///< the video file, .mp4 or .avi (empty: no video)
-  double fps{30.0};                  ///< video frame rate [frames/s], in (0, 240]
-  double speed{1.0};                 ///< run seconds per second of video, in (0, 1000]
-  std::vector<std::size_t> cameras;  ///< followers whose frames the mosaic shows; empty: all (image sensor)
-  std::size_t follower{1};           ///< whose funnels the strip shows
-  std::size_t stills{0};             ///< also write this many evenly spaced frames as PNG, <= 100
-  bool force{false};                 ///< replace the video's files if they exist
-};
-
-/// The containers this machine's OpenCV writes, probed once: "mp4" and/or "avi".
-const std::vector<std::string>& videoFormats();
-
-/// The files a video writes: FILE, <stem>.csv, and the stills.
-std::vector<std::string> videoOutputs(const VideoOptions& options);
-
-/// Checks the options before a run touches anything: the extension is a format videoFormats()
-/// lists, the directory exists, no file is in the way (unless force), fps, speed and stills are in
-/// range, and the followers named exist (1..followers; cameras only with the image sensor).
-/// `created_dir`: a directory the run creates before it opens the video (its results directory),
-/// which may not exist yet. @throws ConfigError naming the option ("--video", "--video-fps", ...).
-void checkVideoOptions(const VideoOptions& options, std::size_t followers, bool image_sensor,
-                       const std::string& created_dir = "");
 
 /// Which video frames fall into a stretch of run time.
 class VideoTimeline {
  public:
-  VideoTimeline(double fps, double speed) : frame_s_(speed / fps) {}
-  /// How many frames from the next one on have their time in [., t_end) [s]; they are then taken.
+  /// fps and speed > 0 (checkVideoOptions); otherwise the timeline has no frames.
+  VideoTimeline(double fps, double speed);
+  /// How many frames from the next one on have their time before t_end [s]; they are then taken.
   std::size_t take(double t_end);
   std::size_t next() const { return next_; }                                        ///< the next frame's index
   double timeOf(std::size_t k) const { return static_cast<double>(k) * frame_s_; }  ///< [s]
@@ -67,19 +47,20 @@ class VideoTimeline {
   std::size_t next_{0};
 };
 
-/// Encodes frames on a thread of its own into a temporary file, renamed to `path` by finish().
+/// Encodes frames on a thread of its own into a temporary file, renamed to `path` by commit().
 class VideoFile {
  public:
   /// @throws ConfigError if OpenCV cannot open a writer for `path`.
   VideoFile(const std::string& path, double fps, cv::Size size);
-  ~VideoFile();  ///< without finish(): the temporary file is removed
+  ~VideoFile();  ///< without commit(): the temporary file is removed
   VideoFile(const VideoFile&) = delete;
   VideoFile& operator=(const VideoFile&) = delete;
   /// Queues `frame` (copied) to be written `repeat` times. @throws what the encoder threw.
   void write(const cv::Mat& frame, std::size_t repeat = 1);
-  /// Writes what is queued, closes and renames the file. @throws ConfigError on a write error.
-  void finish();
-  std::size_t framesWritten() const { return written_; }
+  /// Writes what is queued and closes the file. @throws ConfigError if nothing could be written.
+  void close();
+  /// Renames the closed file to its path. @throws ConfigError.
+  void commit();
 
  private:
   void encode();
@@ -95,16 +76,15 @@ class VideoFile {
   std::deque<Job> queue_;
   bool closing_{false};
   std::exception_ptr error_;
-  std::size_t written_{0};
   std::thread worker_;
 };
 
 /// The frames of a video, with their index file and stills (both written by finish()).
 class VideoRecording {
  public:
-  /// @param frames how many frames the run will have (for the stills' spacing)
   /// @param mapping_columns whether the index has the top view's mapping columns
-  VideoRecording(const VideoOptions& options, std::size_t frames, bool mapping_columns);
+  /// @throws ConfigError as checkVideoOptions, or if the video cannot be opened.
+  VideoRecording(const VideoOptions& options, const VideoContext& context, bool mapping_columns);
   /// Writes `frame` as the timeline's frames that fall before t_end [s]; returns how many.
   std::size_t write(const cv::Mat& frame, double t_end, const TopViewMapping* mapping = nullptr);
   /// Frames left before t_end [s], without taking them.
@@ -114,9 +94,9 @@ class VideoRecording {
  private:
   VideoOptions options_;
   VideoTimeline timeline_;
-  std::vector<std::size_t> still_frames_;  // increasing
-  std::vector<std::pair<std::size_t, cv::Mat>> stills_;
-  std::string index_;  // the CSV's text
+  std::vector<std::size_t> still_frames_;                                   // increasing
+  std::vector<std::pair<std::size_t, std::vector<unsigned char>>> stills_;  // PNG-encoded
+  std::string index_;                                                       // the CSV's text
   std::optional<VideoFile> file_;
 };
 
@@ -124,8 +104,10 @@ class VideoRecording {
 /// and one follower's funnels.
 class RunVideo {
  public:
+  /// @param sim the loop the video shows (its law, period and length)
   /// @throws ConfigError as checkVideoOptions, or if the video cannot be opened.
-  RunVideo(const VideoOptions& options, const Scenario& scenario, const PpcController& law, bool image_sensor);
+  RunVideo(const VideoOptions& options, const VideoContext& context, const Scenario& scenario,
+           const PlatoonSimulation& sim);
   /// After every control step, in order; `camera` is the image sensor (null for the ideal one).
   void add(const PlatoonStep& step, const ImageSensor* camera);
   /// Writes what is left and renames the files into place.
@@ -148,10 +130,11 @@ class RunVideo {
 /// with a controller, the commanded (v, omega) and the funnel strip of the measured errors.
 class TrackVideo {
  public:
-  /// @param duration_s the footage's length as far as known [s] (the strip's time axis, the stills' spacing)
+  /// @param context its duration_s: the footage's length if known before it is read (the strip's
+  ///        time axis, the stills' spacing), else 0 (the axis spans 60 s, no stills)
   /// @param law the controller's law, or null without --controller (no strip)
   /// @throws ConfigError as checkVideoOptions (follower and cameras are not used), or if the video cannot be opened.
-  TrackVideo(const VideoOptions& options, double duration_s, const PpcController* law);
+  TrackVideo(const VideoOptions& options, const VideoContext& context, const PpcController* law);
   /// One footage frame at t [s] (increasing), as the tracker saw it; `command` null without a controller.
   void add(double t, const vpImage<unsigned char>& image, const MarkerMeasurement& measured, const Command* command);
   /// Writes the last frame and renames the files into place.

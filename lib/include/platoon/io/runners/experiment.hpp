@@ -9,7 +9,7 @@
 #include "platoon/io/formats/scenario.hpp"
 #include "platoon/io/formats/summary.hpp"
 #include "platoon/io/output/plots.hpp"
-#include "platoon/io/output/run_video.hpp"
+#include "platoon/io/output/video_options.hpp"
 #include "platoon/sim/image_sensor.hpp"
 #include "platoon/sim/platoon_simulation.hpp"
 #include "platoon/sim/run_metrics.hpp"

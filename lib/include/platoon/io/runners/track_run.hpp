@@ -25,7 +25,7 @@
 #include <string>
 
 #include "platoon/camera/mounting.hpp"
-#include "platoon/io/output/run_video.hpp"
+#include "platoon/io/output/video_options.hpp"
 #include "platoon/io/sources/frame_source.hpp"
 #include "platoon/perception/tracker_options.hpp"
 

@@ -98,7 +98,7 @@ CLI::Option* addVideoOptions(CLI::App& app, VideoOptions& video, const std::stri
   for (const std::string& f : videoFormats()) formats += (formats.empty() ? "." : " or .") + f;
   CLI::Option* file = app.add_option(
       "--video", video.path,
-      "Write a video: " + what + "; 1280 x 720, with its frame index <stem>.csv. This machine writes " +
+      "Write a video: " + what + "; 1280 x 720, with its frame index <stem>-frames.csv. This machine writes " +
           (formats.empty() ? std::string("no video format") : formats) + " (.mp4: MPEG-4 part 2, .avi: Motion JPEG)");
   app.add_option("--video-fps", video.fps, "Video frame rate [frames/s], up to 240")
       ->capture_default_str()

@@ -42,17 +42,14 @@ add_library(platoon::ros ALIAS platoon_ros)
 target_include_directories(platoon_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(platoon_ros SYSTEM PUBLIC ${ros_includes})
 target_link_libraries(platoon_ros PUBLIC platoon::platoon ${ros_libraries} PRIVATE platoon_warnings)
-target_compile_definitions(platoon_ros PRIVATE PLATOON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 add_executable(platoon_follower src/follower_node.cpp)
 target_link_libraries(platoon_follower PRIVATE platoon_ros platoon_app_main platoon_warnings)
-target_compile_definitions(platoon_follower PRIVATE PLATOON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # Target platoon_sim_node (platoon_sim is the library's simulation component), executable platoon_sim.
 add_executable(platoon_sim_node src/sim_node.cpp)
 set_target_properties(platoon_sim_node PROPERTIES OUTPUT_NAME platoon_sim)
 target_link_libraries(platoon_sim_node PRIVATE platoon_ros platoon_app_main platoon_warnings)
-target_compile_definitions(platoon_sim_node PRIVATE PLATOON_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # roslaunch finds <node pkg="platoon_ros" type="..."> through ROS_PACKAGE_PATH=<build>/ros (no catkin,
 # no rospack on Debian): a package.xml beside the executables makes that directory the package.

@@ -43,8 +43,9 @@ using namespace platoon;
 class FollowerNode {
  public:
   FollowerNode(::ros::NodeHandle& nh, ::ros::NodeHandle& pnh)
-      : scenario_(
-            rosmsg::loadScenarioFromParameters(pnh, {"scenario", "index", "camera_file", "camera_name", "rectified"})),
+      : scenario_(rosmsg::loadScenarioFromParameters(pnh,
+                                                     {"scenario", "index", "camera_file", "camera_name", "rectified"},
+                                                     app::dataDir() + "/scenarios/paper.yaml")),
         index_(rosmsg::vehicleIndex(pnh)),
         follower_(scenario_.sim.spec, scenario_.sim.gains, scenario_.sim.marker_loss),
         it_(nh) {

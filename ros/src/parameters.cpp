@@ -69,9 +69,9 @@ std::vector<std::string> parameterOverrides(const ::ros::NodeHandle& pnh, const 
 }
 
 Scenario loadScenarioFromParameters(const ::ros::NodeHandle& pnh, const std::vector<std::string>& own,
-                                    const std::vector<std::string>& extra) {
+                                    const std::string& default_scenario, const std::vector<std::string>& extra) {
   std::string path;
-  pnh.param<std::string>("scenario", path, std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml");
+  pnh.param<std::string>("scenario", path, default_scenario);
   std::vector<std::string> overrides = parameterOverrides(pnh, own);
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   return loadScenario(path, overrides);

@@ -231,7 +231,8 @@ int run() {
       "scenario",        "output",           "force",           "plots",
       "lockstep",        "real_time_factor", "reply_timeout_s", "connect_timeout_s",
       "outage_follower", "outage_from_s",    "outage_to_s"};
-  const Scenario sc = rosmsg::loadScenarioFromParameters(pnh, own, {"sensor=image"});
+  const Scenario sc =
+      rosmsg::loadScenarioFromParameters(pnh, own, app::dataDir() + "/scenarios/paper.yaml", {"sensor=image"});
   const std::string& scenario_file = sc.source;
 
   ModeOptions mode;

@@ -15,9 +15,10 @@ namespace platoon::rosmsg {
 /// applied as an override: ~set (a list of "key=value", as platoon-sim --set), and each remaining
 /// parameter by name, '/' as '.' (~tracker/quad_decimate is tracker.quad_decimate). `own` names
 /// the node's parameters that are not scenario keys; `extra` overrides come last (the node's own
-/// choices, e.g. the simulator's "sensor=image"). @throws ConfigError naming the key.
+/// choices, e.g. the simulator's "sensor=image"). Without ~scenario, `default_scenario` is read.
+/// @throws ConfigError naming the key.
 Scenario loadScenarioFromParameters(const ::ros::NodeHandle& pnh, const std::vector<std::string>& own,
-                                    const std::vector<std::string>& extra = {});
+                                    const std::string& default_scenario, const std::vector<std::string>& extra = {});
 
 /// The overrides alone (what loadScenarioFromParameters applies), sorted by key.
 std::vector<std::string> parameterOverrides(const ::ros::NodeHandle& pnh, const std::vector<std::string>& own);

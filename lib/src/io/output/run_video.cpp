@@ -297,10 +297,17 @@ void VideoRecording::finish() {
   };
   part(stemPath(options_.path, "-frames.csv").string(), index_);
   for (const auto& [k, png] : stills_) part(stillPath(options_.path, k), png);
-  file_->commit();
   std::error_code ec;
-  for (const auto& [tmp, path] : parts) fs::rename(tmp, path, ec);
-  if (ec) throw ConfigError("--video", "cannot write: " + ec.message(), options_.path);
+  try {
+    file_->commit();
+  } catch (const ConfigError&) {
+    for (const auto& [tmp, path] : parts) fs::remove(tmp, ec);
+    throw;
+  }
+  for (const auto& [tmp, path] : parts) {
+    fs::rename(tmp, path, ec);
+    if (ec) throw ConfigError("--video", "cannot write: " + ec.message(), path);
+  }
 }
 
 RunVideo::RunVideo(const VideoOptions& o, const VideoContext& context, const Scenario& sc, const PlatoonSimulation& sim)

@@ -66,15 +66,15 @@ TEST(AprilTagTracker, MeetsTheAccuracyTargets) {
   const auto st = summarize(
       runAccuracyGrid(defaultCamera(), marker(MarkerType::apriltag), voidTestPattern(), linearFrames(), subset()));
   ASSERT_GT(st.in_view, 40u);
-  // Measured on this subset: 48 of 48 found, range error median / max 0.032 / 0.48 %, bearing
-  // error 0.0019 / 0.158 deg (docs/perception.md "Accuracy against ground truth", whole grid: 652 of 652,
-  // 0.02 / 1.45 %, 0.002 / 0.165 deg). The bounds are about twice that, well inside the targets
+  // Measured on this subset: 48 of 48 found, range error median / max 0.032 / 0.38 %, bearing
+  // error 0.0019 / 0.011 deg (docs/perception.md "Accuracy against ground truth", whole grid: 652 of 652,
+  // 0.02 / 0.38 %, 0.002 / 0.012 deg). The bounds are about twice that, inside the targets
   // (0.4 / 1.0 %, 0.03 / 0.1 deg).
   EXPECT_EQ(st.valid_in_view, st.in_view);
   EXPECT_LE(st.range_err_median_pct, 0.06);
-  EXPECT_LE(st.range_err_max_pct, 0.9);
+  EXPECT_LE(st.range_err_max_pct, 0.8);
   EXPECT_LE(st.bearing_err_median_deg, 0.0035);
-  EXPECT_LE(st.bearing_err_max_deg, 0.3);
+  EXPECT_LE(st.bearing_err_max_deg, 0.025);
   EXPECT_EQ(st.gross_errors, 0u);  // no valid measurement off by > 10 %, partly visible ones included
 }
 

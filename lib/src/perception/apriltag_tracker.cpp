@@ -101,6 +101,25 @@ bool intersect(const Line& a, const Line& b, vpImagePoint& p) {
 // errors) above which the corners are not a square's image.
 constexpr double kMaxPoseResidual = 1e-4;
 
+// The detector thresholds each pixel at the middle of its neighbourhood's darkest and brightest
+// values. On encoded values a plate in shade beside a bright door or wall then falls below that
+// middle and its white border merges with the black square, so no quad is found. On the logarithm
+// of linear intensity the middle is the geometric mean instead: a white surface stays well above it
+// under any shading, as its ratio to black ink (about 10-20 : 1) does not depend on the light.
+// Intensities below 1 % of full scale (sensor noise) are clipped there. The log is the second
+// choice, not the first: it widens white modules of a pixel or less (a half-covered pixel is near
+// white in log), so steeply yawed tags decode better as encoded.
+std::array<unsigned char, 256> logTone(const CameraResponse& response) {
+  constexpr double kFloor = 0.01 * 255.0;
+  const double span = std::log(255.0 / kFloor);
+  std::array<unsigned char, 256> tone{};
+  for (std::size_t i = 0; i < tone.size(); ++i) {
+    const double l = std::log(std::max(static_cast<double>(response.table()[i]), kFloor) / kFloor) / span;
+    tone[i] = static_cast<unsigned char>(std::lround(255.0 * std::clamp(l, 0.0, 1.0)));
+  }
+  return tone;
+}
+
 // |camera-frame y of the plate normal|: 0 for a vertical plate seen by a level camera.
 double tilt(const vpHomogeneousMatrix& cMo) { return std::abs(cMo[1][2]); }
 
@@ -129,6 +148,7 @@ AprilTagTracker::AprilTagTracker(const CameraModel& camera, const CameraMount& m
                                  const TrackerOptions& options)
     : camera_(camera),
       response_(CameraResponse::parse(options.response)),
+      log_tone_(logTone(response_)),
       border_modules_(options.refine_corners ? borderModules(marker.tag_family) : 0),
       mount_(mount),
       marker_(marker),
@@ -415,6 +435,14 @@ MarkerMeasurement AprilTagTracker::measurementOf(const PlanarSolutions& s, Marke
 }
 
 MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, const PixelWindow& w) {
+  MarkerMeasurement m = detectIn(I, w, DetectorInput::encoded);
+  if (m.status != TrackStatus::not_found && m.status != TrackStatus::pose_ambiguous) return m;
+  MarkerMeasurement in_log = detectIn(I, w, DetectorInput::log_intensity);
+  return in_log.status == TrackStatus::not_found ? m : in_log;
+}
+
+MarkerMeasurement AprilTagTracker::detectIn(const vpImage<unsigned char>& I, const PixelWindow& w,
+                                            DetectorInput input) {
   MarkerMeasurement out;
   const PixelWindow clip = w.within(static_cast<int>(I.getWidth()), static_cast<int>(I.getHeight()));
   const int left = clip.left, top = clip.top, right = clip.right, bottom = clip.bottom;
@@ -427,7 +455,12 @@ MarkerMeasurement AprilTagTracker::trackIn(const vpImage<unsigned char>& I, cons
       left == 0 && top == 0 && right == static_cast<int>(I.getWidth()) && bottom == static_cast<int>(I.getHeight());
   // detect() takes a non-const image in ViSP 3.5: always hand it our own copy (or crop).
   window_.resize(static_cast<unsigned>(bottom - top), static_cast<unsigned>(right - left));
-  for (int r = top; r < bottom; ++r) std::copy(I[r] + left, I[r] + right, window_[r - top]);
+  for (int r = top; r < bottom; ++r) {
+    if (input == DetectorInput::encoded)
+      std::copy(I[r] + left, I[r] + right, window_[r - top]);
+    else
+      std::transform(I[r] + left, I[r] + right, window_[r - top], [this](unsigned char p) { return log_tone_[p]; });
+  }
   const vpCameraParameters cam = whole ? detector_cam_ : shifted(detector_cam_, -left, -top);  // window coordinates
   std::vector<vpHomogeneousMatrix> poses, poses2;
   std::vector<double> err, err2;
@@ -488,8 +521,9 @@ bool AprilTagTracker::refineCorners(const vpImage<unsigned char>& I, const Pixel
   for (std::size_t k = 0; k < 4; ++k) {
     // Corner k lies on edges k - 1 and k.
     if (!intersect(lines[(k + 3) % 4], lines[k], refined[k])) return false;
-    // A corner the edge model moves by most of a module is not the same corner.
-    if (vpImagePoint::distance(refined[k], c[k]) > std::max(1.5, 0.75 * module)) return false;
+    // A corner the edge model moves by more than a module (the reach of its two half-module passes)
+    // is not the same corner.
+    if (vpImagePoint::distance(refined[k], c[k]) > std::max(1.5, module)) return false;
   }
   c = refined;
   return true;

@@ -8,7 +8,8 @@
 // by a quarter of the tag's image size and at least 12 px (trackWindow). Without a track (acquire):
 // a coarse whole-frame look for the tag's quad (4x decimation, no pose), then its window; the whole
 // frame if that fails, and at full resolution if the decimated search of the whole frame found
-// nothing.
+// nothing. Each of those searches runs on the frame as encoded, then on log intensity if it found no
+// tag or only corners that no square fits (see trackIn).
 // Corners: gamma encoding, blur and uneven light move the detector's corners (on encoded values a
 // blurred edge shifts towards its dark side: the black square shrinks, the tag reads too far). So
 // each of the 4 black-square edges is located again: profiles across it, in linear intensity (the
@@ -55,8 +56,12 @@ class AprilTagTracker final : public MarkerTracker {
   static constexpr double kEdgeReachPx = 6.0;       // how far beyond the corners refineCorners reads
   static constexpr double kCoarseMinSizePx = 40.0;  // the coarse look's window for tags at least this wide
 
-  /// Detects in window w of I, reading nothing outside it; corners in full-image coordinates.
+  /// Detects in window w of I, reading nothing outside it; corners in full-image coordinates. On the
+  /// frame's encoded values first; where that gives no tag or corners no square fits, once more on
+  /// log intensity (logTone in the .cpp: a plate in shade beside a bright wall).
   MarkerMeasurement trackIn(const vpImage<unsigned char>& I, const PixelWindow& w);
+  enum class DetectorInput { encoded, log_intensity };
+  MarkerMeasurement detectIn(const vpImage<unsigned char>& I, const PixelWindow& w, DetectorInput input);
 
   /// Keeps the bounding box of corners c [px] for the next frame's window.
   void rememberCorners(const std::array<vpImagePoint, 4>& c);
@@ -78,8 +83,9 @@ class AprilTagTracker final : public MarkerTracker {
 
   CameraModel camera_;
   CameraResponse response_;
-  int border_modules_{0};            // modules across the black square (0: no corner refinement)
-  vpCameraParameters detector_cam_;  // principal point + 0.5 px
+  std::array<unsigned char, 256> log_tone_{};  // encoded value -> log of linear intensity (logTone)
+  int border_modules_{0};                      // modules across the black square (0: no corner refinement)
+  vpCameraParameters detector_cam_;            // principal point + 0.5 px
   CameraMount mount_;
   MarkerSpec marker_;
   TrackerOptions opt_;

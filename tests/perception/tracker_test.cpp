@@ -82,13 +82,13 @@ TEST(SphereTracker, MeetsTheAccuracyTargets) {
   const auto st = summarize(
       runAccuracyGrid(defaultCamera(), marker(MarkerType::sphere), voidTestPattern(), linearFrames(), subset()));
   ASSERT_GT(st.in_view, 15u);
-  // Measured on this subset: 18 of 18 found, range error median / max 0.091 / 1.34 %, bearing
-  // error 0.0026 / 0.0141 deg (docs/perception.md "Accuracy against ground truth", whole grid: 136 of 136,
-  // 0.09 / 0.91 %, 0.002 / 0.010 deg). The bounds are about twice that (the targets: 1 / 3 %,
+  // Measured on this subset: 18 of 18 found, range error median / max 0.13 / 0.55 %, bearing
+  // error 0.0028 / 0.0134 deg (docs/perception.md "Accuracy against ground truth", whole grid: 136 of 136,
+  // 0.13 / 0.49 %, 0.002 / 0.010 deg). The bounds are at most about twice that (the targets: 1 / 3 %,
   // 0.05 / 0.2 deg).
   EXPECT_EQ(st.valid_in_view, st.in_view);
   EXPECT_LE(st.range_err_median_pct, 0.17);
-  EXPECT_LE(st.range_err_max_pct, 2.5);
+  EXPECT_LE(st.range_err_max_pct, 1.1);
   EXPECT_LE(st.bearing_err_median_deg, 0.005);
   EXPECT_LE(st.bearing_err_max_deg, 0.027);
   EXPECT_EQ(st.gross_errors, 0u);

@@ -18,20 +18,49 @@ using platoon::test::povrayStats;
 // docs/perception.md: 100 % detected, range 0.10 / 1.31 %, bearing 0.040 / 0.83 deg, 0 wrong.
 TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) { expectWithin(povrayStats("apriltag"), {98.0, 0.2, 1.6, 0.06, 1.5}); }
 
-// docs/perception.md: 84.1 % detected, range 0.25 / 5.25 %, bearing 0.007 / 0.043 deg, 0 wrong.
-TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {84.0, 0.3, 5.5, 0.01, 0.06}); }
+// docs/perception.md: 90.9 % detected, range 0.15 / 3.54 %, bearing 0.006 / 0.128 deg, 0 wrong.
+TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {88.0, 0.3, 5.0, 0.012, 0.2}); }
+
+// One frame of a set, alone.
+platoon::LabelledDataset oneFrame(const std::string& marker, const std::string& file) {
+  auto set = platoon::loadLabelledDataset(std::string(PLATOON_DATA_DIR) + "/validation/povray/" + marker, "povray");
+  const auto frame = std::find_if(set.frames.begin(), set.frames.end(), [&](const auto& f) {
+    return std::filesystem::path(f.image_path).filename() == file;
+  });
+  EXPECT_NE(frame, set.frames.end()) << file;
+  if (frame != set.frames.end()) set.frames = {*frame};
+  return set;
+}
+
+// Frame 39: a sphere before a painting of about its own brightness, whose texture runs up to the
+// limb. Where the background is textured the limb is located at the gradient's peak (coverageEdge),
+// not by coverage, which takes the texture for the sphere: before, 1 of these 6 noise draws gave a
+// value (and in the whole set, one draw gave a range 15 % long).
+TEST(PovrayGuard, ASphereBeforeAPaintingIsMeasured) {
+  const auto set = oneFrame("sphere", "frame_0039.png");
+  ASSERT_EQ(set.frames.size(), 1u);
+  ASSERT_TRUE(set.frames[0].fully_in_view);
+  int valid = 0;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const auto run = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, {}, 2.0, seed);
+    ASSERT_EQ(run.samples.size(), 1u);
+    const auto& m = run.samples[0].measured;
+    if (!m.valid()) continue;
+    ++valid;
+    EXPECT_NEAR(m.range, set.frames[0].range_m, 0.015 * set.frames[0].range_m) << "seed " << seed;  // measured <= 0.9 %
+    EXPECT_NEAR(m.bearing, set.frames[0].bearing_rad, platoon::deg2rad(0.05)) << "seed " << seed;   // <= 0.01 deg
+  }
+  EXPECT_GE(valid, 5);  // measured: 5 of 6
+}
 
 // Frame 0: a plate in shade, yawed 30 deg away, beside a bright door. On encoded values the
 // detector's threshold puts the plate's grey border with the black square, so neither ViSP's
 // detector (decimation 1, no blur) nor ours closes a quad; on log intensity ours does.
 TEST(PovrayGuard, APlateInShadeBesideABrightDoorIsFound) {
-  auto set = platoon::loadLabelledDataset(std::string(PLATOON_DATA_DIR) + "/validation/povray/apriltag", "povray");
-  const auto frame = std::find_if(set.frames.begin(), set.frames.end(), [](const auto& f) {
-    return std::filesystem::path(f.image_path).filename() == "frame_0000.png";
-  });
-  ASSERT_NE(frame, set.frames.end());
+  const auto set = oneFrame("apriltag", "frame_0000.png");
+  ASSERT_EQ(set.frames.size(), 1u);
+  const auto frame = set.frames.begin();
   ASSERT_TRUE(frame->fully_in_view);
-  set.frames = {*frame};
   const auto visp = platoon::runOnDataset(set, platoon::DatasetDetector::visp_tag_defaults, {}, 2.0, 1);
   ASSERT_EQ(visp.samples.size(), 1u);
   EXPECT_EQ(visp.samples[0].measured.status, platoon::TrackStatus::not_found);

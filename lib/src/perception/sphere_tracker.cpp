@@ -27,6 +27,7 @@ constexpr double kMinStep = 8.0;             // an outline step along a ray, ove
 constexpr int kHitsPerRay = 3;               // edges kept per ray, from the inside out
 constexpr double kInlierPx = 0.5;            // an edge on the fitted outline: within this of it [px]
 constexpr int kMaxDraws = 200;               // RANSAC draws at most per outline
+constexpr double kTexturedBackground = 0.1;  // background variation over edge contrast: coverageEdge
 
 struct EllipseFit {
   bool ok{false};
@@ -259,9 +260,35 @@ void narrowToPrior(const EllipseFit& prior, double th, double& lo, double& hi) {
   lo = std::max(lo, expected - window), hi = std::min(hi, expected + window);
 }
 
+// Where the profile's gradient peaks within 1.5 px of sample distance e [px]: samples of the 1-px
+// difference every 0.25 px, a parabola through the largest and its neighbours. For a blurred step in
+// linear intensity the peak is the edge, whatever the levels on either side.
+double gradientPeak(const RayProfile& prof, double e) {
+  constexpr double kStep = 0.25;
+  constexpr int kSamples = 13;  // e - 1.5 ... e + 1.5
+  double g[kSamples];
+  int best = 0;
+  for (int k = 0; k < kSamples; ++k) {
+    const double r = e - 1.5 + kStep * k;
+    g[k] = std::abs(prof(r + 0.5) - prof(r - 0.5));
+    if (g[k] > g[best]) best = k;
+  }
+  double at = e - 1.5 + kStep * best;
+  if (best > 0 && best + 1 < kSamples) {
+    const double curvature = g[best - 1] - 2.0 * g[best] + g[best + 1];
+    if (curvature < 0.0) at += kStep * 0.5 * (g[best - 1] - g[best + 1]) / curvature;
+  }
+  return at;
+}
+
 // Where the limb near sample distance e lies on the ray [px], to sub-pixel accuracy: the covered
 // fraction (I - background) / (limb - background) integrated across the edge; false when the limb
-// does not stand out of its background.
+// does not stand out of its background. The integral takes the background's own variation for
+// coverage: where the background just outside varies by more than a tenth of the edge's contrast
+// (a painting, a textured wall), which over the integral's 4.5 px moves the edge by about the
+// inlier band (kInlierPx), the gradient's peak, which needs no background level, is the edge
+// instead. (Elsewhere coverage is the better of the two: the limb's shading slope pulls the
+// gradient's peak inwards.)
 bool coverageEdge(const RayProfile& prof, double e, double& edge) {
   const double step = 0.2;
   const double bg = (prof(e + 2.5) + prof(e + 3.0) + prof(e + 3.5)) / 3.0;
@@ -278,6 +305,10 @@ bool coverageEdge(const RayProfile& prof, double e, double& edge) {
   for (double r = ra + 0.5 * step; r < rb; r += step)
     covered += step * std::clamp((prof(r) - bg) / (limb - bg), 0.0, 1.0);
   edge = ra + covered;
+  double bg_min = bg, bg_max = bg;
+  for (double r = e + 2.0; r <= e + 3.5; r += 0.5)
+    bg_min = std::min(bg_min, prof(r)), bg_max = std::max(bg_max, prof(r));
+  if (bg_max - bg_min > kTexturedBackground * std::abs(limb - bg)) edge = gradientPeak(prof, e);
   return true;
 }
 

@@ -24,7 +24,9 @@
 //      ray. Each located to sub-pixel accuracy where the covered fraction
 //      (I - background) / (limb - background), integrated across the edge, puts it (exact for a
 //      box-filtered edge), with the local background just outside and the limb brightness
-//      extrapolated from the inside profile. Up to three passes, each from the centre fitted before;
+//      extrapolated from the inside profile; against a textured background (a painting), whose
+//      variation the integral would take for coverage, at the peak of the gradient instead. Up to
+//      three passes, each from the centre fitted before;
 //   3. verification: the sphere's own image fitted, not a free ellipse: its outline rays m satisfy
 //      m . c = cos(a) (c the centre direction, sin(a) = R / D), linear in c / cos(a), so 3 edges
 //      give a cone; RANSAC over the rays' edges (scored by their strength) picks one edge per ray.

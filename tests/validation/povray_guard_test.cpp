@@ -53,6 +53,23 @@ TEST(PovrayGuard, ASphereBeforeAPaintingIsMeasured) {
   EXPECT_GE(valid, 5);  // measured: 5 of 6
 }
 
+// Frame 61: a plate 0.73 m away, nearly facing the camera. In some noise draws the edge model moves
+// a corner onto another edge; refined corners that no longer fit a square's image are refused
+// (kMaxRefinedResidual), where before 3 of these 6 draws read 2-7 % short and 2-5 deg off.
+TEST(PovrayGuard, ARefinedCornerOffItsEdgeIsRefused) {
+  const auto set = oneFrame("apriltag", "frame_0061.png");
+  ASSERT_EQ(set.frames.size(), 1u);
+  ASSERT_TRUE(set.frames[0].fully_in_view);
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const auto run = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, {}, 2.0, seed);
+    ASSERT_EQ(run.samples.size(), 1u);
+    const auto& m = run.samples[0].measured;
+    ASSERT_TRUE(m.valid()) << "seed " << seed << ": " << platoon::toString(m.status);
+    EXPECT_NEAR(m.range, set.frames[0].range_m, 0.005 * set.frames[0].range_m) << "seed " << seed;  // <= 0.15 %
+    EXPECT_NEAR(m.bearing, set.frames[0].bearing_rad, platoon::deg2rad(0.6)) << "seed " << seed;    // <= 0.44 deg
+  }
+}
+
 // Frame 0: a plate in shade, yawed 30 deg away, beside a bright door. On encoded values the
 // detector's threshold puts the plate's grey border with the black square, so neither ViSP's
 // detector (decimation 1, no blur) nor ours closes a quad; on log intensity ours does.

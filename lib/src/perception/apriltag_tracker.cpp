@@ -120,6 +120,10 @@ std::array<unsigned char, 256> logTone(const CameraResponse& response) {
   return tone;
 }
 
+// The same for refined corners: a clean refinement fits to about 1e-7 (0.05 px rms), on the
+// POV-Ray set 99 % under 5e-7; above 1e-5 (0.5 px rms at f = 320 px) a corner is off its edge.
+constexpr double kMaxRefinedResidual = 1e-5;
+
 // |camera-frame y of the plate normal|: 0 for a vertical plate seen by a level camera.
 double tilt(const vpHomogeneousMatrix& cMo) { return std::abs(cMo[1][2]); }
 
@@ -485,21 +489,25 @@ MarkerMeasurement AprilTagTracker::detectIn(const vpImage<unsigned char>& I, con
     s.e1 = err[i], s.e2 = i < err2.size() ? err2[i] : INFINITY;
     s.have_alt = std::isfinite(s.e2) && i < poses2.size();
     if (s.have_alt) s.alt = poses2[i];
-    if (border_modules_ > 0 && refineCorners(I, PixelWindow{left, top, right, bottom}, c) &&
-        !cutByBorder(c, opt_.border_margin_px, I.getWidth(), I.getHeight())) {
+    std::array<vpImagePoint, 4> refined = c;
+    if (border_modules_ > 0 && refineCorners(I, PixelWindow{left, top, right, bottom}, refined) &&
+        !cutByBorder(refined, opt_.border_margin_px, I.getWidth(), I.getHeight())) {
       // Which tag corner each image corner is: project the detector's pose (its camera has the
       // +0.5 px principal point, as its corners).
       vpPose pose;
-      addTagCorners(pose, c, poses[i], cam, left, top);
+      addTagCorners(pose, refined, poses[i], cam, left, top);
       // Virtual visual servoing from each planar solution; their residuals decide below. The
       // second one only when the detector found the two close (a clear winner stays one).
-      pose.computePose(vpPose::VIRTUAL_VS, s.cMo);
-      s.e1 = pose.computeResidual(s.cMo);
-      if (s.have_alt && s.e2 < 3.0 * err[i]) {
-        pose.computePose(vpPose::VIRTUAL_VS, s.alt);
-        s.e2 = pose.computeResidual(s.alt);
+      PlanarSolutions r = s;
+      pose.computePose(vpPose::VIRTUAL_VS, r.cMo);
+      r.e1 = pose.computeResidual(r.cMo);
+      if (r.have_alt && r.e2 < 3.0 * err[i]) {
+        pose.computePose(vpPose::VIRTUAL_VS, r.alt);
+        r.e2 = pose.computeResidual(r.alt);
       }
-      out.outline = quadOutline(c);
+      // Refined corners that no longer fit a square's image (the edge model moved one onto
+      // another edge): the detector's stand.
+      if (r.e1 < kMaxRefinedResidual) s = r, out.outline = quadOutline(refined);
     }
     return measurementOf(s, out);
   }

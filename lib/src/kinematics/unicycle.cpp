@@ -5,39 +5,66 @@
 namespace platoon {
 
 namespace {
+
 // The same value, the sign of zero included (sin(-0) = -0); NaN is never the same.
 bool same(double a, double b) { return a == b && std::signbit(a) == std::signbit(b); }
-}  // namespace
 
-Pose2 integrateUnicycle(const Pose2& p, const Command& c, double dt) { return UnicycleIntegrator().step(p, c, dt); }
+// sin(x) / x and cos(x) of the arc's half turn. For |x| <= 1/8 (every follower at up to 7.5 rad/s and
+// 30 Hz) from their Taylor series to x^10, whose first term left out is below 3e-20 (x^12 / 12!):
+// as exact as libm's, and no division or 0/0 at x = 0.
+struct HalfTurn {
+  double sinc;
+  double cos;
+};
 
-Pose2 UnicycleIntegrator::step(const Pose2& p, const Command& c, double dt) {
-  const double dphi = c.omega * dt;
-  // Chord of the arc: length v dt sinc(dphi/2), direction phi + dphi/2. Exact for constant (v, omega);
-  // the series branch avoids 0/0 for straight motion.
-  const double half = 0.5 * dphi;
-  if (!same(half, half_turn_)) {
-    half_turn_ = half;
-    chord_factor_ = std::abs(half) < 1e-6 ? 1.0 - half * half / 6.0 : std::sin(half) / half;
-  }
-  const double chord = c.v * dt * chord_factor_;
-  const double mid = p.phi + half;
-  if (!same(mid, chord_heading_)) {
-    chord_heading_ = mid;
-    cos_heading_ = std::cos(mid);
-    sin_heading_ = std::sin(mid);
-  }
-  return Pose2{p.x + chord * cos_heading_, p.y + chord * sin_heading_, wrapAngle(p.phi + dphi)};
+HalfTurn halfTurn(double x) {
+  if (!(std::abs(x) <= 0.125)) return HalfTurn{std::sin(x) / x, std::cos(x)};  // NaN too
+  const double x2 = x * x;
+  const double sinc =
+      1.0 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 + x2 * (-1.0 / 39916800)))));
+  const double cos =
+      1.0 + x2 * (-1.0 / 2 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320 + x2 * (-1.0 / 3628800)))));
+  return HalfTurn{sinc, cos};
 }
 
-RangeBearing rangeBearing(const Pose2& f, const Pose2& pred) {
+}  // namespace
+
+Heading headingOf(double phi) { return Heading{std::cos(phi), std::sin(phi)}; }
+
+Pose2 integrateUnicycle(const Pose2& p, const Command& c, double dt) {
+  return integrateUnicycle(p, headingOf(p.phi), c, dt);
+}
+
+Pose2 integrateUnicycle(const Pose2& p, const Heading& heading, const Command& c, double dt) {
+  const double dphi = c.omega * dt;
+  // Chord of the arc: length v dt sinc(dphi/2), direction phi + dphi/2 (the heading turned by half the
+  // arc's angle). Exact for constant (v, omega).
+  const double half = 0.5 * dphi;
+  const HalfTurn h = halfTurn(half);
+  const double sin_half = half * h.sinc;
+  const double chord = c.v * dt * h.sinc;
+  const double cos_mid = heading.cos_phi * h.cos - heading.sin_phi * sin_half;
+  const double sin_mid = heading.sin_phi * h.cos + heading.cos_phi * sin_half;
+  return Pose2{p.x + chord * cos_mid, p.y + chord * sin_mid, wrapAngle(p.phi + dphi)};
+}
+
+Pose2 UnicycleIntegrator::step(const Pose2& p, const Command& c, double dt) {
+  if (!same(p.phi, phi_)) {
+    phi_ = p.phi;
+    heading_ = headingOf(p.phi);
+  }
+  return integrateUnicycle(p, heading_, c, dt);
+}
+
+RangeBearing rangeBearing(const Pose2& f, const Pose2& pred) { return rangeBearing(f, headingOf(f.phi), pred); }
+
+RangeBearing rangeBearing(const Pose2& f, const Heading& heading, const Pose2& pred) {
   const double dx = pred.x - f.x;
   const double dy = pred.y - f.y;
-  const double c = std::cos(f.phi);
-  const double s = std::sin(f.phi);
-  const double px = c * dx + s * dy;  // R(-phi) applied to the world offset
-  const double py = -s * dx + c * dy;
-  return RangeBearing{std::hypot(px, py), std::atan2(py, px)};
+  const double px = heading.cos_phi * dx + heading.sin_phi * dy;  // R(-phi) applied to the world offset
+  const double py = -heading.sin_phi * dx + heading.cos_phi * dy;
+  // sqrt rather than hypot: vehicle offsets are metres, nowhere near overflow or underflow of the squares.
+  return RangeBearing{std::sqrt(px * px + py * py), std::atan2(py, px)};
 }
 
 Pose2 poseBehind(const Pose2& pred, const RangeBearing& rb, double gamma) {

@@ -14,7 +14,9 @@ OnboardFleet::OnboardFleet(std::shared_ptr<Sensor> sensor, std::size_t followers
 
 void OnboardFleet::decide(const std::vector<Pose2>& poses, const std::vector<Command>& commands, double t,
                           std::vector<FollowerStep>& steps) {
-  sensor_->measureAll(poses, commands, t, measured_);
+  truth_.resize(steps.size());
+  for (const FollowerStep& f : steps) truth_[f.follower - 1] = f.truth;
+  sensor_->measureAll(poses, commands, truth_, t, measured_);
   const PerformanceAt rho = controllers_.front().law().performanceAt(t);  // one specification for all
   for (FollowerStep& f : steps) {
     f.measured = measured_[f.follower - 1];

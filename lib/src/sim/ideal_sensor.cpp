@@ -9,7 +9,16 @@ IdealSensor::IdealSensor(const FieldOfView& fov, const RangeBearingNoise& noise,
 
 Measurement IdealSensor::measure(const std::vector<Pose2>& poses, const std::vector<Command>&, std::size_t follower,
                                  double) {
-  const RangeBearing truth = rangeBearing(poses[follower], poses[follower - 1]);
+  return measured(rangeBearing(poses[follower], poses[follower - 1]));
+}
+
+void IdealSensor::measureAll(const std::vector<Pose2>& poses, const std::vector<Command>&,
+                             const std::vector<RangeBearing>& truth, double, std::vector<Measurement>& out) {
+  out.resize(poses.size() - 1);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = measured(truth[i]);
+}
+
+Measurement IdealSensor::measured(const RangeBearing& truth) {
   if (!fov_.contains(truth)) return Measurement{};
   Measurement m{true, truth.range, truth.bearing};
   if (noise_.range_sigma_m > 0.0) m.range += noise_.range_sigma_m * unit_(rng_);

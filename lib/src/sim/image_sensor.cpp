@@ -140,11 +140,11 @@ Measurement ImageSensor::measure(const std::vector<Pose2>& poses, const std::vec
   return measurementOf(m);
 }
 
-void ImageSensor::measureAll(const std::vector<Pose2>& poses, const std::vector<Command>& commands, double t,
-                             std::vector<Measurement>& out) {
+void ImageSensor::measureAll(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
+                             const std::vector<RangeBearing>& truth, double t, std::vector<Measurement>& out) {
   out.resize(poses.size() - 1);
   if (hook_) {  // the hook runs on this thread, follower by follower
-    Sensor::measureAll(poses, commands, t, out);
+    Sensor::measureAll(poses, commands, truth, t, out);
     return;
   }
   pool_.run(out.size(), [&](std::size_t k) { out[k] = measurementOf(see(poses, commands, k + 1)); });

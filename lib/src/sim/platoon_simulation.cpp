@@ -45,6 +45,7 @@ PlatoonSimulation::PlatoonSimulation(const SimulationConfig& config, LeaderManeu
       controller_(config.spec, config.gains),
       poses_(initialPoses(config.leader_start, config.initial)),
       commands_(poses_.size()),
+      headings_(poses_.size()),
       period_(1.0 / config.control_rate_hz),
       steps_(static_cast<std::size_t>(std::llround(config.duration_s * config.control_rate_hz))) {
   if (!fleet_) throw std::invalid_argument("PlatoonSimulation: no followers");
@@ -66,7 +67,8 @@ const PlatoonStep& PlatoonSimulation::step() {
     FollowerStep& f = current_.followers[i - 1];
     f.follower = i;
     f.pose = poses_[i];
-    f.truth = rangeBearing(poses_[i], poses_[i - 1]);
+    headings_[i] = headingOf(poses_[i].phi);  // for its truth now and its arc below
+    f.truth = rangeBearing(poses_[i], headings_[i], poses_[i - 1]);
   }
   fleet_->decide(poses_, commands_, t, current_.followers);
 
@@ -75,7 +77,7 @@ const PlatoonStep& PlatoonSimulation::step() {
   for (int j = 0; j < config_.leader_substeps; ++j)
     poses_[0] = leader.step(poses_[0], maneuver_.at(t + (j + 0.5) * h), h);
   for (std::size_t i = 1; i < poses_.size(); ++i)
-    poses_[i] = integrateUnicycle(poses_[i], current_.followers[i - 1].command, period_);
+    poses_[i] = integrateUnicycle(poses_[i], headings_[i], current_.followers[i - 1].command, period_);
 
   ++k_;
   return current_;

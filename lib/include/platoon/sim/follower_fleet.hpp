@@ -37,6 +37,7 @@ class OnboardFleet final : public FollowerFleet {
  private:
   std::shared_ptr<Sensor> sensor_;
   std::vector<FollowerController> controllers_;  // [i - 1] for follower i
+  std::vector<RangeBearing> truth_;              // [i - 1] for follower i, this step
   std::vector<Measurement> measured_;            // [i - 1] for follower i, this step
 };
 

@@ -18,9 +18,14 @@ class IdealSensor final : public Sensor {
   explicit IdealSensor(const FieldOfView& fov, const RangeBearingNoise& noise = {}, unsigned long long seed = 1);
   Measurement measure(const std::vector<Pose2>& poses, const std::vector<Command>& commands, std::size_t follower,
                       double t) override;
+  /// Measures from the truth it is given, follower by follower (the same values as measure()).
+  void measureAll(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
+                  const std::vector<RangeBearing>& truth, double t, std::vector<Measurement>& out) override;
   std::string name() const override { return "ideal"; }
 
  private:
+  Measurement measured(const RangeBearing& truth);  // what it reports when the truth is `truth`
+
   FieldOfView fov_;
   RangeBearingNoise noise_;
   std::mt19937_64 rng_;

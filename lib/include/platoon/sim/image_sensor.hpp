@@ -51,8 +51,8 @@ class ImageSensor final : public Sensor {
   Measurement measure(const std::vector<Pose2>& poses, const std::vector<Command>& commands, std::size_t follower,
                       double t) override;
   /// Every follower's measure(), concurrently on config.threads threads.
-  void measureAll(const std::vector<Pose2>& poses, const std::vector<Command>& commands, double t,
-                  std::vector<Measurement>& out) override;
+  void measureAll(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
+                  const std::vector<RangeBearing>& truth, double t, std::vector<Measurement>& out) override;
   /// Only renders it, whole: what follower `follower`'s camera sees (valid until the next call for
   /// that follower), for a tracker that runs elsewhere (the ROS simulator node). Same arguments as
   /// measure().

@@ -14,6 +14,7 @@
 #include "platoon/control/marker_loss_policy.hpp"
 #include "platoon/control/ppc_controller.hpp"
 #include "platoon/kinematics/leader_maneuver.hpp"
+#include "platoon/kinematics/unicycle.hpp"
 #include "platoon/sim/follower_fleet.hpp"
 #include "platoon/sim/simulation_config.hpp"
 
@@ -65,6 +66,7 @@ class PlatoonSimulation {
   PpcController controller_;       // the followers' law, for the log's funnels
   std::vector<Pose2> poses_;       // [0] leader, [i] follower i
   std::vector<Command> commands_;  // what each applies at t_k (the followers: their last command)
+  std::vector<Heading> headings_;  // the followers' at t_k ([0] unused)
   double period_;
   std::size_t steps_;
   std::size_t k_{0};

@@ -25,7 +25,10 @@ class Sensor {
   /// Every follower's measurement at t: out[i - 1] = measure(poses, commands, i, t), called for
   /// i = 1..N in turn (N = poses.size() - 1). An image sensor takes them concurrently, with the same
   /// values: its cameras share no state.
-  virtual void measureAll(const std::vector<Pose2>& poses, const std::vector<Command>& commands, double t,
+  /// @param truth truth[i - 1] = rangeBearing(poses[i], poses[i - 1]), which the closed loop has for
+  ///              its log already: a geometric sensor measures from it instead of computing it again
+  virtual void measureAll(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
+                          [[maybe_unused]] const std::vector<RangeBearing>& truth, double t,
                           std::vector<Measurement>& out) {
     out.resize(poses.size() - 1);
     for (std::size_t i = 1; i < poses.size(); ++i) out[i - 1] = measure(poses, commands, i, t);

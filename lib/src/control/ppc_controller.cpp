@@ -44,11 +44,13 @@ const char* toString(ControlStatus status) {
 double transformedError(double xi, double m_lower, double m_upper) {
   const double a = xi / m_lower;
   const double b = xi / m_upper;
-  // Within half of each margin, (1 + a) / (1 - b) = 1 + (a + b) / (1 - b): one log1p instead of two,
-  // and still full relative precision near xi = 0, where eps is nearly linear (error at most 5e-16 in
-  // eps, absolute and relative, against 3e-16 for two log1p). Nearer the edges, two log1p: exactly odd
-  // in xi when Ml = Mu, and as precise as the rounding of 1 + a allows when 1 + a is small.
-  if (std::abs(a) <= 0.5 && std::abs(b) <= 0.5) return std::log1p((a + b) / (1.0 - b));
+  // (1 + a) / (1 - b) = 1 + (a + b) / (1 - b): one log1p instead of two, with full relative precision
+  // near xi = 0, where eps is nearly linear (within half the margins its error is at most 5e-16,
+  // absolute and relative, against 3e-16 for two log1p; up to the clamp it differs from theirs by at
+  // most 2e-15, |eps| <= 14.5). Near the lower edge, where 1 + a is small, two log1p: the quotient
+  // would round 1 + a relative to 1, and log1p(a) is exactly the negative of the upper edge's
+  // log1p(-b) when Ml = Mu.
+  if (a >= -0.5) return std::log1p((a + b) / (1.0 - b));
   return std::log1p(a) - std::log1p(-b);
 }
 

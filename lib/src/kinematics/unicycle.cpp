@@ -11,7 +11,8 @@ bool same(double a, double b) { return a == b && std::signbit(a) == std::signbit
 
 // sin(x) / x and cos(x) of the arc's half turn. For |x| <= 1/8 (every follower at up to 7.5 rad/s and
 // 30 Hz) from their Taylor series to x^10, whose first term left out is below 3e-20 (x^12 / 12!):
-// as exact as libm's, and no division or 0/0 at x = 0.
+// as exact as libm's, and no division or 0/0 at x = 0. The terms are summed in pairs (powers x^2,
+// x^4, x^8 first), smallest first, for a shorter chain of dependent operations than Horner's.
 struct HalfTurn {
   double sinc;
   double cos;
@@ -20,10 +21,12 @@ struct HalfTurn {
 HalfTurn halfTurn(double x) {
   if (!(std::abs(x) <= 0.125)) return HalfTurn{std::sin(x) / x, std::cos(x)};  // NaN too
   const double x2 = x * x;
+  const double x4 = x2 * x2;
+  const double x8 = x4 * x4;
   const double sinc =
-      1.0 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 + x2 * (-1.0 / 39916800)))));
+      1.0 + (x2 * (-1.0 / 6) + (x4 * (1.0 / 120 - x2 * (1.0 / 5040)) + x8 * (1.0 / 362880 - x2 * (1.0 / 39916800))));
   const double cos =
-      1.0 + x2 * (-1.0 / 2 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320 + x2 * (-1.0 / 3628800)))));
+      1.0 + (x2 * (-1.0 / 2) + (x4 * (1.0 / 24 - x2 * (1.0 / 720)) + x8 * (1.0 / 40320 - x2 * (1.0 / 3628800))));
   return HalfTurn{sinc, cos};
 }
 

@@ -1,5 +1,6 @@
 #include "platoon/kinematics/unicycle.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -31,6 +32,21 @@ TEST(Unicycle, ExactForAnyStepSplit) {
   Pose2 fine{0.2, 0.3, 0.4};
   for (int i = 0; i < 1000; ++i) fine = integrateUnicycle(fine, c, 0.003);
   EXPECT_POSE_NEAR(integrateUnicycle(Pose2{0.2, 0.3, 0.4}, c, 3.0), fine, 1e-11);
+}
+
+TEST(Unicycle, ArcMatchesTheCircleOnBothSidesOfTheSeriesRange) {
+  // Half turns just inside and outside |omega dt / 2| <= 1/8 (Taylor series there, libm beyond): the
+  // end pose on the circle of radius v / omega, from libm's sin and cos of the end heading.
+  const double v = 0.8, phi = 2.9, dt = 1.0 / 30;
+  for (double half : {1e-7, 0.01, 0.1249, 0.125, 0.1251, -0.125, -0.05}) {
+    SCOPED_TRACE(half);
+    const double omega = 2.0 * half / dt;
+    const Pose2 p = integrateUnicycle(Pose2{0.5, -0.25, phi}, Command{v, omega}, dt);
+    const double r = v / omega;
+    const Pose2 circle{0.5 + r * (std::sin(phi + omega * dt) - std::sin(phi)),
+                       -0.25 - r * (std::cos(phi + omega * dt) - std::cos(phi)), wrapAngle(phi + omega * dt)};
+    EXPECT_POSE_NEAR(p, circle, 1e-15 + 1e-16 / std::abs(half));
+  }
 }
 
 TEST(Unicycle, TinyTurnRateMatchesStraightLimit) {

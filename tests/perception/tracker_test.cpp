@@ -2,11 +2,15 @@
 // measured accuracy, well inside the targets, is guarded on a representative subset of the grid
 // platoon-accuracy prints.
 #include "platoon/core/config_error.hpp"
+#include "platoon/core/stats.hpp"
 #include "platoon/io/runners/accuracy_grid.hpp"
 #include "platoon/kinematics/unicycle.hpp"
 #include "platoon/perception/apriltag_tracker.hpp"
 #include "platoon/perception/sphere_tracker.hpp"
 #include "test_helpers.hpp"
+
+#include <algorithm>
+#include <iostream>
 
 using namespace platoon;
 
@@ -206,4 +210,71 @@ TEST(AprilTagTracker, MountingIsUndone) {
   const RangeBearing truth = rangeBearing(Pose2{}, pred);
   EXPECT_NEAR(r.range, truth.range, 0.01 * truth.range);
   EXPECT_NEAR(r.bearing, truth.bearing, deg2rad(0.3));
+}
+
+namespace {
+
+// The scenario's mounts: camera 0.12 m forward, 0.30 m up; tag 0.262 m behind the predecessor's
+// reference point, its centre 0.26 m up.
+const CameraMount kCameraMount{0.12, 0.30};
+MarkerSpec plateOnRear() {
+  MarkerSpec m = marker(MarkerType::apriltag);
+  m.forward_m = -0.262;
+  m.height_m = 0.26;
+  return m;
+}
+
+// (d, beta) of a tag seen at cMo, through the tracker's mounts, with sensor noise sigma = 2.
+MarkerMeasurement trackTagAt(const vpHomogeneousMatrix& cMo, const MarkerSpec& m, unsigned seed) {
+  RenderOptions opt = voidTestPattern();
+  opt.response.noise_sigma = 2.0;
+  opt.seed = seed;
+  SceneRenderer scene(defaultCamera(), opt);
+  vpImage<unsigned char> I;
+  scene.render(I, {MarkerInView{cMo, m, 0}});
+  return AprilTagTracker(defaultCamera(), kCameraMount, m, linearFrames()).track(I);
+}
+
+}  // namespace
+
+TEST(AprilTagTracker, ALevelPlateAtTheMountsHeightsHasThreeUnknowns) {
+  // The plate 1.9 m ahead, yawed: 26 px wide. Its pose fitted as a level plate at the height the
+  // mounts give (X, Z, yaw) reads the range with less noise than a free 6-DoF pose: over these 12
+  // frames, measured 0.023 / 0.11 % median / max (the free 6-DoF pose: 0.067 / 0.19 %).
+  const MarkerSpec m = plateOnRear();
+  std::vector<double> errs;
+  unsigned seed = 1;
+  for (double b : {-20.0, 0.0, 20.0})
+    for (double y : {-25.0, -10.0, 10.0, 25.0}) {
+      const Pose2 pred{1.9 * std::cos(deg2rad(b)) + 0.4, 1.9 * std::sin(deg2rad(b)), deg2rad(y)};
+      const MarkerMeasurement r = trackTagAt(markerInCamera(Pose2{}, pred, kCameraMount, m), m, seed++);
+      ASSERT_TRUE(r.valid()) << b << " " << y << ": " << toString(r.status);
+      const RangeBearing truth = rangeBearing(Pose2{}, pred);
+      errs.push_back(100.0 * std::abs(r.range - truth.range) / truth.range);
+    }
+  std::cout << "range error median " << median(errs) << " %, max " << *std::max_element(errs.begin(), errs.end())
+            << " %\n";
+  EXPECT_LT(median(errs), 0.045);
+  EXPECT_LT(*std::max_element(errs.begin(), errs.end()), 0.16);
+}
+
+TEST(AprilTagTracker, APlateOffTheMountsLevelKeepsItsFreePose) {
+  // The level plate is an assumption about the world: where the corners contradict it (a camera
+  // pitched by 2 deg, or a tag 3 cm higher than its mount says) the free pose is kept, and the
+  // range and bearing are those of the tag actually seen.
+  const MarkerSpec m = plateOnRear();
+  const Pose2 pred{1.3, 0.25, deg2rad(15)};
+  MarkerSpec higher = m;
+  higher.height_m += 0.03;
+  const vpHomogeneousMatrix pitched =
+      vpHomogeneousMatrix(0, 0, 0, deg2rad(2), 0, 0) * markerInCamera(Pose2{}, pred, kCameraMount, m);
+  for (const auto& [cMo, what] : std::vector<std::pair<vpHomogeneousMatrix, const char*>>{
+           {pitched, "camera pitched"}, {markerInCamera(Pose2{}, pred, kCameraMount, higher), "tag higher"}}) {
+    const MarkerMeasurement r = trackTagAt(cMo, m, 1);
+    ASSERT_TRUE(r.valid()) << what << ": " << toString(r.status);
+    const RangeBearing seen = predecessorFromMarker(cMo, kCameraMount, m);
+    EXPECT_NEAR(r.range, seen.range, 0.003 * seen.range) << what;
+    EXPECT_NEAR(r.bearing, seen.bearing, deg2rad(0.1)) << what;
+    EXPECT_NEAR(r.marker_y, cMo[1][3], 0.003) << what;
+  }
 }

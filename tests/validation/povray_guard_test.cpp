@@ -15,23 +15,34 @@ namespace {
 using platoon::test::expectWithin;
 using platoon::test::povrayStats;
 
-// docs/perception.md: 100 % detected, range 0.10 / 1.31 %, bearing 0.040 / 0.83 deg, 0 wrong.
-TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) { expectWithin(povrayStats("apriltag"), {98.0, 0.2, 1.6, 0.06, 1.5}); }
+// 100 % detected, range 0.06 / 0.28 %, bearing 0.036 / 0.50 deg, 0 wrong (the bearing error is the
+// plate's yaw error through the 0.262 m from the plate to the predecessor's reference point).
+TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) {
+  expectWithin(povrayStats("apriltag"), {98.0, 0.12, 0.56, 0.06, 1.0});
+}
 
 // docs/perception.md: 84.1 % detected, range 0.25 / 5.25 %, bearing 0.007 / 0.043 deg, 0 wrong.
 TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {84.0, 0.3, 5.5, 0.01, 0.06}); }
+
+// The set reduced to one fully-in-view AprilTag frame, by file name.
+platoon::LabelledDataset oneTagFrame(const std::string& file) {
+  auto set = platoon::loadLabelledDataset(std::string(PLATOON_DATA_DIR) + "/validation/povray/apriltag", "povray");
+  const auto frame = std::find_if(set.frames.begin(), set.frames.end(), [&](const auto& f) {
+    return std::filesystem::path(f.image_path).filename() == file;
+  });
+  EXPECT_NE(frame, set.frames.end()) << file;
+  if (frame == set.frames.end()) return {};
+  EXPECT_TRUE(frame->fully_in_view) << file;
+  set.frames = {*frame};
+  return set;
+}
 
 // Frame 0: a plate in shade, yawed 30 deg away, beside a bright door. On encoded values the
 // detector's threshold puts the plate's grey border with the black square, so neither ViSP's
 // detector (decimation 1, no blur) nor ours closes a quad; on log intensity ours does.
 TEST(PovrayGuard, APlateInShadeBesideABrightDoorIsFound) {
-  auto set = platoon::loadLabelledDataset(std::string(PLATOON_DATA_DIR) + "/validation/povray/apriltag", "povray");
-  const auto frame = std::find_if(set.frames.begin(), set.frames.end(), [](const auto& f) {
-    return std::filesystem::path(f.image_path).filename() == "frame_0000.png";
-  });
-  ASSERT_NE(frame, set.frames.end());
-  ASSERT_TRUE(frame->fully_in_view);
-  set.frames = {*frame};
+  const auto set = oneTagFrame("frame_0000.png");
+  ASSERT_EQ(set.frames.size(), 1u);
   const auto visp = platoon::runOnDataset(set, platoon::DatasetDetector::visp_tag_defaults, {}, 2.0, 1);
   ASSERT_EQ(visp.samples.size(), 1u);
   EXPECT_EQ(visp.samples[0].measured.status, platoon::TrackStatus::not_found);
@@ -39,8 +50,22 @@ TEST(PovrayGuard, APlateInShadeBesideABrightDoorIsFound) {
   ASSERT_EQ(ours.samples.size(), 1u);
   const auto& m = ours.samples[0].measured;
   ASSERT_TRUE(m.valid()) << platoon::toString(m.status);
-  EXPECT_NEAR(m.range, frame->range_m, 0.004 * frame->range_m);       // measured 0.04 % off
-  EXPECT_NEAR(m.bearing, frame->bearing_rad, platoon::deg2rad(0.1));  // measured 0.042 deg off
+  EXPECT_NEAR(m.range, set.frames[0].range_m, 0.004 * set.frames[0].range_m);  // measured 0.04 % off
+  EXPECT_NEAR(m.bearing, set.frames[0].bearing_rad, platoon::deg2rad(0.1));    // measured 0.042 deg off
+}
+
+// Frame 14: a plate 1.68 m away, yawed 11 deg, 31 px wide. Its refined corners are off by up to
+// 0.2 px (mostly POV-Ray's anti-aliasing at depth 3, which quantizes edge coverage: rendered at
+// depth 5 they are off by 0.1 px at most). The free 6-DoF pose made that a range 1.31 % short; the
+// level plate at the mounts' heights (3 unknowns) reads it 0.01 % off.
+TEST(PovrayGuard, AFarYawedPlateIsMeasuredAsALevelPlate) {
+  const auto set = oneTagFrame("frame_0014.png");
+  ASSERT_EQ(set.frames.size(), 1u);
+  const auto ours = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, {}, 2.0, 1);
+  ASSERT_EQ(ours.samples.size(), 1u);
+  const auto& m = ours.samples[0].measured;
+  ASSERT_TRUE(m.valid()) << platoon::toString(m.status);
+  EXPECT_NEAR(m.range, set.frames[0].range_m, 0.002 * set.frames[0].range_m);
 }
 
 }  // namespace

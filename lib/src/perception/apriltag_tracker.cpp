@@ -101,6 +101,12 @@ bool intersect(const Line& a, const Line& b, vpImagePoint& p) {
 // errors) above which the corners are not a square's image.
 constexpr double kMaxPoseResidual = 1e-4;
 
+// How much worse [px rms] the level plate at the mounts' heights may reproject the refined corners
+// than the free pose does. The edge model's corners are good to about 0.15 px (the level fit's rms
+// on our grids and on the POV-Ray set), while a camera pitched by 0.5 deg moves the tag's image by
+// 2.8 px, and a mount height off by 1 cm by 1.6 px at 2 m (more when nearer).
+constexpr double kLevelSlackPx = 0.25;
+
 // The detector thresholds each pixel at the middle of its neighbourhood's darkest and brightest
 // values. On encoded values a plate in shade beside a bright door or wall then falls below that
 // middle and its white border merges with the black square, so no quad is found. On the logarithm
@@ -122,6 +128,52 @@ std::array<unsigned char, 256> logTone(const CameraResponse& response) {
 
 // |camera-frame y of the plate normal|: 0 for a vertical plate seen by a level camera.
 double tilt(const vpHomogeneousMatrix& cMo) { return std::abs(cMo[1][2]); }
+
+// The pose of a vertical plate seen by a level camera, in our marker frame: cRo a rotation by
+// `yaw` about the camera's y axis, the plate centre at (X, Y, Z) [m].
+vpHomogeneousMatrix levelPlate(double X, double Y, double Z, double yaw) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  vpHomogeneousMatrix M;
+  M[0][0] = c, M[0][1] = 0, M[0][2] = s, M[0][3] = X;
+  M[1][0] = 0, M[1][1] = 1, M[1][2] = 0, M[1][3] = Y;
+  M[2][0] = -s, M[2][1] = 0, M[2][2] = c, M[2][3] = Z;
+  return M;
+}
+
+// The level plate whose centre is at camera-frame height Y [m] that best reprojects the corners
+// `pts` (ViSP's tag frame oX, oY; normalized image x, y): Gauss-Newton on (X, Z, yaw) from
+// `start`. Returns the sum of squared normalized residuals of `cMo` (vpPose::computeResidual's
+// measure), INFINITY if the fit puts a corner behind the camera.
+double fitLevelPlate(const std::vector<vpPoint>& pts, const vpHomogeneousMatrix& start, double Y,
+                     vpHomogeneousMatrix& cMo) {
+  double X = start[0][3], Z = start[2][3], yaw = std::atan2(start[0][2], start[2][2]);
+  const auto n = static_cast<unsigned>(2 * pts.size());
+  vpMatrix J(n, 3);
+  vpColVector r(n);
+  // Residuals r and their Jacobian J at (X, Z, yaw); false for a corner behind the camera.
+  auto linearize = [&]() {
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    for (unsigned k = 0; k < pts.size(); ++k) {
+      const double ox = pts[k].get_oX(), oy = -pts[k].get_oY();  // our marker frame: y down
+      const double Xc = c * ox + X, Yc = oy + Y, Zc = -s * ox + Z;
+      if (!(Zc > 0.0)) return false;
+      const double iz = 1.0 / Zc, dXc = -s * ox, dZc = -c * ox;  // d/dyaw of Xc and Zc
+      r[2 * k] = Xc * iz - pts[k].get_x(), r[2 * k + 1] = Yc * iz - pts[k].get_y();
+      J[2 * k][0] = iz, J[2 * k][1] = -Xc * iz * iz, J[2 * k][2] = (dXc - Xc * iz * dZc) * iz;
+      J[2 * k + 1][0] = 0.0, J[2 * k + 1][1] = -Yc * iz * iz, J[2 * k + 1][2] = -Yc * iz * iz * dZc;
+    }
+    return true;
+  };
+  for (int it = 0; it < 10; ++it) {
+    if (!linearize()) return INFINITY;
+    const vpColVector d = J.pseudoInverse() * r;
+    X -= d[0], Z -= d[1], yaw -= d[2];
+    if (d.frobeniusNorm() < 1e-10) break;
+  }
+  if (!linearize()) return INFINITY;
+  cMo = levelPlate(X, Y, Z, yaw);
+  return r.sumSquare();
+}
 
 }  // namespace
 
@@ -380,6 +432,7 @@ struct AprilTagTracker::PlanarSolutions {
   vpHomogeneousMatrix cMo, alt;
   double e1{0}, e2{INFINITY};
   bool have_alt{false};
+  std::vector<vpPoint> corners;  // the refined corners (tag frame and normalized image), if refined
 };
 
 void AprilTagTracker::rememberCorners(const std::array<vpImagePoint, 4>& c) {
@@ -413,10 +466,20 @@ void AprilTagTracker::addTagCorners(vpPose& pose, const std::array<vpImagePoint,
 
 MarkerMeasurement AprilTagTracker::measurementOf(const PlanarSolutions& s, MarkerMeasurement out) const {
   vpHomogeneousMatrix cMo = tagPoseFromVisp(s.cMo);
+  double e = s.e1;  // the residual of cMo
   if (s.have_alt) {
     const vpHomogeneousMatrix alt = tagPoseFromVisp(s.alt);
     // Close residuals: the plate stands vertical on its vehicle, take the more vertical one.
-    if (s.e2 < 3.0 * s.e1 && tilt(alt) < tilt(cMo)) cMo = alt;
+    if (s.e2 < 3.0 * s.e1 && tilt(alt) < tilt(cMo)) cMo = alt, e = s.e2;
+  }
+  // The plate stands vertical on its vehicle, the camera is level, both at heights the mounts
+  // give: the pose has 3 unknowns (X, Z, yaw), not 6, so the corners' errors move the range less.
+  // Kept where the corners agree with it (kLevelSlackPx).
+  if (!s.corners.empty() && e < kMaxPoseResidual) {
+    vpHomogeneousMatrix level;
+    const double e_level = fitLevelPlate(s.corners, cMo, mount_.height_m - marker_.height_m, level);
+    const double n = static_cast<double>(2 * s.corners.size());  // residual coordinates
+    if ((std::sqrt(e_level / n) - std::sqrt(e / n)) * camera_.cam.get_px() < kLevelSlackPx) cMo = level;
   }
   out.marker_x = cMo[0][3], out.marker_y = cMo[1][3], out.marker_z = cMo[2][3];
   const RangeBearing rb = predecessorFromMarker(cMo, mount_, marker_);
@@ -499,6 +562,7 @@ MarkerMeasurement AprilTagTracker::detectIn(const vpImage<unsigned char>& I, con
         pose.computePose(vpPose::VIRTUAL_VS, s.alt);
         s.e2 = pose.computeResidual(s.alt);
       }
+      s.corners = pose.getPoints();
       out.outline = quadOutline(c);
     }
     return measurementOf(s, out);

@@ -70,15 +70,15 @@ TEST(AprilTagTracker, MeetsTheAccuracyTargets) {
   const auto st = summarize(
       runAccuracyGrid(defaultCamera(), marker(MarkerType::apriltag), voidTestPattern(), linearFrames(), subset()));
   ASSERT_GT(st.in_view, 40u);
-  // Measured on this subset: 48 of 48 found, range error median / max 0.032 / 0.38 %, bearing
-  // error 0.0019 / 0.011 deg (docs/perception.md "Accuracy against ground truth", whole grid: 652 of 652,
-  // 0.02 / 0.38 %, 0.002 / 0.012 deg). The bounds are about twice that, inside the targets
+  // Measured on this subset: 48 of 48 found, range error median / max 0.025 / 0.38 %, bearing
+  // error 0.0017 / 0.010 deg (docs/perception.md "Accuracy against ground truth", whole grid: 652 of 652,
+  // 0.02 / 0.37 %, 0.002 / 0.011 deg). The bounds are about twice that, inside the targets
   // (0.4 / 1.0 %, 0.03 / 0.1 deg).
   EXPECT_EQ(st.valid_in_view, st.in_view);
-  EXPECT_LE(st.range_err_median_pct, 0.06);
+  EXPECT_LE(st.range_err_median_pct, 0.05);
   EXPECT_LE(st.range_err_max_pct, 0.8);
   EXPECT_LE(st.bearing_err_median_deg, 0.0035);
-  EXPECT_LE(st.bearing_err_max_deg, 0.025);
+  EXPECT_LE(st.bearing_err_max_deg, 0.02);
   EXPECT_EQ(st.gross_errors, 0u);  // no valid measurement off by > 10 %, partly visible ones included
 }
 
@@ -237,12 +237,15 @@ MarkerMeasurement trackTagAt(const vpHomogeneousMatrix& cMo, const MarkerSpec& m
 
 }  // namespace
 
-TEST(AprilTagTracker, ALevelPlateAtTheMountsHeightsHasThreeUnknowns) {
-  // The plate 1.9 m ahead, yawed: 26 px wide. Its pose fitted as a level plate at the height the
-  // mounts give (X, Z, yaw) reads the range with less noise than a free 6-DoF pose: over these 12
-  // frames, measured 0.023 / 0.11 % median / max (the free 6-DoF pose: 0.067 / 0.19 %).
+TEST(AprilTagTracker, AFarPlateOnTheRearOfItsVehicle) {
+  // The plate 1.9 m ahead, yawed: 26 px wide. The predecessor's reference point is 0.262 m in
+  // front of it, so an error in the plate's yaw moves the bearing. Over these 12 frames:
+  // - range: the pose fitted as a level plate at the mounts' heights (X, Z, yaw), measured
+  //   0.022 / 0.083 % median / max (a free 6-DoF pose: 0.051 / 0.090 %);
+  // - bearing: the edges located a second time, to within 1.5 px of the corners found the first
+  //   time, measured 0.013 / 0.12 deg (the middle 70 % of each edge alone: 0.033 / 0.12 deg).
   const MarkerSpec m = plateOnRear();
-  std::vector<double> errs;
+  std::vector<double> range_errs, bearing_errs;
   unsigned seed = 1;
   for (double b : {-20.0, 0.0, 20.0})
     for (double y : {-25.0, -10.0, 10.0, 25.0}) {
@@ -250,12 +253,17 @@ TEST(AprilTagTracker, ALevelPlateAtTheMountsHeightsHasThreeUnknowns) {
       const MarkerMeasurement r = trackTagAt(markerInCamera(Pose2{}, pred, kCameraMount, m), m, seed++);
       ASSERT_TRUE(r.valid()) << b << " " << y << ": " << toString(r.status);
       const RangeBearing truth = rangeBearing(Pose2{}, pred);
-      errs.push_back(100.0 * std::abs(r.range - truth.range) / truth.range);
+      range_errs.push_back(100.0 * std::abs(r.range - truth.range) / truth.range);
+      bearing_errs.push_back(rad2deg(std::abs(r.bearing - truth.bearing)));
     }
-  std::cout << "range error median " << median(errs) << " %, max " << *std::max_element(errs.begin(), errs.end())
-            << " %\n";
-  EXPECT_LT(median(errs), 0.045);
-  EXPECT_LT(*std::max_element(errs.begin(), errs.end()), 0.16);
+  const double range_max = *std::max_element(range_errs.begin(), range_errs.end());
+  const double bearing_max = *std::max_element(bearing_errs.begin(), bearing_errs.end());
+  std::cout << "range error median " << median(range_errs) << " %, max " << range_max << " %; bearing error median "
+            << median(bearing_errs) << " deg, max " << bearing_max << " deg\n";
+  EXPECT_LT(median(range_errs), 0.04);
+  EXPECT_LT(range_max, 0.16);
+  EXPECT_LT(median(bearing_errs), 0.022);
+  EXPECT_LT(bearing_max, 0.24);
 }
 
 TEST(AprilTagTracker, APlateOffTheMountsLevelKeepsItsFreePose) {

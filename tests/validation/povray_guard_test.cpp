@@ -15,10 +15,10 @@ namespace {
 using platoon::test::expectWithin;
 using platoon::test::povrayStats;
 
-// 100 % detected, range 0.06 / 0.28 %, bearing 0.036 / 0.50 deg, 0 wrong (the bearing error is the
+// 100 % detected, range 0.07 / 0.24 %, bearing 0.034 / 0.39 deg, 0 wrong (the bearing error is the
 // plate's yaw error through the 0.262 m from the plate to the predecessor's reference point).
 TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) {
-  expectWithin(povrayStats("apriltag"), {98.0, 0.12, 0.56, 0.06, 1.0});
+  expectWithin(povrayStats("apriltag"), {98.0, 0.12, 0.48, 0.06, 0.78});
 }
 
 // docs/perception.md: 84.1 % detected, range 0.25 / 5.25 %, bearing 0.007 / 0.043 deg, 0 wrong.
@@ -54,18 +54,19 @@ TEST(PovrayGuard, APlateInShadeBesideABrightDoorIsFound) {
   EXPECT_NEAR(m.bearing, set.frames[0].bearing_rad, platoon::deg2rad(0.1));    // measured 0.042 deg off
 }
 
-// Frame 14: a plate 1.68 m away, yawed 11 deg, 31 px wide. Its refined corners are off by up to
-// 0.2 px (mostly POV-Ray's anti-aliasing at depth 3, which quantizes edge coverage: rendered at
-// depth 5 they are off by 0.1 px at most). The free 6-DoF pose made that a range 1.31 % short; the
-// level plate at the mounts' heights (3 unknowns) reads it 0.01 % off.
+// Frame 78: a plate 1.87 m away, yawed 13 deg, 28 px wide, a robot further ahead beside it. Its
+// refined corners are off by up to 0.16 px (mostly POV-Ray's anti-aliasing at depth 3, which
+// quantizes edge coverage: frame 14 rendered at depth 5 has its corners off by half as much). A
+// free 6-DoF pose makes that a range 1.19 % short; the level plate at the mounts' heights
+// (3 unknowns) reads it 0.18 % off.
 TEST(PovrayGuard, AFarYawedPlateIsMeasuredAsALevelPlate) {
-  const auto set = oneTagFrame("frame_0014.png");
+  const auto set = oneTagFrame("frame_0078.png");
   ASSERT_EQ(set.frames.size(), 1u);
   const auto ours = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, {}, 2.0, 1);
   ASSERT_EQ(ours.samples.size(), 1u);
   const auto& m = ours.samples[0].measured;
   ASSERT_TRUE(m.valid()) << platoon::toString(m.status);
-  EXPECT_NEAR(m.range, set.frames[0].range_m, 0.002 * set.frames[0].range_m);
+  EXPECT_NEAR(m.range, set.frames[0].range_m, 0.004 * set.frames[0].range_m);
 }
 
 }  // namespace

@@ -330,6 +330,9 @@ bool cutByBorder(const std::array<vpImagePoint, 4>& q, double margin, unsigned W
 struct Edge {
   double au, av, tu, tv, nu, nv;  // start, unit direction, outward unit normal
   double len, half_module;        // [px]; half a module across this edge
+  // Fraction of the edge left clear at each end, where the neighbouring edge enters: around the
+  // detector's corners, which may be a module off, 15 % (more than a module of 6 to 8).
+  double margin{0.15};
 };
 
 // The 4 edges of corners c around their centre (cu, cv), and the smallest module [px] of a black
@@ -356,13 +359,15 @@ bool tagEdges(const std::array<vpImagePoint, 4>& c, int modules, std::array<Edge
   return true;
 }
 
-// Profiles across an edge, clear of the corners where the neighbouring edge enters them: how many,
-// and where profile j of n crosses the edge.
-int profileCount(const Edge& e) { return std::clamp(static_cast<int>(e.len / 1.5), 6, 40); }
+// Profiles across an edge, clear of the corners where the neighbouring edge enters them: how many
+// (about one per pixel of edge), and where profile j of n crosses the edge.
+int profileCount(const Edge& e) { return std::clamp(static_cast<int>(e.len * (1.0 - 2.0 * e.margin) / 1.05), 6, 40); }
 void profileBase(const Edge& e, int j, int n, double& bu, double& bv) {
-  const double s = e.len * (0.15 + 0.7 * (j + 0.5) / n);
+  const double s = e.len * (e.margin + (1.0 - 2.0 * e.margin) * (j + 0.5) / n);
   bu = e.au + s * e.tu, bv = e.av + s * e.tv;
 }
+// Half the width of the window edgeLine integrates across edge E [px].
+double profileReach(const Edge& e) { return std::clamp(e.half_module, 1.2, 4.0); }
 // Mean of 3 samples around distance r along the edge's normal from (bu, bv).
 double mean3(const LinearImage& L, const Edge& e, double bu, double bv, double r) {
   return (L(bu + (r - 0.25) * e.nu, bv + (r - 0.25) * e.nv) + L(bu + r * e.nu, bv + r * e.nv) +
@@ -403,7 +408,7 @@ bool tagLevels(const LinearImage& L, const std::array<Edge, 4>& edges, double& b
 // of 1 - (I - black) / (white - black) over a window centred on the detector's edge, then once more
 // on the edge found); false if too few profiles fit in the image.
 bool edgeLine(const LinearImage& L, const Edge& E, double black, double white, Line& line) {
-  const double w = std::clamp(E.half_module, 1.2, 4.0), step = 0.5;
+  const double w = profileReach(E), step = 0.5;
   const int n = profileCount(E);
   std::vector<vpImagePoint> pts;
   for (int j = 0; j < n; ++j) {
@@ -423,6 +428,33 @@ bool edgeLine(const LinearImage& L, const Edge& E, double black, double white, L
     if (ok) pts.emplace_back(bv + e * E.nv, bu + e * E.nu);  // vpImagePoint(i = v, j = u)
   }
   return static_cast<int>(pts.size()) >= n / 2 && fitLine(pts, line);
+}
+
+// Corners where the lines of `edges` meet (corner k on edges k - 1 and k); false if an edge
+// cannot be located or two lines do not meet.
+bool locateCorners(const LinearImage& L, const std::array<Edge, 4>& edges, double black, double white,
+                   std::array<vpImagePoint, 4>& corners) {
+  std::array<Line, 4> lines;
+  for (std::size_t k = 0; k < 4; ++k)
+    if (!edgeLine(L, edges[k], black, white, lines[k])) return false;
+  for (std::size_t k = 0; k < 4; ++k)
+    if (!intersect(lines[(k + 3) % 4], lines[k], corners[k])) return false;
+  return true;
+}
+
+// Edges between corners known to a fraction of a pixel: the profiles come as near the corners as
+// the neighbouring edge allows. That edge's image spreads 1.5 px from it (half a pixel's width,
+// and the pixel that bilinear reads span), and the ends of a profile's window come nearer to it
+// where the two edges' images do not meet square. The longer stretch of each edge fixes its direction better: the
+// plate's yaw rests on those directions (the perspective of its edges).
+void clearOfTheCorners(std::array<Edge, 4>& edges) {
+  for (std::size_t k = 0; k < 4; ++k) {
+    Edge& e = edges[k];
+    const Edge& prev = edges[(k + 3) % 4];
+    const Edge& next = edges[(k + 1) % 4];
+    const double skew = std::max(std::abs(e.tu * prev.tu + e.tv * prev.tv), std::abs(e.tu * next.tu + e.tv * next.tv));
+    e.margin = std::min(e.margin, (1.5 + profileReach(e) * skew) / e.len);
+  }
 }
 
 }  // namespace
@@ -578,16 +610,21 @@ bool AprilTagTracker::refineCorners(const vpImage<unsigned char>& I, const Pixel
   if (!tagEdges(c, border_modules_, edges, module)) return false;
   double black = 0.0, white = 0.0;
   if (!tagLevels(L, edges, black, white)) return false;
-  std::array<Line, 4> lines;
-  for (std::size_t k = 0; k < 4; ++k)
-    if (!edgeLine(L, edges[k], black, white, lines[k])) return false;
   std::array<vpImagePoint, 4> refined;
-  for (std::size_t k = 0; k < 4; ++k) {
-    // Corner k lies on edges k - 1 and k.
-    if (!intersect(lines[(k + 3) % 4], lines[k], refined[k])) return false;
-    // A corner the edge model moves by more than a module (the reach of its two half-module passes)
-    // is not the same corner.
+  if (!locateCorners(L, edges, black, white, refined)) return false;
+  // A corner the edge model moves by more than a module (the reach of its two half-module passes)
+  // is not the same corner.
+  for (std::size_t k = 0; k < 4; ++k)
     if (vpImagePoint::distance(refined[k], c[k]) > std::max(1.5, module)) return false;
+  // Once more, around the corners found so (clearOfTheCorners). Kept where it moves them by a
+  // fraction of a pixel: more, and it read something else than the edges' straight stretches.
+  double refined_module = 0.0;
+  std::array<vpImagePoint, 4> again;
+  if (tagEdges(refined, border_modules_, edges, refined_module)) {
+    clearOfTheCorners(edges);
+    bool near = locateCorners(L, edges, black, white, again);
+    for (std::size_t k = 0; k < 4 && near; ++k) near = vpImagePoint::distance(again[k], refined[k]) < 0.5;
+    if (near) refined = again;
   }
   c = refined;
   return true;

@@ -15,8 +15,11 @@
 // each of the 4 black-square edges is located again: profiles across it, in linear intensity (the
 // camera response inverted), each put where the black coverage integrates to between the local
 // black and white levels (exact for a blurred step); a line through each edge's points; corners
-// where the lines meet. The pose is then refined from those corners by virtual visual servoing
-// (vpPose), from both of the detector's planar solutions.
+// where the lines meet. Around the detector's corners (which may be a module off) the profiles
+// keep to the middle 70 % of each edge; then once more around the corners found so, up to 1.5 px
+// of them: the longer stretch fixes each edge's direction better, and with it the plate's yaw.
+// The pose is then refined from those corners by virtual visual servoing (vpPose), from both of
+// the detector's planar solutions.
 // Level plate: the plate stands vertical on its vehicle and the camera is level, both at heights
 // the mounts give, so the plate's pose has 3 unknowns (X, Z, yaw), not 6. It is fitted again so
 // (Gauss-Newton from the free pose) and kept where it reprojects the corners within 0.25 px rms

@@ -2,11 +2,15 @@
 // measured accuracy, well inside the targets, is guarded on a representative subset of the grid
 // platoon-accuracy prints.
 #include "platoon/core/config_error.hpp"
+#include "platoon/core/stats.hpp"
 #include "platoon/io/runners/accuracy_grid.hpp"
 #include "platoon/kinematics/unicycle.hpp"
 #include "platoon/perception/apriltag_tracker.hpp"
 #include "platoon/perception/sphere_tracker.hpp"
 #include "test_helpers.hpp"
+
+#include <algorithm>
+#include <iostream>
 
 using namespace platoon;
 
@@ -66,15 +70,15 @@ TEST(AprilTagTracker, MeetsTheAccuracyTargets) {
   const auto st = summarize(
       runAccuracyGrid(defaultCamera(), marker(MarkerType::apriltag), voidTestPattern(), linearFrames(), subset()));
   ASSERT_GT(st.in_view, 40u);
-  // Measured on this subset: 48 of 48 found, range error median / max 0.032 / 0.38 %, bearing
-  // error 0.0019 / 0.011 deg (docs/perception.md "Accuracy against ground truth", whole grid: 652 of 652,
-  // 0.02 / 0.38 %, 0.002 / 0.012 deg). The bounds are about twice that, inside the targets
+  // Measured on this subset: 48 of 48 found, range error median / max 0.025 / 0.38 %, bearing
+  // error 0.0017 / 0.010 deg (docs/perception.md "Accuracy against ground truth", whole grid: 652 of 652,
+  // 0.02 / 0.37 %, 0.002 / 0.011 deg). The bounds are about twice that, inside the targets
   // (0.4 / 1.0 %, 0.03 / 0.1 deg).
   EXPECT_EQ(st.valid_in_view, st.in_view);
-  EXPECT_LE(st.range_err_median_pct, 0.06);
+  EXPECT_LE(st.range_err_median_pct, 0.05);
   EXPECT_LE(st.range_err_max_pct, 0.8);
   EXPECT_LE(st.bearing_err_median_deg, 0.0035);
-  EXPECT_LE(st.bearing_err_max_deg, 0.025);
+  EXPECT_LE(st.bearing_err_max_deg, 0.02);
   EXPECT_EQ(st.gross_errors, 0u);  // no valid measurement off by > 10 %, partly visible ones included
 }
 
@@ -206,4 +210,79 @@ TEST(AprilTagTracker, MountingIsUndone) {
   const RangeBearing truth = rangeBearing(Pose2{}, pred);
   EXPECT_NEAR(r.range, truth.range, 0.01 * truth.range);
   EXPECT_NEAR(r.bearing, truth.bearing, deg2rad(0.3));
+}
+
+namespace {
+
+// The scenario's mounts: camera 0.12 m forward, 0.30 m up; tag 0.262 m behind the predecessor's
+// reference point, its centre 0.26 m up.
+const CameraMount kCameraMount{0.12, 0.30};
+MarkerSpec plateOnRear() {
+  MarkerSpec m = marker(MarkerType::apriltag);
+  m.forward_m = -0.262;
+  m.height_m = 0.26;
+  return m;
+}
+
+// (d, beta) of a tag seen at cMo, through the tracker's mounts, with sensor noise sigma = 2.
+MarkerMeasurement trackTagAt(const vpHomogeneousMatrix& cMo, const MarkerSpec& m, unsigned seed) {
+  RenderOptions opt = voidTestPattern();
+  opt.response.noise_sigma = 2.0;
+  opt.seed = seed;
+  SceneRenderer scene(defaultCamera(), opt);
+  vpImage<unsigned char> I;
+  scene.render(I, {MarkerInView{cMo, m, 0}});
+  return AprilTagTracker(defaultCamera(), kCameraMount, m, linearFrames()).track(I);
+}
+
+}  // namespace
+
+TEST(AprilTagTracker, AFarPlateOnTheRearOfItsVehicle) {
+  // The plate 1.9 m ahead, yawed: 26 px wide. The predecessor's reference point is 0.262 m in
+  // front of it, so an error in the plate's yaw moves the bearing. Over these 12 frames:
+  // - range: the pose fitted as a level plate at the mounts' heights (X, Z, yaw), measured
+  //   0.022 / 0.083 % median / max (a free 6-DoF pose: 0.051 / 0.090 %);
+  // - bearing: the edges located a second time, to within 1.5 px of the corners found the first
+  //   time, measured 0.013 / 0.12 deg (the middle 70 % of each edge alone: 0.033 / 0.12 deg).
+  const MarkerSpec m = plateOnRear();
+  std::vector<double> range_errs, bearing_errs;
+  unsigned seed = 1;
+  for (double b : {-20.0, 0.0, 20.0})
+    for (double y : {-25.0, -10.0, 10.0, 25.0}) {
+      const Pose2 pred{1.9 * std::cos(deg2rad(b)) + 0.4, 1.9 * std::sin(deg2rad(b)), deg2rad(y)};
+      const MarkerMeasurement r = trackTagAt(markerInCamera(Pose2{}, pred, kCameraMount, m), m, seed++);
+      ASSERT_TRUE(r.valid()) << b << " " << y << ": " << toString(r.status);
+      const RangeBearing truth = rangeBearing(Pose2{}, pred);
+      range_errs.push_back(100.0 * std::abs(r.range - truth.range) / truth.range);
+      bearing_errs.push_back(rad2deg(std::abs(r.bearing - truth.bearing)));
+    }
+  const double range_max = *std::max_element(range_errs.begin(), range_errs.end());
+  const double bearing_max = *std::max_element(bearing_errs.begin(), bearing_errs.end());
+  std::cout << "range error median " << median(range_errs) << " %, max " << range_max << " %; bearing error median "
+            << median(bearing_errs) << " deg, max " << bearing_max << " deg\n";
+  EXPECT_LT(median(range_errs), 0.04);
+  EXPECT_LT(range_max, 0.16);
+  EXPECT_LT(median(bearing_errs), 0.022);
+  EXPECT_LT(bearing_max, 0.24);
+}
+
+TEST(AprilTagTracker, APlateOffTheMountsLevelKeepsItsFreePose) {
+  // The level plate is an assumption about the world: where the corners contradict it (a camera
+  // pitched by 2 deg, or a tag 3 cm higher than its mount says) the free pose is kept, and the
+  // range and bearing are those of the tag actually seen.
+  const MarkerSpec m = plateOnRear();
+  const Pose2 pred{1.3, 0.25, deg2rad(15)};
+  MarkerSpec higher = m;
+  higher.height_m += 0.03;
+  const vpHomogeneousMatrix pitched =
+      vpHomogeneousMatrix(0, 0, 0, deg2rad(2), 0, 0) * markerInCamera(Pose2{}, pred, kCameraMount, m);
+  for (const auto& [cMo, what] : std::vector<std::pair<vpHomogeneousMatrix, const char*>>{
+           {pitched, "camera pitched"}, {markerInCamera(Pose2{}, pred, kCameraMount, higher), "tag higher"}}) {
+    const MarkerMeasurement r = trackTagAt(cMo, m, 1);
+    ASSERT_TRUE(r.valid()) << what << ": " << toString(r.status);
+    const RangeBearing seen = predecessorFromMarker(cMo, kCameraMount, m);
+    EXPECT_NEAR(r.range, seen.range, 0.003 * seen.range) << what;
+    EXPECT_NEAR(r.bearing, seen.bearing, deg2rad(0.1)) << what;
+    EXPECT_NEAR(r.marker_y, cMo[1][3], 0.003) << what;
+  }
 }

@@ -15,8 +15,11 @@ namespace {
 using platoon::test::expectWithin;
 using platoon::test::povrayStats;
 
-// docs/perception.md: 100 % detected, range 0.10 / 1.31 %, bearing 0.040 / 0.83 deg, 0 wrong.
-TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) { expectWithin(povrayStats("apriltag"), {98.0, 0.2, 1.6, 0.06, 1.5}); }
+// 100 % detected, range 0.07 / 0.24 %, bearing 0.034 / 0.39 deg, 0 wrong (the bearing error is the
+// plate's yaw error through the 0.262 m from the plate to the predecessor's reference point).
+TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) {
+  expectWithin(povrayStats("apriltag"), {98.0, 0.12, 0.48, 0.06, 0.78});
+}
 
 // docs/perception.md: 90.9 % detected, range 0.15 / 3.54 %, bearing 0.006 / 0.128 deg, 0 wrong.
 TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {88.0, 0.3, 5.0, 0.012, 0.2}); }
@@ -87,6 +90,22 @@ TEST(PovrayGuard, APlateInShadeBesideABrightDoorIsFound) {
   ASSERT_TRUE(m.valid()) << platoon::toString(m.status);
   EXPECT_NEAR(m.range, frame->range_m, 0.004 * frame->range_m);       // measured 0.04 % off
   EXPECT_NEAR(m.bearing, frame->bearing_rad, platoon::deg2rad(0.1));  // measured 0.042 deg off
+}
+
+// Frame 78: a plate 1.87 m away, yawed 13 deg, 28 px wide, a robot further ahead beside it. Its
+// refined corners are off by up to 0.16 px (mostly POV-Ray's anti-aliasing at depth 3, which
+// quantizes edge coverage: frame 14 rendered at depth 5 has its corners off by half as much). A
+// free 6-DoF pose makes that a range 1.19 % short; the level plate at the mounts' heights
+// (3 unknowns) reads it 0.18 % off.
+TEST(PovrayGuard, AFarYawedPlateIsMeasuredAsALevelPlate) {
+  const auto set = oneFrame("apriltag", "frame_0078.png");
+  ASSERT_EQ(set.frames.size(), 1u);
+  ASSERT_TRUE(set.frames[0].fully_in_view);
+  const auto ours = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, {}, 2.0, 1);
+  ASSERT_EQ(ours.samples.size(), 1u);
+  const auto& m = ours.samples[0].measured;
+  ASSERT_TRUE(m.valid()) << platoon::toString(m.status);
+  EXPECT_NEAR(m.range, set.frames[0].range_m, 0.004 * set.frames[0].range_m);
 }
 
 }  // namespace

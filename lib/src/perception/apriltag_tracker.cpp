@@ -101,6 +101,12 @@ bool intersect(const Line& a, const Line& b, vpImagePoint& p) {
 // errors) above which the corners are not a square's image.
 constexpr double kMaxPoseResidual = 1e-4;
 
+// How much worse [px rms] the level plate at the mounts' heights may reproject the refined corners
+// than the free pose does. The edge model's corners are good to about 0.15 px (the level fit's rms
+// on our grids and on the POV-Ray set), while a camera pitched by 0.5 deg moves the tag's image by
+// 2.8 px, and a mount height off by 1 cm by 1.6 px at 2 m (more when nearer).
+constexpr double kLevelSlackPx = 0.25;
+
 // The detector thresholds each pixel at the middle of its neighbourhood's darkest and brightest
 // values. On encoded values a plate in shade beside a bright door or wall then falls below that
 // middle and its white border merges with the black square, so no quad is found. On the logarithm
@@ -126,6 +132,52 @@ constexpr double kMaxRefinedResidual = 1e-5;
 
 // |camera-frame y of the plate normal|: 0 for a vertical plate seen by a level camera.
 double tilt(const vpHomogeneousMatrix& cMo) { return std::abs(cMo[1][2]); }
+
+// The pose of a vertical plate seen by a level camera, in our marker frame: cRo a rotation by
+// `yaw` about the camera's y axis, the plate centre at (X, Y, Z) [m].
+vpHomogeneousMatrix levelPlate(double X, double Y, double Z, double yaw) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  vpHomogeneousMatrix M;
+  M[0][0] = c, M[0][1] = 0, M[0][2] = s, M[0][3] = X;
+  M[1][0] = 0, M[1][1] = 1, M[1][2] = 0, M[1][3] = Y;
+  M[2][0] = -s, M[2][1] = 0, M[2][2] = c, M[2][3] = Z;
+  return M;
+}
+
+// The level plate whose centre is at camera-frame height Y [m] that best reprojects the corners
+// `pts` (ViSP's tag frame oX, oY; normalized image x, y): Gauss-Newton on (X, Z, yaw) from
+// `start`. Returns the sum of squared normalized residuals of `cMo` (vpPose::computeResidual's
+// measure), INFINITY if the fit puts a corner behind the camera.
+double fitLevelPlate(const std::vector<vpPoint>& pts, const vpHomogeneousMatrix& start, double Y,
+                     vpHomogeneousMatrix& cMo) {
+  double X = start[0][3], Z = start[2][3], yaw = std::atan2(start[0][2], start[2][2]);
+  const auto n = static_cast<unsigned>(2 * pts.size());
+  vpMatrix J(n, 3);
+  vpColVector r(n);
+  // Residuals r and their Jacobian J at (X, Z, yaw); false for a corner behind the camera.
+  auto linearize = [&]() {
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    for (unsigned k = 0; k < pts.size(); ++k) {
+      const double ox = pts[k].get_oX(), oy = -pts[k].get_oY();  // our marker frame: y down
+      const double Xc = c * ox + X, Yc = oy + Y, Zc = -s * ox + Z;
+      if (!(Zc > 0.0)) return false;
+      const double iz = 1.0 / Zc, dXc = -s * ox, dZc = -c * ox;  // d/dyaw of Xc and Zc
+      r[2 * k] = Xc * iz - pts[k].get_x(), r[2 * k + 1] = Yc * iz - pts[k].get_y();
+      J[2 * k][0] = iz, J[2 * k][1] = -Xc * iz * iz, J[2 * k][2] = (dXc - Xc * iz * dZc) * iz;
+      J[2 * k + 1][0] = 0.0, J[2 * k + 1][1] = -Yc * iz * iz, J[2 * k + 1][2] = -Yc * iz * iz * dZc;
+    }
+    return true;
+  };
+  for (int it = 0; it < 10; ++it) {
+    if (!linearize()) return INFINITY;
+    const vpColVector d = J.pseudoInverse() * r;
+    X -= d[0], Z -= d[1], yaw -= d[2];
+    if (d.frobeniusNorm() < 1e-10) break;
+  }
+  if (!linearize()) return INFINITY;
+  cMo = levelPlate(X, Y, Z, yaw);
+  return r.sumSquare();
+}
 
 }  // namespace
 
@@ -282,6 +334,9 @@ bool cutByBorder(const std::array<vpImagePoint, 4>& q, double margin, unsigned W
 struct Edge {
   double au, av, tu, tv, nu, nv;  // start, unit direction, outward unit normal
   double len, half_module;        // [px]; half a module across this edge
+  // Fraction of the edge left clear at each end, where the neighbouring edge enters: around the
+  // detector's corners, which may be a module off, 15 % (more than a module of 6 to 8).
+  double margin{0.15};
 };
 
 // The 4 edges of corners c around their centre (cu, cv), and the smallest module [px] of a black
@@ -308,13 +363,15 @@ bool tagEdges(const std::array<vpImagePoint, 4>& c, int modules, std::array<Edge
   return true;
 }
 
-// Profiles across an edge, clear of the corners where the neighbouring edge enters them: how many,
-// and where profile j of n crosses the edge.
-int profileCount(const Edge& e) { return std::clamp(static_cast<int>(e.len / 1.5), 6, 40); }
+// Profiles across an edge, clear of the corners where the neighbouring edge enters them: how many
+// (about one per pixel of edge), and where profile j of n crosses the edge.
+int profileCount(const Edge& e) { return std::clamp(static_cast<int>(e.len * (1.0 - 2.0 * e.margin) / 1.05), 6, 40); }
 void profileBase(const Edge& e, int j, int n, double& bu, double& bv) {
-  const double s = e.len * (0.15 + 0.7 * (j + 0.5) / n);
+  const double s = e.len * (e.margin + (1.0 - 2.0 * e.margin) * (j + 0.5) / n);
   bu = e.au + s * e.tu, bv = e.av + s * e.tv;
 }
+// Half the width of the window edgeLine integrates across edge E [px].
+double profileReach(const Edge& e) { return std::clamp(e.half_module, 1.2, 4.0); }
 // Mean of 3 samples around distance r along the edge's normal from (bu, bv).
 double mean3(const LinearImage& L, const Edge& e, double bu, double bv, double r) {
   return (L(bu + (r - 0.25) * e.nu, bv + (r - 0.25) * e.nv) + L(bu + r * e.nu, bv + r * e.nv) +
@@ -355,7 +412,7 @@ bool tagLevels(const LinearImage& L, const std::array<Edge, 4>& edges, double& b
 // of 1 - (I - black) / (white - black) over a window centred on the detector's edge, then once more
 // on the edge found); false if too few profiles fit in the image.
 bool edgeLine(const LinearImage& L, const Edge& E, double black, double white, Line& line) {
-  const double w = std::clamp(E.half_module, 1.2, 4.0), step = 0.5;
+  const double w = profileReach(E), step = 0.5;
   const int n = profileCount(E);
   std::vector<vpImagePoint> pts;
   for (int j = 0; j < n; ++j) {
@@ -377,6 +434,33 @@ bool edgeLine(const LinearImage& L, const Edge& E, double black, double white, L
   return static_cast<int>(pts.size()) >= n / 2 && fitLine(pts, line);
 }
 
+// Corners where the lines of `edges` meet (corner k on edges k - 1 and k); false if an edge
+// cannot be located or two lines do not meet.
+bool locateCorners(const LinearImage& L, const std::array<Edge, 4>& edges, double black, double white,
+                   std::array<vpImagePoint, 4>& corners) {
+  std::array<Line, 4> lines;
+  for (std::size_t k = 0; k < 4; ++k)
+    if (!edgeLine(L, edges[k], black, white, lines[k])) return false;
+  for (std::size_t k = 0; k < 4; ++k)
+    if (!intersect(lines[(k + 3) % 4], lines[k], corners[k])) return false;
+  return true;
+}
+
+// Edges between corners known to a fraction of a pixel: the profiles come as near the corners as
+// the neighbouring edge allows. That edge's image spreads 1.5 px from it (half a pixel's width,
+// and the pixel that bilinear reads span), and the ends of a profile's window come nearer to it
+// where the two edges' images do not meet square. The longer stretch of each edge fixes its direction better: the
+// plate's yaw rests on those directions (the perspective of its edges).
+void clearOfTheCorners(std::array<Edge, 4>& edges) {
+  for (std::size_t k = 0; k < 4; ++k) {
+    Edge& e = edges[k];
+    const Edge& prev = edges[(k + 3) % 4];
+    const Edge& next = edges[(k + 1) % 4];
+    const double skew = std::max(std::abs(e.tu * prev.tu + e.tv * prev.tv), std::abs(e.tu * next.tu + e.tv * next.tv));
+    e.margin = std::min(e.margin, (1.5 + profileReach(e) * skew) / e.len);
+  }
+}
+
 }  // namespace
 
 // The detector's two planar solutions (ViSP's tag frame) and their residuals; alt only if have_alt.
@@ -384,6 +468,7 @@ struct AprilTagTracker::PlanarSolutions {
   vpHomogeneousMatrix cMo, alt;
   double e1{0}, e2{INFINITY};
   bool have_alt{false};
+  std::vector<vpPoint> corners;  // the refined corners (tag frame and normalized image), if refined
 };
 
 void AprilTagTracker::rememberCorners(const std::array<vpImagePoint, 4>& c) {
@@ -417,10 +502,20 @@ void AprilTagTracker::addTagCorners(vpPose& pose, const std::array<vpImagePoint,
 
 MarkerMeasurement AprilTagTracker::measurementOf(const PlanarSolutions& s, MarkerMeasurement out) const {
   vpHomogeneousMatrix cMo = tagPoseFromVisp(s.cMo);
+  double e = s.e1;  // the residual of cMo
   if (s.have_alt) {
     const vpHomogeneousMatrix alt = tagPoseFromVisp(s.alt);
     // Close residuals: the plate stands vertical on its vehicle, take the more vertical one.
-    if (s.e2 < 3.0 * s.e1 && tilt(alt) < tilt(cMo)) cMo = alt;
+    if (s.e2 < 3.0 * s.e1 && tilt(alt) < tilt(cMo)) cMo = alt, e = s.e2;
+  }
+  // The plate stands vertical on its vehicle, the camera is level, both at heights the mounts
+  // give: the pose has 3 unknowns (X, Z, yaw), not 6, so the corners' errors move the range less.
+  // Kept where the corners agree with it (kLevelSlackPx).
+  if (!s.corners.empty() && e < kMaxPoseResidual) {
+    vpHomogeneousMatrix level;
+    const double e_level = fitLevelPlate(s.corners, cMo, mount_.height_m - marker_.height_m, level);
+    const double n = static_cast<double>(2 * s.corners.size());  // residual coordinates
+    if ((std::sqrt(e_level / n) - std::sqrt(e / n)) * camera_.cam.get_px() < kLevelSlackPx) cMo = level;
   }
   out.marker_x = cMo[0][3], out.marker_y = cMo[1][3], out.marker_z = cMo[2][3];
   const RangeBearing rb = predecessorFromMarker(cMo, mount_, marker_);
@@ -505,6 +600,7 @@ MarkerMeasurement AprilTagTracker::detectIn(const vpImage<unsigned char>& I, con
         pose.computePose(vpPose::VIRTUAL_VS, r.alt);
         r.e2 = pose.computeResidual(r.alt);
       }
+      r.corners = pose.getPoints();
       // Refined corners that no longer fit a square's image (the edge model moved one onto
       // another edge): the detector's stand.
       if (r.e1 < kMaxRefinedResidual) s = r, out.outline = quadOutline(refined);
@@ -522,16 +618,21 @@ bool AprilTagTracker::refineCorners(const vpImage<unsigned char>& I, const Pixel
   if (!tagEdges(c, border_modules_, edges, module)) return false;
   double black = 0.0, white = 0.0;
   if (!tagLevels(L, edges, black, white)) return false;
-  std::array<Line, 4> lines;
-  for (std::size_t k = 0; k < 4; ++k)
-    if (!edgeLine(L, edges[k], black, white, lines[k])) return false;
   std::array<vpImagePoint, 4> refined;
-  for (std::size_t k = 0; k < 4; ++k) {
-    // Corner k lies on edges k - 1 and k.
-    if (!intersect(lines[(k + 3) % 4], lines[k], refined[k])) return false;
-    // A corner the edge model moves by more than a module (the reach of its two half-module passes)
-    // is not the same corner.
+  if (!locateCorners(L, edges, black, white, refined)) return false;
+  // A corner the edge model moves by more than a module (the reach of its two half-module passes)
+  // is not the same corner.
+  for (std::size_t k = 0; k < 4; ++k)
     if (vpImagePoint::distance(refined[k], c[k]) > std::max(1.5, module)) return false;
+  // Once more, around the corners found so (clearOfTheCorners). Kept where it moves them by a
+  // fraction of a pixel: more, and it read something else than the edges' straight stretches.
+  double refined_module = 0.0;
+  std::array<vpImagePoint, 4> again;
+  if (tagEdges(refined, border_modules_, edges, refined_module)) {
+    clearOfTheCorners(edges);
+    bool near = locateCorners(L, edges, black, white, again);
+    for (std::size_t k = 0; k < 4 && near; ++k) near = vpImagePoint::distance(again[k], refined[k]) < 0.5;
+    if (near) refined = again;
   }
   c = refined;
   return true;

@@ -43,8 +43,9 @@ TEST(TransformedError, DerivativeMatchesFiniteDifference) {
 }
 
 TEST(TransformedError, OddWhenMarginsAreEqual) {
-  for (double xi : {0.01, 0.3, 0.7, 0.78}) {
-    EXPECT_DOUBLE_EQ(transformedError(-xi, kMb, kMb), -transformedError(xi, kMb, kMb));
+  // Exactly: a negative error is computed as the positive one of the swapped margins.
+  for (double xi : {1e-9, 0.01, 0.1234567, 0.3, 0.5, 0.7, 0.78}) {
+    EXPECT_EQ(transformedError(-xi, kMb, kMb), -transformedError(xi, kMb, kMb)) << xi;
     EXPECT_DOUBLE_EQ(transformedErrorDerivative(-xi, kMb, kMb), transformedErrorDerivative(xi, kMb, kMb));
   }
 }

@@ -10,7 +10,6 @@
 #include "test_helpers.hpp"
 
 #include <algorithm>
-#include <iostream>
 
 using namespace platoon;
 
@@ -240,10 +239,10 @@ MarkerMeasurement trackTagAt(const vpHomogeneousMatrix& cMo, const MarkerSpec& m
 TEST(AprilTagTracker, AFarPlateOnTheRearOfItsVehicle) {
   // The plate 1.9 m ahead, yawed: 26 px wide. The predecessor's reference point is 0.262 m in
   // front of it, so an error in the plate's yaw moves the bearing. Over these 12 frames:
-  // - range: the pose fitted as a level plate at the mounts' heights (X, Z, yaw), measured
-  //   0.022 / 0.083 % median / max (a free 6-DoF pose: 0.051 / 0.090 %);
+  // - range: the pose fitted as a level plate (X, Y, Z, yaw), measured 0.013 / 0.077 % median /
+  //   max (a free 6-DoF pose: 0.051 / 0.090 %);
   // - bearing: the edges located a second time, to within 1.5 px of the corners found the first
-  //   time, measured 0.013 / 0.12 deg (the middle 70 % of each edge alone: 0.033 / 0.12 deg).
+  //   time, measured 0.012 / 0.115 deg (the middle 70 % of each edge alone: 0.033 / 0.12 deg).
   const MarkerSpec m = plateOnRear();
   std::vector<double> range_errs, bearing_errs;
   unsigned seed = 1;
@@ -258,31 +257,36 @@ TEST(AprilTagTracker, AFarPlateOnTheRearOfItsVehicle) {
     }
   const double range_max = *std::max_element(range_errs.begin(), range_errs.end());
   const double bearing_max = *std::max_element(bearing_errs.begin(), bearing_errs.end());
-  std::cout << "range error median " << median(range_errs) << " %, max " << range_max << " %; bearing error median "
-            << median(bearing_errs) << " deg, max " << bearing_max << " deg\n";
   EXPECT_LT(median(range_errs), 0.04);
   EXPECT_LT(range_max, 0.16);
   EXPECT_LT(median(bearing_errs), 0.022);
   EXPECT_LT(bearing_max, 0.24);
 }
 
-TEST(AprilTagTracker, APlateOffTheMountsLevelKeepsItsFreePose) {
-  // The level plate is an assumption about the world: where the corners contradict it (a camera
-  // pitched by 2 deg, or a tag 3 cm higher than its mount says) the free pose is kept, and the
-  // range and bearing are those of the tag actually seen.
+TEST(AprilTagTracker, APlateOffItsMountHeightOrSeenByAPitchedCamera) {
+  // The level plate assumes a vertical plate and a level camera, not the mounts' heights: a tag 3 cm
+  // higher than its mount says is measured as exactly as on its mount (measured 0.006 %,
+  // 0.03 deg). A camera pitched by 2 deg sees the plate pitched, which the fit cannot follow: the
+  // range reads short by about 0.3 % per degree (measured 0.63 %, bearing 0.09 deg off), where the
+  // free pose would be within 0.3 %. (A fixed height would read 1 % off for 0.05 deg.)
   const MarkerSpec m = plateOnRear();
   const Pose2 pred{1.3, 0.25, deg2rad(15)};
   MarkerSpec higher = m;
   higher.height_m += 0.03;
   const vpHomogeneousMatrix pitched =
       vpHomogeneousMatrix(0, 0, 0, deg2rad(2), 0, 0) * markerInCamera(Pose2{}, pred, kCameraMount, m);
-  for (const auto& [cMo, what] : std::vector<std::pair<vpHomogeneousMatrix, const char*>>{
-           {pitched, "camera pitched"}, {markerInCamera(Pose2{}, pred, kCameraMount, higher), "tag higher"}}) {
-    const MarkerMeasurement r = trackTagAt(cMo, m, 1);
-    ASSERT_TRUE(r.valid()) << what << ": " << toString(r.status);
-    const RangeBearing seen = predecessorFromMarker(cMo, kCameraMount, m);
-    EXPECT_NEAR(r.range, seen.range, 0.003 * seen.range) << what;
-    EXPECT_NEAR(r.bearing, seen.bearing, deg2rad(0.1)) << what;
-    EXPECT_NEAR(r.marker_y, cMo[1][3], 0.003) << what;
+  struct Case {
+    vpHomogeneousMatrix cMo;
+    const char* what;
+    double range_tol, bearing_tol_deg;
+  };
+  for (const Case& c : {Case{markerInCamera(Pose2{}, pred, kCameraMount, higher), "tag higher", 0.001, 0.06},
+                        Case{pitched, "camera pitched", 0.01, 0.15}}) {
+    const MarkerMeasurement r = trackTagAt(c.cMo, m, 1);
+    ASSERT_TRUE(r.valid()) << c.what << ": " << toString(r.status);
+    const RangeBearing seen = predecessorFromMarker(c.cMo, kCameraMount, m);
+    EXPECT_NEAR(r.range, seen.range, c.range_tol * seen.range) << c.what;
+    EXPECT_NEAR(r.bearing, seen.bearing, deg2rad(c.bearing_tol_deg)) << c.what;
+    EXPECT_NEAR(r.marker_y, c.cMo[1][3], 0.003) << c.what;
   }
 }

@@ -51,3 +51,32 @@ TEST(IdealSensor, SeededNoiseIsReproducibleAndHasTheRightSpread) {
   }
   EXPECT_NEAR(std::sqrt(sum2 / n), 0.01, 0.0003);
 }
+
+TEST(IdealSensor, MeasureAllFromTheTruthIsMeasureFollowerByFollower) {
+  // Three followers (the last out of view), noisy: the same values and the same noise draws, in
+  // the same order, whether measured from the loop's truth or one by one; without the truth,
+  // measureAll measures one by one.
+  const RangeBearingNoise noise{0.01, deg2rad(0.2)};
+  const std::vector<Pose2> poses{Pose2{3.0, 0.2, 0.1}, Pose2{2.2, 0.0, 0.05}, Pose2{1.4, -0.3, 0.0}, Pose2{-1.0, 0, 0}};
+  const std::vector<Command> commands(poses.size());
+  std::vector<RangeBearing> truth;
+  for (std::size_t i = 1; i < poses.size(); ++i) truth.push_back(rangeBearing(poses[i], poses[i - 1]));
+  IdealSensor one(FieldOfView{2.0, deg2rad(90)}, noise, 7), all(FieldOfView{2.0, deg2rad(90)}, noise, 7),
+      no_truth(FieldOfView{2.0, deg2rad(90)}, noise, 7);
+  for (int step = 0; step < 3; ++step) {
+    std::vector<Measurement> from_truth, without;
+    all.measureAll(poses, commands, truth, 0.0, from_truth);
+    no_truth.measureAll(poses, commands, {}, 0.0, without);
+    ASSERT_EQ(from_truth.size(), 3u);
+    ASSERT_EQ(without.size(), 3u);
+    for (std::size_t i = 1; i < poses.size(); ++i) {
+      const Measurement m = one.measure(poses, commands, i, 0.0);
+      for (const Measurement& other : {from_truth[i - 1], without[i - 1]}) {
+        EXPECT_EQ(other.visible, m.visible) << i;
+        EXPECT_EQ(other.range, m.range) << i;
+        EXPECT_EQ(other.bearing, m.bearing) << i;
+      }
+    }
+    EXPECT_FALSE(from_truth[2].visible);  // 2.4 m behind its predecessor
+  }
+}

@@ -15,7 +15,7 @@ namespace {
 using platoon::test::expectWithin;
 using platoon::test::povrayStats;
 
-// 100 % detected, range 0.07 / 0.24 %, bearing 0.034 / 0.39 deg, 0 wrong (the bearing error is the
+// 100 % detected, range 0.06 / 0.31 %, bearing 0.031 / 0.35 deg, 0 wrong (the bearing error is the
 // plate's yaw error through the 0.262 m from the plate to the predecessor's reference point).
 TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) {
   expectWithin(povrayStats("apriltag"), {98.0, 0.12, 0.48, 0.06, 0.78});
@@ -95,8 +95,8 @@ TEST(PovrayGuard, APlateInShadeBesideABrightDoorIsFound) {
 // Frame 78: a plate 1.87 m away, yawed 13 deg, 28 px wide, a robot further ahead beside it. Its
 // refined corners are off by up to 0.16 px (mostly POV-Ray's anti-aliasing at depth 3, which
 // quantizes edge coverage: frame 14 rendered at depth 5 has its corners off by half as much). A
-// free 6-DoF pose makes that a range 1.19 % short; the level plate at the mounts' heights
-// (3 unknowns) reads it 0.18 % off.
+// free 6-DoF pose makes that a range 1.19 % short; the level plate (X, Y, Z, yaw) reads it 0.14 %
+// short.
 TEST(PovrayGuard, AFarYawedPlateIsMeasuredAsALevelPlate) {
   const auto set = oneFrame("apriltag", "frame_0078.png");
   ASSERT_EQ(set.frames.size(), 1u);

@@ -41,17 +41,21 @@ const char* toString(ControlStatus status) {
   return "unknown";
 }
 
+namespace {
+// eps for xi >= 0: (1 + a) / (1 - b) = 1 + (a + b) / (1 - b), one log1p with full relative
+// precision near xi = 0, where eps is nearly linear; 1 - b is exact near the upper edge (b >= 1/2).
+double transformedErrorOfNonNegative(double xi, double m_lower, double m_upper) {
+  const double a = xi / m_lower, b = xi / m_upper;
+  return std::log1p((a + b) / (1.0 - b));
+}
+}  // namespace
+
 double transformedError(double xi, double m_lower, double m_upper) {
-  const double a = xi / m_lower;
-  const double b = xi / m_upper;
-  // (1 + a) / (1 - b) = 1 + (a + b) / (1 - b): one log1p instead of two, with full relative precision
-  // near xi = 0, where eps is nearly linear (within half the margins its error is at most 5e-16,
-  // absolute and relative, against 3e-16 for two log1p; up to the clamp it differs from theirs by at
-  // most 2e-15, |eps| <= 14.5). Near the lower edge, where 1 + a is small, two log1p: the quotient
-  // would round 1 + a relative to 1, and log1p(a) is exactly the negative of the upper edge's
-  // log1p(-b) when Ml = Mu.
-  if (a >= -0.5) return std::log1p((a + b) / (1.0 - b));
-  return std::log1p(a) - std::log1p(-b);
+  // eps(-xi; Ml, Mu) = -eps(xi; Mu, Ml): a negative error is the non-negative one of the swapped
+  // margins, so eps is exactly odd when Ml = Mu (one log1p instead of two; error at most 4.4e-16
+  // relative).
+  return xi < 0.0 ? -transformedErrorOfNonNegative(-xi, m_upper, m_lower)
+                  : transformedErrorOfNonNegative(xi, m_lower, m_upper);
 }
 
 double transformedErrorDerivative(double xi, double m_lower, double m_upper) {

@@ -10,7 +10,7 @@ namespace {
 bool same(double a, double b) { return a == b && std::signbit(a) == std::signbit(b); }
 
 // sin(x) / x and cos(x) of the arc's half turn. For |x| <= 1/8 (every follower at up to 7.5 rad/s and
-// 30 Hz) from their Taylor series to x^10, whose first term left out is below 3e-20 (x^12 / 12!):
+// 30 Hz) from their Taylor series to x^10, whose first term left out is at most 3.1e-20 (x^12 / 12!):
 // as exact as libm's, and no division or 0/0 at x = 0. The terms are summed in pairs (powers x^2,
 // x^4, x^8 first), smallest first, for a shorter chain of dependent operations than Horner's.
 struct HalfTurn {

@@ -101,10 +101,10 @@ bool intersect(const Line& a, const Line& b, vpImagePoint& p) {
 // errors) above which the corners are not a square's image.
 constexpr double kMaxPoseResidual = 1e-4;
 
-// How much worse [px rms] the level plate at the mounts' heights may reproject the refined corners
-// than the free pose does. The edge model's corners are good to about 0.15 px (the level fit's rms
-// on our grids and on the POV-Ray set), while a camera pitched by 0.5 deg moves the tag's image by
-// 2.8 px, and a mount height off by 1 cm by 1.6 px at 2 m (more when nearer).
+// How much worse [px rms per coordinate] the level plate may reproject the refined corners than the
+// free pose does: the edge model's corners are good to about 0.15 px (their bias on the POV-Ray set;
+// their noise is a few hundredths). A plate's image that contradicts a level plate by more keeps
+// the free pose.
 constexpr double kLevelSlackPx = 0.25;
 
 // The detector thresholds each pixel at the middle of its neighbourhood's darkest and brightest
@@ -144,17 +144,16 @@ vpHomogeneousMatrix levelPlate(double X, double Y, double Z, double yaw) {
   return M;
 }
 
-// The level plate whose centre is at camera-frame height Y [m] that best reprojects the corners
-// `pts` (ViSP's tag frame oX, oY; normalized image x, y): Gauss-Newton on (X, Z, yaw) from
-// `start`. Returns the sum of squared normalized residuals of `cMo` (vpPose::computeResidual's
-// measure), INFINITY if the fit puts a corner behind the camera.
-double fitLevelPlate(const std::vector<vpPoint>& pts, const vpHomogeneousMatrix& start, double Y,
-                     vpHomogeneousMatrix& cMo) {
-  double X = start[0][3], Z = start[2][3], yaw = std::atan2(start[0][2], start[2][2]);
+// The level plate (no roll, no pitch in the camera frame) that best reprojects the corners `pts`
+// (ViSP's tag frame oX, oY; normalized image x, y): Gauss-Newton on (X, Y, Z, yaw) from `start`.
+// Returns the sum of squared normalized residuals of `cMo` (vpPose::computeResidual's measure),
+// INFINITY if the fit puts a corner behind the camera.
+double fitLevelPlate(const std::vector<vpPoint>& pts, const vpHomogeneousMatrix& start, vpHomogeneousMatrix& cMo) {
+  double X = start[0][3], Y = start[1][3], Z = start[2][3], yaw = std::atan2(start[0][2], start[2][2]);
   const auto n = static_cast<unsigned>(2 * pts.size());
-  vpMatrix J(n, 3);
+  vpMatrix J(n, 4);
   vpColVector r(n);
-  // Residuals r and their Jacobian J at (X, Z, yaw); false for a corner behind the camera.
+  // Residuals r and their Jacobian J at (X, Y, Z, yaw); false for a corner behind the camera.
   auto linearize = [&]() {
     const double c = std::cos(yaw), s = std::sin(yaw);
     for (unsigned k = 0; k < pts.size(); ++k) {
@@ -163,15 +162,16 @@ double fitLevelPlate(const std::vector<vpPoint>& pts, const vpHomogeneousMatrix&
       if (!(Zc > 0.0)) return false;
       const double iz = 1.0 / Zc, dXc = -s * ox, dZc = -c * ox;  // d/dyaw of Xc and Zc
       r[2 * k] = Xc * iz - pts[k].get_x(), r[2 * k + 1] = Yc * iz - pts[k].get_y();
-      J[2 * k][0] = iz, J[2 * k][1] = -Xc * iz * iz, J[2 * k][2] = (dXc - Xc * iz * dZc) * iz;
-      J[2 * k + 1][0] = 0.0, J[2 * k + 1][1] = -Yc * iz * iz, J[2 * k + 1][2] = -Yc * iz * iz * dZc;
+      J[2 * k][0] = iz, J[2 * k][1] = 0.0, J[2 * k][2] = -Xc * iz * iz, J[2 * k][3] = (dXc - Xc * iz * dZc) * iz;
+      J[2 * k + 1][0] = 0.0, J[2 * k + 1][1] = iz, J[2 * k + 1][2] = -Yc * iz * iz;
+      J[2 * k + 1][3] = -Yc * iz * iz * dZc;
     }
     return true;
   };
   for (int it = 0; it < 10; ++it) {
     if (!linearize()) return INFINITY;
     const vpColVector d = J.pseudoInverse() * r;
-    X -= d[0], Z -= d[1], yaw -= d[2];
+    X -= d[0], Y -= d[1], Z -= d[2], yaw -= d[3];
     if (d.frobeniusNorm() < 1e-10) break;
   }
   if (!linearize()) return INFINITY;
@@ -508,12 +508,14 @@ MarkerMeasurement AprilTagTracker::measurementOf(const PlanarSolutions& s, Marke
     // Close residuals: the plate stands vertical on its vehicle, take the more vertical one.
     if (s.e2 < 3.0 * s.e1 && tilt(alt) < tilt(cMo)) cMo = alt, e = s.e2;
   }
-  // The plate stands vertical on its vehicle, the camera is level, both at heights the mounts
-  // give: the pose has 3 unknowns (X, Z, yaw), not 6, so the corners' errors move the range less.
-  // Kept where the corners agree with it (kLevelSlackPx).
+  // The plate stands vertical on its vehicle and the camera is level: the pose has 4 unknowns
+  // (X, Y, Z, yaw), not 6, so the corners' errors move the range and yaw less. The height is left
+  // free although the mounts give it: a camera pitched by 0.05 deg moves the tag's image by 0.3 px,
+  // which a fixed height would read as 1 % of the range at 2 m. Kept where the corners agree with
+  // it (kLevelSlackPx).
   if (!s.corners.empty() && e < kMaxPoseResidual) {
     vpHomogeneousMatrix level;
-    const double e_level = fitLevelPlate(s.corners, cMo, mount_.height_m - marker_.height_m, level);
+    const double e_level = fitLevelPlate(s.corners, cMo, level);
     const double n = static_cast<double>(2 * s.corners.size());  // residual coordinates
     if ((std::sqrt(e_level / n) - std::sqrt(e / n)) * camera_.cam.get_px() < kLevelSlackPx) cMo = level;
   }
@@ -596,7 +598,9 @@ MarkerMeasurement AprilTagTracker::detectIn(const vpImage<unsigned char>& I, con
       PlanarSolutions r = s;
       pose.computePose(vpPose::VIRTUAL_VS, r.cMo);
       r.e1 = pose.computeResidual(r.cMo);
-      if (r.have_alt && r.e2 < 3.0 * err[i]) {
+      // (An alternative the detector did not find close is no candidate for these corners.)
+      r.have_alt = r.have_alt && r.e2 < 3.0 * err[i];
+      if (r.have_alt) {
         pose.computePose(vpPose::VIRTUAL_VS, r.alt);
         r.e2 = pose.computeResidual(r.alt);
       }
@@ -605,7 +609,12 @@ MarkerMeasurement AprilTagTracker::detectIn(const vpImage<unsigned char>& I, con
       // another edge): the detector's stand.
       if (r.e1 < kMaxRefinedResidual) s = r, out.outline = quadOutline(refined);
     }
-    return measurementOf(s, out);
+    out = measurementOf(s, out);
+    // On log intensity the detector's own corners lie inside the black square (its threshold sits
+    // nearer black): only refined corners give a value.
+    if (input == DetectorInput::log_intensity && s.corners.empty() && out.valid())
+      out.status = TrackStatus::pose_ambiguous;
+    return out;
   }
   return out;  // not_found
 }
@@ -620,8 +629,8 @@ bool AprilTagTracker::refineCorners(const vpImage<unsigned char>& I, const Pixel
   if (!tagLevels(L, edges, black, white)) return false;
   std::array<vpImagePoint, 4> refined;
   if (!locateCorners(L, edges, black, white, refined)) return false;
-  // A corner the edge model moves by more than a module (the reach of its two half-module passes)
-  // is not the same corner.
+  // A corner the edge model moves by more than a module is not the same corner (each edge moves by
+  // half a module at most, their intersection by more where they meet obliquely).
   for (std::size_t k = 0; k < 4; ++k)
     if (vpImagePoint::distance(refined[k], c[k]) > std::max(1.5, module)) return false;
   // Once more, around the corners found so (clearOfTheCorners). Kept where it moves them by a

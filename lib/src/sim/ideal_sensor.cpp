@@ -12,9 +12,10 @@ Measurement IdealSensor::measure(const std::vector<Pose2>& poses, const std::vec
   return measured(rangeBearing(poses[follower], poses[follower - 1]));
 }
 
-void IdealSensor::measureAll(const std::vector<Pose2>& poses, const std::vector<Command>&,
-                             const std::vector<RangeBearing>& truth, double, std::vector<Measurement>& out) {
+void IdealSensor::measureAll(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
+                             const std::vector<RangeBearing>& truth, double t, std::vector<Measurement>& out) {
   out.resize(poses.size() - 1);
+  if (truth.size() != out.size()) return Sensor::measureAll(poses, commands, truth, t, out);  // measure() each
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = measured(truth[i]);
 }
 

@@ -20,13 +20,14 @@
 // of them: the longer stretch fixes each edge's direction better, and with it the plate's yaw.
 // The pose is then refined from those corners by virtual visual servoing (vpPose), from both of
 // the detector's planar solutions.
-// Level plate: the plate stands vertical on its vehicle and the camera is level, both at heights
-// the mounts give, so the plate's pose has 3 unknowns (X, Z, yaw), not 6. It is fitted again so
-// (Gauss-Newton from the free pose) and kept where it reprojects the corners within 0.25 px rms
-// of the free pose; otherwise (a tilted camera, wrong mounts) the free pose stands. Fewer
-// unknowns, less of the corners' error in the range. The bearing error is the plate's yaw error
-// times the distance from the plate to the predecessor's reference point: the yaw of a 0.16 m
-// plate at 2 m rests on the perspective of its edges (a trapezoid of a fraction of a pixel).
+// Level plate: the plate stands vertical on its vehicle and the camera is level, so the plate's
+// pose has 4 unknowns (X, Y, Z, yaw), not 6. It is fitted again so (Gauss-Newton from the free
+// pose) and kept where it reprojects the corners within 0.25 px rms of the free pose. Fewer
+// unknowns, less of the corners' error in the range and yaw. The height stays free: fixed at the
+// mounts' value it would turn a camera pitch of 0.05 deg into 1 % of range at 2 m. A camera pitched
+// by 2 deg costs about 0.6 % of range. The bearing error is the plate's yaw error times the
+// distance from the plate to the predecessor's reference point: the yaw of a 0.16 m plate at 2 m
+// rests on the perspective of its edges (a trapezoid of a fraction of a pixel).
 // Planar pose flips: the detector also returns the second planar solution and both residuals. When
 // the two are close (ratio < 3), the solution whose plate is nearer to vertical wins: the marker
 // stands on a vehicle on the ground, so its normal is horizontal. Corners that no square's image

@@ -101,6 +101,10 @@ bool intersect(const Line& a, const Line& b, vpImagePoint& p) {
 // errors) above which the corners are not a square's image.
 constexpr double kMaxPoseResidual = 1e-4;
 
+// The same for refined corners: a clean refinement fits to about 1e-7 (0.05 px rms), on the
+// POV-Ray set 99 % under 5e-7; above 1e-5 (0.5 px rms at f = 320 px) a corner is off its edge.
+constexpr double kMaxRefinedResidual = 1e-5;
+
 // How much worse [px rms per coordinate] the level plate may reproject the refined corners than the
 // free pose does: the edge model's corners are good to about 0.15 px (their bias on the POV-Ray set;
 // their noise is a few hundredths). A plate's image that contradicts a level plate by more keeps
@@ -125,10 +129,6 @@ std::array<unsigned char, 256> logTone(const CameraResponse& response) {
   }
   return tone;
 }
-
-// The same for refined corners: a clean refinement fits to about 1e-7 (0.05 px rms), on the
-// POV-Ray set 99 % under 5e-7; above 1e-5 (0.5 px rms at f = 320 px) a corner is off its edge.
-constexpr double kMaxRefinedResidual = 1e-5;
 
 // |camera-frame y of the plate normal|: 0 for a vertical plate seen by a level camera.
 double tilt(const vpHomogeneousMatrix& cMo) { return std::abs(cMo[1][2]); }
@@ -449,8 +449,8 @@ bool locateCorners(const LinearImage& L, const std::array<Edge, 4>& edges, doubl
 // Edges between corners known to a fraction of a pixel: the profiles come as near the corners as
 // the neighbouring edge allows. That edge's image spreads 1.5 px from it (half a pixel's width,
 // and the pixel that bilinear reads span), and the ends of a profile's window come nearer to it
-// where the two edges' images do not meet square. The longer stretch of each edge fixes its direction better: the
-// plate's yaw rests on those directions (the perspective of its edges).
+// where the two edges' images do not meet square. The longer stretch of each edge fixes its
+// direction better: the plate's yaw rests on those directions (the perspective of its edges).
 void clearOfTheCorners(std::array<Edge, 4>& edges) {
   for (std::size_t k = 0; k < 4; ++k) {
     Edge& e = edges[k];

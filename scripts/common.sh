@@ -15,7 +15,9 @@ build() {
 }
 
 # The sanitizer build in build-asan/: clang with AddressSanitizer + UBSan, tests and fuzz targets
-# (tests/fuzz/, libFuzzer), one build for both.
+# (tests/fuzz/, libFuzzer), one build for both. Line tables are all the debug information the
+# sanitizers' reports use (file and line of each frame), and they compile faster than full -g.
 sanitized_dir="$root/build-asan"
-sanitized_options=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DPLATOON_BUILD_TESTS=ON
+sanitized_options=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG"
+                   -DCMAKE_CXX_COMPILER=clang++ -DPLATOON_BUILD_TESTS=ON
                    -DPLATOON_BUILD_BENCHMARKS=OFF -DPLATOON_SANITIZE=ON -DPLATOON_FUZZ=ON)

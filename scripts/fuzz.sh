@@ -21,33 +21,55 @@ fi
 cmake --build "$sanitized_dir" -j "$jobs" --target "${targets[@]/#/fuzz_}" > "$sanitized_dir/fuzz-build.log" 2>&1 ||
   { tail -n 40 "$sanitized_dir/fuzz-build.log" >&2; exit 1; }
 
-failed=0
-for t in "${targets[@]}"; do
-  out="$sanitized_dir/fuzz/$t"
+# fuzz_target T: fuzzes T; its lines for the report go to build-asan/fuzz/T/report, and
+# build-asan/fuzz/T/failed marks a failure.
+fuzz_target() {
+  local t=$1 out="$sanitized_dir/fuzz/$1" status=0
   mkdir -p "$out/corpus"
-  # shellcheck disable=SC2086  # PLATOON_FUZZ_FLAGS holds several flags
-  status=0
-  rm -f "$out"/sanitizer.*
+  rm -f "$out"/sanitizer.* "$out/failed"
   # The sanitizers' reports go to files too: a crash while the code under test has silenced stderr
   # (OpenCV's decoders run that way) would otherwise leave no trace in the log.
+  # shellcheck disable=SC2086  # PLATOON_FUZZ_FLAGS holds several flags
   ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}log_path=$out/sanitizer" \
   UBSAN_OPTIONS="${UBSAN_OPTIONS:+$UBSAN_OPTIONS:}log_path=$out/sanitizer" \
   "$sanitized_dir/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=25 -rss_limit_mb=4096 -print_final_stats=1 \
       -artifact_prefix="$out/" ${PLATOON_FUZZ_FLAGS:-} "$out/corpus" "$root/tests/fuzz/corpus/$t" > "$out/fuzz.log" 2>&1 || status=$?
   if [ "$status" -ne 0 ]; then
-    failed=1
-    # The exit status says how it ended (>128: killed by signal status-128); the log's tail says why.
-    echo "fuzz: $t: FAILED with exit status $status (log: $out/fuzz.log), its last lines:" >&2
-    tail -n 25 "$out/fuzz.log" | cut -c 1-300 >&2 || true
-    for f in "$out"/sanitizer.*; do [ -e "$f" ] && { echo "$f:"; head -n 30 "$f" | cut -c 1-300; } >&2; done
-    ls "$out"/crash-* "$out"/timeout-* "$out"/oom-* "$out"/leak-* 2>/dev/null >&2 || true
-    continue
+    touch "$out/failed"
+    {
+      # The exit status says how it ended (>128: killed by signal status-128); the log's tail says why.
+      echo "fuzz: $t: FAILED with exit status $status (log: $out/fuzz.log), its last lines:"
+      tail -n 25 "$out/fuzz.log" | cut -c 1-300 || true
+      for f in "$out"/sanitizer.*; do [ -e "$f" ] && { echo "$f:"; head -n 30 "$f" | cut -c 1-300; }; done
+      ls "$out"/crash-* "$out"/timeout-* "$out"/oom-* "$out"/leak-* 2>/dev/null || true
+    } > "$out/report"
+    return
   fi
+  local runs time_s last cov ft
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$out/fuzz.log")
   time_s=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$out/fuzz.log")
   last=$(grep -E '^#[0-9]+' "$out/fuzz.log" | tail -n 1)
   cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<< "$last")
   ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<< "$last")
-  echo "fuzz: $t: $runs executions in ${time_s:-?} s, cov: $cov, ft: $ft, no crash"
+  echo "fuzz: $t: $runs executions in ${time_s:-?} s, cov: $cov, ft: $ft, no crash" > "$out/report"
+}
+
+# As many targets at once as there are cores (each libFuzzer process is single-threaded).
+echo "fuzz: ${#targets[@]} targets, $seconds s each, $jobs at a time"
+for t in "${targets[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+  fuzz_target "$t" &
+done
+wait
+
+failed=0
+for t in "${targets[@]}"; do
+  out="$sanitized_dir/fuzz/$t"
+  if [ -e "$out/failed" ]; then
+    failed=1
+    cat "$out/report" >&2
+  else
+    cat "$out/report"
+  fi
 done
 exit "$failed"

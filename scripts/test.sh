@@ -15,9 +15,10 @@ start=$SECONDS
 if [ "${PLATOON_SANITIZE:-OFF}" = "ON" ]; then
   # The closed loops through images (label image_loop) take some 15 minutes each there, and the
   # platoon over ROS (label ros, five processes) several: they run in the Release build; their parts
-  # (renderer, trackers, simulation, message conversions) run here in their own tests. The
+  # (renderer, trackers, simulation, message conversions) run here in their own tests. So do the
+  # tests that run again, over many frames, code that shorter tests run here (label long). The
   # installed package (label install) is the Release build's: its consumers are not sanitized.
-  exclude="targets|image_loop|ros|install"
+  exclude="targets|image_loop|ros|install|long"
   dir="$sanitized_dir"
   build "$dir" "${sanitized_options[@]}"
 else

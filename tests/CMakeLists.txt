@@ -1,15 +1,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per library module, mirroring lib/. `LABEL x` tags its tests (ctest -L x).
+# One test program per library module, mirroring lib/. `LABEL x` tags its tests (ctest -L x);
+# `LONG pattern...` after the sources (gtest filter patterns) tags those tests `long` instead: tests that run, over many
+# frames, code that shorter tests already run, which the sanitizer build leaves out (scripts/test.sh).
 function(platoon_add_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL" "")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL" "LONG")
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE platoon::platoon GTest::gtest_main platoon_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE PLATOON_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                              PLATOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  if(arg_LABEL)
+  if(arg_LONG)
+    string(JOIN ":" long ${arg_LONG})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${long}" PROPERTIES LABELS long)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${long}")
+  elseif(arg_LABEL)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${arg_LABEL})
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -72,7 +78,10 @@ platoon_add_test(test_validation
   validation/camera_convention_test.cpp
   validation/povray_set_test.cpp
   validation/real_negatives_test.cpp
-  validation/povray_guard_test.cpp)
+  validation/povray_guard_test.cpp
+  # A tracker over the 218 frames of real footage in order. Those frames, and tracking mode, each
+  # run under the sanitizers in the other tests.
+  LONG RealNegatives.NoMeasurementFromOneTrackerOverTheWholeSequence)
 target_compile_definitions(test_validation PRIVATE PLATOON_POVRAY="${PLATOON_POVRAY}")
 if(PLATOON_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # As for lib/src/io/sources/image_sequence.cpp (lib/CMakeLists.txt): GCC 12's false positive in <regex>.
@@ -103,6 +112,9 @@ add_test(NAME app.platoon_track_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_track_cli_test.sh $<TARGET_FILE:platoon-track> ${PROJECT_SOURCE_DIR}/data)
 add_test(NAME app.platoon_accuracy_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_accuracy_cli_test.sh $<TARGET_FILE:platoon-accuracy> ${PROJECT_SOURCE_DIR}/data)
+# The POV-Ray sets again, through the app and with ViSP's detector beside ours (PovrayGuard runs
+# our trackers over them under the sanitizers).
+set_tests_properties(app.platoon_accuracy_cli PROPERTIES LABELS long)
 add_test(NAME app.platoon_calibrate_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_calibrate_cli_test.sh $<TARGET_FILE:platoon-calibrate>
           $<TARGET_FILE:platoon-track> ${PROJECT_SOURCE_DIR}/data)
@@ -119,9 +131,10 @@ foreach(entry IN LISTS platoon_bad_inputs)
   add_test(NAME app.bad_input.${id}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_input_test.sh ${id} $<TARGET_FILE_DIR:platoon-sim>
             ${PROJECT_SOURCE_DIR}/data)
-  if(PLATOON_SANITIZE)
+  if(PLATOON_SANITIZE AND id MATCHES "^video_")
     # A file that is no video makes OpenCV probe cameras through libraries that leak (lsan.supp);
-    # the slow unwinder gives LeakSanitizer the stacks those suppressions match.
+    # the slow unwinder gives LeakSanitizer the stacks those suppressions match. Only there: it
+    # doubles the time of a run.
     set_tests_properties(app.bad_input.${id} PROPERTIES
       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:fast_unwind_on_malloc=0:print_suppressions=0")
   endif()

@@ -1,5 +1,7 @@
 #include "platoon/core/thread_pool.hpp"
 
+#include <sched.h>
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -55,5 +57,20 @@ TEST(ThreadPool, RethrowsATasksExceptionAfterTheOthersFinished) {
 }
 
 TEST(ThreadPool, ZeroMeansTheCoresAvailable) {
-  EXPECT_EQ(ThreadPool(0).threads(), std::max(1u, std::thread::hardware_concurrency()));
+  cpu_set_t allowed;
+  ASSERT_EQ(sched_getaffinity(0, sizeof allowed, &allowed), 0);
+  EXPECT_EQ(ThreadPool(0).threads(), static_cast<unsigned>(CPU_COUNT(&allowed)));
+
+  // Restricted to one core (as by taskset -c), the pool has one thread whatever the machine has.
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu)
+    if (CPU_ISSET(cpu, &allowed)) {
+      CPU_SET(cpu, &one);
+      break;
+    }
+  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+  const unsigned restricted = ThreadPool(0).threads();
+  ASSERT_EQ(sched_setaffinity(0, sizeof allowed, &allowed), 0);
+  EXPECT_EQ(restricted, 1u);
 }

@@ -1,11 +1,20 @@
 #include "platoon/core/thread_pool.hpp"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <utility>
 
 namespace platoon {
 
-unsigned ThreadPool::hardwareThreads() { return std::max(1u, std::thread::hardware_concurrency()); }
+unsigned ThreadPool::hardwareThreads() {
+  // The cores this process may run on (taskset, a container's cpuset), as nproc counts them:
+  // std::thread::hardware_concurrency counts the machine's, and more threads than cores only wait.
+  cpu_set_t allowed;
+  if (sched_getaffinity(0, sizeof allowed, &allowed) == 0 && CPU_COUNT(&allowed) > 0)
+    return static_cast<unsigned>(CPU_COUNT(&allowed));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
 
 ThreadPool::ThreadPool(unsigned threads) {
   const unsigned n = threads == 0 ? hardwareThreads() : threads;

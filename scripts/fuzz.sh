@@ -26,7 +26,7 @@ cmake --build "$sanitized_dir" -j "$jobs" --target "${targets[@]/#/fuzz_}" > "$s
 fuzz_target() {
   local t=$1 out="$sanitized_dir/fuzz/$1" status=0
   mkdir -p "$out/corpus"
-  rm -f "$out"/sanitizer.* "$out/failed"
+  rm -f "$out"/sanitizer.* "$out/failed" "$out/report"
   # The sanitizers' reports go to files too: a crash while the code under test has silenced stderr
   # (OpenCV's decoders run that way) would otherwise leave no trace in the log.
   # shellcheck disable=SC2086  # PLATOON_FUZZ_FLAGS holds several flags
@@ -65,7 +65,10 @@ wait
 failed=0
 for t in "${targets[@]}"; do
   out="$sanitized_dir/fuzz/$t"
-  if [ -e "$out/failed" ]; then
+  if [ ! -e "$out/report" ]; then
+    failed=1
+    echo "fuzz: $t: FAILED: its run ended without a report (see $out/fuzz.log)" >&2
+  elif [ -e "$out/failed" ]; then
     failed=1
     cat "$out/report" >&2
   else

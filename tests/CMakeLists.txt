@@ -1,9 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per library module, mirroring lib/. `LABEL x` tags its tests (ctest -L x);
-# `LONG pattern...` after the sources (gtest filter patterns) tags those tests `long` instead: tests that run, over many
-# frames, code that shorter tests already run, which the sanitizer build leaves out (scripts/test.sh).
+# One test program per library module, mirroring lib/. `LABEL x` tags its tests (ctest -L x).
+# `LONG pattern...`, after the sources, tags the tests those gtest patterns match `long` instead:
+# tests that run again, over many frames, code that shorter tests run, which the sanitizer build
+# leaves out (scripts/test.sh).
 function(platoon_add_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL" "LONG")
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})

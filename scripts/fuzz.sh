@@ -26,7 +26,7 @@ cmake --build "$sanitized_dir" -j "$jobs" --target "${targets[@]/#/fuzz_}" > "$s
 fuzz_target() {
   local t=$1 out="$sanitized_dir/fuzz/$1" status=0
   mkdir -p "$out/corpus"
-  rm -f "$out"/sanitizer.* "$out/failed" "$out/report"
+  rm -f "$out"/sanitizer.*
   # The sanitizers' reports go to files too: a crash while the code under test has silenced stderr
   # (OpenCV's decoders run that way) would otherwise leave no trace in the log.
   # shellcheck disable=SC2086  # PLATOON_FUZZ_FLAGS holds several flags
@@ -54,7 +54,11 @@ fuzz_target() {
   echo "fuzz: $t: $runs executions in ${time_s:-?} s, cov: $cov, ft: $ft, no crash" > "$out/report"
 }
 
-# As many targets at once as there are cores (each libFuzzer process is single-threaded).
+# As many targets at once as there are cores (each libFuzzer process is single-threaded), each
+# named once (two jobs must not share a directory). Interrupted, the script stops its fuzzers.
+mapfile -t targets < <(printf '%s\n' "${targets[@]}" | awk '!seen[$0]++')
+for t in "${targets[@]}"; do rm -f "$sanitized_dir/fuzz/$t/failed" "$sanitized_dir/fuzz/$t/report"; done
+trap 'kill $(jobs -p) 2> /dev/null || true' EXIT
 echo "fuzz: ${#targets[@]} targets, $seconds s each, $jobs at a time"
 for t in "${targets[@]}"; do
   while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done

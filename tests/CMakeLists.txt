@@ -7,6 +7,9 @@ include(GoogleTest)
 # leaves out (scripts/test.sh).
 function(platoon_add_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL" "LONG")
+  if(arg_LABEL AND arg_LONG)
+    message(FATAL_ERROR "platoon_add_test(${name}): LABEL and LONG together are not supported")
+  endif()
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE platoon::platoon GTest::gtest_main platoon_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -80,8 +83,8 @@ platoon_add_test(test_validation
   validation/povray_set_test.cpp
   validation/real_negatives_test.cpp
   validation/povray_guard_test.cpp
-  # A tracker over the 218 frames of real footage in order. Those frames, and tracking mode, each
-  # run under the sanitizers in the other tests.
+  # A tracker over the 218 frames of real footage in order. 55 of them, and tracking mode on our
+  # own frames, run under the sanitizers in the other tests.
   LONG RealNegatives.NoMeasurementFromOneTrackerOverTheWholeSequence)
 target_compile_definitions(test_validation PRIVATE PLATOON_POVRAY="${PLATOON_POVRAY}")
 if(PLATOON_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -111,11 +114,15 @@ add_test(NAME app.platoon_sim_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_sim_cli_test.sh $<TARGET_FILE:platoon-sim> ${PROJECT_SOURCE_DIR}/data)
 add_test(NAME app.platoon_track_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_track_cli_test.sh $<TARGET_FILE:platoon-track> ${PROJECT_SOURCE_DIR}/data)
+# The POV-Ray sets through the app, with ViSP's detector beside ours, are label long: PovrayGuard runs
+# our trackers over them under the sanitizers, and the one-frame set the app's own code.
 add_test(NAME app.platoon_accuracy_cli
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_accuracy_cli_test.sh $<TARGET_FILE:platoon-accuracy> ${PROJECT_SOURCE_DIR}/data)
-# The POV-Ray sets again, through the app and with ViSP's detector beside ours (PovrayGuard runs
-# our trackers over them under the sanitizers).
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_accuracy_cli_test.sh $<TARGET_FILE:platoon-accuracy>
+          ${PROJECT_SOURCE_DIR}/data sets)
 set_tests_properties(app.platoon_accuracy_cli PROPERTIES LABELS long)
+add_test(NAME app.platoon_accuracy_cli_one_frame
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_accuracy_cli_test.sh $<TARGET_FILE:platoon-accuracy>
+          ${PROJECT_SOURCE_DIR}/data small)
 add_test(NAME app.platoon_calibrate_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/platoon_calibrate_cli_test.sh $<TARGET_FILE:platoon-calibrate>
           $<TARGET_FILE:platoon-track> ${PROJECT_SOURCE_DIR}/data)

@@ -8,7 +8,7 @@
 namespace platoon {
 
 unsigned ThreadPool::hardwareThreads() {
-  // The cores this process may run on (taskset, a container's cpuset), as nproc counts them:
+  // The cores the calling thread may run on (taskset, a container's cpuset), as nproc counts them:
   // std::thread::hardware_concurrency counts the machine's, and more threads than cores only wait.
   cpu_set_t allowed;
   if (sched_getaffinity(0, sizeof allowed, &allowed) == 0 && CPU_COUNT(&allowed) > 0)

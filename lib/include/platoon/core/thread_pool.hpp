@@ -26,7 +26,7 @@ class ThreadPool {
   void run(std::size_t n, const std::function<void(std::size_t)>& task);
   unsigned threads() const { return static_cast<unsigned>(workers_.size()) + 1; }
 
-  /// The cores this process may use (at least 1).
+  /// The cores the calling thread may run on, its CPU affinity (at least 1).
   static unsigned hardwareThreads();
 
  private:

@@ -133,17 +133,6 @@ std::array<unsigned char, 256> logTone(const CameraResponse& response) {
 // |camera-frame y of the plate normal|: 0 for a vertical plate seen by a level camera.
 double tilt(const vpHomogeneousMatrix& cMo) { return std::abs(cMo[1][2]); }
 
-// The pose of a vertical plate seen by a level camera, in our marker frame: cRo a rotation by
-// `yaw` about the camera's y axis, the plate centre at (X, Y, Z) [m].
-vpHomogeneousMatrix levelPlate(double X, double Y, double Z, double yaw) {
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  vpHomogeneousMatrix M;
-  M[0][0] = c, M[0][1] = 0, M[0][2] = s, M[0][3] = X;
-  M[1][0] = 0, M[1][1] = 1, M[1][2] = 0, M[1][3] = Y;
-  M[2][0] = -s, M[2][1] = 0, M[2][2] = c, M[2][3] = Z;
-  return M;
-}
-
 // The level plate (no roll, no pitch in the camera frame) that best reprojects the corners `pts`
 // (ViSP's tag frame oX, oY; normalized image x, y): Gauss-Newton on (X, Y, Z, yaw) from `start`.
 // Returns the sum of squared normalized residuals of `cMo` (vpPose::computeResidual's measure),
@@ -175,7 +164,7 @@ double fitLevelPlate(const std::vector<vpPoint>& pts, const vpHomogeneousMatrix&
     if (d.frobeniusNorm() < 1e-10) break;
   }
   if (!linearize()) return INFINITY;
-  cMo = levelPlate(X, Y, Z, yaw);
+  cMo = vpHomogeneousMatrix(X, Y, Z, 0.0, yaw, 0.0);  // cRo: a rotation by yaw about the camera's y axis
   return r.sumSquare();
 }
 

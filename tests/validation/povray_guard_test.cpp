@@ -21,8 +21,8 @@ TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) {
   expectWithin(povrayStats("apriltag"), {98.0, 0.12, 0.48, 0.06, 0.78});
 }
 
-// docs/perception.md: 90.9 % detected, range 0.15 / 3.54 %, bearing 0.006 / 0.128 deg, 0 wrong.
-TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {88.0, 0.3, 5.0, 0.012, 0.2}); }
+// docs/perception.md: 93.2 % detected, range 0.17 / 3.54 %, bearing 0.006 / 0.051 deg, 0 wrong.
+TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {91.0, 0.34, 5.0, 0.012, 0.1}); }
 
 // One frame of a set, alone.
 platoon::LabelledDataset oneFrame(const std::string& marker, const std::string& file) {
@@ -54,6 +54,37 @@ TEST(PovrayGuard, ASphereBeforeAPaintingIsMeasured) {
     EXPECT_NEAR(m.bearing, set.frames[0].bearing_rad, platoon::deg2rad(0.05)) << "seed " << seed;   // <= 0.01 deg
   }
   EXPECT_GE(valid, 5);  // measured: 5 of 6
+}
+
+// How many of six noise draws measure the one frame `file` of the sphere set, each within `range_pct`
+// of its range and 0.05 deg of its bearing.
+int sphereDrawsMeasured(const std::string& file, double range_pct) {
+  const auto set = oneFrame("sphere", file);
+  EXPECT_EQ(set.frames.size(), 1u);
+  if (set.frames.size() != 1u) return 0;
+  const auto& truth = set.frames[0];
+  EXPECT_TRUE(truth.fully_in_view);
+  int valid = 0;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const auto run = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, {}, 2.0, seed);
+    const auto& m = run.samples.at(0).measured;
+    if (!m.valid()) continue;
+    ++valid;
+    EXPECT_NEAR(m.range, truth.range_m, 0.01 * range_pct * truth.range_m) << file << ", seed " << seed;
+    EXPECT_NEAR(m.bearing, truth.bearing_rad, platoon::deg2rad(0.05)) << file << ", seed " << seed;
+  }
+  return valid;
+}
+
+// Frame 43: a sphere 0.59 m away and 35 deg off the optical axis, its image an ellipse 47 x 39 px,
+// its top before a wall of its own brightness. Its box response is weak, and a circle of radial
+// gradient misses its outline by up to 4 px: the gradient outlines searched are the camera model's
+// ellipses, stretched by 1 / cos(theta) away from the principal point, and the outline found is the
+// prior of the sphere's edge search (circleCandidates). Measured: 6 of 6 draws, within 0.2 %; with
+// circles, 5 of 6; without the prior, 3 of 6; without the test of a smooth inside (kSmoothInside:
+// then the painting's texture fills the list of outlines), 3 of 6.
+TEST(PovrayGuard, ANearSphereFarOffAxisIsFoundByItsEllipse) {
+  EXPECT_EQ(sphereDrawsMeasured("frame_0043.png", 0.5), 6);
 }
 
 // Frame 61: a plate 0.73 m away, nearly facing the camera. In some noise draws the edge model moves

@@ -28,6 +28,7 @@ constexpr int kHitsPerRay = 3;               // edges kept per ray, from the ins
 constexpr double kInlierPx = 0.5;            // an edge on the fitted outline: within this of it [px]
 constexpr int kMaxDraws = 200;               // RANSAC draws at most per outline
 constexpr double kTexturedBackground = 0.1;  // background variation over edge contrast: coverageEdge
+constexpr double kSmoothInside = 0.5;        // a gradient outline's inside over the outline, at most
 
 struct EllipseFit {
   bool ok{false};
@@ -524,14 +525,17 @@ inline void boxSums(const std::vector<double>& S, const std::vector<double>& Q, 
   n = static_cast<double>((x1 - x0) * (y1 - y0));
 }
 
-// c lies within `dist` x the larger radius of one of `kept`, at a radius ratio under `ratio`.
+// c lies within `dist` x the larger radius of k, at a radius ratio under `ratio`.
+bool near(const SphereTracker::Candidate& c, const SphereTracker::Candidate& k, double dist, double ratio) {
+  return std::hypot(c.u - k.u, c.v - k.v) < dist * std::max(c.radius, k.radius) &&
+         std::max(c.radius, k.radius) < ratio * std::min(c.radius, k.radius);
+}
+
+// c is near one of `kept`, as `near` says.
 bool nearAnother(const SphereTracker::Candidate& c, const std::vector<SphereTracker::Candidate>& kept, double dist,
                  double ratio) {
-  bool dup = false;
-  for (const SphereTracker::Candidate& k : kept)
-    dup = dup || (std::hypot(c.u - k.u, c.v - k.v) < dist * std::max(c.radius, k.radius) &&
-                  std::max(c.radius, k.radius) < ratio * std::min(c.radius, k.radius));
-  return dup;
+  return std::any_of(kept.begin(), kept.end(),
+                     [&](const SphereTracker::Candidate& k) { return near(c, k, dist, ratio); });
 }
 
 bool strongerFirst(const SphereTracker::Candidate& a, const SphereTracker::Candidate& b) { return a.score > b.score; }
@@ -663,10 +667,18 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
     if (!nearAnother(c, kept, 0.5, 1.6)) kept.push_back(c);
     if (static_cast<int>(kept.size()) >= kPreselect * opt_.max_candidates) break;
   }
-  // Circles of strong radial gradient on the expected rows: a sphere in front of a door or a wall
-  // as bright as it has no brightness step for the box response, but it has an outline.
-  for (const Candidate& c : circleCandidates(I))
-    if (!nearAnother(c, kept, 0.3, 1.3)) kept.push_back(c);
+  // Outlines of strong radial gradient on the expected rows: a sphere in front of a door or a wall
+  // as bright as it has no brightness step for the box response, but it has an outline. Such an
+  // outline replaces a blob of its size at its place: it is the closer start (its ellipse).
+  const auto blobs_end = static_cast<std::ptrdiff_t>(kept.size());
+  for (const Candidate& c : circleCandidates(I)) {
+    const auto blob = std::find_if(kept.begin(), kept.begin() + blobs_end,
+                                   [&](const Candidate& k) { return k.minor == 0.0 && near(c, k, 0.3, 1.3); });
+    if (blob != kept.begin() + blobs_end)
+      *blob = c;
+    else
+      kept.push_back(c);
+  }
   return roundest(I, kept);
 }
 
@@ -677,32 +689,64 @@ std::vector<SphereTracker::Candidate> SphereTracker::circleCandidates(const vpIm
   cv::Sobel(smoothed_, gx_, CV_16S, 1, 0);
   cv::Sobel(smoothed_, gy_, CV_16S, 0, 1);
   const int W = view.cols, H = view.rows;
-  constexpr int kAngles = 24, kMinRadial = 10;  // samples on a circle; radial ones a candidate needs
+  constexpr int kAngles = 24, kMinRadial = 10;  // samples on an outline; radial ones a candidate needs
   double cs[kAngles], sn[kAngles];
   for (int k = 0; k < kAngles; ++k)
     cs[k] = std::cos(2.0 * kPi * k / kAngles), sn[k] = std::sin(2.0 * kPi * k / kAngles);
+  const vpCameraParameters& cam = camera_.cam;
   std::vector<Candidate> all;
   // Spheres within the range gate only: the vote fires on small arcs (knuckles, cable loops) too,
   // and a sphere beyond the gate is small enough for the box response.
-  const double smallest = 0.9 * imageRadius(camera_.cam.get_px(), marker_.sphere_radius_m, camera_.range_m);
+  const double smallest = 0.9 * imageRadius(cam.get_px(), marker_.sphere_radius_m, camera_.range_m);
+  // r is the outline's semi-axis across the direction from the principal point, px R / Z: the
+  // same for every sphere at depth Z, whence its row (markerRow).
   for (double r = std::max(3.0, smallest); r <= max_radius_px_; r *= 1.1) {
     const double pitch = std::max(1.5, r / 5.0);
     double slack = 0.0;
     const double row = markerRow(r, slack);
     for (double v = std::max(r, row - slack); v <= std::min(H - 1 - r, row + slack); v += pitch)
       for (double u = r; u <= W - 1 - r; u += pitch) {
-        // Samples on the circle where the gradient is strong and points along the radius (either
-        // way: the limb may be darker than a white door behind it); a straight edge crosses a
-        // circle at few such points.
+        // A sphere seen at angle theta off the optical axis images as an ellipse stretched along
+        // the direction from the principal point by 1 / cos(theta) (1.22 at 35 deg, 10 px on a
+        // near sphere: a circle would miss its outline).
+        const double nx = (u - cam.get_u0()) / cam.get_px(), ny = (v - cam.get_v0()) / cam.get_py();
+        const double off = std::sqrt(nx * nx + ny * ny), stretch = std::sqrt(1.0 + off * off);
+        const double inv_stretch = 1.0 / stretch;
+        const double ex = off > 1e-9 ? nx / off : 1.0, ey = off > 1e-9 ? ny / off : 0.0;
+        // Samples on that outline where the gradient is strong and along its normal (either way:
+        // the limb may be darker than a white door behind it); a straight edge crosses an outline
+        // at few such points.
         int radial = 0, k = 0;
         double strength = 0.0;
         for (; k < kAngles && radial + kAngles - k >= kMinRadial; ++k) {
-          const int x = static_cast<int>(u + r * cs[k] + 0.5), y = static_cast<int>(v + r * sn[k] + 0.5);
+          const double along = r * stretch * cs[k], across = r * sn[k];
+          const int x = static_cast<int>(u + along * ex - across * ey + 0.5),
+                    y = static_cast<int>(v + along * ey + across * ex + 0.5);
+          if (x < 0 || y < 0 || x >= W || y >= H) continue;
+          // The outline's normal (nu, nv), of length n: compared unnormalized, as this loop is most
+          // of a whole-frame search's time.
+          const double n_along = cs[k] * inv_stretch, n_across = sn[k];
+          const double nu = n_along * ex - n_across * ey, nv = n_along * ey + n_across * ex;
+          const double n2 = n_along * n_along + n_across * n_across;
           const double gx = gx_.at<short>(y, x), gy = gy_.at<short>(y, x);
-          const double gr = std::abs(gx * cs[k] + gy * sn[k]), gt = std::abs(-gx * sn[k] + gy * cs[k]);
-          if (gr > kMinRadialGradient && gr > 2.0 * gt) ++radial, strength += gr;
+          const double gr = std::abs(gx * nu + gy * nv), gt = std::abs(-gx * nv + gy * nu);
+          if (gr * gr > kMinRadialGradient * kMinRadialGradient * n2 && gr > 2.0 * gt)
+            ++radial, strength += gr / std::sqrt(n2);
         }
-        if (k == kAngles && radial >= kMinRadial) all.push_back(Candidate{u, v, r, radial + strength / (radial * 1e4)});
+        if (k < kAngles || radial < kMinRadial) continue;
+        // A sphere's inside is smooth shading, much weaker than its limb; in a texture (a
+        // painting, a marble print) outlines of radial gradient occur by chance, among gradients
+        // as strong inside. The outline found is the edge search's prior (fitSphereOutline).
+        double inner = 0.0;
+        for (int j = 0; j < kAngles; j += 2) {
+          const double along = 0.5 * r * stretch * cs[j], across = 0.5 * r * sn[j];
+          const int x = static_cast<int>(u + along * ex - across * ey + 0.5),
+                    y = static_cast<int>(v + along * ey + across * ex + 0.5);
+          const double gx = gx_.at<short>(y, x), gy = gy_.at<short>(y, x);
+          inner += std::sqrt(gx * gx + gy * gy) / (kAngles / 2);
+        }
+        if (inner < kSmoothInside * strength / radial)
+          all.push_back(Candidate{u, v, r * stretch, radial + strength / (radial * 1e4), r, std::atan2(ey, ex)});
       }
   }
   std::sort(all.begin(), all.end(), strongerFirst);
@@ -743,7 +787,8 @@ bool fitSphereOutline(const LinearImage& L, const SphereTracker::Candidate& c, c
                       double max_radius_px, double max_fit_rms_px, SphereOutline& s, TrackStatus& status) {
   double radius = c.radius, r_in = 0.25 * c.radius, r_out = 2.2 * c.radius + 6.0;
   s.cu = c.u, s.cv = c.v;
-  const bool tracked = c.minor > 0.0;  // the candidate is the last frame's ellipse: search near it from the start
+  // The candidate is an ellipse (the last frame's, or a gradient outline's): search near it from the start.
+  const bool tracked = c.minor > 0.0;
   if (tracked) {
     s.fit.a = c.radius, s.fit.b = c.minor, s.fit.ca = std::cos(c.angle), s.fit.sa = std::sin(c.angle);
     r_in = 0.5 * c.minor, r_out = 1.25 * c.radius + 3.0;

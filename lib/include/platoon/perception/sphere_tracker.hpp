@@ -8,20 +8,23 @@
 //      centre-minus-surround box response (brightness step plus the centre's own shading), over
 //      the surround's own deviation, on a 4x decimated frame, at the image sizes a sphere can have
 //      between tracker.min_range_m and 1.5x the range gate (the sizes tracking may follow a sphere
-//      to), the strongest 20 x tracker.max_candidates; plus circles of radial
-//      Sobel gradient (either sign) within the range gate, 4 x max_candidates (a sphere in front of
-//      a door or a wall as bright as it has an outline but no brightness step). All get a cheap
-//      16-ray outline, and the roundest 20 x max_candidates are verified.
+//      to), the strongest 20 x tracker.max_candidates; plus outlines of radial Sobel gradient
+//      (either sign) within the range gate, 4 x max_candidates (a sphere in front of a door or a
+//      wall as bright as it has an outline but no brightness step): the camera model's ellipses
+//      (a sphere's image, stretched by 1 / cos(theta) away from the principal point), whose inside
+//      is smooth (a texture is not); such an outline replaces a blob of its size at its place, and
+//      is the prior of its first pass (step 2). All get a cheap 16-ray outline, and the roundest
+//      20 x max_candidates are verified.
 //      When tracking, the last detection is the only candidate, searched within 1.5 a + 12 px of
 //      its centre (a: its semi-major axis; the whole frame if it fails or its rays reach the
 //      window's edge);
 //   2. outline: along rays from the candidate centre, on linearized intensities (the camera
 //      response inverted), edges of either sign (a shaded limb may be darker than a white wall
 //      behind it): from a coarse centre the first of at least half the ray's strongest step; from
-//      a fitted ellipse (later passes, or the last frame's when tracking) up to 3 edges near it
-//      whose gradient points along the ray (a brick's mortar line or a door edge crossed at a
-//      slant does not), as a weak limb in front of a brick wall is not the strongest edge on its
-//      ray. Each located to sub-pixel accuracy where the covered fraction
+//      a fitted ellipse (later passes, a gradient outline, or the last frame's when tracking) up
+//      to 3 edges near it whose gradient points along the ray (a brick's mortar line or a door
+//      edge crossed at a slant does not), as a weak limb in front of a brick wall is not the
+//      strongest edge on its ray. Each located to sub-pixel accuracy where the covered fraction
 //      (I - background) / (limb - background), integrated across the edge, puts it (exact for a
 //      box-filtered edge), with the local background just outside and the limb brightness
 //      extrapolated from the inside profile; against a textured background (a painting), whose
@@ -69,10 +72,10 @@ class SphereTracker final : public MarkerTracker {
   std::string name() const override { return "sphere"; }
 
   /// A blob worth verifying: centre and radius estimate [px]; score: for a box-response blob its
-  /// contrast to its surround over the surround's deviation (+ 4 grey levels), for a circle of the
-  /// gradient vote the number of its 24 samples with a radial gradient. A fitted outline (the last
-  /// frame's, when tracking) also has its semi-minor axis `minor` [px] (0: unknown) and the major
-  /// axis direction `angle` [rad]; `radius` is then the semi-major axis.
+  /// contrast to its surround over the surround's deviation (+ 4 grey levels), for an outline of the
+  /// gradient vote the number of its 24 samples with a radial gradient. An outline (the vote's, or
+  /// the last frame's when tracking) also has its semi-minor axis `minor` [px] (0: unknown) and the
+  /// major axis direction `angle` [rad]; `radius` is then the semi-major axis.
   struct Candidate {
     double u{0}, v{0}, radius{0}, score{0}, minor{0}, angle{0};
   };

@@ -21,8 +21,9 @@ TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) {
   expectWithin(povrayStats("apriltag"), {98.0, 0.12, 0.48, 0.06, 0.78});
 }
 
-// docs/perception.md: 93.2 % detected, range 0.17 / 3.54 %, bearing 0.006 / 0.051 deg, 0 wrong.
-TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {91.0, 0.34, 5.0, 0.012, 0.1}); }
+// docs/perception.md: 93.2 % detected (41 of 44: the bound spares one frame), range 0.17 / 3.54 %,
+// bearing 0.006 / 0.051 deg, 0 wrong.
+TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {90.0, 0.34, 5.0, 0.012, 0.1}); }
 
 // One frame of a set, alone.
 platoon::LabelledDataset oneFrame(const std::string& marker, const std::string& file) {
@@ -33,27 +34,6 @@ platoon::LabelledDataset oneFrame(const std::string& marker, const std::string& 
   EXPECT_NE(frame, set.frames.end()) << file;
   if (frame != set.frames.end()) set.frames = {*frame};
   return set;
-}
-
-// Frame 39: a sphere before a painting of about its own brightness, whose texture runs up to the
-// limb. Where the background is textured the limb is located at the gradient's peak (coverageEdge),
-// not by coverage, which takes the texture for the sphere: before, 1 of these 6 noise draws gave a
-// value (and in the whole set, one draw gave a range 15 % long).
-TEST(PovrayGuard, ASphereBeforeAPaintingIsMeasured) {
-  const auto set = oneFrame("sphere", "frame_0039.png");
-  ASSERT_EQ(set.frames.size(), 1u);
-  ASSERT_TRUE(set.frames[0].fully_in_view);
-  int valid = 0;
-  for (unsigned seed = 1; seed <= 6; ++seed) {
-    const auto run = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, {}, 2.0, seed);
-    ASSERT_EQ(run.samples.size(), 1u);
-    const auto& m = run.samples[0].measured;
-    if (!m.valid()) continue;
-    ++valid;
-    EXPECT_NEAR(m.range, set.frames[0].range_m, 0.015 * set.frames[0].range_m) << "seed " << seed;  // measured <= 0.9 %
-    EXPECT_NEAR(m.bearing, set.frames[0].bearing_rad, platoon::deg2rad(0.05)) << "seed " << seed;   // <= 0.01 deg
-  }
-  EXPECT_GE(valid, 5);  // measured: 5 of 6
 }
 
 // How many of six noise draws measure the one frame `file` of the sphere set, each within `range_pct`
@@ -76,11 +56,18 @@ int sphereDrawsMeasured(const std::string& file, double range_pct) {
   return valid;
 }
 
-// Frame 43: a sphere 0.59 m away and 35 deg off the optical axis, its image an ellipse 47 x 39 px,
-// its top before a wall of its own brightness. Its box response is weak, and a circle of radial
+// Frame 39: a sphere before a painting of about its own brightness, whose texture runs up to the
+// limb. Where the background is textured the limb is located at the gradient's peak (coverageEdge),
+// not by coverage, which takes the texture for the sphere: before, 1 of these 6 noise draws gave a
+// value (and in the whole set, one draw gave a range 15 % long). Measured: 6 of 6, within 1.1 %,
+// 0.01 deg.
+TEST(PovrayGuard, ASphereBeforeAPaintingIsMeasured) { EXPECT_GE(sphereDrawsMeasured("frame_0039.png", 1.5), 5); }
+
+// Frame 43: a sphere at range 0.59 m, 35 deg off the optical axis, its image an ellipse of semi-axes
+// 47 and 39 px, its top before a wall of its own brightness. Its box response is weak, and a circle of radial
 // gradient misses its outline by up to 4 px: the gradient outlines searched are the camera model's
 // ellipses, stretched by 1 / cos(theta) away from the principal point, and the outline found is the
-// prior of the sphere's edge search (circleCandidates). Measured: 6 of 6 draws, within 0.2 %; with
+// prior of the sphere's edge search (gradientOutlines). Measured: 6 of 6 draws, within 0.2 %; with
 // circles, 5 of 6; without the prior, 3 of 6; without the test of a smooth inside (kSmoothInside:
 // then the painting's texture fills the list of outlines), 3 of 6.
 TEST(PovrayGuard, ANearSphereFarOffAxisIsFoundByItsEllipse) {

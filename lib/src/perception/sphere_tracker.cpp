@@ -21,7 +21,7 @@ constexpr int kVerified = 20;                // round blobs verified per tracker
 constexpr double kSurroundFloor = 4.0;       // added to the surround's deviation: noise and fine texture [grey levels]
 constexpr double kMaxRoughness = 0.06;       // interior residual to smooth shading, relative to its brightness
 constexpr double kMinRadialGradient = 24.0;  // Sobel response of an outline point [grey levels x 8 / px]
-constexpr int kCircleCandidates = 4;         // gradient circles looked at per tracker.max_candidates
+constexpr int kGradientOutlines = 4;         // gradient outlines looked at per tracker.max_candidates
 constexpr double kRowSlackPx = 16.0;         // image rows a candidate may lie off the sphere's expected row [px]
 constexpr double kMinStep = 8.0;             // an outline step along a ray, over the noise [linear grey levels]
 constexpr int kHitsPerRay = 3;               // edges kept per ray, from the inside out
@@ -526,16 +526,16 @@ inline void boxSums(const std::vector<double>& S, const std::vector<double>& Q, 
 }
 
 // c lies within `dist` x the larger radius of k, at a radius ratio under `ratio`.
-bool near(const SphereTracker::Candidate& c, const SphereTracker::Candidate& k, double dist, double ratio) {
+bool sameBlob(const SphereTracker::Candidate& c, const SphereTracker::Candidate& k, double dist, double ratio) {
   return std::hypot(c.u - k.u, c.v - k.v) < dist * std::max(c.radius, k.radius) &&
          std::max(c.radius, k.radius) < ratio * std::min(c.radius, k.radius);
 }
 
-// c is near one of `kept`, as `near` says.
+// c is sameBlob as one of `kept`.
 bool nearAnother(const SphereTracker::Candidate& c, const std::vector<SphereTracker::Candidate>& kept, double dist,
                  double ratio) {
   return std::any_of(kept.begin(), kept.end(),
-                     [&](const SphereTracker::Candidate& k) { return near(c, k, dist, ratio); });
+                     [&](const SphereTracker::Candidate& k) { return sameBlob(c, k, dist, ratio); });
 }
 
 bool strongerFirst(const SphereTracker::Candidate& a, const SphereTracker::Candidate& b) { return a.score > b.score; }
@@ -671,9 +671,9 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
   // as bright as it has no brightness step for the box response, but it has an outline. Such an
   // outline replaces a blob of its size at its place: it is the closer start (its ellipse).
   const auto blobs_end = static_cast<std::ptrdiff_t>(kept.size());
-  for (const Candidate& c : circleCandidates(I)) {
+  for (const Candidate& c : gradientOutlines(I)) {
     const auto blob = std::find_if(kept.begin(), kept.begin() + blobs_end,
-                                   [&](const Candidate& k) { return k.minor == 0.0 && near(c, k, 0.3, 1.3); });
+                                   [&](const Candidate& k) { return k.minor == 0.0 && sameBlob(c, k, 0.3, 1.3); });
     if (blob != kept.begin() + blobs_end)
       *blob = c;
     else
@@ -682,7 +682,7 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
   return roundest(I, kept);
 }
 
-std::vector<SphereTracker::Candidate> SphereTracker::circleCandidates(const vpImage<unsigned char>& I) {
+std::vector<SphereTracker::Candidate> SphereTracker::gradientOutlines(const vpImage<unsigned char>& I) {
   const cv::Mat view(static_cast<int>(I.getHeight()), static_cast<int>(I.getWidth()), CV_8UC1,
                      const_cast<unsigned char*>(I.bitmap));
   cv::GaussianBlur(view, smoothed_, cv::Size(5, 5), 1.5);
@@ -707,22 +707,29 @@ std::vector<SphereTracker::Candidate> SphereTracker::circleCandidates(const vpIm
     for (double v = std::max(r, row - slack); v <= std::min(H - 1 - r, row + slack); v += pitch)
       for (double u = r; u <= W - 1 - r; u += pitch) {
         // A sphere seen at angle theta off the optical axis images as an ellipse stretched along
-        // the direction from the principal point by 1 / cos(theta) (1.22 at 35 deg, 10 px on a
-        // near sphere: a circle would miss its outline).
+        // the direction (ex, ey) from the principal point by 1 / cos(theta) (1.22 at 35 deg, 10 px
+        // on a near sphere: a circle would miss its outline). Sampled in pixels, which is exact
+        // for px = py (off by r |py / px - 1| otherwise, under 0.5 px for real calibrations).
         const double nx = (u - cam.get_u0()) / cam.get_px(), ny = (v - cam.get_v0()) / cam.get_py();
         const double off = std::sqrt(nx * nx + ny * ny), stretch = std::sqrt(1.0 + off * off);
         const double inv_stretch = 1.0 / stretch;
         const double ex = off > 1e-9 ? nx / off : 1.0, ey = off > 1e-9 ? ny / off : 0.0;
+        // The pixel at (along, across) the stretch direction from (u, v) on the ellipse of scale
+        // `scale`, false off the image.
+        auto pixel = [&](int k, double scale, int& x, int& y) {
+          const double along = scale * r * stretch * cs[k], across = scale * r * sn[k];
+          const double fx = u + along * ex - across * ey + 0.5, fy = v + along * ey + across * ex + 0.5;
+          if (!(fx >= 0.0 && fy >= 0.0 && fx < W && fy < H)) return false;
+          x = static_cast<int>(fx), y = static_cast<int>(fy);
+          return true;
+        };
         // Samples on that outline where the gradient is strong and along its normal (either way:
         // the limb may be darker than a white door behind it); a straight edge crosses an outline
         // at few such points.
-        int radial = 0, k = 0;
+        int radial = 0, k = 0, x = 0, y = 0;
         double strength = 0.0;
         for (; k < kAngles && radial + kAngles - k >= kMinRadial; ++k) {
-          const double along = r * stretch * cs[k], across = r * sn[k];
-          const int x = static_cast<int>(u + along * ex - across * ey + 0.5),
-                    y = static_cast<int>(v + along * ey + across * ex + 0.5);
-          if (x < 0 || y < 0 || x >= W || y >= H) continue;
+          if (!pixel(k, 1.0, x, y)) continue;
           // The outline's normal (nu, nv), of length n: compared unnormalized, as this loop is most
           // of a whole-frame search's time.
           const double n_along = cs[k] * inv_stretch, n_across = sn[k];
@@ -736,23 +743,24 @@ std::vector<SphereTracker::Candidate> SphereTracker::circleCandidates(const vpIm
         if (k < kAngles || radial < kMinRadial) continue;
         // A sphere's inside is smooth shading, much weaker than its limb; in a texture (a
         // painting, a marble print) outlines of radial gradient occur by chance, among gradients
-        // as strong inside. The outline found is the edge search's prior (fitSphereOutline).
+        // as strong inside. (Halfway in: clear of the limb's blurred gradient down to r of about
+        // 5 px; a shaded sphere's terminator there is a gentle slope.) The outline found is the
+        // edge search's prior (fitSphereOutline).
         double inner = 0.0;
+        int inside = 0;
         for (int j = 0; j < kAngles; j += 2) {
-          const double along = 0.5 * r * stretch * cs[j], across = 0.5 * r * sn[j];
-          const int x = static_cast<int>(u + along * ex - across * ey + 0.5),
-                    y = static_cast<int>(v + along * ey + across * ex + 0.5);
+          if (!pixel(j, 0.5, x, y)) continue;
           const double gx = gx_.at<short>(y, x), gy = gy_.at<short>(y, x);
-          inner += std::sqrt(gx * gx + gy * gy) / (kAngles / 2);
+          inner += std::sqrt(gx * gx + gy * gy), ++inside;
         }
-        if (inner < kSmoothInside * strength / radial)
+        if (inside > 0 && inner / inside < kSmoothInside * strength / radial)
           all.push_back(Candidate{u, v, r * stretch, radial + strength / (radial * 1e4), r, std::atan2(ey, ex)});
       }
   }
   std::sort(all.begin(), all.end(), strongerFirst);
   std::vector<Candidate> kept;
   for (const Candidate& c : all) {
-    if (static_cast<int>(kept.size()) >= kCircleCandidates * opt_.max_candidates) break;
+    if (static_cast<int>(kept.size()) >= kGradientOutlines * opt_.max_candidates) break;
     if (!nearAnother(c, kept, 0.5, 1.5)) kept.push_back(c);
   }
   return kept;

@@ -97,8 +97,9 @@ class SphereTracker final : public MarkerTracker {
   void responsePeaks(int W, int H, int h, int pitch, std::vector<Candidate>& out) const;
   /// Of `kept`, those whose cheap 16-ray outline is round, roundest first (at most 20 x max_candidates).
   std::vector<Candidate> roundest(const vpImage<unsigned char>& I, const std::vector<Candidate>& kept) const;
-  /// Circles of radial gradient on the rows a sphere can lie on, most complete first.
-  std::vector<Candidate> circleCandidates(const vpImage<unsigned char>& I);
+  /// Outlines of radial gradient on the rows a sphere can lie on (the camera model's ellipses, with
+  /// a smooth inside), most complete first.
+  std::vector<Candidate> gradientOutlines(const vpImage<unsigned char>& I);
   /// Image row [px] of the centre of a sphere on its mast with image radius `radius` [px], and the
   /// `slack` [px] a candidate may lie off it.
   double markerRow(double radius, double& slack) const;

@@ -99,7 +99,7 @@ platoon_add_test(test_validation_targets LABEL targets
 # The set's scene generator (tests/validation/render_povray_set.sh drives it around povray).
 add_executable(make_povray_set validation/make_povray_set.cpp)
 target_link_libraries(make_povray_set PRIVATE ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils platoon_warnings)
-# `cmake --build build --target povray-set` regenerates data/validation/povray/ (about 10 minutes on 2 cores).
+# `cmake --build build --target povray-set` regenerates data/validation/povray/ (about 20 minutes on 2 cores).
 add_custom_target(povray-set
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/render_povray_set.sh $<TARGET_FILE:make_povray_set>
           ${PROJECT_SOURCE_DIR}/data/validation/povray

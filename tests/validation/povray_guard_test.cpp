@@ -15,15 +15,15 @@ namespace {
 using platoon::test::expectWithin;
 using platoon::test::povrayStats;
 
-// 100 % detected, range 0.06 / 0.31 %, bearing 0.031 / 0.35 deg, 0 wrong (the bearing error is the
+// 100 % detected, range 0.05 / 0.29 %, bearing 0.014 / 0.31 deg, 0 wrong (the bearing error is the
 // plate's yaw error through the 0.262 m from the plate to the predecessor's reference point).
 TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) {
-  expectWithin(povrayStats("apriltag"), {98.0, 0.12, 0.48, 0.06, 0.78});
+  expectWithin(povrayStats("apriltag"), {98.0, 0.1, 0.55, 0.025, 0.6});
 }
 
-// docs/perception.md: 93.2 % detected (41 of 44: the bound spares one frame), range 0.17 / 3.54 %,
-// bearing 0.006 / 0.051 deg, 0 wrong.
-TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {90.0, 0.34, 5.0, 0.012, 0.1}); }
+// docs/perception.md: 88.6 % detected (39 of 44: the bound spares one frame), range 0.18 / 1.70 %,
+// bearing 0.006 / 0.024 deg, 0 wrong.
+TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {86.0, 0.36, 3.4, 0.012, 0.048}); }
 
 // One frame of a set, alone.
 platoon::LabelledDataset oneFrame(const std::string& marker, const std::string& file) {
@@ -58,25 +58,25 @@ int sphereDrawsMeasured(const std::string& file, double range_pct) {
 
 // Frame 39: a sphere before a painting of about its own brightness, whose texture runs up to the
 // limb. Where the background is textured the limb is located at the gradient's peak (coverageEdge),
-// not by coverage, which takes the texture for the sphere: before, 1 of these 6 noise draws gave a
-// value (and in the whole set, one draw gave a range 15 % long). Measured: 6 of 6, within 1.1 %,
-// 0.01 deg.
+// not by coverage, which takes the texture for the sphere: then 1 of these 6 noise draws gives a
+// value, 12.5 % long. Measured: 6 of 6, within 1.5 %, 0.03 deg.
 TEST(PovrayGuard, ASphereBeforeAPaintingIsMeasured) { EXPECT_GE(sphereDrawsMeasured("frame_0039.png", 1.5), 5); }
 
 // Frame 43: a sphere at range 0.59 m, 35 deg off the optical axis, its image an ellipse of semi-axes
 // 47 and 39 px, its top before a wall of its own brightness. Its box response is weak, and a circle of radial
 // gradient misses its outline by up to 4 px: the gradient outlines searched are the camera model's
 // ellipses, stretched by 1 / cos(theta) away from the principal point, and the outline found is the
-// prior of the sphere's edge search (gradientOutlines). Measured: 6 of 6 draws, within 0.2 %; with
-// circles, 5 of 6; without the prior, 3 of 6; without the test of a smooth inside (kSmoothInside:
-// then the painting's texture fills the list of outlines), 3 of 6.
+// prior of the sphere's edge search (gradientOutlines). Measured: 6 of 6 draws, within 0.13 %; with
+// circles, without the prior, or without the test of a smooth inside (kSmoothInside: then the
+// painting's texture fills the list of outlines), 2 of 6 each: those of the box response's blob.
 TEST(PovrayGuard, ANearSphereFarOffAxisIsFoundByItsEllipse) {
   EXPECT_EQ(sphereDrawsMeasured("frame_0043.png", 0.5), 6);
 }
 
 // Frame 61: a plate 0.73 m away, nearly facing the camera. In some noise draws the edge model moves
 // a corner onto another edge; refined corners that no longer fit a square's image are refused
-// (kMaxRefinedResidual), where before 3 of these 6 draws read 2-7 % short and 2-5 deg off.
+// (kMaxRefinedResidual); without that check 2 of these 6 draws read 0.8 and 4.7 deg off, one of
+// them 7.3 % short.
 TEST(PovrayGuard, ARefinedCornerOffItsEdgeIsRefused) {
   const auto set = oneFrame("apriltag", "frame_0061.png");
   ASSERT_EQ(set.frames.size(), 1u);
@@ -86,8 +86,8 @@ TEST(PovrayGuard, ARefinedCornerOffItsEdgeIsRefused) {
     ASSERT_EQ(run.samples.size(), 1u);
     const auto& m = run.samples[0].measured;
     ASSERT_TRUE(m.valid()) << "seed " << seed << ": " << platoon::toString(m.status);
-    EXPECT_NEAR(m.range, set.frames[0].range_m, 0.005 * set.frames[0].range_m) << "seed " << seed;  // <= 0.15 %
-    EXPECT_NEAR(m.bearing, set.frames[0].bearing_rad, platoon::deg2rad(0.6)) << "seed " << seed;    // <= 0.44 deg
+    EXPECT_NEAR(m.range, set.frames[0].range_m, 0.005 * set.frames[0].range_m) << "seed " << seed;  // <= 0.06 %
+    EXPECT_NEAR(m.bearing, set.frames[0].bearing_rad, platoon::deg2rad(0.6)) << "seed " << seed;    // <= 0.04 deg
   }
 }
 
@@ -106,15 +106,12 @@ TEST(PovrayGuard, APlateInShadeBesideABrightDoorIsFound) {
   ASSERT_EQ(ours.samples.size(), 1u);
   const auto& m = ours.samples[0].measured;
   ASSERT_TRUE(m.valid()) << platoon::toString(m.status);
-  EXPECT_NEAR(m.range, frame->range_m, 0.004 * frame->range_m);       // measured 0.04 % off
-  EXPECT_NEAR(m.bearing, frame->bearing_rad, platoon::deg2rad(0.1));  // measured 0.042 deg off
+  EXPECT_NEAR(m.range, frame->range_m, 0.004 * frame->range_m);       // measured 0.10 % off
+  EXPECT_NEAR(m.bearing, frame->bearing_rad, platoon::deg2rad(0.1));  // measured 0.028 deg off
 }
 
-// Frame 78: a plate 1.87 m away, yawed 13 deg, 28 px wide, a robot further ahead beside it. Its
-// refined corners are off by up to 0.16 px (mostly POV-Ray's anti-aliasing at depth 3, which
-// quantizes edge coverage: frame 14 rendered at depth 5 has its corners off by half as much). A
-// free 6-DoF pose makes that a range 1.19 % short; the level plate (X, Y, Z, yaw) reads it 0.14 %
-// short.
+// Frame 78: a plate 1.87 m away, yawed 13 deg, 28 px wide, a robot further ahead beside it. A free
+// 6-DoF pose reads its range 0.27 % short; the level plate (X, Y, Z, yaw) 0.03 % short.
 TEST(PovrayGuard, AFarYawedPlateIsMeasuredAsALevelPlate) {
   const auto set = oneFrame("apriltag", "frame_0078.png");
   ASSERT_EQ(set.frames.size(), 1u);
@@ -123,7 +120,7 @@ TEST(PovrayGuard, AFarYawedPlateIsMeasuredAsALevelPlate) {
   ASSERT_EQ(ours.samples.size(), 1u);
   const auto& m = ours.samples[0].measured;
   ASSERT_TRUE(m.valid()) << platoon::toString(m.status);
-  EXPECT_NEAR(m.range, set.frames[0].range_m, 0.004 * set.frames[0].range_m);
+  EXPECT_NEAR(m.range, set.frames[0].range_m, 0.0015 * set.frames[0].range_m);
 }
 
 }  // namespace

@@ -98,10 +98,13 @@ inline std::string povTagPlate(const std::string& png, double plate_m, double th
 }
 
 /// The POV-Ray options the set is rendered with, after `+I<scene> +O<png>`: size, anti-aliasing
-/// (adaptive, method 2, depth 3, no jitter), 16-bit grey PNG, sRGB-encoded, quiet.
+/// (adaptive, method 2, depth 5, no jitter), 16-bit grey PNG, sRGB-encoded, quiet. A camera pixel
+/// integrates the light over its area; depth 5 is close to that limit (apriltag frame 14: mean
+/// 0.017 and at most 6 grey levels off its depth-6 render), where depth 3 was not (0.15 and 34: its
+/// edge pixels biased a plate's corners by up to 0.19 px).
 inline std::string povRenderOptions(const PovCamera& cam) {
   return "+W" + std::to_string(cam.width) + " +H" + std::to_string(cam.height) +
-         " +A0.05 +AM2 +R3 -J +FN Grayscale_Output=true File_Gamma=sRGB -D -V -GA";
+         " +A0.05 +AM2 +R5 -J +FN Grayscale_Output=true File_Gamma=sRGB -D -V -GA";
 }
 
 }  // namespace povset

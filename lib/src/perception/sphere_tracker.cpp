@@ -5,6 +5,7 @@
 #include <visp3/core/vpSphere.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <random>
@@ -682,6 +683,73 @@ std::vector<SphereTracker::Candidate> SphereTracker::candidates(const vpImage<un
   return roundest(I, kept);
 }
 
+namespace {
+
+// The gradient vote on one outline: the ellipse centred at (u, v) with semi-axes r x stretch along
+// the unit direction (ex, ey) and r across it, sampled at kVoteAngles points. `radial`: the samples
+// where the Sobel gradient (gx, gy) is strong and along the outline's normal (either way: the limb
+// may be darker than a white door behind it; a straight edge crosses an outline at few such points),
+// counted until kMinRadial can no longer be reached; `strength`: their mean gradient; `smooth`: the
+// inside has gradients under kSmoothInside x that. A sphere's inside is smooth shading, much weaker
+// than its limb; in a texture (a painting, a marble print) outlines of radial gradient occur by
+// chance, among gradients as strong inside. (Halfway in: clear of the limb's blurred gradient down
+// to r of about 5 px; a shaded sphere's terminator there is a gentle slope.)
+struct OutlineVote {
+  int radial{0};
+  double strength{0.0};
+  bool complete{false}, smooth{false};
+};
+constexpr int kVoteAngles = 24, kMinRadial = 10;
+OutlineVote voteOnOutline(const cv::Mat& gx, const cv::Mat& gy, double u, double v, double r, double stretch, double ex,
+                          double ey) {
+  static const auto table = [] {
+    std::array<std::array<double, kVoteAngles>, 2> t{};
+    for (int k = 0; k < kVoteAngles; ++k)
+      t[0][k] = std::cos(2.0 * kPi * k / kVoteAngles), t[1][k] = std::sin(2.0 * kPi * k / kVoteAngles);
+    return t;
+  }();
+  const auto &cs = table[0], &sn = table[1];
+  const int W = gx.cols, H = gx.rows;
+  // Sample k at `scale`: (u, v) + scale (cs[k] (ax, ay) + sn[k] (bx, by)); false off the image
+  // (checked only where the outline's bounding circle leaves it).
+  const double ax = r * stretch * ex, ay = r * stretch * ey, bx = -r * ey, by = r * ex;
+  const bool clipped = u < r * stretch || v < r * stretch || u + r * stretch > W - 1 || v + r * stretch > H - 1;
+  auto pixel = [&](int k, double scale, int& x, int& y) {
+    const double fx = u + scale * (cs[k] * ax + sn[k] * bx) + 0.5, fy = v + scale * (cs[k] * ay + sn[k] * by) + 0.5;
+    if (clipped && !(fx >= 0.0 && fy >= 0.0 && fx < W && fy < H)) return false;
+    x = static_cast<int>(fx), y = static_cast<int>(fy);
+    return true;
+  };
+  OutlineVote vote;
+  const double k2 = kMinRadialGradient * kMinRadialGradient, inv_stretch = 1.0 / stretch;
+  int k = 0, x = 0, y = 0;
+  for (; k < kVoteAngles && vote.radial + kVoteAngles - k >= kMinRadial; ++k) {
+    if (!pixel(k, 1.0, x, y)) continue;
+    const double g_u = gx.at<short>(y, x), g_v = gy.at<short>(y, x);
+    if (g_u * g_u + g_v * g_v <= k2) continue;  // most samples: weak (this loop is most of a search's time)
+    // The outline's normal (nu, nv), of length sqrt(n2), compared unnormalized.
+    const double n_along = cs[k] * inv_stretch, n_across = sn[k];
+    const double nu = n_along * ex - n_across * ey, nv = n_along * ey + n_across * ex;
+    const double n2 = n_along * n_along + n_across * n_across;
+    const double gr = std::abs(g_u * nu + g_v * nv), gt = std::abs(-g_u * nv + g_v * nu);
+    if (gr * gr > k2 * n2 && gr > 2.0 * gt) ++vote.radial, vote.strength += gr / std::sqrt(n2);
+  }
+  vote.complete = k == kVoteAngles && vote.radial >= kMinRadial;
+  if (!vote.complete) return vote;
+  vote.strength /= vote.radial;
+  double inner = 0.0;
+  int inside = 0;
+  for (int j = 0; j < kVoteAngles; j += 2) {
+    if (!pixel(j, 0.5, x, y)) continue;
+    const double g_u = gx.at<short>(y, x), g_v = gy.at<short>(y, x);
+    inner += std::sqrt(g_u * g_u + g_v * g_v), ++inside;
+  }
+  vote.smooth = inside > 0 && inner / inside < kSmoothInside * vote.strength;
+  return vote;
+}
+
+}  // namespace
+
 std::vector<SphereTracker::Candidate> SphereTracker::gradientOutlines(const vpImage<unsigned char>& I) {
   const cv::Mat view(static_cast<int>(I.getHeight()), static_cast<int>(I.getWidth()), CV_8UC1,
                      const_cast<unsigned char*>(I.bitmap));
@@ -689,10 +757,6 @@ std::vector<SphereTracker::Candidate> SphereTracker::gradientOutlines(const vpIm
   cv::Sobel(smoothed_, gx_, CV_16S, 1, 0);
   cv::Sobel(smoothed_, gy_, CV_16S, 0, 1);
   const int W = view.cols, H = view.rows;
-  constexpr int kAngles = 24, kMinRadial = 10;  // samples on an outline; radial ones a candidate needs
-  double cs[kAngles], sn[kAngles];
-  for (int k = 0; k < kAngles; ++k)
-    cs[k] = std::cos(2.0 * kPi * k / kAngles), sn[k] = std::sin(2.0 * kPi * k / kAngles);
   const vpCameraParameters& cam = camera_.cam;
   std::vector<Candidate> all;
   // Spheres within the range gate only: the vote fires on small arcs (knuckles, cable loops) too,
@@ -712,49 +776,11 @@ std::vector<SphereTracker::Candidate> SphereTracker::gradientOutlines(const vpIm
         // for px = py (off by r |py / px - 1| otherwise, under 0.5 px for real calibrations).
         const double nx = (u - cam.get_u0()) / cam.get_px(), ny = (v - cam.get_v0()) / cam.get_py();
         const double off = std::sqrt(nx * nx + ny * ny), stretch = std::sqrt(1.0 + off * off);
-        const double inv_stretch = 1.0 / stretch;
         const double ex = off > 1e-9 ? nx / off : 1.0, ey = off > 1e-9 ? ny / off : 0.0;
-        // The pixel at (along, across) the stretch direction from (u, v) on the ellipse of scale
-        // `scale`, false off the image.
-        auto pixel = [&](int k, double scale, int& x, int& y) {
-          const double along = scale * r * stretch * cs[k], across = scale * r * sn[k];
-          const double fx = u + along * ex - across * ey + 0.5, fy = v + along * ey + across * ex + 0.5;
-          if (!(fx >= 0.0 && fy >= 0.0 && fx < W && fy < H)) return false;
-          x = static_cast<int>(fx), y = static_cast<int>(fy);
-          return true;
-        };
-        // Samples on that outline where the gradient is strong and along its normal (either way:
-        // the limb may be darker than a white door behind it); a straight edge crosses an outline
-        // at few such points.
-        int radial = 0, k = 0, x = 0, y = 0;
-        double strength = 0.0;
-        for (; k < kAngles && radial + kAngles - k >= kMinRadial; ++k) {
-          if (!pixel(k, 1.0, x, y)) continue;
-          // The outline's normal (nu, nv), of length n: compared unnormalized, as this loop is most
-          // of a whole-frame search's time.
-          const double n_along = cs[k] * inv_stretch, n_across = sn[k];
-          const double nu = n_along * ex - n_across * ey, nv = n_along * ey + n_across * ex;
-          const double n2 = n_along * n_along + n_across * n_across;
-          const double gx = gx_.at<short>(y, x), gy = gy_.at<short>(y, x);
-          const double gr = std::abs(gx * nu + gy * nv), gt = std::abs(-gx * nv + gy * nu);
-          if (gr * gr > kMinRadialGradient * kMinRadialGradient * n2 && gr > 2.0 * gt)
-            ++radial, strength += gr / std::sqrt(n2);
-        }
-        if (k < kAngles || radial < kMinRadial) continue;
-        // A sphere's inside is smooth shading, much weaker than its limb; in a texture (a
-        // painting, a marble print) outlines of radial gradient occur by chance, among gradients
-        // as strong inside. (Halfway in: clear of the limb's blurred gradient down to r of about
-        // 5 px; a shaded sphere's terminator there is a gentle slope.) The outline found is the
-        // edge search's prior (fitSphereOutline).
-        double inner = 0.0;
-        int inside = 0;
-        for (int j = 0; j < kAngles; j += 2) {
-          if (!pixel(j, 0.5, x, y)) continue;
-          const double gx = gx_.at<short>(y, x), gy = gy_.at<short>(y, x);
-          inner += std::sqrt(gx * gx + gy * gy), ++inside;
-        }
-        if (inside > 0 && inner / inside < kSmoothInside * strength / radial)
-          all.push_back(Candidate{u, v, r * stretch, radial + strength / (radial * 1e4), r, std::atan2(ey, ex)});
+        const OutlineVote vote = voteOnOutline(gx_, gy_, u, v, r, stretch, ex, ey);
+        // The outline found is the edge search's prior (fitSphereOutline).
+        if (vote.complete && vote.smooth)
+          all.push_back(Candidate{u, v, r * stretch, vote.radial + vote.strength / 1e4, r, std::atan2(ey, ex)});
       }
   }
   std::sort(all.begin(), all.end(), strongerFirst);

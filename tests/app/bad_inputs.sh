@@ -101,6 +101,10 @@ bad_input camera_xml_px_not_a_number platoon-track 'camera: a ViSP XML px that i
   "c.xml: camera 'camera-90deg': not a readable ViSP camera file" 2 \
   'sed "s/<px>320</<px>wide</" "$data/sequences/apriltag/camera.xml" > c.xml' \
   -i "$data/sequences/apriltag/follower-1" --camera c.xml -o out -q
+bad_input camera_xml_u0_nan platoon-track 'camera: a ViSP XML u0 of nan (ViSP reads it as a number)' \
+  "c.xml: camera 'camera-90deg': px, py, u0, v0, kud and kdu must be finite" 2 \
+  'sed "s/<u0>[^<]*</<u0>nan</" "$data/sequences/apriltag/camera.xml" > c.xml' \
+  -i "$data/sequences/apriltag/follower-1" --camera c.xml -o out -q
 bad_input camera_xml_broken_distortion_model platoon-track 'camera: a ViSP XML whose distortion model has px 0 (an error, not a silent fallback to the plain model)' \
   "c.xml: camera 'camera-90deg': not a readable ViSP camera file: Camera parameter px = 0" 2 \
   'awk "/perspectiveProjWithDistortion/ {d = 1} d && /<px>/ {sub(/<px>320/, \"<px>0\")} {print}" "$data/sequences/apriltag/camera.xml" > c.xml' \

@@ -168,6 +168,10 @@ CameraModel loadCameraXml(const std::string& path, const std::string& name, bool
   if (c.width > kMaxImageSide || c.height > kMaxImageSide)
     throw ConfigError(field, "image_width and image_height must be at most " + std::to_string(kMaxImageSide), path);
   if (!(c.cam.get_px() > 0.0 && c.cam.get_py() > 0.0)) throw ConfigError(field, "px and py must be > 0", path);
+  // ViSP reads "nan" and "inf" as numbers.
+  if (!(std::isfinite(c.cam.get_px()) && std::isfinite(c.cam.get_py()) && std::isfinite(c.cam.get_u0()) &&
+        std::isfinite(c.cam.get_v0()) && std::isfinite(c.cam.get_kud()) && std::isfinite(c.cam.get_kdu())))
+    throw ConfigError(field, "px, py, u0, v0, kud and kdu must be finite", path);
   return c;
 }
 

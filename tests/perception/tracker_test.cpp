@@ -179,6 +179,24 @@ TEST(SphereTracker, PicksThePredecessorAmongSeveralSpheres) {
   EXPECT_NEAR(r.range, std::hypot(0.8, 0.05), 0.01);
 }
 
+// A 150 deg camera: off axis a sphere's image stretches by up to 1 / cos(75 deg) = 3.9 near the
+// image's sides, where the gradient vote's outlines searched reach beyond the image (each sample is
+// checked; under the sanitizers, nothing outside it is read).
+TEST(SphereTracker, AWideAngleCameraFindsTheSphere) {
+  CameraModel wide = defaultCamera();
+  const double px = 0.5 * wide.width / std::tan(deg2rad(75.0));
+  wide.cam.initPersProjWithoutDistortion(px, px, 0.5 * wide.width - 0.5, 0.5 * wide.height - 0.5);
+  const MarkerSpec m = marker(MarkerType::sphere);
+  const Pose2 predecessor{0.5, 0.3, 0};
+  RenderOptions opt = voidTestPattern();
+  vpImage<unsigned char> I;
+  SceneRenderer(wide, opt).render(I, {at(predecessor, m)});
+  const MarkerMeasurement r = SphereTracker(wide, CameraMount{}, m, linearFrames()).track(I);
+  ASSERT_TRUE(r.valid()) << toString(r.status);
+  EXPECT_NEAR(r.range, std::hypot(0.5, 0.3), 0.03 * std::hypot(0.5, 0.3));
+  EXPECT_NEAR(r.bearing, std::atan2(0.3, 0.5), deg2rad(0.5));
+}
+
 TEST(AprilTagTracker, PicksThePredecessorsIdAmongSeveralTags) {
   const MarkerSpec m = marker(MarkerType::apriltag);
   const vpImage<unsigned char> I = frame({at(Pose2{0.9, 0.15, 0}, m, 4), at(Pose2{1.5, -0.3, 0}, m, 3)});

@@ -1,6 +1,6 @@
 // The measured level of the trackers on the POV-Ray validation set (validation/povray_stats.hpp), so that
 // a regression fails: a bit above the figures of docs/perception.md "Independent validation" (every
-// error bound under twice its figure), and never a wrong value (> 10 % off).
+// error bound at most twice its figure), and never a wrong value (> 10 % off).
 // The targets, not all met (docs/status.md), are in povray_targets_test.cpp.
 
 #include <gtest/gtest.h>
@@ -18,11 +18,12 @@ using platoon::test::povrayStats;
 // 100 % detected, range 0.05 / 0.29 %, bearing 0.014 / 0.31 deg, 0 wrong (the bearing error is the
 // plate's yaw error through the 0.262 m from the plate to the predecessor's reference point).
 TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) {
-  expectWithin(povrayStats("apriltag"), {98.0, 0.1, 0.55, 0.025, 0.6});
+  expectWithin(povrayStats("apriltag"), {98.0, 0.1, 0.48, 0.025, 0.6});
 }
 
 // docs/perception.md: 88.6 % detected (39 of 44: the bound spares one frame), range 0.18 / 1.70 %,
-// bearing 0.006 / 0.024 deg, 0 wrong.
+// bearing 0.006 / 0.024 deg, 0 wrong. (On the set's first, depth-3 frames: 93.2 %, bound 90 %; the
+// bound follows the data, rendered again at anti-aliasing depth 5.)
 TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {86.0, 0.36, 3.4, 0.012, 0.048}); }
 
 // One frame of a set, alone.
@@ -37,7 +38,8 @@ platoon::LabelledDataset oneFrame(const std::string& marker, const std::string& 
 }
 
 // How many of six noise draws measure the one frame `file` of the sphere set, each within `range_pct`
-// of its range and 0.05 deg of its bearing.
+// of its range and 0.05 deg of its bearing. (The frame alone is frame 0 of its set: its draws are
+// seed_seq{seed, 0}, not the whole set's draws of that frame.)
 int sphereDrawsMeasured(const std::string& file, double range_pct) {
   const auto set = oneFrame("sphere", file);
   EXPECT_EQ(set.frames.size(), 1u);
@@ -59,7 +61,8 @@ int sphereDrawsMeasured(const std::string& file, double range_pct) {
 // Frame 39: a sphere before a painting of about its own brightness, whose texture runs up to the
 // limb. Where the background is textured the limb is located at the gradient's peak (coverageEdge),
 // not by coverage, which takes the texture for the sphere: then 1 of these 6 noise draws gives a
-// value, 12.5 % long. Measured: 6 of 6, within 1.5 %, 0.03 deg.
+// value, 12.5 % long. Measured: 6 of 6, the worst 1.46 % and 0.031 deg off (1.1 % and 0.01 deg on the
+// depth-3 frames), near the 1.5 % bound: a change that moves this limb is to be looked at.
 TEST(PovrayGuard, ASphereBeforeAPaintingIsMeasured) { EXPECT_GE(sphereDrawsMeasured("frame_0039.png", 1.5), 5); }
 
 // Frame 43: a sphere at range 0.59 m, 35 deg off the optical axis, its image an ellipse of semi-axes
@@ -86,8 +89,8 @@ TEST(PovrayGuard, ARefinedCornerOffItsEdgeIsRefused) {
     ASSERT_EQ(run.samples.size(), 1u);
     const auto& m = run.samples[0].measured;
     ASSERT_TRUE(m.valid()) << "seed " << seed << ": " << platoon::toString(m.status);
-    EXPECT_NEAR(m.range, set.frames[0].range_m, 0.005 * set.frames[0].range_m) << "seed " << seed;  // <= 0.06 %
-    EXPECT_NEAR(m.bearing, set.frames[0].bearing_rad, platoon::deg2rad(0.6)) << "seed " << seed;    // <= 0.04 deg
+    EXPECT_NEAR(m.range, set.frames[0].range_m, 0.002 * set.frames[0].range_m) << "seed " << seed;  // <= 0.06 %
+    EXPECT_NEAR(m.bearing, set.frames[0].bearing_rad, platoon::deg2rad(0.2)) << "seed " << seed;    // <= 0.04 deg
   }
 }
 

@@ -102,12 +102,13 @@ bool intersect(const Line& a, const Line& b, vpImagePoint& p) {
 constexpr double kMaxPoseResidual = 1e-4;
 
 // The same for refined corners: a clean refinement fits to about 1e-7 (0.05 px rms), on the
-// POV-Ray set 99 % under 5e-7; above 1e-5 (0.5 px rms at f = 320 px) a corner is off its edge.
+// POV-Ray set's first (depth-3) frames 99 % under 5e-7; above 1e-5 (0.5 px rms at f = 320 px) a
+// corner is off its edge.
 constexpr double kMaxRefinedResidual = 1e-5;
 
 // How much worse [px rms per coordinate] the level plate may reproject the refined corners than the
-// free pose does: the edge model's corners are good to about 0.15 px (their bias on the POV-Ray set;
-// their noise is a few hundredths). A plate's image that contradicts a level plate by more keeps
+// free pose does: the edge model's corners are good to about 0.15 px (their bias on the POV-Ray set's
+// first, depth-3 frames; their noise is a few hundredths). A plate's image that contradicts a level plate by more keeps
 // the free pose.
 constexpr double kLevelSlackPx = 0.25;
 

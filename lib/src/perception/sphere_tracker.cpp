@@ -713,7 +713,8 @@ OutlineVote voteOnOutline(const cv::Mat& gx, const cv::Mat& gy, double u, double
   // Sample k at `scale`: (u, v) + scale (cs[k] (ax, ay) + sn[k] (bx, by)); false off the image
   // (checked only where the outline's bounding circle leaves it).
   const double ax = r * stretch * ex, ay = r * stretch * ey, bx = -r * ey, by = r * ex;
-  const bool clipped = u < r * stretch || v < r * stretch || u + r * stretch > W - 1 || v + r * stretch > H - 1;
+  const double reach = r * stretch;  // >= every sample's distance from (u, v)
+  const bool clipped = !(u >= reach && v >= reach && u + reach <= W - 1 && v + reach <= H - 1);
   auto pixel = [&](int k, double scale, int& x, int& y) {
     const double fx = u + scale * (cs[k] * ax + sn[k] * bx) + 0.5, fy = v + scale * (cs[k] * ay + sn[k] * by) + 0.5;
     if (clipped && !(fx >= 0.0 && fy >= 0.0 && fx < W && fy < H)) return false;

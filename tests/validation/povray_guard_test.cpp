@@ -37,6 +37,14 @@ platoon::LabelledDataset oneFrame(const std::string& marker, const std::string& 
   return set;
 }
 
+// What `detector` measures on the one frame of `set` (oneFrame) in noise draw `seed`.
+platoon::MarkerMeasurement measuredAlone(const platoon::LabelledDataset& set, unsigned seed,
+                                         platoon::DatasetDetector detector = platoon::DatasetDetector::platoon) {
+  const auto run = platoon::runOnDataset(set, detector, {}, 2.0, seed);
+  EXPECT_EQ(run.samples.size(), 1u);
+  return run.samples.empty() ? platoon::MarkerMeasurement{} : run.samples[0].measured;
+}
+
 // How many of six noise draws measure the one frame `file` of the sphere set, each within `range_pct`
 // of its range and 0.05 deg of its bearing. (The frame alone is frame 0 of its set: its draws are
 // seed_seq{seed, 0}, not the whole set's draws of that frame.)
@@ -48,8 +56,7 @@ int sphereDrawsMeasured(const std::string& file, double range_pct) {
   EXPECT_TRUE(truth.fully_in_view);
   int valid = 0;
   for (unsigned seed = 1; seed <= 6; ++seed) {
-    const auto run = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, {}, 2.0, seed);
-    const auto& m = run.samples.at(0).measured;
+    const auto m = measuredAlone(set, seed);
     if (!m.valid()) continue;
     ++valid;
     EXPECT_NEAR(m.range, truth.range_m, 0.01 * range_pct * truth.range_m) << file << ", seed " << seed;
@@ -66,12 +73,13 @@ int sphereDrawsMeasured(const std::string& file, double range_pct) {
 TEST(PovrayGuard, ASphereBeforeAPaintingIsMeasured) { EXPECT_GE(sphereDrawsMeasured("frame_0039.png", 1.5), 5); }
 
 // Frame 43: a sphere at range 0.59 m, 35 deg off the optical axis, its image an ellipse of semi-axes
-// 47 and 39 px, its top before a wall of its own brightness. Its box response is weak, and a circle of radial
-// gradient misses its outline by up to 4 px: the gradient outlines searched are the camera model's
-// ellipses, stretched by 1 / cos(theta) away from the principal point, and the outline found is the
-// prior of the sphere's edge search (gradientOutlines). Measured: 6 of 6 draws, within 0.13 %; with
-// circles, without the prior, or without the test of a smooth inside (kSmoothInside: then the
-// painting's texture fills the list of outlines), 2 of 6 each: those of the box response's blob.
+// 47 and 39 px, its top before a wall of its own brightness. Its box response is weak, and a circle
+// of radial gradient misses its outline by up to 4 px: the gradient outlines searched are the camera
+// model's ellipses, stretched by 1 / cos(theta) away from the principal point, and the outline found
+// is the prior of the sphere's edge search (gradientOutlines). Measured: 6 of 6 draws, within
+// 0.13 %; with circles, without the prior, or without the test of a smooth inside (kSmoothInside:
+// then the painting's texture fills the list of outlines), 2 of 6 each: those of the box
+// response's blob.
 TEST(PovrayGuard, ANearSphereFarOffAxisIsFoundByItsEllipse) {
   EXPECT_EQ(sphereDrawsMeasured("frame_0043.png", 0.5), 6);
 }
@@ -85,9 +93,7 @@ TEST(PovrayGuard, ARefinedCornerOffItsEdgeIsRefused) {
   ASSERT_EQ(set.frames.size(), 1u);
   ASSERT_TRUE(set.frames[0].fully_in_view);
   for (unsigned seed = 1; seed <= 6; ++seed) {
-    const auto run = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, {}, 2.0, seed);
-    ASSERT_EQ(run.samples.size(), 1u);
-    const auto& m = run.samples[0].measured;
+    const auto m = measuredAlone(set, seed);
     ASSERT_TRUE(m.valid()) << "seed " << seed << ": " << platoon::toString(m.status);
     EXPECT_NEAR(m.range, set.frames[0].range_m, 0.002 * set.frames[0].range_m) << "seed " << seed;  // <= 0.06 %
     EXPECT_NEAR(m.bearing, set.frames[0].bearing_rad, platoon::deg2rad(0.2)) << "seed " << seed;    // <= 0.04 deg
@@ -102,12 +108,8 @@ TEST(PovrayGuard, APlateInShadeBesideABrightDoorIsFound) {
   ASSERT_EQ(set.frames.size(), 1u);
   const auto frame = set.frames.begin();
   ASSERT_TRUE(frame->fully_in_view);
-  const auto visp = platoon::runOnDataset(set, platoon::DatasetDetector::visp_tag_defaults, {}, 2.0, 1);
-  ASSERT_EQ(visp.samples.size(), 1u);
-  EXPECT_EQ(visp.samples[0].measured.status, platoon::TrackStatus::not_found);
-  const auto ours = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, {}, 2.0, 1);
-  ASSERT_EQ(ours.samples.size(), 1u);
-  const auto& m = ours.samples[0].measured;
+  EXPECT_EQ(measuredAlone(set, 1, platoon::DatasetDetector::visp_tag_defaults).status, platoon::TrackStatus::not_found);
+  const auto m = measuredAlone(set, 1);
   ASSERT_TRUE(m.valid()) << platoon::toString(m.status);
   EXPECT_NEAR(m.range, frame->range_m, 0.004 * frame->range_m);       // measured 0.10 % off
   EXPECT_NEAR(m.bearing, frame->bearing_rad, platoon::deg2rad(0.1));  // measured 0.028 deg off
@@ -119,9 +121,7 @@ TEST(PovrayGuard, AFarYawedPlateIsMeasuredAsALevelPlate) {
   const auto set = oneFrame("apriltag", "frame_0078.png");
   ASSERT_EQ(set.frames.size(), 1u);
   ASSERT_TRUE(set.frames[0].fully_in_view);
-  const auto ours = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, {}, 2.0, 1);
-  ASSERT_EQ(ours.samples.size(), 1u);
-  const auto& m = ours.samples[0].measured;
+  const auto m = measuredAlone(set, 1);
   ASSERT_TRUE(m.valid()) << platoon::toString(m.status);
   EXPECT_NEAR(m.range, set.frames[0].range_m, 0.0015 * set.frames[0].range_m);
 }

@@ -107,9 +107,9 @@ constexpr double kMaxPoseResidual = 1e-4;
 constexpr double kMaxRefinedResidual = 1e-5;
 
 // How much worse [px rms per coordinate] the level plate may reproject the refined corners than the
-// free pose does: the edge model's corners are good to about 0.15 px (their bias on the POV-Ray set's
-// first, depth-3 frames; their noise is a few hundredths). A plate's image that contradicts a level plate by more keeps
-// the free pose.
+// free pose does: the edge model's corners are good to about 0.15 px (their bias on the POV-Ray
+// set's first, depth-3 frames; their noise is a few hundredths). A plate's image that contradicts a
+// level plate by more keeps the free pose.
 constexpr double kLevelSlackPx = 0.25;
 
 // The detector thresholds each pixel at the middle of its neighbourhood's darkest and brightest

@@ -126,4 +126,25 @@ TEST(PovrayGuard, AFarYawedPlateIsMeasuredAsALevelPlate) {
   EXPECT_NEAR(m.range, set.frames[0].range_m, 0.0015 * set.frames[0].range_m);
 }
 
+// Frame 55: a plate 0.75 m away, yawed 11 deg, a bright door behind its top right corner. There
+// the detector's corner can lie so far off that the edge is more than a profile's half-width from
+// the detector's edge (edgeLine). Clamped at that half-width, those profiles bent the edge's line
+// towards the detector's: the corners reprojected 0.2 px rms and the plate's yaw read 1.1 deg off,
+// so the predecessor 0.33 % short and 0.26 deg off in bearing without noise, and 0.37 % / 0.31 deg
+// in draw 3. Measured: at most 0.05 % and 0.035 deg off, without noise and in each of the 6 draws.
+TEST(PovrayGuard, AnEdgeFarFromTheDetectorsIsLocatedWhereItIs) {
+  const auto set = oneFrame("apriltag", "frame_0055.png");
+  ASSERT_EQ(set.frames.size(), 1u);
+  const auto& truth = set.frames[0];
+  ASSERT_TRUE(truth.fully_in_view);
+  for (unsigned seed = 0; seed <= 6; ++seed) {  // seed 0: no noise
+    const auto run = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, {}, seed == 0 ? 0.0 : 2.0, seed);
+    ASSERT_EQ(run.samples.size(), 1u);
+    const auto& m = run.samples[0].measured;
+    ASSERT_TRUE(m.valid()) << "seed " << seed << ": " << platoon::toString(m.status);
+    EXPECT_NEAR(m.range, truth.range_m, 0.001 * truth.range_m) << "seed " << seed;
+    EXPECT_NEAR(m.bearing, truth.bearing_rad, platoon::deg2rad(0.07)) << "seed " << seed;
+  }
+}
+
 }  // namespace

@@ -417,7 +417,11 @@ bool edgeLine(const LinearImage& L, const Edge& E, double black, double white, L
       double dark = 0.0;
       for (double r = lo + 0.5 * step; r < hi && ok; r += step)
         dark += step * (1.0 - std::clamp((prof(r) - black) / (white - black), 0.0, 1.0));
-      e = std::clamp(lo + dark, -w, w);
+      // Exact wherever the window holds the edge, up to 2w from the detector's (a corner next to
+      // a bright door can be that far off: no clamp to [-w, w], which bent the line towards the
+      // detector's). A second window all black or all white (dark 0 or 2w) did not reach it.
+      ok = ok && (pass == 0 || (dark > 0.0 && dark < 2.0 * w));
+      e = lo + dark;
     }
     if (ok) pts.emplace_back(bv + e * E.nv, bu + e * E.nu);  // vpImagePoint(i = v, j = u)
   }

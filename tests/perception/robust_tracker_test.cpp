@@ -315,3 +315,17 @@ TEST_P(TrackingWindow, TheTrackerReadsNothingOutsideIt) {
 
 INSTANTIATE_TEST_SUITE_P(Markers, TrackingWindow, ::testing::Values(MarkerType::sphere, MarkerType::apriltag),
                          [](const ::testing::TestParamInfo<MarkerType>& p) { return std::string(toString(p.param)); });
+
+TEST(SphereTracker, ASphereHalfHiddenByANearerSurfaceIsNoMeasurement) {
+  // A D shape: the sphere at kSphere (image centre near u = 275) with a nearer flat surface, dark or
+  // bright, over its right half or more. Its round side fits a sphere's image; across the flat side
+  // the ellipse runs through that surface, where no limb is (raysInside).
+  for (int level : {30, 200})
+    for (int cut : {-6, 0}) {
+      DrawnScene s;
+      s.sphere(kSphere);
+      cv::rectangle(s.view(), cv::Rect(275 + cut, 0, 640 - 275 - cut, 480), cv::Scalar(level), cv::FILLED);
+      for (unsigned seed = 1; seed <= 3; ++seed)
+        EXPECT_FALSE(trackSphere(s.encoded(seed)).valid()) << "level " << level << ", cut " << cut << ", seed " << seed;
+    }
+}

@@ -21,10 +21,10 @@ TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) {
   expectWithin(povrayStats("apriltag"), {98.0, 0.1, 0.48, 0.025, 0.6});
 }
 
-// docs/perception.md: 88.6 % detected (39 of 44: the bound spares one frame), range 0.18 / 1.70 %,
-// bearing 0.006 / 0.024 deg, 0 wrong. (On the set's first, depth-3 frames: 93.2 %, bound 90 %; the
+// docs/perception.md: 90.9 % detected (40 of 44: the bound spares one frame), range 0.18 / 1.70 %,
+// bearing 0.007 / 0.024 deg, 0 wrong. (On the set's first, depth-3 frames: 93.2 %, bound 90 %; the
 // bound follows the data, rendered again at anti-aliasing depth 5.)
-TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {86.0, 0.36, 3.4, 0.012, 0.048}); }
+TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {88.0, 0.36, 3.4, 0.012, 0.048}); }
 
 // One frame of a set, alone.
 platoon::LabelledDataset oneFrame(const std::string& marker, const std::string& file) {
@@ -83,6 +83,13 @@ TEST(PovrayGuard, ASphereBeforeAPaintingIsMeasured) { EXPECT_GE(sphereDrawsMeasu
 TEST(PovrayGuard, ANearSphereFarOffAxisIsFoundByItsEllipse) {
   EXPECT_EQ(sphereDrawsMeasured("frame_0043.png", 0.5), 6);
 }
+
+// Frame 29: a grey sphere 0.97 m away before a grey wall and a painting, two lights giving it a
+// sharp terminator, which is the strongest edge of many rays; its limb before the wall is weak.
+// Counting those rays as a D shape's (raysInside: 19-24 of them, for a bound of 21) refused it in
+// 5 of these 6 draws; they count only where the ray shows no step at the fitted outline.
+// Measured: 6 of 6, the worst 0.50 % and 0.015 deg off.
+TEST(PovrayGuard, ASphereWithASharpTerminatorIsMeasured) { EXPECT_EQ(sphereDrawsMeasured("frame_0029.png", 1.0), 6); }
 
 // Frame 61: a plate 0.73 m away, nearly facing the camera. In some noise draws the edge model moves
 // a corner onto another edge; refined corners that no longer fit a square's image are refused

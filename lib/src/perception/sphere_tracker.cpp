@@ -856,14 +856,27 @@ bool fitSphereOutline(const LinearImage& L, const SphereTracker::Candidate& c, c
 }
 
 // Rays off the outline whose strongest edge lies well inside the ellipse: a half-disc or a D shape,
-// not a sphere partly hidden behind by what is further away. (A shaded sphere's terminator is
-// stronger than its limb in places, but the limb is there too.)
-std::size_t raysInside(const Outline& o, const EllipseFit& fit) {
+// not a sphere partly hidden behind by what is further away. A shaded sphere's terminator is
+// stronger than its limb in places, but the limb is there too: where the ray crosses the ellipse,
+// a step over the noise (kMinStep), even one too weak beside the terminator to be among the ray's
+// edges (findEdges keeps those of a quarter of its strongest), as before a wall of the sphere's
+// own brightness. Across a D's flat side the ellipse runs through the background.
+std::size_t raysInside(const LinearImage& L, const Outline& o, const EllipseFit& fit) {
   std::size_t inside = 0;
+  const double cu = fit.box.center.x, cv = fit.box.center.y;
   for (std::size_t k = 0; k < o.hits.size(); ++k) {
     bool on = false;
     for (const cv::Point2f& p : o.hits[k]) on = on || std::abs(radialResidual(fit, p)) < kInlierPx;
-    inside += !on && radialResidual(fit, o.strongest[k]) < -1.0 ? 1 : 0;
+    const cv::Point2f& s = o.strongest[k];
+    const double residual = radialResidual(fit, s);
+    if (on || !(residual < -1.0)) continue;
+    // The ray through the strongest edge, and the outline's step on it.
+    const double r = std::hypot(s.x - cu, s.y - cv), du = (s.x - cu) / r, dv = (s.y - cv) / r;
+    const RayProfile prof{L, cu, cv, du, dv};
+    const double r_outline = r - residual;
+    const bool limb = prof.inside(r_outline - 1.5) && prof.inside(r_outline + 1.5) &&
+                      std::abs(prof(r_outline - 1.5) - prof(r_outline + 1.5)) >= kMinStep;
+    inside += limb ? 0 : 1;
   }
   return inside;
 }
@@ -940,7 +953,7 @@ MarkerMeasurement SphereTracker::verify(const vpImage<unsigned char>& I, const C
   // tracked one is held to the track's gate as well.
   const bool majority = 2 * static_cast<int>(o.edge.size()) >= o.rays - o.border_rays;
   if (!(fit.rms < opt_.max_fit_rms_px) || o.edge.size() < s.all_points / 2 || !majority) return out;
-  const std::size_t inside = raysInside(o, fit);
+  const std::size_t inside = raysInside(L, o, fit);
   const EllipseInterior interior{L, fit};
   double level = 0.0;
   if (!shadedLikeSphere(interior, level)) return out;

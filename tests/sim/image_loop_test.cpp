@@ -58,10 +58,10 @@ TEST_P(ImageLoop, ShortPaperScenarioKeepsEveryGuarantee) {
   const Scenario sc = paper({"followers=3", "duration_s=20", "marker.type=" + marker});
   const RunMetrics m = runThroughImages(sc);
   EXPECT_LE(m.frames_marker_lost, m.follower_steps / 100);  // at most 1 % of frames
-  // Measured on this 3 x 20 s void loop: sphere 0.92 / 2.83 mm range error median / max and
-  // 0.0066 deg bearing error max; AprilTag 0.061 / 0.62 mm and 0.072 deg (docs/perception.md
-  // "Closed loop through images" quotes the 7 x 60 s room loops: AprilTag 0.17 / 0.98 mm, sphere
-  // 1.0 mm median).
+  // Measured on this 3 x 20 s void loop: sphere 0.64 / 2.35 mm range error median / max and
+  // 0.0078 deg bearing error max; AprilTag 0.072 / 0.57 mm and 0.050 deg (docs/perception.md
+  // "Closed loop through images" quotes the 7 x 60 s room loops: AprilTag 0.07 / 0.58 mm, sphere
+  // 0.66 mm median).
   expectErrorsWithin(m, marker == "sphere" ? ErrorBounds{0.0018, 0.0055, 0.013} : ErrorBounds{0.00012, 0.0012, 0.14});
   // The specification is 0.0625 m and 1.15 deg; measured 0.0262 m and 0.204 deg (sphere), 0.0254 m
   // and 0.213 deg (AprilTag), as in the ideal-sensor paper run (docs/paper.md "Gains": 0.0256 m, 0.256 deg).
@@ -105,10 +105,10 @@ void expectRoomLoopKeepsEveryGuarantee(const char* marker, const ErrorBounds& bo
 }
 }  // namespace
 
-// Measured on this 3 x 10 s room loop: range error median / max 0.194 / 0.745 mm, bearing error max
-// 0.0925 deg (docs/perception.md "Closed loop through images", 7 x 60 s: 0.17 / 0.98 mm, 0.100 deg).
+// Measured on this 3 x 10 s room loop: range error median / max 0.079 / 0.50 mm, bearing error max
+// 0.060 deg (docs/perception.md "Closed loop through images", 7 x 60 s: 0.07 / 0.58 mm, 0.060 deg).
 TEST(RoomLoop, AprilTagKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("apriltag", {0.00035, 0.0014, 0.18}); }
 
-// Measured on this 3 x 10 s room loop: range error median / max 1.34 / 12.1 mm, bearing error max
-// 0.0917 deg (docs/perception.md "Closed loop through images", 7 x 60 s: 1.0 / 19.5 mm, 0.104 deg).
+// Measured on this 3 x 10 s room loop: range error median / max 0.94 / 3.8 mm, bearing error max
+// 0.018 deg (docs/perception.md "Closed loop through images", 7 x 60 s: 0.66 / 12.1 mm, 0.032 deg).
 TEST(RoomLoop, SphereKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("sphere", {0.0025, 0.024, 0.18}); }

@@ -37,10 +37,12 @@ platoon::LabelledDataset oneFrame(const std::string& marker, const std::string& 
   return set;
 }
 
-// What `detector` measures on the one frame of `set` (oneFrame) in noise draw `seed`.
+// What `detector` measures on the one frame of `set` (oneFrame) in noise draw `seed` of sigma
+// `noise` [grey levels].
 platoon::MarkerMeasurement measuredAlone(const platoon::LabelledDataset& set, unsigned seed,
-                                         platoon::DatasetDetector detector = platoon::DatasetDetector::platoon) {
-  const auto run = platoon::runOnDataset(set, detector, {}, 2.0, seed);
+                                         platoon::DatasetDetector detector = platoon::DatasetDetector::platoon,
+                                         double noise = 2.0) {
+  const auto run = platoon::runOnDataset(set, detector, {}, noise, seed);
   EXPECT_EQ(run.samples.size(), 1u);
   return run.samples.empty() ? platoon::MarkerMeasurement{} : run.samples[0].measured;
 }
@@ -145,9 +147,7 @@ TEST(PovrayGuard, AnEdgeFarFromTheDetectorsIsLocatedWhereItIs) {
   const auto& truth = set.frames[0];
   ASSERT_TRUE(truth.fully_in_view);
   for (unsigned seed = 0; seed <= 6; ++seed) {  // seed 0: no noise
-    const auto run = platoon::runOnDataset(set, platoon::DatasetDetector::platoon, {}, seed == 0 ? 0.0 : 2.0, seed);
-    ASSERT_EQ(run.samples.size(), 1u);
-    const auto& m = run.samples[0].measured;
+    const auto m = measuredAlone(set, seed, platoon::DatasetDetector::platoon, seed == 0 ? 0.0 : 2.0);
     ASSERT_TRUE(m.valid()) << "seed " << seed << ": " << platoon::toString(m.status);
     EXPECT_NEAR(m.range, truth.range_m, 0.001 * truth.range_m) << "seed " << seed;
     EXPECT_NEAR(m.bearing, truth.bearing_rad, platoon::deg2rad(0.07)) << "seed " << seed;

@@ -414,13 +414,14 @@ bool edgeLine(const LinearImage& L, const Edge& E, double black, double white, L
     for (int pass = 0; pass < 2 && ok; ++pass) {
       const double lo = e - w, hi = e + w;
       ok = L.inside(bu + lo * E.nu, bv + lo * E.nv) && L.inside(bu + hi * E.nu, bv + hi * E.nv);
-      double dark = 0.0;
-      for (double r = lo + 0.5 * step; r < hi && ok; r += step)
+      double dark = 0.0, span = 0.0;  // span: the length sampled
+      for (double r = lo + 0.5 * step; r < hi && ok; r += step, span += step)
         dark += step * (1.0 - std::clamp((prof(r) - black) / (white - black), 0.0, 1.0));
-      // Exact wherever the window holds the edge, up to 2w from the detector's (a corner next to
-      // a bright door can be that far off: no clamp to [-w, w], which bent the line towards the
-      // detector's). A second window all black or all white (dark 0 or 2w) did not reach it.
-      ok = ok && (pass == 0 || (dark > 0.0 && dark < 2.0 * w));
+      // Exact where the window holds this edge alone, which may lie up to 2w from the detector's
+      // (a corner beside a bright door can be that far off). A second window whose edge comes
+      // within a quarter pixel of its ends is all white or all black but for the noise: it did not
+      // reach the edge, no measurement.
+      ok = ok && (pass == 0 || (dark > 0.25 && dark < span - 0.25));
       e = lo + dark;
     }
     if (ok) pts.emplace_back(bv + e * E.nv, bu + e * E.nu);  // vpImagePoint(i = v, j = u)
@@ -624,7 +625,8 @@ bool AprilTagTracker::refineCorners(const vpImage<unsigned char>& I, const Pixel
   std::array<vpImagePoint, 4> refined;
   if (!locateCorners(L, edges, black, white, refined)) return false;
   // A corner the edge model moves by more than a module is not the same corner (each edge moves by
-  // half a module at most, their intersection by more where they meet obliquely).
+  // up to two profile half-widths, a module at most, their intersection by more where they meet
+  // obliquely).
   for (std::size_t k = 0; k < 4; ++k)
     if (vpImagePoint::distance(refined[k], c[k]) > std::max(1.5, module)) return false;
   // Once more, around the corners found so (clearOfTheCorners). Kept where it moves them by a

@@ -859,8 +859,8 @@ bool fitSphereOutline(const LinearImage& L, const SphereTracker::Candidate& c, c
 // not a sphere partly hidden behind by what is further away. A shaded sphere's terminator is
 // stronger than its limb in places, but the limb is there too: where the ray crosses the ellipse,
 // a step over the noise (kMinStep), even one too weak beside the terminator to be among the ray's
-// edges (findEdges keeps those of a quarter of its strongest), as before a wall of the sphere's
-// own brightness. Across a D's flat side the ellipse runs through the background.
+// edges (findEdges keeps those of a quarter of its strongest). Across a D's flat side the ellipse
+// runs over the nearer surface, where no such step is.
 std::size_t raysInside(const LinearImage& L, const Outline& o, const EllipseFit& fit) {
   std::size_t inside = 0;
   const double cu = fit.box.center.x, cv = fit.box.center.y;
@@ -870,12 +870,16 @@ std::size_t raysInside(const LinearImage& L, const Outline& o, const EllipseFit&
     const cv::Point2f& s = o.strongest[k];
     const double residual = radialResidual(fit, s);
     if (on || !(residual < -1.0)) continue;
-    // The ray through the strongest edge, and the outline's step on it.
-    const double r = std::hypot(s.x - cu, s.y - cv), du = (s.x - cu) / r, dv = (s.y - cv) / r;
-    const RayProfile prof{L, cu, cv, du, dv};
-    const double r_outline = r - residual;
-    const bool limb = prof.inside(r_outline - 1.5) && prof.inside(r_outline + 1.5) &&
-                      std::abs(prof(r_outline - 1.5) - prof(r_outline + 1.5)) >= kMinStep;
+    // The outline's step on the ray through the strongest edge, read clear of that edge's own
+    // blurred image (from 1.5 px beyond it); no room for that: no limb seen.
+    const double r = std::hypot(s.x - cu, s.y - cv);
+    const double r_outline = r - residual, r_in = std::max(r_outline - 1.5, r + 1.5);
+    bool limb = false;
+    if (r > 0.5 && r_in < r_outline) {
+      const RayProfile prof{L, cu, cv, (s.x - cu) / r, (s.y - cv) / r};
+      limb =
+          prof.inside(r_in) && prof.inside(r_outline + 1.5) && std::abs(prof(r_in) - prof(r_outline + 1.5)) >= kMinStep;
+    }
     inside += limb ? 0 : 1;
   }
   return inside;

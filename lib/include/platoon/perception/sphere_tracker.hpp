@@ -35,7 +35,8 @@
 //      give a cone; RANSAC over the rays' edges (scored by their strength) picks one edge per ray.
 //      Then the fit residual, the share of rays on the cone (most rays, for a sphere found afresh:
 //      with several edges per ray, clutter lines up by chance on fewer), few rays whose strongest
-//      edge lies inside (a half-disc or a D shape), the free ellipse's minor axis, a plausible
+//      edge lies inside with no step where they cross the outline (a half-disc or a D shape; a
+//      shaded sphere's terminator has its limb beyond it), the free ellipse's minor axis, a plausible
 //      range, and shading: a lit sphere's interior varies smoothly (centre against limb, or one
 //      side against the other), a lamp or a tile is flat, a ring is darker inside than all
 //      around, a face or a print is not smooth (residual to a quadratic);

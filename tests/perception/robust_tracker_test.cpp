@@ -320,8 +320,8 @@ TEST(SphereTracker, ASphereHalfHiddenByANearerSurfaceIsNoMeasurement) {
   // A D shape: the sphere at kSphere (image centre near u = 275) with a nearer flat surface, dark or
   // bright, over its right half or more: no sphere's image, refused (here before the D-shape test,
   // raysInside, comes to it). With less of it hidden (from 4-10 px right of the centre) a
-  // small circle through the limb's arc and the surface's edge fits half the rays in about 1 of 6
-  // noise draws, 70-80 % long (docs/perception.md, "Targets not met").
+  // small circle through the limb's arc and the surface's edge fits half the rays in 7 of 96 noise
+  // draws, 70-80 % long (docs/perception.md, "Targets not met").
   for (int level : {30, 200})
     for (int cut : {-6, 0}) {
       DrawnScene s;

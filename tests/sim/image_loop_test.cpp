@@ -62,7 +62,7 @@ TEST_P(ImageLoop, ShortPaperScenarioKeepsEveryGuarantee) {
   // 0.0078 deg bearing error max; AprilTag 0.072 / 0.57 mm and 0.050 deg (docs/perception.md
   // "Closed loop through images" quotes the 7 x 60 s room loops: AprilTag 0.07 / 0.58 mm, sphere
   // 0.66 mm median).
-  expectErrorsWithin(m, marker == "sphere" ? ErrorBounds{0.0018, 0.0055, 0.013} : ErrorBounds{0.00012, 0.0012, 0.14});
+  expectErrorsWithin(m, marker == "sphere" ? ErrorBounds{0.0013, 0.0047, 0.013} : ErrorBounds{0.00012, 0.0012, 0.10});
   // The specification is 0.0625 m and 1.15 deg; measured 0.0262 m and 0.204 deg (sphere), 0.0254 m
   // and 0.213 deg (AprilTag), as in the ideal-sensor paper run (docs/paper.md "Gains": 0.0256 m, 0.256 deg).
   EXPECT_LE(m.steady_state_max_abs_e_d_m, 0.045);
@@ -107,8 +107,8 @@ void expectRoomLoopKeepsEveryGuarantee(const char* marker, const ErrorBounds& bo
 
 // Measured on this 3 x 10 s room loop: range error median / max 0.079 / 0.50 mm, bearing error max
 // 0.060 deg (docs/perception.md "Closed loop through images", 7 x 60 s: 0.07 / 0.58 mm, 0.060 deg).
-TEST(RoomLoop, AprilTagKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("apriltag", {0.00035, 0.0014, 0.18}); }
+TEST(RoomLoop, AprilTagKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("apriltag", {0.00016, 0.001, 0.12}); }
 
 // Measured on this 3 x 10 s room loop: range error median / max 0.94 / 3.8 mm, bearing error max
 // 0.018 deg (docs/perception.md "Closed loop through images", 7 x 60 s: 0.66 / 12.1 mm, 0.032 deg).
-TEST(RoomLoop, SphereKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("sphere", {0.0025, 0.024, 0.18}); }
+TEST(RoomLoop, SphereKeepsEveryGuarantee) { expectRoomLoopKeepsEveryGuarantee("sphere", {0.0019, 0.0076, 0.036}); }

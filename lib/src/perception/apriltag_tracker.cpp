@@ -419,8 +419,8 @@ bool edgeLine(const LinearImage& L, const Edge& E, double black, double white, L
         dark += step * (1.0 - std::clamp((prof(r) - black) / (white - black), 0.0, 1.0));
       // Exact where the window holds this edge alone, which may lie up to 2w from the detector's
       // (a corner beside a bright door can be that far off). A second window whose edge comes
-      // within a quarter pixel of its ends is all white or all black but for the noise: it did not
-      // reach the edge, no measurement.
+      // within a quarter pixel of its ends is all white or all black but for the noise: it does
+      // not reach the edge, no measurement.
       ok = ok && (pass == 0 || (dark > 0.25 && dark < span - 0.25));
       e = lo + dark;
     }
@@ -625,8 +625,8 @@ bool AprilTagTracker::refineCorners(const vpImage<unsigned char>& I, const Pixel
   std::array<vpImagePoint, 4> refined;
   if (!locateCorners(L, edges, black, white, refined)) return false;
   // A corner the edge model moves by more than a module is not the same corner (each edge moves by
-  // up to two profile half-widths, a module at most, their intersection by more where they meet
-  // obliquely).
+  // up to two profile half-widths, 2.4-8 px, about the module across it; their intersection by
+  // more where they meet obliquely).
   for (std::size_t k = 0; k < 4; ++k)
     if (vpImagePoint::distance(refined[k], c[k]) > std::max(1.5, module)) return false;
   // Once more, around the corners found so (clearOfTheCorners). Kept where it moves them by a

@@ -106,7 +106,7 @@ TEST_P(ShippedSequence, MatchesGroundTruth) {
 }
 
 // Measured (docs/footage.md "Worked example" quotes the same table): apriltag 104 compared,
-// 106 detected, range error median / max 0.0097 / 0.046 %, bearing error 0.0017 / 0.0061 deg, the 14
+// 106 detected, range error median / max 0.010 / 0.046 %, bearing error 0.0017 / 0.0061 deg, the 14
 // others edge-on (not_found); sphere 97 compared, 97 detected, 0.09 / 0.83 %, 0.0036 / 0.015 deg,
 // the 23 others measured beyond the range gate (the 22 frames truly beyond 2 m, and frame 45 at
 // 1.995 m, measured at 2.005 m).

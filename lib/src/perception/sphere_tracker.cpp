@@ -863,7 +863,7 @@ bool fitSphereOutline(const LinearImage& L, const SphereTracker::Candidate& c, c
 // runs over the nearer surface, where no such step is.
 std::size_t raysInside(const LinearImage& L, const Outline& o, const EllipseFit& fit) {
   std::size_t inside = 0;
-  const double cu = fit.box.center.x, cv = fit.box.center.y;
+  const double uc = fit.box.center.x, vc = fit.box.center.y;
   for (std::size_t k = 0; k < o.hits.size(); ++k) {
     bool on = false;
     for (const cv::Point2f& p : o.hits[k]) on = on || std::abs(radialResidual(fit, p)) < kInlierPx;
@@ -872,11 +872,11 @@ std::size_t raysInside(const LinearImage& L, const Outline& o, const EllipseFit&
     if (on || !(residual < -1.0)) continue;
     // The outline's step on the ray through the strongest edge, read clear of that edge's own
     // blurred image (from 1.5 px beyond it); no room for that: no limb seen.
-    const double r = std::hypot(s.x - cu, s.y - cv);
+    const double r = std::hypot(s.x - uc, s.y - vc);
     const double r_outline = r - residual, r_in = std::max(r_outline - 1.5, r + 1.5);
     bool limb = false;
     if (r > 0.5 && r_in < r_outline) {
-      const RayProfile prof{L, cu, cv, (s.x - cu) / r, (s.y - cv) / r};
+      const RayProfile prof{L, uc, vc, (s.x - uc) / r, (s.y - vc) / r};
       limb =
           prof.inside(r_in) && prof.inside(r_outline + 1.5) && std::abs(prof(r_in) - prof(r_outline + 1.5)) >= kMinStep;
     }

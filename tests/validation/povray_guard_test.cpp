@@ -93,21 +93,26 @@ TEST(PovrayGuard, ANearSphereFarOffAxisIsFoundByItsEllipse) {
 // Measured: 6 of 6, the worst 0.50 % and 0.015 deg off.
 TEST(PovrayGuard, ASphereWithASharpTerminatorIsMeasured) { EXPECT_EQ(sphereDrawsMeasured("frame_0029.png", 1.0), 6); }
 
+// The one frame `file` of the AprilTag set, measured in noise draws first_seed..6 (draw 0: no
+// noise), each valid and within `range_frac` of its range and `bearing_deg` of its bearing.
+void expectPlateDrawsWithin(const std::string& file, unsigned first_seed, double range_frac, double bearing_deg) {
+  const auto set = oneFrame("apriltag", file);
+  ASSERT_EQ(set.frames.size(), 1u);
+  const auto& truth = set.frames[0];
+  ASSERT_TRUE(truth.fully_in_view);
+  for (unsigned seed = first_seed; seed <= 6; ++seed) {
+    const auto m = measuredAlone(set, seed, platoon::DatasetDetector::platoon, seed == 0 ? 0.0 : 2.0);
+    ASSERT_TRUE(m.valid()) << file << ", seed " << seed << ": " << platoon::toString(m.status);
+    EXPECT_NEAR(m.range, truth.range_m, range_frac * truth.range_m) << file << ", seed " << seed;
+    EXPECT_NEAR(m.bearing, truth.bearing_rad, platoon::deg2rad(bearing_deg)) << file << ", seed " << seed;
+  }
+}
+
 // Frame 61: a plate 0.73 m away, nearly facing the camera. In some noise draws the edge model moves
 // a corner onto another edge; refined corners that no longer fit a square's image are refused
 // (kMaxRefinedResidual); without that check 2 of these 6 draws read 0.8 and 4.7 deg off, one of
-// them 7.3 % short.
-TEST(PovrayGuard, ARefinedCornerOffItsEdgeIsRefused) {
-  const auto set = oneFrame("apriltag", "frame_0061.png");
-  ASSERT_EQ(set.frames.size(), 1u);
-  ASSERT_TRUE(set.frames[0].fully_in_view);
-  for (unsigned seed = 1; seed <= 6; ++seed) {
-    const auto m = measuredAlone(set, seed);
-    ASSERT_TRUE(m.valid()) << "seed " << seed << ": " << platoon::toString(m.status);
-    EXPECT_NEAR(m.range, set.frames[0].range_m, 0.002 * set.frames[0].range_m) << "seed " << seed;  // <= 0.06 %
-    EXPECT_NEAR(m.bearing, set.frames[0].bearing_rad, platoon::deg2rad(0.2)) << "seed " << seed;    // <= 0.04 deg
-  }
-}
+// them 7.3 % short. Measured: within 0.06 % and 0.04 deg.
+TEST(PovrayGuard, ARefinedCornerOffItsEdgeIsRefused) { expectPlateDrawsWithin("frame_0061.png", 1, 0.002, 0.2); }
 
 // Frame 0: a plate in shade, yawed 30 deg away, beside a bright door. On encoded values the
 // detector's threshold puts the plate's grey border with the black square, so neither ViSP's
@@ -142,16 +147,7 @@ TEST(PovrayGuard, AFarYawedPlateIsMeasuredAsALevelPlate) {
 // so the predecessor 0.33 % short and 0.26 deg off in bearing without noise, and 0.37 % / 0.31 deg
 // in draw 3. Measured: at most 0.05 % and 0.035 deg off, without noise and in each of the 6 draws.
 TEST(PovrayGuard, AnEdgeFarFromTheDetectorsIsLocatedWhereItIs) {
-  const auto set = oneFrame("apriltag", "frame_0055.png");
-  ASSERT_EQ(set.frames.size(), 1u);
-  const auto& truth = set.frames[0];
-  ASSERT_TRUE(truth.fully_in_view);
-  for (unsigned seed = 0; seed <= 6; ++seed) {  // seed 0: no noise
-    const auto m = measuredAlone(set, seed, platoon::DatasetDetector::platoon, seed == 0 ? 0.0 : 2.0);
-    ASSERT_TRUE(m.valid()) << "seed " << seed << ": " << platoon::toString(m.status);
-    EXPECT_NEAR(m.range, truth.range_m, 0.001 * truth.range_m) << "seed " << seed;
-    EXPECT_NEAR(m.bearing, truth.bearing_rad, platoon::deg2rad(0.07)) << "seed " << seed;
-  }
+  expectPlateDrawsWithin("frame_0055.png", 0, 0.001, 0.07);
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 // Simulator throughput with the ideal sensor, in follower-steps per second (items/s): the paper
-// scenario, 7 followers, with and without writing log.csv rows (to an in-memory stream).
+// scenario, 7 followers, with and without writing log.csv rows (through a std::ofstream, as the app
+// does, to /dev/null: the stream's buffering counts, the disk's speed does not).
 #include <benchmark/benchmark.h>
 
-#include <sstream>
+#include <fstream>
 
 #include "platoon/io/formats/scenario.hpp"
 #include "platoon/io/formats/step_log.hpp"
@@ -24,13 +25,15 @@ void BM_SimulatorThroughput(benchmark::State& state) {
     platoon::PlatoonSimulation sim(sc.sim, platoon::makeLeaderManeuver(sc),
                                    std::make_shared<platoon::IdealSensor>(sc.camera));
     platoon::RunMetricsAccumulator metrics(sim.controller(), sc.sim.followers, 12.0);
-    std::ostringstream sink;
+    metrics.reserve(sim.totalSteps() * sc.sim.followers);
+    std::ofstream sink("/dev/null", std::ios::binary);  // as the app writes log.csv, short of the disk
     platoon::StepLogWriter log(sink, sim.controller());
     while (!sim.done()) {
       const platoon::PlatoonStep& s = sim.step();
       metrics.add(s);
       if (with_log) log.write(s);
     }
+    log.flush();
     follower_steps += sim.totalSteps() * sc.sim.followers;
     benchmark::DoNotOptimize(metrics.metrics().funnel_violations);
   }

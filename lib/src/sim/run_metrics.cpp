@@ -22,6 +22,11 @@ RunMetricsAccumulator::RunMetricsAccumulator(const PpcController& controller, st
   m_.per_follower.assign(followers, f);
 }
 
+void RunMetricsAccumulator::reserve(std::size_t follower_steps) {
+  range_errors_.reserve(follower_steps);
+  bearing_errors_.reserve(follower_steps);
+}
+
 void RunMetricsAccumulator::add(const PlatoonStep& step) {
   const PpcSpec& spec = controller_.spec();
   const bool steady = step.t >= m_.steady_state_from_s;
@@ -76,8 +81,8 @@ void RunMetricsAccumulator::add(const PlatoonStep& step) {
 namespace platoon {
 
 const RunMetrics& RunMetricsAccumulator::metrics() {
-  m_.range_error_median_m = median(range_errors_);
-  m_.bearing_error_median_rad = median(bearing_errors_);
+  m_.range_error_median_m = medianInPlace(range_errors_);
+  m_.bearing_error_median_rad = medianInPlace(bearing_errors_);
   m_.range_error_max_m = range_errors_.empty() ? 0.0 : *std::max_element(range_errors_.begin(), range_errors_.end());
   m_.bearing_error_max_rad =
       bearing_errors_.empty() ? 0.0 : *std::max_element(bearing_errors_.begin(), bearing_errors_.end());

@@ -222,6 +222,8 @@ TEST(StepLog, AWriterFromATemporaryControllerKeepsItsOwnCopy) {
     a.write(s);
     b.write(s);
   }
+  a.flush();
+  b.flush();
   EXPECT_GT(from_sim.str().size(), 1000u);
   EXPECT_EQ(from_temporary.str(), from_sim.str());
 }

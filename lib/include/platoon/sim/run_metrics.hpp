@@ -56,8 +56,11 @@ class RunMetricsAccumulator {
   /// @param controller its funnels and spec judge the run (copied: it may be a temporary)
   /// @param steady_state_from_s errors are "steady state" from this time on [s]
   RunMetricsAccumulator(const PpcController& controller, std::size_t followers, double steady_state_from_s);
+  /// Room for this many follower-steps' errors, so that add() does not grow its storage (a run
+  /// knows its length: PlatoonSimulation::totalSteps() times the followers).
+  void reserve(std::size_t follower_steps);
   void add(const PlatoonStep& step);
-  /// The metrics so far (medians are computed here).
+  /// The metrics so far (medians are computed here; it reorders the stored errors, not copies them).
   const RunMetrics& metrics();
 
  private:

@@ -1,5 +1,6 @@
 #include "platoon/io/formats/step_log.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 
@@ -72,9 +73,20 @@ StepLogWriter::StepLogWriter(std::ostream& out, const PpcController& controller)
           "e_beta_lower,e_beta_upper,v,omega,visible,status\n";
 }
 
+// Rows are handed to the stream in blocks of about this size: std::filebuf sends a write of 1 KiB or
+// more straight to the kernel, so one step's rows at a time would cost a system call per step.
+constexpr std::size_t kBlockChars = std::size_t{64} << 10;
+
+StepLogWriter::~StepLogWriter() { flush(); }
+
+void StepLogWriter::flush() {
+  out_.write(buf_.data(), static_cast<std::streamsize>(pending_));
+  pending_ = 0;
+}
+
 void StepLogWriter::write(const PlatoonStep& step) {
-  buf_.resize((step.followers.size() + 1) * kMaxRowChars);
-  char* p = buf_.data();
+  buf_.resize(std::max(buf_.size(), pending_ + (step.followers.size() + 1) * kMaxRowChars));
+  char* p = buf_.data() + pending_;
 
   // t and the four funnel columns are the same on every row of the step: formatted once.
   const NumberText t(step.t);
@@ -127,7 +139,8 @@ void StepLogWriter::write(const PlatoonStep& step) {
             .num(std::size_t{s.measured.visible ? 1u : 0u})
             .end(statusText(s));
   }
-  out_.write(buf_.data(), static_cast<std::streamsize>(p - buf_.data()));
+  pending_ = static_cast<std::size_t>(p - buf_.data());
+  if (pending_ >= kBlockChars) flush();
 }
 
 }  // namespace platoon

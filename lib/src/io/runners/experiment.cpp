@@ -94,6 +94,7 @@ ExperimentResult runExperiment(const Scenario& sc, PlatoonSimulation& sim, Image
   AtomicFile log(res.log_csv);
   StepLogWriter writer(log.stream(), controller);
   RunMetricsAccumulator metrics(controller, sc.sim.followers, ss_from);
+  metrics.reserve(sim.totalSteps() * sc.sim.followers);
   const auto every = static_cast<std::size_t>(std::max(1.0, std::round(sc.sim.control_rate_hz)));
 
   const auto start = std::chrono::steady_clock::now();
@@ -106,6 +107,7 @@ ExperimentResult runExperiment(const Scenario& sc, PlatoonSimulation& sim, Image
     if (opt.progress && step.index % every == 0)
       opt.progress(static_cast<double>(step.index) / static_cast<double>(sim.totalSteps()), step.t);
   }
+  writer.flush();
   log.commit();
   if (recorder) recorder->finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

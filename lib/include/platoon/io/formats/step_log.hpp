@@ -24,13 +24,22 @@ class StepLogWriter {
   /// @param out        the caller's stream (it must outlive the writer)
   /// @param controller  its funnels and d_des fill the funnel columns (copied: it may be a temporary)
   StepLogWriter(std::ostream& out, const PpcController& controller);
-  /// Writes the step's rows: the leader's, then one per follower.
+  /// Flushes what is pending.
+  ~StepLogWriter();
+  StepLogWriter(const StepLogWriter&) = delete;
+  StepLogWriter& operator=(const StepLogWriter&) = delete;
+
+  /// Adds the step's rows: the leader's, then one per follower. They reach the stream in blocks of
+  /// 64 KiB, and at flush().
   void write(const PlatoonStep& step);
+  /// Hands every pending row to the stream (call it before closing or checking the stream).
+  void flush();
 
  private:
   std::ostream& out_;
   PpcController controller_;
-  std::vector<char> buf_;  // the step's rows, written at once (reused)
+  std::vector<char> buf_;   // rows not yet handed to out_ (reused)
+  std::size_t pending_{0};  // their size [bytes]
 };
 
 /// Status column text: the loss mode when not tracking, the PPC status otherwise.

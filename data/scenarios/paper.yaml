@@ -118,7 +118,7 @@ leader:
   phi_deg: 0
   start_speed: 0
   ramp_s: 3                 # half-cosine blend of speed and turn rate [s]
-  substeps: 10
+  substeps: 10              # midpoint sub-steps per control period where the command varies
   segments:
     - {type: straight, duration_s: 12, v: 0.3, omega: 0}
     - {type: turn,     duration_s: 20, v: 0.3, omega: 0.06}    # left, R = 5 m

@@ -1,5 +1,9 @@
 #include "platoon/kinematics/leader_maneuver.hpp"
 
+#include <algorithm>
+#include <iostream>
+#include <vector>
+
 #include "platoon/core/config_error.hpp"
 #include "test_helpers.hpp"
 
@@ -59,6 +63,58 @@ TEST(LeaderManeuver, AfterTheEndDrivesStraight) {
   const LeaderManeuver m = bothWays();
   EXPECT_DOUBLE_EQ(m.at(100.0).v, 0.3);
   EXPECT_EQ(m.at(100.0).omega, 0.0);
+}
+
+TEST(LeaderManeuver, IsConstantOverTheCruisesAndTheTurnsSteadyParts) {
+  const LeaderManeuver m = bothWays();  // ramps of 3 s: constant on [3, 10], [13, 27], [63, 72], from 75
+  EXPECT_TRUE(m.constantOver(3.0, 10.0));
+  EXPECT_TRUE(m.constantOver(13.0, 27.0));
+  EXPECT_TRUE(m.constantOver(63.5, 64.0));
+  EXPECT_TRUE(m.constantOver(80.0, 81.0));
+  EXPECT_FALSE(m.constantOver(2.9, 3.1));    // the speed's ramp
+  EXPECT_FALSE(m.constantOver(9.9, 10.1));   // into the turn
+  EXPECT_FALSE(m.constantOver(12.9, 13.1));  // the turn rate's ramp
+  EXPECT_FALSE(m.constantOver(26.9, 27.1));
+  EXPECT_FALSE(m.constantOver(40.0, 40.01));  // an S-curve
+  EXPECT_FALSE(m.constantOver(74.9, 75.1));
+  // A cruise at the speed it starts with has no ramp.
+  EXPECT_TRUE(LeaderManeuver({{SegmentType::straight, 5.0, 0.3, 0.0}}, 3.0, 0.3).constantOver(0.0, 1.0));
+}
+
+TEST(LeaderManeuver, WhereItIsConstantEverySampleIsTheSameCommand) {
+  const LeaderManeuver m = bothWays();
+  int constant = 0;
+  for (int k = 0; k < 30 * 80; ++k) {
+    const double t0 = k / 30.0, t1 = (k + 1) / 30.0;
+    if (!m.constantOver(t0, t1)) continue;
+    ++constant;
+    const Command c = m.at(t0);
+    for (int j = 0; j <= 10; ++j) {
+      const Command cj = m.at(t0 + j * (t1 - t0) / 10.0);
+      ASSERT_TRUE(cj.v == c.v && cj.omega == c.omega) << "t = " << t0 << " + " << j << " / 300";
+    }
+  }
+  EXPECT_NEAR(constant, 30 * (7 + 14 + 9 + 5), 3);  // the intervals listed above, up to their ends' rounding
+}
+
+TEST(LeaderManeuver, MidpointsAreTheCommandsAtTheSubStepsMidpoints) {
+  // Every 30 Hz period of the maneuver and after it, in 10 and in 1000 sub-steps: the stepped
+  // half-cosines and sine against at()'s, the periods across two segments included.
+  const LeaderManeuver m = bothWays();
+  for (const std::size_t n : {std::size_t{10}, std::size_t{1000}}) {
+    std::vector<Command> got(n);
+    double worst = 0.0;
+    for (int k = 0; k < 30 * 80; ++k) {
+      const double t0 = k / 30.0, h = 1.0 / 30.0 / static_cast<double>(n);
+      m.midpoints(t0, h, n, got.data());
+      for (std::size_t j = 0; j < n; ++j) {
+        const Command want = m.at(t0 + (static_cast<double>(j) + 0.5) * h);
+        worst = std::max({worst, std::abs(got[j].v - want.v), std::abs(got[j].omega - want.omega)});
+      }
+    }
+    EXPECT_LT(worst, n == 10 ? 1e-15 : 1e-13) << n << " sub-steps";
+    std::cout << n << " sub-steps: worst " << worst << "\n";
+  }
 }
 
 TEST(LeaderManeuver, RejectsBadSegments) {

@@ -1,7 +1,8 @@
 #include "platoon/kinematics/unicycle.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <cstring>
+#include <iostream>
 #include <random>
 #include <vector>
 
@@ -83,46 +84,54 @@ TEST(RangeBearing, PoseBehindIsItsInverse) {
   }
 }
 
-TEST(UnicycleIntegrator, StepsAsIntegrateUnicycleBitForBit) {
-  // Runs that repeat the turn angle (steady turns) or the chord heading (straight runs, turns in
-  // place, the sign of a zero heading), then random commands, and a NaN command in the middle.
-  const double nan = std::nan("");
-  struct Step {
-    bool restart;  // from `start` again
-    Pose2 start;
-    Command command;
-  };
-  std::vector<Step> steps;
-  for (const Pose2& start : {Pose2{0.0, 0.0, 0.0}, Pose2{-0.0, -0.0, -0.0}, Pose2{1.0, -2.0, 3.1}}) {
-    steps.push_back(Step{true, start, Command{}});
-    for (const Command& c : {Command{0.3, 0.0}, Command{0.3, -0.0}, Command{0.3, 0.06}, Command{0.0, 1.0},
-                             Command{nan, 0.1}, Command{0.3, 0.06}, Command{0.3, nan}, Command{0.3, 0.0}})
-      for (int k = 0; k < 5; ++k) steps.push_back(Step{false, start, c});
-  }
+TEST(AdvanceUnicycle, StepsAsIntegrateUnicycleWithItsHeadingCarriedAlong) {
+  // Random commands at 300 Hz, a turn in place and straight runs between them: the carried heading's
+  // rounding moves the poses by far less than a nanometre from integrateUnicycle's, which evaluates
+  // the heading's cos and sin from phi at every step.
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> v(-1.0, 1.0), omega(-2.0, 2.0);
-  for (int k = 0; k < 1000; ++k) steps.push_back(Step{false, Pose2{}, Command{v(rng), k % 3 == 0 ? 0.0 : omega(rng)}});
-
-  const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
-  UnicycleIntegrator integrator;
-  Pose2 stepped{}, reference{};
-  for (std::size_t k = 0; k < steps.size(); ++k) {
-    if (steps[k].restart) stepped = reference = steps[k].start;
-    stepped = integrator.step(stepped, steps[k].command, 1.0 / 300.0);
-    reference = integrateUnicycle(reference, steps[k].command, 1.0 / 300.0);
-    ASSERT_TRUE(same(stepped.x, reference.x) && same(stepped.y, reference.y) && same(stepped.phi, reference.phi))
-        << "step " << k;
-    if (std::isnan(reference.x)) stepped = reference = steps[k].start;  // start again after a NaN
+  Pose2 carried{1.0, -2.0, 3.1}, reference = carried;
+  Heading heading = headingOf(carried.phi);
+  double worst = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    const Command c = k < 100 ? Command{0.0, 1.0} : Command{v(rng), k % 3 == 0 ? 0.0 : omega(rng)};
+    advanceUnicycle(carried, heading, c, 1.0 / 300.0);
+    reference = integrateUnicycle(reference, c, 1.0 / 300.0);
+    worst = std::max({worst, std::abs(carried.x - reference.x), std::abs(carried.y - reference.y),
+                      std::abs(wrapAngle(carried.phi - reference.phi))});
   }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_NE(carried.x, 1.0);  // it moved
 }
 
-TEST(UnicycleIntegrator, RemembersNothingOfAnotherZeroSignOrOfNaN) {
-  const double nan = std::nan("");
-  UnicycleIntegrator integrator;
-  EXPECT_TRUE(std::isnan(integrator.step(Pose2{}, Command{0.3, nan}, 0.1).x));  // a fresh one has no NaN to reuse
-  EXPECT_TRUE(std::isnan(integrator.step(Pose2{}, Command{0.3, nan}, 0.1).x));
-  integrator.step(Pose2{}, Command{0.3, 0.0}, 0.1);                                   // chord heading +0
-  const Pose2 p = integrator.step(Pose2{-0.0, -0.0, -0.0}, Command{0.3, -0.0}, 0.1);  // chord heading -0
-  EXPECT_TRUE(std::signbit(p.y));  // -0 + 0.03 sin(-0) = -0, as integrateUnicycle gives
-  EXPECT_TRUE(std::signbit(integrateUnicycle(Pose2{-0.0, -0.0, -0.0}, Command{0.3, -0.0}, 0.1).y));
+TEST(AdvanceUnicycle, TheCarriedHeadingStaysTheHeadingOfPhiOverAMillionSteps) {
+  // The paper's rate (30 Hz) and turn rates up to the limit of 5 rad/s, in 10 s runs of one command.
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> omega(-5.0, 5.0);
+  Pose2 pose{};
+  Heading heading = headingOf(pose.phi);
+  double worst = 0.0, worst_norm = 0.0;
+  Command c{0.3, 0.0};
+  for (int k = 0; k < 1000000; ++k) {
+    if (k % 300 == 0) c.omega = omega(rng);
+    advanceUnicycle(pose, heading, c, 1.0 / 30.0);
+    const Heading exact = headingOf(pose.phi);
+    worst = std::max({worst, std::abs(heading.cos_phi - exact.cos_phi), std::abs(heading.sin_phi - exact.sin_phi)});
+    worst_norm = std::max(worst_norm, std::abs(std::hypot(heading.cos_phi, heading.sin_phi) - 1.0));
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT(worst_norm, 1e-15);
+  std::cout << "carried heading: worst " << worst << " from headingOf(phi), norm within " << worst_norm << " of 1\n";
+}
+
+TEST(AdvanceUnicycle, ANaNCommandGivesANaNPoseNotAWrongOne) {
+  Pose2 pose{};
+  Heading heading = headingOf(0.0);
+  advanceUnicycle(pose, heading, Command{0.3, std::nan("")}, 0.1);
+  EXPECT_TRUE(std::isnan(pose.x) && std::isnan(pose.phi) && std::isnan(heading.cos_phi));
+}
+
+TEST(Unicycle, KeepsTheSignOfAZeroHeading) {
+  EXPECT_TRUE(
+      std::signbit(integrateUnicycle(Pose2{-0.0, -0.0, -0.0}, Command{0.3, -0.0}, 0.1).y));  // -0 + 0.03 sin(-0)
 }

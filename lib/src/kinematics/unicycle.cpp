@@ -6,9 +6,6 @@ namespace platoon {
 
 namespace {
 
-// The same value, the sign of zero included (sin(-0) = -0); NaN is never the same.
-bool same(double a, double b) { return a == b && std::signbit(a) == std::signbit(b); }
-
 // sin(x) / x and cos(x) of the arc's half turn. For |x| <= 1/8 (every follower at up to 7.5 rad/s and
 // 30 Hz) from their Taylor series to x^10, whose first term left out is at most 3.1e-20 (x^12 / 12!):
 // as exact as libm's, and no division or 0/0 at x = 0. The terms are summed in pairs (powers x^2,
@@ -35,10 +32,13 @@ HalfTurn halfTurn(double x) {
 Heading headingOf(double phi) { return Heading{std::cos(phi), std::sin(phi)}; }
 
 Pose2 integrateUnicycle(const Pose2& p, const Command& c, double dt) {
-  return integrateUnicycle(p, headingOf(p.phi), c, dt);
+  Pose2 next = p;
+  Heading heading = headingOf(p.phi);
+  advanceUnicycle(next, heading, c, dt);
+  return next;
 }
 
-Pose2 integrateUnicycle(const Pose2& p, const Heading& heading, const Command& c, double dt) {
+void advanceUnicycle(Pose2& p, Heading& heading, const Command& c, double dt) {
   const double dphi = c.omega * dt;
   // Chord of the arc: length v dt sinc(dphi/2), direction phi + dphi/2 (the heading turned by half the
   // arc's angle). Exact for constant (v, omega).
@@ -48,15 +48,13 @@ Pose2 integrateUnicycle(const Pose2& p, const Heading& heading, const Command& c
   const double chord = c.v * dt * h.sinc;
   const double cos_mid = heading.cos_phi * h.cos - heading.sin_phi * sin_half;
   const double sin_mid = heading.sin_phi * h.cos + heading.cos_phi * sin_half;
-  return Pose2{p.x + chord * cos_mid, p.y + chord * sin_mid, wrapAngle(p.phi + dphi)};
-}
-
-Pose2 UnicycleIntegrator::step(const Pose2& p, const Command& c, double dt) {
-  if (!same(p.phi, phi_)) {
-    phi_ = p.phi;
-    heading_ = headingOf(p.phi);
-  }
-  return integrateUnicycle(p, heading_, c, dt);
+  p = Pose2{p.x + chord * cos_mid, p.y + chord * sin_mid, wrapAngle(p.phi + dphi)};
+  // The heading turned by the other half; one Newton step towards unit length (1.5 - n^2 / 2 ~ 1/n)
+  // keeps rounding from growing its norm.
+  const double cos_end = cos_mid * h.cos - sin_mid * sin_half;
+  const double sin_end = sin_mid * h.cos + cos_mid * sin_half;
+  const double unit = 1.5 - 0.5 * (cos_end * cos_end + sin_end * sin_end);
+  heading = Heading{unit * cos_end, unit * sin_end};
 }
 
 RangeBearing rangeBearing(const Pose2& f, const Pose2& pred) { return rangeBearing(f, headingOf(f.phi), pred); }

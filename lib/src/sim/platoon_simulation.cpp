@@ -46,9 +46,11 @@ PlatoonSimulation::PlatoonSimulation(const SimulationConfig& config, LeaderManeu
       poses_(initialPoses(config.leader_start, config.initial)),
       commands_(poses_.size()),
       headings_(poses_.size()),
+      leader_midpoints_(static_cast<std::size_t>(config_.leader_substeps)),
       period_(1.0 / config.control_rate_hz),
       steps_(static_cast<std::size_t>(std::llround(config.duration_s * config.control_rate_hz))) {
   if (!fleet_) throw std::invalid_argument("PlatoonSimulation: no followers");
+  for (std::size_t i = 0; i < poses_.size(); ++i) headings_[i] = headingOf(poses_[i].phi);
   current_.followers.resize(config.followers);
 }
 
@@ -67,17 +69,21 @@ const PlatoonStep& PlatoonSimulation::step() {
     FollowerStep& f = current_.followers[i - 1];
     f.follower = i;
     f.pose = poses_[i];
-    headings_[i] = headingOf(poses_[i].phi);  // for its truth now and its arc below
     f.truth = rangeBearing(poses_[i], headings_[i], poses_[i - 1]);
   }
   fleet_->decide(poses_, commands_, t, current_.followers);
 
-  const double h = period_ / config_.leader_substeps;
-  UnicycleIntegrator leader;
-  for (int j = 0; j < config_.leader_substeps; ++j)
-    poses_[0] = leader.step(poses_[0], maneuver_.at(t + (j + 0.5) * h), h);
+  // The leader's command varies within a period: midpoint sub-steps, unless it stays the same, when
+  // one arc is exact.
+  if (maneuver_.constantOver(t, t + period_))
+    advanceUnicycle(poses_[0], headings_[0], current_.leader_command, period_);
+  else {
+    const double h = period_ / config_.leader_substeps;
+    maneuver_.midpoints(t, h, leader_midpoints_.size(), leader_midpoints_.data());
+    for (const Command& c : leader_midpoints_) advanceUnicycle(poses_[0], headings_[0], c, h);
+  }
   for (std::size_t i = 1; i < poses_.size(); ++i)
-    poses_[i] = integrateUnicycle(poses_[i], headings_[i], current_.followers[i - 1].command, period_);
+    advanceUnicycle(poses_[i], headings_[i], current_.followers[i - 1].command, period_);
 
   ++k_;
   return current_;

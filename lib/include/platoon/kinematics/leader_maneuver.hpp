@@ -37,6 +37,13 @@ class LeaderManeuver {
   LeaderManeuver(std::vector<ManeuverSegment> segments, double ramp_s, double start_speed = 0.0);
 
   Command at(double t) const;  ///< (v_0(t), omega_0(t)); t beyond the end continues straight
+  /// True if at() is the same command all over [t0, t1] (0 <= t0 <= t1): a cruise, a turn's steady
+  /// part, past the end. A vehicle then moves on one arc, exactly integrated in one step.
+  bool constantOver(double t0, double t1) const;
+  /// at(t0 + (j + 1/2) h) into out[j] for j < n (the leader's midpoint sub-steps of a period), within
+  /// 1e-15 of it: when all n lie in one segment, its half-cosines and sine are stepped by rotation
+  /// instead of evaluated n times.
+  void midpoints(double t0, double h, std::size_t n, Command* out) const;
   double duration() const;     ///< total duration of the segments [s]
   double maxSpeed() const;     ///< bound on |v_0| [m/s]
   double maxTurnRate() const;  ///< bound on |omega_0| [rad/s]
@@ -44,6 +51,10 @@ class LeaderManeuver {
   double rampSeconds() const { return ramp_s_; }
 
  private:
+  std::size_t segmentAt(double t) const;    // the segment that holds t (0 <= t < duration())
+  double rampOf(std::size_t i) const;       // its ramp [s]: ramp_s, at most half the segment
+  double speedBefore(std::size_t i) const;  // the speed it starts from [m/s]
+
   std::vector<ManeuverSegment> segments_;
   std::vector<double> start_times_;
   double ramp_s_;

@@ -1,8 +1,6 @@
 #pragma once
 // Unicycle kinematics (paper eq. 1): x' = v cos(phi), y' = v sin(phi), phi' = omega.
 
-#include <limits>
-
 #include "platoon/core/types.hpp"
 
 namespace platoon {
@@ -17,21 +15,13 @@ Heading headingOf(double phi);
 /// Exact solution of the unicycle over dt [s] for a constant command (an arc, or a straight line
 /// when omega = 0). The heading is wrapped to (-pi, pi].
 Pose2 integrateUnicycle(const Pose2& pose, const Command& command, double dt);
-/// The same, given heading = headingOf(pose.phi): no trigonometry of the heading again.
-Pose2 integrateUnicycle(const Pose2& pose, const Heading& heading, const Command& command, double dt);
 
-/// integrateUnicycle for one vehicle stepped again and again (the leader's sub-steps). It remembers
-/// its last heading's sin and cos: on a straight run the heading stays, and they are not evaluated
-/// again. The poses are integrateUnicycle's, bit for bit.
-class UnicycleIntegrator {
- public:
-  Pose2 step(const Pose2& pose, const Command& command, double dt);
-
- private:
-  static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();  // equal to nothing
-  double phi_{kNone};                                                        // heading of the last step [rad]
-  Heading heading_{};                                                        // its cos and sin
-};
+/// integrateUnicycle in place for a vehicle stepped again and again (the simulation's vehicles and
+/// the leader's sub-steps), with its heading's cos and sin carried along: the step turns them by the
+/// arc's angle, from the half turn it already has, so that no step evaluates trigonometry of phi.
+/// Start with heading = headingOf(pose.phi). They are renormalised every step and stay within
+/// 1e-12 of headingOf(pose.phi) over a million steps (rounding only; tests/kinematics).
+void advanceUnicycle(Pose2& pose, Heading& heading, const Command& command, double dt);
 
 /// Range d and bearing beta of `predecessor` seen from `follower` (docs/conventions.md "Signs"):
 /// p = R(-phi_i) (p_{i-1} - p_i), d = |p|, beta = atan2(p_y, p_x).

@@ -6,7 +6,8 @@
 //                  (v_i, omega_i), its marker-loss policy decides what to apply;
 //   over [t_k, t_k + T): followers move exactly on the arc of their constant command (zero-order
 //                  hold, as motors do between camera frames); the leader follows its continuous
-//                  maneuver, integrated with `leader_substeps` midpoint sub-steps.
+//                  maneuver, integrated with `leader_substeps` midpoint sub-steps (one exact
+//                  arc over a period where its command does not change).
 
 #include <memory>
 #include <vector>
@@ -63,10 +64,11 @@ class PlatoonSimulation {
   SimulationConfig config_;
   LeaderManeuver maneuver_;
   std::unique_ptr<FollowerFleet> fleet_;
-  PpcController controller_;       // the followers' law, for the log's funnels
-  std::vector<Pose2> poses_;       // [0] leader, [i] follower i
-  std::vector<Command> commands_;  // what each applies at t_k (the followers: their last command)
-  std::vector<Heading> headings_;  // the followers' at t_k ([0] unused)
+  PpcController controller_;               // the followers' law, for the log's funnels
+  std::vector<Pose2> poses_;               // [0] leader, [i] follower i
+  std::vector<Command> commands_;          // what each applies at t_k (the followers: their last command)
+  std::vector<Heading> headings_;          // cos and sin of each pose's phi, carried along (advanceUnicycle)
+  std::vector<Command> leader_midpoints_;  // the leader's commands at its sub-steps' midpoints
   double period_;
   std::size_t steps_;
   std::size_t k_{0};

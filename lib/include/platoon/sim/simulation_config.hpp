@@ -24,6 +24,7 @@ struct SimulationConfig {
   double duration_s{60.0};             ///< simulated time [s]
   double control_rate_hz{30.0};        ///< camera and control rate [Hz]
   int leader_substeps{10};             ///< integration sub-steps of the leader per control period
+                                       ///< where its command varies (one arc where it is constant)
   Pose2 leader_start{};                ///< leader pose at t = 0
   std::vector<RelativeState> initial;  ///< one per follower
   PpcSpec spec{};

@@ -42,24 +42,30 @@ const char* toString(ControlStatus status) {
 }
 
 namespace {
-// eps for xi >= 0: (1 + a) / (1 - b) = 1 + (a + b) / (1 - b), one log1p with full relative
-// precision near xi = 0, where eps is nearly linear; 1 - b is exact near the upper edge (b >= 1/2).
-double transformedErrorOfNonNegative(double xi, double m_lower, double m_upper) {
-  const double a = xi / m_lower, b = xi / m_upper;
+// eps for xi >= 0, given 1/Ml and 1/Mu: (1 + a) / (1 - b) = 1 + (a + b) / (1 - b), one log1p with full
+// relative precision near xi = 0, where eps is nearly linear; 1 - b is exact near the upper edge
+// (b >= 1/2).
+double epsOfNonNegative(double xi, double inv_lower, double inv_upper) {
+  const double a = xi * inv_lower, b = xi * inv_upper;
   return std::log1p((a + b) / (1.0 - b));
+}
+
+// eps(-xi; Ml, Mu) = -eps(xi; Mu, Ml): a negative error is the non-negative one of the swapped
+// margins, so eps is exactly odd when Ml = Mu (one log1p instead of two; error at most 4.4e-16
+// relative).
+double eps(double xi, double inv_lower, double inv_upper) {
+  return xi < 0.0 ? -epsOfNonNegative(-xi, inv_upper, inv_lower) : epsOfNonNegative(xi, inv_lower, inv_upper);
+}
+
+double epsDerivative(double xi, double inv_lower, double inv_upper) {
+  return (inv_lower + inv_upper) / ((1.0 + xi * inv_lower) * (1.0 - xi * inv_upper));
 }
 }  // namespace
 
-double transformedError(double xi, double m_lower, double m_upper) {
-  // eps(-xi; Ml, Mu) = -eps(xi; Mu, Ml): a negative error is the non-negative one of the swapped
-  // margins, so eps is exactly odd when Ml = Mu (one log1p instead of two; error at most 4.4e-16
-  // relative).
-  return xi < 0.0 ? -transformedErrorOfNonNegative(-xi, m_upper, m_lower)
-                  : transformedErrorOfNonNegative(xi, m_lower, m_upper);
-}
+double transformedError(double xi, double m_lower, double m_upper) { return eps(xi, 1.0 / m_lower, 1.0 / m_upper); }
 
 double transformedErrorDerivative(double xi, double m_lower, double m_upper) {
-  return (1.0 / m_lower + 1.0 / m_upper) / ((1.0 + xi / m_lower) * (1.0 - xi / m_upper));
+  return epsDerivative(xi, 1.0 / m_lower, 1.0 / m_upper);
 }
 
 void PpcController::validate(const PpcSpec& s, const PpcGains& g) {
@@ -88,7 +94,9 @@ PpcController::PpcController(const PpcSpec& spec, const PpcGains& gains)
     : spec_((validate(spec, gains), spec)),
       gains_(gains),
       funnel_d_(Funnel::fromMargins(spec.d_des - spec.d_col, spec.d_con - spec.d_des, spec.rho_inf_d, spec.l_d)),
-      funnel_beta_(Funnel::fromMargins(spec.beta_con, spec.beta_con, spec.rho_inf_beta, spec.l_beta)) {}
+      funnel_beta_(Funnel::fromMargins(spec.beta_con, spec.beta_con, spec.rho_inf_beta, spec.l_beta)),
+      inverse_d_{1.0 / funnel_d_.m_lower, 1.0 / funnel_d_.m_upper},
+      inverse_beta_{1.0 / funnel_beta_.m_lower, 1.0 / funnel_beta_.m_upper} {}
 
 PpcOutput PpcController::compute(double d, double beta, double t) const {
   return compute(d, beta, t, gains_.bearing_step_period_s);
@@ -122,9 +130,9 @@ PpcOutput PpcController::compute(double d, double beta, const PerformanceAt& rho
                : out_beta        ? ControlStatus::outside_funnel_beta
                                  : ControlStatus::ok;
 
-  out.eps_d = transformedError(out.xi_d, funnel_d_.m_lower, funnel_d_.m_upper);
-  out.eps_beta = transformedError(out.xi_beta, funnel_beta_.m_lower, funnel_beta_.m_upper);
-  out.r_beta = transformedErrorDerivative(out.xi_beta, funnel_beta_.m_lower, funnel_beta_.m_upper);
+  out.eps_d = eps(out.xi_d, inverse_d_.lower, inverse_d_.upper);
+  out.eps_beta = eps(out.xi_beta, inverse_beta_.lower, inverse_beta_.upper);
+  out.r_beta = epsDerivative(out.xi_beta, inverse_beta_.lower, inverse_beta_.upper);
 
   const double v = gains_.k_d * out.eps_d;                                  // eq. (v_des)
   double omega = gains_.k_beta * out.r_beta * out.eps_beta / out.rho_beta;  // eq. (wmega_des)

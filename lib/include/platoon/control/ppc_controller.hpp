@@ -123,6 +123,13 @@ class PpcController {
   PpcGains gains_;
   Funnel funnel_d_;
   Funnel funnel_beta_;
+  /// 1/Ml and 1/Mu of a funnel: eps and r take them (multiplications, not divisions, on every step).
+  struct InverseMargins {
+    double lower;
+    double upper;
+  };
+  InverseMargins inverse_d_;
+  InverseMargins inverse_beta_;
 };
 
 }  // namespace platoon

@@ -28,6 +28,7 @@ endfunction()
 
 platoon_add_test(test_core
   core/silenced_output_test.cpp
+  core/stats_test.cpp
   core/thread_pool_test.cpp
   core/types_test.cpp)
 platoon_add_test(test_control

@@ -11,19 +11,4 @@ const char* toString(FollowerMode mode) {
   return "unknown";
 }
 
-Command MarkerLossPolicy::apply(bool seen, const Command& ppc_command, double t) {
-  if (seen) {
-    mode_ = FollowerMode::tracking;
-    last_ = ppc_command;
-    last_seen_ = t;
-    return ppc_command;
-  }
-  if (t - last_seen_ <= params_.hold_s) {
-    mode_ = FollowerMode::lost_hold;
-    return last_;
-  }
-  mode_ = FollowerMode::lost_stop;
-  return Command{};
-}
-
 }  // namespace platoon

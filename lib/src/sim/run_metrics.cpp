@@ -55,8 +55,8 @@ void RunMetricsAccumulator::add(const PlatoonStep& step) {
     if (!std::isfinite(s.command.v) || !std::isfinite(s.command.omega)) ++m_.nan_commands;
 
     if (s.measured.visible) {
-      range_errors_.push_back(std::abs(s.measured.range - d));
-      bearing_errors_.push_back(std::abs(wrapAngle(s.measured.bearing - beta)));
+      range_errors_.add(std::abs(s.measured.range - d));
+      bearing_errors_.add(std::abs(wrapAngle(s.measured.bearing - beta)));
     }
     f.min_distance_m = std::min(f.min_distance_m, d);
     f.max_distance_m = std::max(f.max_distance_m, d);
@@ -81,11 +81,10 @@ void RunMetricsAccumulator::add(const PlatoonStep& step) {
 namespace platoon {
 
 const RunMetrics& RunMetricsAccumulator::metrics() {
-  m_.range_error_median_m = medianInPlace(range_errors_);
-  m_.bearing_error_median_rad = medianInPlace(bearing_errors_);
-  m_.range_error_max_m = range_errors_.empty() ? 0.0 : *std::max_element(range_errors_.begin(), range_errors_.end());
-  m_.bearing_error_max_rad =
-      bearing_errors_.empty() ? 0.0 : *std::max_element(bearing_errors_.begin(), bearing_errors_.end());
+  m_.range_error_median_m = range_errors_.median();
+  m_.bearing_error_median_rad = bearing_errors_.median();
+  m_.range_error_max_m = range_errors_.max();
+  m_.bearing_error_max_rad = bearing_errors_.max();
   return m_;
 }
 

@@ -34,7 +34,20 @@ class MarkerLossPolicy {
   /// @param ppc_command the PPC command computed from it (ignored when !seen)
   /// @param t           time [s]
   /// @return the command to apply; mode() tells which branch produced it
-  Command apply(bool seen, const Command& ppc_command, double t);
+  Command apply(bool seen, const Command& ppc_command, double t) {  // inline: once per follower-step
+    if (seen) {
+      mode_ = FollowerMode::tracking;
+      last_ = ppc_command;
+      last_seen_ = t;
+      return ppc_command;
+    }
+    if (t - last_seen_ <= params_.hold_s) {
+      mode_ = FollowerMode::lost_hold;
+      return last_;
+    }
+    mode_ = FollowerMode::lost_stop;
+    return Command{};
+  }
   FollowerMode mode() const { return mode_; }
 
  private:

@@ -1,18 +1,42 @@
 #pragma once
 #include <algorithm>
+#include <cstddef>
 #include <vector>
 
 namespace platoon {
 
-/// Median (upper median for an even count); 0 for no values. Reorders v (no copy).
-inline double medianInPlace(std::vector<double>& v) {
+/// Median (upper median for an even count); 0 for no values.
+inline double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   const auto mid = v.begin() + static_cast<long>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
   return *mid;
 }
 
-/// Median of a copy of v.
-inline double median(std::vector<double> v) { return medianInPlace(v); }
+/// Magnitudes (>= 0) collected for their median and maximum. Zeros, every error of an exact sensor,
+/// are counted rather than stored: they are the smallest, so they only shift the median's rank.
+class Magnitudes {
+ public:
+  void reserve(std::size_t n) { nonzero_.reserve(n); }
+  void add(double magnitude) {
+    if (magnitude == 0.0)
+      ++zeros_;
+    else
+      nonzero_.push_back(magnitude);
+  }
+  /// median() of all that were added, 0 for none (it reorders the stored ones).
+  double median() {
+    const std::size_t rank = (zeros_ + nonzero_.size()) / 2;
+    if (rank < zeros_ || nonzero_.empty()) return 0.0;  // a zero's rank, or none at all
+    const auto mid = nonzero_.begin() + static_cast<long>(rank - zeros_);
+    std::nth_element(nonzero_.begin(), mid, nonzero_.end());
+    return *mid;
+  }
+  double max() const { return nonzero_.empty() ? 0.0 : *std::max_element(nonzero_.begin(), nonzero_.end()); }
+
+ private:
+  std::vector<double> nonzero_;
+  std::size_t zeros_{0};
+};
 
 }  // namespace platoon

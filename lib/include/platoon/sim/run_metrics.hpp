@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "platoon/core/stats.hpp"
 #include "platoon/sim/platoon_simulation.hpp"
 
 namespace platoon {
@@ -66,7 +67,7 @@ class RunMetricsAccumulator {
  private:
   PpcController controller_;
   RunMetrics m_;
-  std::vector<double> range_errors_, bearing_errors_;
+  Magnitudes range_errors_, bearing_errors_;
 };
 
 /// Default start of the steady state: when both funnels are within 10 % of their final width.

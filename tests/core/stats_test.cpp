@@ -33,3 +33,18 @@ TEST(Magnitudes, GiveTheMedianAndMaximumOfAllTheyWereGivenZerosIncluded) {
     }
   }
 }
+
+TEST(Magnitudes, KeepTheirMedianWhenAskedAgainAndAfterMoreValues) {
+  // median() reorders what is stored: asking again, or adding after it, still gives all values' median.
+  Magnitudes m;
+  std::vector<double> all{0.5, 0.0, 0.25, 1.0, 0.0, 0.75};
+  for (const double x : all) m.add(x);
+  EXPECT_EQ(m.median(), 0.5);
+  EXPECT_EQ(m.median(), 0.5);
+  for (const double x : {2.0, 3.0, 4.0}) {
+    m.add(x);
+    all.push_back(x);
+  }
+  EXPECT_EQ(m.median(), median(all));
+  EXPECT_EQ(m.median(), 0.75);  // 0 0 0.25 0.5 [0.75] 1 2 3 4
+}

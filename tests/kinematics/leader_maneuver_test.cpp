@@ -1,6 +1,7 @@
 #include "platoon/kinematics/leader_maneuver.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <vector>
 
@@ -81,40 +82,73 @@ TEST(LeaderManeuver, IsConstantOverTheCruisesAndTheTurnsSteadyParts) {
   EXPECT_TRUE(LeaderManeuver({{SegmentType::straight, 5.0, 0.3, 0.0}}, 3.0, 0.3).constantOver(0.0, 1.0));
 }
 
+namespace {
+// Maneuvers whose segments end between 30 Hz samples, without ramps, with a turn all ramp (its ramp
+// of 4 s is half of it), and with no segment at all; bothWays() first.
+std::vector<LeaderManeuver> variety() {
+  const std::vector<ManeuverSegment> offset{{SegmentType::straight, 10.01, 0.3, 0.0},
+                                            {SegmentType::turn, 19.995, 0.3, 0.06},
+                                            {SegmentType::s_curve, 30.013, 0.2, -0.08},
+                                            {SegmentType::turn, 8.0, 0.25, -0.06},
+                                            {SegmentType::straight, 5.0, 0.25, 0.0}};
+  return {bothWays(), LeaderManeuver(offset, 3.0), LeaderManeuver(offset, 0.0), LeaderManeuver(offset, 5.0),
+          LeaderManeuver({}, 3.0, 0.2)};
+}
+
+// The time of sample j of n in period k of a 30 Hz loop: its start (j = -1/2) or a midpoint.
+double sampleTime(int k, double j, std::size_t n) {
+  return k / 30.0 + (j + 0.5) * (1.0 / 30.0 / static_cast<double>(n));
+}
+}  // namespace
+
 TEST(LeaderManeuver, WhereItIsConstantEverySampleIsTheSameCommand) {
-  const LeaderManeuver m = bothWays();
-  int constant = 0;
-  for (int k = 0; k < 30 * 80; ++k) {
-    const double t0 = k / 30.0, t1 = (k + 1) / 30.0;
-    if (!m.constantOver(t0, t1)) continue;
-    ++constant;
-    const Command c = m.at(t0);
-    for (int j = 0; j <= 10; ++j) {
-      const Command cj = m.at(t0 + j * (t1 - t0) / 10.0);
-      ASSERT_TRUE(cj.v == c.v && cj.omega == c.omega) << "t = " << t0 << " + " << j << " / 300";
+  // A period it calls constant: at() the same at its start and at the 10 sub-steps' midpoints, the
+  // samples a simulation integrates.
+  for (const LeaderManeuver& m : variety()) {
+    int constant = 0;
+    for (int k = 0; k < 30 * 80; ++k) {
+      if (!m.constantOver(k / 30.0, (k + 1) / 30.0)) continue;
+      ++constant;
+      const Command c = m.at(k / 30.0);
+      for (int j = 0; j < 10; ++j) {
+        const Command cj = m.at(sampleTime(k, j, 10));
+        ASSERT_TRUE(cj.v == c.v && cj.omega == c.omega) << "period " << k << ", sub-step " << j;
+      }
     }
+    EXPECT_GT(constant, 30 * 15);  // every one has cruises or steady turns
   }
-  EXPECT_NEAR(constant, 30 * (7 + 14 + 9 + 5), 3);  // the intervals listed above, up to their ends' rounding
+  // bothWays(): the intervals listed above, up to their ends' rounding
+  int constant = 0;
+  for (int k = 0; k < 30 * 80; ++k) constant += bothWays().constantOver(k / 30.0, (k + 1) / 30.0);
+  EXPECT_NEAR(constant, 30 * (7 + 14 + 9 + 5), 3);
 }
 
 TEST(LeaderManeuver, MidpointsAreTheCommandsAtTheSubStepsMidpoints) {
-  // Every 30 Hz period of the maneuver and after it, in 10 and in 1000 sub-steps: the stepped
-  // half-cosines and sine against at()'s, the periods across two segments included.
-  const LeaderManeuver m = bothWays();
-  for (const std::size_t n : {std::size_t{10}, std::size_t{1000}}) {
-    std::vector<Command> got(n);
-    double worst = 0.0;
-    for (int k = 0; k < 30 * 80; ++k) {
-      const double t0 = k / 30.0, h = 1.0 / 30.0 / static_cast<double>(n);
-      m.midpoints(t0, h, n, got.data());
-      for (std::size_t j = 0; j < n; ++j) {
-        const Command want = m.at(t0 + (static_cast<double>(j) + 0.5) * h);
-        worst = std::max({worst, std::abs(got[j].v - want.v), std::abs(got[j].omega - want.omega)});
+  // Every 30 Hz period of each maneuver and after its end, in 10 and in 1000 sub-steps: the stepped
+  // half-cosines and sine against at()'s, periods across two segments included.
+  for (const LeaderManeuver& m : variety()) {
+    for (const std::size_t n : {std::size_t{10}, std::size_t{1000}}) {
+      std::vector<Command> got(n);
+      double worst = 0.0;
+      for (int k = 0; k < 30 * 80; ++k) {
+        m.midpoints(k / 30.0, 1.0 / 30.0 / static_cast<double>(n), n, got.data());
+        for (std::size_t j = 0; j < n; ++j) {
+          const Command want = m.at(sampleTime(k, static_cast<double>(j), n));
+          worst = std::max({worst, std::abs(got[j].v - want.v), std::abs(got[j].omega - want.omega)});
+        }
       }
+      EXPECT_LT(worst, n == 10 ? 1e-15 : 1e-13) << n << " sub-steps";
+      std::cout << n << " sub-steps: worst " << worst << "\n";
     }
-    EXPECT_LT(worst, n == 10 ? 1e-15 : 1e-13) << n << " sub-steps";
-    std::cout << n << " sub-steps: worst " << worst << "\n";
   }
+}
+
+TEST(LeaderManeuver, ConstantOverRefusesWhatItCannotTell) {
+  const LeaderManeuver m = bothWays();
+  EXPECT_FALSE(m.constantOver(-1.0, -0.5));
+  EXPECT_FALSE(m.constantOver(5.0, 4.0));
+  EXPECT_FALSE(m.constantOver(std::nan(""), 5.0));
+  EXPECT_TRUE(LeaderManeuver({}, 3.0, 0.2).constantOver(0.0, 1.0));  // no segment: start_speed forever
 }
 
 TEST(LeaderManeuver, RejectsBadSegments) {

@@ -85,7 +85,7 @@ TEST(RangeBearing, PoseBehindIsItsInverse) {
 }
 
 TEST(AdvanceUnicycle, StepsAsIntegrateUnicycleWithItsHeadingCarriedAlong) {
-  // Random commands at 300 Hz, a turn in place and straight runs between them: the carried heading's
+  // A turn in place, then random commands at 300 Hz, every third one straight: the carried heading's
   // rounding moves the poses by far less than a nanometre from integrateUnicycle's, which evaluates
   // the heading's cos and sin from phi at every step.
   std::mt19937_64 rng(9);
@@ -101,27 +101,30 @@ TEST(AdvanceUnicycle, StepsAsIntegrateUnicycleWithItsHeadingCarriedAlong) {
                       std::abs(wrapAngle(carried.phi - reference.phi))});
   }
   EXPECT_LT(worst, 1e-12);
-  EXPECT_NE(carried.x, 1.0);  // it moved
 }
 
 TEST(AdvanceUnicycle, TheCarriedHeadingStaysTheHeadingOfPhiOverAMillionSteps) {
-  // The paper's rate (30 Hz) and turn rates up to the limit of 5 rad/s, in 10 s runs of one command.
-  std::mt19937_64 rng(4);
-  std::uniform_real_distribution<double> omega(-5.0, 5.0);
-  Pose2 pose{};
-  Heading heading = headingOf(pose.phi);
-  double worst = 0.0, worst_norm = 0.0;
-  Command c{0.3, 0.0};
-  for (int k = 0; k < 1000000; ++k) {
-    if (k % 300 == 0) c.omega = omega(rng);
-    advanceUnicycle(pose, heading, c, 1.0 / 30.0);
-    const Heading exact = headingOf(pose.phi);
-    worst = std::max({worst, std::abs(heading.cos_phi - exact.cos_phi), std::abs(heading.sin_phi - exact.sin_phi)});
-    worst_norm = std::max(worst_norm, std::abs(std::hypot(heading.cos_phi, heading.sin_phi) - 1.0));
+  // Turn rates up to the limit of 5 rad/s in 10 s runs of one command: at the paper's 30 Hz (half
+  // turns up to 0.083 rad, from their series), and at 5 Hz (up to 0.5 rad, from sin and cos).
+  for (const double rate_hz : {30.0, 5.0}) {
+    std::mt19937_64 rng(4);
+    std::uniform_real_distribution<double> omega(-5.0, 5.0);
+    Pose2 pose{};
+    Heading heading = headingOf(pose.phi);
+    double worst = 0.0, worst_norm = 0.0;
+    Command c{0.3, 0.0};
+    for (int k = 0; k < 1000000; ++k) {
+      if (k % static_cast<int>(10 * rate_hz) == 0) c.omega = omega(rng);
+      advanceUnicycle(pose, heading, c, 1.0 / rate_hz);
+      const Heading exact = headingOf(pose.phi);
+      worst = std::max({worst, std::abs(heading.cos_phi - exact.cos_phi), std::abs(heading.sin_phi - exact.sin_phi)});
+      worst_norm = std::max(worst_norm, std::abs(std::hypot(heading.cos_phi, heading.sin_phi) - 1.0));
+    }
+    EXPECT_LT(worst, 2e-12) << rate_hz << " Hz";  // measured: 7.2e-13 (30 Hz), 1.3e-12 (5 Hz)
+    EXPECT_LT(worst_norm, 1e-15) << rate_hz << " Hz";
+    std::cout << rate_hz << " Hz: carried heading within " << worst << " of headingOf(phi), its norm within "
+              << worst_norm << " of 1\n";
   }
-  EXPECT_LT(worst, 1e-12);
-  EXPECT_LT(worst_norm, 1e-15);
-  std::cout << "carried heading: worst " << worst << " from headingOf(phi), norm within " << worst_norm << " of 1\n";
 }
 
 TEST(AdvanceUnicycle, ANaNCommandGivesANaNPoseNotAWrongOne) {

@@ -1,6 +1,9 @@
 // The closed loop on the shipped scenarios, judged on the true states.
 #include "platoon/sim/platoon_simulation.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "platoon/core/config_error.hpp"
 #include "platoon/io/formats/scenario.hpp"
 #include "platoon/kinematics/unicycle.hpp"
@@ -105,12 +108,37 @@ TEST(ClosedLoop, PredecessorOutOfViewStopsTheFollower) {
 }
 
 TEST(ClosedLoop, FollowersMoveContinuouslyOnArcsBetweenSamples) {
-  Scenario sc = loadScenario(scenarioPath("paper.yaml"), {"followers=2", "duration_s=1"});
+  // Every step of the paper run: each follower ends its period on the arc of its command from where
+  // it started, as integrateUnicycle (heading from phi) has it, with the loop's carried heading.
+  Scenario sc = loadScenario(scenarioPath("paper.yaml"), {"followers=2"});
   PlatoonSimulation sim(sc.sim, makeLeaderManeuver(sc), std::make_shared<IdealSensor>(sc.camera));
-  const PlatoonStep s = sim.step();
-  for (std::size_t i = 1; i <= 2; ++i)
-    EXPECT_POSE_NEAR(sim.poses()[i],
-                     integrateUnicycle(s.followers[i - 1].pose, s.followers[i - 1].command, sim.period()), 1e-15);
+  while (!sim.done()) {
+    const PlatoonStep s = sim.step();
+    for (std::size_t i = 1; i <= 2; ++i)
+      EXPECT_POSE_NEAR(sim.poses()[i],
+                       integrateUnicycle(s.followers[i - 1].pose, s.followers[i - 1].command, sim.period()), 1e-13);
+  }
+}
+
+TEST(ClosedLoop, TheLeaderFollowsItsManeuverInMidpointSubSteps) {
+  // The paper maneuver (90 s, cruises, turns and an S-curve): the leader where 10 midpoint sub-steps
+  // of at() per period, each from phi's own heading, put it, though the loop moves it in one arc where
+  // the command is constant and steps the midpoints' trigonometry.
+  Scenario sc = loadScenario(scenarioPath("paper.yaml"), {"followers=1"});
+  const LeaderManeuver maneuver = makeLeaderManeuver(sc);
+  PlatoonSimulation sim(sc.sim, maneuver, std::make_shared<IdealSensor>(sc.camera));
+  Pose2 leader = sim.poses()[0];
+  double worst = 0.0;
+  while (!sim.done()) {
+    const double t = sim.step().t, h = sim.period() / 10;
+    for (int j = 0; j < 10; ++j) leader = integrateUnicycle(leader, maneuver.at(t + (j + 0.5) * h), h);
+    worst = std::max({worst, std::abs(sim.poses()[0].x - leader.x), std::abs(sim.poses()[0].y - leader.y),
+                      std::abs(wrapAngle(sim.poses()[0].phi - leader.phi))});
+  }
+  // Rounding only: 3.9e-12 m after 27 000 sub-steps; integrating one period with a wrong command
+  // would move it by some 1e-5 m or more.
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_GT(std::hypot(leader.x, leader.y), 20.0);  // it went somewhere: 0.3 m/s for most of 90 s
 }
 
 TEST(SimulationConfig, RejectsMismatchedInitialStates) {

@@ -51,8 +51,9 @@ double epsOfNonNegative(double xi, double inv_lower, double inv_upper) {
 }
 
 // eps(-xi; Ml, Mu) = -eps(xi; Mu, Ml): a negative error is the non-negative one of the swapped
-// margins, so eps is exactly odd when Ml = Mu (one log1p instead of two; error at most 4.4e-16
-// relative).
+// margins, so eps is exactly odd when Ml = Mu (one log1p instead of two). Within half of each
+// margin its error is at most 4.6e-16 relative (4.2e-16 dividing by the margins instead of
+// multiplying by their inverses), against log1p in long double over 8e6 draws of four margins.
 double eps(double xi, double inv_lower, double inv_upper) {
   return xi < 0.0 ? -epsOfNonNegative(-xi, inv_upper, inv_lower) : epsOfNonNegative(xi, inv_lower, inv_upper);
 }

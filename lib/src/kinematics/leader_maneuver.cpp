@@ -62,12 +62,12 @@ class SteppedAngle {
   double c_{1.0}, s_{0.0}, dc_{1.0}, ds_{0.0};
 };
 
-// The same at tau0 + j h, stepped: within a few units in the last place of DirectTrig's over the
-// leader's sub-steps of a period (a rotation's rounding grows by about one unit per step).
+// The same at tau0 + j h, stepped (a rotation's rounding grows by about one unit in the last place
+// per step). Only the angles the segment uses are set up: `ramps` if its speed or rate blends in.
 class SteppedTrig {
  public:
-  SteppedTrig(const ManeuverSegment& s, double ramp, double tau0, double h) {
-    if (ramp > 0.0) {
+  SteppedTrig(const ManeuverSegment& s, bool ramps, double ramp, double tau0, double h) {
+    if (ramps && ramp > 0.0) {
       rise_ = SteppedAngle(kPi * tau0 / ramp, kPi * h / ramp);
       if (s.type == SegmentType::turn) fall_ = SteppedAngle(kPi * (s.duration_s - tau0) / ramp, -kPi * h / ramp);
     }
@@ -144,8 +144,8 @@ Command LeaderManeuver::at(double t) const {
   if (t >= duration()) return Command{segments_.back().v, 0.0};
   const std::size_t i = segmentAt(std::max(t, 0.0));
   const ManeuverSegment& s = segments_[i];
-  return segmentCommand(s, speedBefore(i), rampOf(i), std::max(t, 0.0) - start_times_[i],
-                        DirectTrig{rampOf(i), s.duration_s});
+  const double ramp = rampOf(i);
+  return segmentCommand(s, speedBefore(i), ramp, std::max(t, 0.0) - start_times_[i], DirectTrig{ramp, s.duration_s});
 }
 
 void LeaderManeuver::midpoints(double t0, double h, std::size_t n, Command* out) const {
@@ -159,9 +159,10 @@ void LeaderManeuver::midpoints(double t0, double h, std::size_t n, Command* out)
     return;
   }
   const ManeuverSegment& s = segments_[i];
-  SteppedTrig trig(s, rampOf(i), first - start_times_[i], h);
+  const double ramp = rampOf(i), v_prev = speedBefore(i);
+  SteppedTrig trig(s, s.v != v_prev || s.type == SegmentType::turn, ramp, first - start_times_[i], h);
   for (std::size_t j = 0; j < n; ++j, trig.next())
-    out[j] = segmentCommand(s, speedBefore(i), rampOf(i), sample(j) - start_times_[i], trig);
+    out[j] = segmentCommand(s, v_prev, ramp, sample(j) - start_times_[i], trig);
 }
 
 bool LeaderManeuver::constantOver(double t0, double t1) const {

@@ -8,7 +8,7 @@ namespace platoon {
 /// Median (upper median for an even count); 0 for no values.
 inline double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<long>(v.size() / 2);
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
   return *mid;
 }
@@ -28,7 +28,7 @@ class Magnitudes {
   double median() {
     const std::size_t rank = (zeros_ + nonzero_.size()) / 2;
     if (rank < zeros_ || nonzero_.empty()) return 0.0;  // a zero's rank, or none at all
-    const auto mid = nonzero_.begin() + static_cast<long>(rank - zeros_);
+    const auto mid = nonzero_.begin() + static_cast<std::ptrdiff_t>(rank - zeros_);
     std::nth_element(nonzero_.begin(), mid, nonzero_.end());
     return *mid;
   }

@@ -40,9 +40,10 @@ class LeaderManeuver {
   /// True if at() is the same command all over [t0, t1] (0 <= t0 <= t1): a cruise, a turn's steady
   /// part, past the end. A vehicle then moves on one arc, exactly integrated in one step.
   bool constantOver(double t0, double t1) const;
-  /// at(t0 + (j + 1/2) h) into out[j] for j < n (the leader's midpoint sub-steps of a period), within
-  /// 1e-15 of it: when all n lie in one segment, its half-cosines and sine are stepped by rotation
-  /// instead of evaluated n times.
+  /// at(t0 + (j + 1/2) h) into out[j] for j < n, h > 0 (the leader's midpoint sub-steps of a period):
+  /// when all n lie in one segment, its half-cosines and sine are stepped by rotation instead of
+  /// evaluated n times, which rounds by about one unit in the last place per step (within 3e-16 of
+  /// at() for 10 sub-steps, 7e-15 for 1000).
   void midpoints(double t0, double h, std::size_t n, Command* out) const;
   double duration() const;     ///< total duration of the segments [s]
   double maxSpeed() const;     ///< bound on |v_0| [m/s]

@@ -20,13 +20,13 @@ Pose2 integrateUnicycle(const Pose2& pose, const Command& command, double dt);
 /// the leader's sub-steps), with its heading's cos and sin carried along: the step turns them by the
 /// arc's angle, from the half turn it already has, so that no step evaluates trigonometry of phi.
 /// Start with heading = headingOf(pose.phi). They are renormalised every step and stay within
-/// 1e-12 of headingOf(pose.phi) over a million steps (rounding only; tests/kinematics).
+/// 2e-12 of headingOf(pose.phi) over a million steps (rounding only; tests/kinematics).
 void advanceUnicycle(Pose2& pose, Heading& heading, const Command& command, double dt);
 
 /// Range d and bearing beta of `predecessor` seen from `follower` (docs/conventions.md "Signs"):
 /// p = R(-phi_i) (p_{i-1} - p_i), d = |p|, beta = atan2(p_y, p_x).
 RangeBearing rangeBearing(const Pose2& follower, const Pose2& predecessor);
-/// The same, given heading = headingOf(follower.phi).
+/// The same, given heading = headingOf(follower.phi) (or a heading carried by advanceUnicycle).
 RangeBearing rangeBearing(const Pose2& follower, const Heading& heading, const Pose2& predecessor);
 
 /// Inverse of rangeBearing: the follower pose that sees `predecessor` at (d, beta) with

@@ -18,7 +18,7 @@ class IdealSensor final : public Sensor {
   explicit IdealSensor(const FieldOfView& fov, const RangeBearingNoise& noise = {}, unsigned long long seed = 1);
   Measurement measure(const std::vector<Pose2>& poses, const std::vector<Command>& commands, std::size_t follower,
                       double t) override;
-  /// Measures from the truth it is given, follower by follower (the same values as measure()).
+  /// Measures from the truth it is given, follower by follower (measure()'s values up to rounding).
   void measureAll(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
                   const std::vector<RangeBearing>& truth, double t, std::vector<Measurement>& out) override;
   std::string name() const override { return "ideal"; }

@@ -25,8 +25,9 @@ class Sensor {
   /// Every follower's measurement at t: out[i - 1] = measure(poses, commands, i, t), called for
   /// i = 1..N in turn (N = poses.size() - 1). An image sensor takes them concurrently, with the same
   /// values: its cameras share no state.
-  /// @param truth truth[i - 1] = rangeBearing(poses[i], poses[i - 1]), which the closed loop has for
-  ///              its log already: a geometric sensor measures from it instead of computing it again
+  /// @param truth truth[i - 1] = rangeBearing(poses[i], poses[i - 1]) up to rounding (the closed loop
+  ///              computes it from its carried headings, within 2e-12 of headingOf(phi)), which it has
+  ///              for its log already: a geometric sensor measures from it instead of computing it again
   virtual void measureAll(const std::vector<Pose2>& poses, const std::vector<Command>& commands,
                           [[maybe_unused]] const std::vector<RangeBearing>& truth, double t,
                           std::vector<Measurement>& out) {

@@ -80,6 +80,7 @@ constexpr std::size_t kBlockChars = std::size_t{64} << 10;
 StepLogWriter::~StepLogWriter() { flush(); }
 
 void StepLogWriter::flush() {
+  if (pending_ == 0) return;
   out_.write(buf_.data(), static_cast<std::streamsize>(pending_));
   pending_ = 0;
 }

@@ -114,6 +114,25 @@ struct Scene::Primitive {
     return kInf;
   }
 
+  // A tag whose hits h0..h3 are modules of one colour, as are all the modules between them:
+  // a pixel whose corners they are sees that colour alone. (A projective map takes the pixel to
+  // the convex quadrilateral of its corners' hits, within their modules' rows and columns.)
+  bool uniformModules(std::uint32_t h0, std::uint32_t h1, std::uint32_t h2, std::uint32_t h3) const {
+    if (!tag) return false;
+    const int W = static_cast<int>(tag->texture.getWidth());
+    constexpr std::uint32_t kCell = (1u << kCellBits) - 1;
+    int r0 = W, r1 = -1, c0 = W, c1 = -1;
+    for (const std::uint32_t hit : {h0, h1, h2, h3}) {
+      const int cell = static_cast<int>(hit & kCell), row = cell / W, col = cell % W;
+      r0 = std::min(r0, row), r1 = std::max(r1, row), c0 = std::min(c0, col), c1 = std::max(c1, col);
+    }
+    const unsigned char colour = tag->texture[r0][c0];
+    for (int row = r0; row <= r1; ++row)
+      for (int col = c0; col <= c1; ++col)
+        if (tag->texture[row][col] != colour) return false;
+    return true;
+  }
+
   // Where the camera ray (x, y, 1) meets it, as Scene::trace computes it; false if it misses.
   bool hitAlong(double x, double y, RayHit& hit) const {
     double d[3];
@@ -584,6 +603,11 @@ void Scene::castTilePixels(const Tile& tile, const TileSpan& s, const std::vecto
         // An edge between patches of one primitive (a tag's modules, a box's faces): the primitive
         // is convex, so every sample in the pixel hits it, and no other one covers part of the
         // pixel without covering a corner (unless it is thin): its own surface, sample by sample.
+        // On a tag whose modules under the pixel all have one colour, that colour.
+        if (on->uniformModules(a[k].id, a[k + 1].id, b[k].id, b[k + 1].id)) {
+          row[u] += weight * a[k].radiance;
+          continue;
+        }
         float sum = 0.0f;
         for (const auto& [ox, oy] : pattern) {
           double x = 0, y = 0;

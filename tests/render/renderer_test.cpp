@@ -398,6 +398,38 @@ static_assert(!std::is_constructible_v<Scene, const SceneSpec&, SceneTextures&&,
                                        const vpHomogeneousMatrix&, const std::vector<VehicleInWorld>&,
                                        const std::vector<MarkerInView>&>);
 
+TEST(MotionBlur, OnlyTheTilesAMovingVehicleSweepsIntegrateSubFrames) {
+  // Two predecessors 1 m ahead: one crossing the view at 1 m/s on the left (its smear needs 7
+  // sub-frames or more), one parked on the right. The parked one's tiles integrate one sub-frame:
+  // they read exactly as in a still frame.
+  RenderOptions opt = flat();
+  opt.exposure_s = 0.02;
+  const MarkerSpec sphere = sphereOf(0.1);
+  SceneRenderer scene(defaultCamera(), opt, CameraMount{}, sphere);
+  const VehicleState self{Pose2{}, Command{}, 2};
+  const VehicleState moving{Pose2{1.0, 0.3, kPi / 2}, Command{1.0, 0.0}, 0};
+  const VehicleState parked{Pose2{1.0, -0.3, 0.0}, Command{}, 1};
+  vpImage<unsigned char> still, blurred;
+  scene.render(still, self, {VehicleState{moving.pose, Command{}, 0}, parked});
+  scene.render(blurred, self, {moving, parked});
+  EXPECT_GE(scene.lastSubframes(), 7);
+  // The parked sphere's image: centre near u = 320 + 320 x 0.3 = 416, radius about 31 px.
+  const PixelWindow around{368, 176, 464, 304};
+  scene.beginFrame();
+  scene.renderWindow(blurred, self, {moving, parked}, around);
+  EXPECT_EQ(scene.lastSubframes(), 1);
+  int lit = 0, differ = 0;
+  for (int v = around.top; v < around.bottom; ++v)
+    for (int u = around.left; u < around.right; ++u) lit += still[v][u] > 128, differ += blurred[v][u] != still[v][u];
+  EXPECT_GT(lit, 2000);  // the sphere is in the window
+  EXPECT_EQ(differ, 0);
+  // Where the moving one is, the frame is not the still one.
+  differ = 0;
+  for (int v = 176; v < 304; ++v)
+    for (int u = 150; u < 300; ++u) differ += blurred[v][u] != still[v][u];
+  EXPECT_GT(differ, 100);
+}
+
 // ROI readout: a window of a frame holds exactly the whole frame's pixels there (room, sRGB,
 // vignetting, noise, motion blur: the shipped scenario's camera), and nothing outside it is touched.
 class RoiReadout : public ::testing::TestWithParam<MarkerType> {};

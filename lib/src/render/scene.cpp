@@ -627,7 +627,7 @@ void Scene::castTilePixels(const Tile& tile, const TileSpan& s, const std::vecto
 }
 
 void Scene::cast(const std::vector<std::pair<double, double>>& pattern, float weight, float* radiance,
-                 const PixelWindow& window) const {
+                 const PixelWindow& window, const TileSelection& only) const {
   const int W = width_, H = height_;
   // Only the tiles the window meets, and in them only its pixels: every decision below is taken per
   // tile or per pixel from the geometry alone, so a pixel gets the same value whatever the window.
@@ -642,6 +642,7 @@ void Scene::cast(const std::vector<std::pair<double, double>>& pattern, float we
       // This tile's pixels in the window.
       s.u0 = std::max(s.left, wl), s.u1 = std::min(s.right, wr), s.v0 = std::max(s.top, wt),
       s.v1 = std::min(s.bottom, wb);
+      if (only.counts && (*only.counts)[static_cast<std::size_t>(tv * tiles_u_ + tu)] != only.value) continue;
       const Tile& tile = tiles_[tv * tiles_u_ + tu];
       if (tile.empty() && !panel_tiles_[tv * tiles_u_ + tu] && castRoomTile(tile, s, weight, radiance)) continue;
       castTilePixels(tile, s, pattern, weight, radiance, grid);

@@ -5,12 +5,16 @@
 //
 // Per frame: the scene (scene.hpp) is ray cast into linear radiance; a pixel whose four corners hit
 // the same surface patch (same primitive, same texel of a piecewise-constant texture) holds no edge
-// and gets the mean of its corners; any other pixel is the mean of s^2 samples spread over it (a box
-// filter, rank-1 lattice pattern), so a rendered edge sits where the geometry puts it, to about
-// 1/(2 s^2) of a pixel. Motion blur: the exposure is integrated over sub-frames, the camera and the
-// vehicles moving on the arcs of their current commands, as many as keep every point's image within
-// one pixel from one sub-frame to the next (each sub-frame is box-filtered over its pixels, so
-// copies a pixel apart add up to the continuous smear). Then optical blur and the camera response.
+// and gets the mean of its corners (a tag's modules: also where all the modules under it have one
+// colour); any other pixel is the mean of s^2 samples spread over it (a box filter, rank-1 lattice
+// pattern), so a rendered edge sits where the geometry puts it, to about 1/(2 s^2) of a pixel.
+// Motion blur: the exposure is integrated over sub-frames, the camera and the vehicles moving on the
+// arcs of their current commands. Each 16 px tile takes as many as keep the image of every point it
+// may show within one pixel from one sub-frame to the next: the vehicles whose image sweeps it, the
+// floor at its corners, the room's turn with the camera (each sub-frame is box-filtered over its
+// pixels, so copies a pixel apart add up to the continuous smear). A tile's count depends on the
+// tile alone, so a window reads what the whole frame holds there. Then optical blur and the camera
+// response.
 
 #include <visp3/core/vpImage.h>
 
@@ -28,6 +32,9 @@ namespace platoon {
 /// vehicle wholly outside it may be left out of `ahead` (culled) without changing the frame's
 /// motion-blur sub-frames, which only count points inside it.
 constexpr double kViewWidening = 0.05;
+
+/// Sub-frames of motion blur a tile integrates at most.
+constexpr int kMaxSubframes = 64;
 
 /// A vehicle at the frame's time: where it is and how it moves during the exposure.
 struct VehicleState {
@@ -61,10 +68,13 @@ class SceneRenderer {
 
   const RenderOptions& options() const { return opt_; }
   const SensorResponse& response() const { return response_; }
-  int lastSubframes() const { return last_subframes_; }  ///< sub-frames the last render integrated
+  /// Sub-frames the last render integrated, in its tiles of most motion.
+  int lastSubframes() const { return last_subframes_; }
 
  private:
-  int subframes(const VehicleState& self, const std::vector<VehicleState>& ahead) const;
+  /// Sub-frames of each tile (Scene::kTile, row-major) that `window` meets, 0 for the others.
+  std::vector<std::uint8_t> subframes(const VehicleState& self, const std::vector<VehicleState>& ahead,
+                                      const PixelWindow& window) const;
   void finish(vpImage<unsigned char>& I, const PixelWindow& window);
 
   CameraModel camera_;
@@ -76,6 +86,7 @@ class SceneRenderer {
   SensorResponse response_;
   std::vector<std::pair<double, double>> pattern_;
   std::vector<float> radiance_;
+  std::vector<vpColVector> hull_;  // vehicleHull of the bodies and marker
   int last_subframes_{1};
 };
 

@@ -51,6 +51,13 @@ struct RayHit {
   float radiance{0.0f};
 };
 
+/// The tiles Scene::cast draws: those whose entry in `counts` (one per tile, row-major) is `value`;
+/// all of them when `counts` is null.
+struct TileSelection {
+  const std::vector<std::uint8_t>* counts{nullptr};
+  int value{0};
+};
+
 /// The textures a scene needs, loaded once per renderer.
 class SceneTextures {
  public:
@@ -89,9 +96,9 @@ class Scene {
   /// (offsets from its centre [px]). A tile that only the room covers, with its four corners on the
   /// same convex patch, holds no edge at all: it is filled (flat shading) or sampled at pixel
   /// centres (smooth texture) without the corner test. Only the pixels of `window` (empty: all) are
-  /// cast, each to the value it has in the whole frame.
+  /// cast, each to the value it has in the whole frame; and of those, only the tiles `only` selects.
   void cast(const std::vector<std::pair<double, double>>& pattern, float weight, float* radiance,
-            const PixelWindow& window = {}) const;
+            const PixelWindow& window = {}, const TileSelection& only = {}) const;
 
  private:
   const Tile& tileAt(int u, int v) const { return tiles_[(v / kTile) * tiles_u_ + u / kTile]; }

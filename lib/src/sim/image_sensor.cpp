@@ -35,7 +35,9 @@ ImageSensor::ImageSensor(const ImageSensorConfig& config, std::size_t followers)
   const double dy = std::max(0.5 * body.width_m + body.wheel_width_m, e);
   culling_.radius = std::sqrt(dx * dx + dy * dy + culling_.z * culling_.z) + 0.05;
   culling_.view = viewBounds(config.camera, kViewWidening);
-  for (std::size_t i = 1; i <= followers; ++i) {
+  // The cameras on the pool: an AprilTag tracker's detector builds its code tables (some 60 ms).
+  pool_.run(followers, [&](std::size_t k) {
+    const std::size_t i = k + 1;
     RenderOptions r = config.render;
     r.seed = config.render.seed + 7919 * i;  // independent noise per camera
     TrackerOptions t = config.tracker;
@@ -45,7 +47,7 @@ ImageSensor::ImageSensor(const ImageSensorConfig& config, std::size_t followers)
     c.renderer = std::make_unique<SceneRenderer>(config.camera, r, config.mount, config.marker);
     c.tracker = makeTracker(config.camera, config.mount, config.marker, t);
     c.frame.resize(config.camera.height, config.camera.width, 0);
-  }
+  });
 }
 
 void ImageSensor::cull(const std::vector<Pose2>& poses, const std::vector<Command>& commands, std::size_t follower) {

@@ -56,6 +56,7 @@ struct Scene::Primitive {
   float ambient{0};
   const AprilTagBitmap* tag{nullptr};
   float tag_black{0}, tag_white{0};
+  double texels_per_m{0};   // tag: modules per metre across the plate (a square: both ways)
   double zmin{0}, zmax{0};  // depth range of its bounding box
   bool inside_room{true};
   std::uint32_t id{0};
@@ -158,10 +159,13 @@ struct Scene::Primitive {
       case Kind::rect: {
         if (!tag) return {id, albedo * e[0]};
         const int W = static_cast<int>(tag->texture.getWidth()), H = static_cast<int>(tag->texture.getHeight());
-        const int col = std::min(W - 1, static_cast<int>((p[0] + a) * W / (2 * a)));
-        const int row = std::min(H - 1, static_cast<int>((p[1] + b) * H / (2 * b)));
-        const float white = tag->texture[row][col] / 255.0f;
-        return {id | static_cast<std::uint32_t>(row * W + col), (tag_black + (tag_white - tag_black) * white) * e[0]};
+        const int col = std::min(W - 1, static_cast<int>((p[0] + a) * texels_per_m));
+        const int row = std::min(H - 1, static_cast<int>((p[1] + b) * texels_per_m));
+        const unsigned char texel = tag->texture[row][col];
+        const float level = texel == 0     ? tag_black
+                            : texel == 255 ? tag_white
+                                           : tag_black + (tag_white - tag_black) * (texel / 255.0f);
+        return {id | static_cast<std::uint32_t>(row * W + col), level * e[0]};
       }
       case Kind::box: {
         // The face entered: the axis whose slab bound the entry, on the camera's side.
@@ -278,6 +282,7 @@ Scene::Scene(const SceneSpec& spec, const SceneTextures& textures, const CameraM
       Primitive p = B.make(Kind::rect, cMo, h, h, 0.0, 1.0);
       p.tag = &tag;
       p.tag_black = static_cast<float>(spec.tag_black), p.tag_white = static_cast<float>(spec.tag_white);
+      p.texels_per_m = tag.texture.getWidth() / (2.0 * h);
       prims_.push_back(p);
     }
   };

@@ -144,6 +144,31 @@ TEST(SphereTracker, FindsTheSphereNextToADoor) {
   expectSphereAtKSphere(trackSphere(s.encoded()));
 }
 
+TEST(SphereTracker, FindsTheSphereWhoseLimbRunsAlongTheDoorsEdge) {
+  // The paper scenario's room at the frame where seed 3's loop lost follower 1's predecessor for
+  // one frame (t = 19.23 s, 0.77 m), with that frame's noise (follower 1's camera: seed 1 + 7919,
+  // frame 577): the door's edge runs down the sphere's right limb, which is as bright as the door
+  // there, so a quarter of the outline's rays find no edge. Half of them on the sphere's cone is
+  // what verifies it; a closed outline needs two thirds with an edge (it needed three quarters).
+  const Scenario sc =
+      loadScenario(std::string(PLATOON_DATA_DIR) + "/scenarios/paper.yaml", {"marker.type=sphere", "seed=3"});
+  const VehicleState self{Pose2{4.53023262, 0.136401022, 0.20563727}, Command{0.304961772, 0.0546357688}, 1};
+  const VehicleState ahead{Pose2{5.28622365, 0.296769369, 0.344}, Command{0.3, 0.06}, 0};
+  const RangeBearing truth = rangeBearing(self.pose, ahead.pose);
+  TrackerOptions options = sc.tracker;
+  options.response = sc.render.response.curve.spec();
+  RenderOptions r = sc.render;
+  r.seed = sc.render.seed + 7919;
+  SceneRenderer camera(sc.camera_model, r, sc.camera_mount, sc.marker);
+  for (int frame = 0; frame < 577; ++frame) camera.beginFrame();
+  vpImage<unsigned char> I;
+  camera.render(I, self, {ahead});
+  const MarkerMeasurement m = SphereTracker(sc.camera_model, sc.camera_mount, sc.marker, options).track(I);
+  ASSERT_EQ(m.status, TrackStatus::ok);
+  EXPECT_NEAR(m.range, truth.range, 0.01 * truth.range);
+  EXPECT_NEAR(m.bearing, truth.bearing, deg2rad(0.1));
+}
+
 TEST(SphereTracker, FindsTheSphereOnItsMastAboveTheBody) {
   DrawnScene s;
   cv::rectangle(s.view(), cv::Rect(200, 300, 150, 110), cv::Scalar(25), cv::FILLED);  // dark body
@@ -320,8 +345,8 @@ TEST(SphereTracker, ASphereHalfHiddenByANearerSurfaceIsNoMeasurement) {
   // A D shape: the sphere at kSphere (image centre near u = 275) with a nearer flat surface, dark or
   // bright, over its right half or more: no sphere's image, refused (here before the D-shape test,
   // raysInside, comes to it). With less of it hidden (from 4-10 px right of the centre) a
-  // small circle through the limb's arc and the surface's edge fits half the rays in 7 of 96 noise
-  // draws, 70-80 % long (docs/perception.md, "Targets not met").
+  // small circle through the limb's arc, the saturated top's edge and the surface's edge fits half
+  // the rays in 5 of 96 noise draws, 77-81 % long (docs/perception.md, "Targets not met").
   for (int level : {30, 200})
     for (int cut : {-6, 0}) {
       DrawnScene s;

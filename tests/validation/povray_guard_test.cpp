@@ -21,10 +21,12 @@ TEST(PovrayGuard, AprilTagTrackerKeepsItsLevel) {
   expectWithin(povrayStats("apriltag"), {98.0, 0.1, 0.48, 0.025, 0.6});
 }
 
-// docs/perception.md: 90.9 % detected (40 of 44: the bound spares one frame), range 0.18 / 1.70 %,
-// bearing 0.007 / 0.024 deg, 0 wrong. (On the set's first, depth-3 frames: 93.2 %, bound 90 %; the
-// bound follows the data, rendered again at anti-aliasing depth 5.)
-TEST(PovrayGuard, SphereTrackerKeepsItsLevel) { expectWithin(povrayStats("sphere"), {88.0, 0.36, 3.4, 0.012, 0.048}); }
+// docs/perception.md: 95.5 % detected (42 of 44), range 0.19 / 1.70 %, bearing 0.006 / 0.024 deg,
+// 0 wrong. Issue 8's targets are met: >= 95 % (no frame to spare), range <= 1 % / 3 %, and the
+// bearing held at twice its figures (the target is 0.05 / 0.2 deg).
+TEST(PovrayGuard, SphereTrackerMeetsTheTargets) {
+  expectWithin(povrayStats("sphere"), {95.0, 0.38, 3.0, 0.012, 0.048});
+}
 
 // One frame of a set, alone.
 platoon::LabelledDataset oneFrame(const std::string& marker, const std::string& file) {

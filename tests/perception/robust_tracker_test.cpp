@@ -146,7 +146,7 @@ TEST(SphereTracker, FindsTheSphereNextToADoor) {
 
 TEST(SphereTracker, FindsTheSphereWhoseLimbRunsAlongTheDoorsEdge) {
   // The paper scenario's room at the frame where seed 3's loop lost follower 1's predecessor for
-  // one frame (t = 19.23 s, 0.77 m), with that frame's noise (follower 1's camera: seed 1 + 7919,
+  // one frame (t = 19.23 s, 0.77 m), with that frame's noise (follower 1's camera: seed 3 + 7919,
   // frame 577): the door's edge runs down the sphere's right limb, which is as bright as the door
   // there, so a quarter of the outline's rays find no edge. Half of them on the sphere's cone is
   // what verifies it; a closed outline needs two thirds with an edge (it needed three quarters).

@@ -80,8 +80,8 @@ TEST(ImageSensorCulling, LeavesOutOnlyWhatTheCameraCannotSee) {
     const double a = -0.5 * static_cast<double>(k);  // vehicle k, 0.5 rad behind vehicle k - 1
     poses.push_back(Pose2{2.0 * std::cos(a), 2.0 * std::sin(a), a + kPi / 2});
   }
-  // The leader beside the last follower, out of its view, driving fast: drawn, its image motion
-  // would set the frame's motion-blur sub-frames.
+  // The leader beside the last follower, out of its view, driving fast: drawn, it must not change
+  // any tile's motion-blur sub-frames (its image, off the frame, sweeps none of them).
   const Pose2& last = poses[n - 1];
   const double fwd = 0.45, left = 1.2;  // [m] in the last follower's body frame: 76 deg to its left
   poses[0] = Pose2{last.x + fwd * std::cos(last.phi) - left * std::sin(last.phi),

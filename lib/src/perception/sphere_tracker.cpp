@@ -833,9 +833,9 @@ bool fitSphereOutline(const LinearImage& L, const SphereTracker::Candidate& c, c
     const int in_image = s.o.rays - s.o.border_rays;
     s.all_points = s.o.edge.size();
     // Not a closed outline: nothing sphere-like here. (Half the rays with an edge on the first
-    // pass, from the coarse candidate centre; two thirds from the fitted centre, since a white
-    // door or wall as bright as the limb behind a quarter of the outline takes that quarter's
-    // edges away; an outline open wider than that is not a sphere's.)
+    // pass, from the coarse candidate centre; two thirds from the fitted centre: a white door or
+    // wall as bright as the limb behind part of the outline takes that part's edges away, up to
+    // a third of them; an outline open wider than that is not a sphere's.)
     const int closed = pass == 0 ? in_image / 2 : 2 * in_image / 3;
     if (in_image < s.o.rays / 3 || static_cast<int>(s.all_points) < closed) {
       if (pass > 0) status = TrackStatus::implausible_shape;

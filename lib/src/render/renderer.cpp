@@ -25,18 +25,22 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// Corners of a vehicle's bounding boxes in its body frame (homogeneous): the body with its wheels,
-// and a cube around the marker (its radius, or the tag plate's half side).
-std::vector<vpColVector> vehicleHull(const BodySpec& b, const MarkerSpec& marker) {
+vpColVector point(double x, double y, double z) {
+  vpColVector p(4);
+  p[0] = x, p[1] = y, p[2] = z, p[3] = 1.0;
+  return p;
+}
+
+// Corners of what a vehicle shows, in its body frame (homogeneous): its body with the wheels (if the
+// scene draws bodies), and a cube around the marker (its radius, or the tag plate's half side).
+std::vector<vpColVector> vehicleHull(const SceneSpec& scene, const MarkerSpec& marker) {
   std::vector<vpColVector> pts;
-  auto add = [&](double x, double y, double z) {
-    vpColVector p(4);
-    p[0] = x, p[1] = y, p[2] = z, p[3] = 1.0;
-    pts.push_back(p);
-  };
+  auto add = [&](double x, double y, double z) { pts.push_back(point(x, y, z)); };
+  const BodySpec& b = scene.bodies;
   const double half_width = 0.5 * b.width_m + b.wheel_width_m, top = b.clearance_m + b.height_m;
-  for (int k = 0; k < 8; ++k)
-    add((k & 1 ? 0.5 : -0.5) * b.length_m, (k & 2 ? 1.0 : -1.0) * half_width, k & 4 ? top : 0.0);
+  if (scene.type == SceneType::room && b.enabled)
+    for (int k = 0; k < 8; ++k)
+      add((k & 1 ? 0.5 : -0.5) * b.length_m, (k & 2 ? 1.0 : -1.0) * half_width, k & 4 ? top : 0.0);
   const vpHomogeneousMatrix m = bMo(marker);
   const double e = marker.type == MarkerType::sphere ? marker.sphere_radius_m
                                                      : 0.5 * aprilTagPlateRatio(marker.tag_family) * marker.tag_size_m;
@@ -57,15 +61,9 @@ SceneRenderer::SceneRenderer(const CameraModel& camera, const RenderOptions& opt
       response_(options.response, camera, options.seed),
       pattern_(samplePattern(options.supersampling)),
       radiance_(static_cast<std::size_t>(camera.width) * camera.height, 0.0f),
-      hull_(vehicleHull(options.scene.bodies, marker)) {}
+      hull_(vehicleHull(options.scene, marker)) {}
 
 namespace {
-
-vpColVector point(double x, double y, double z) {
-  vpColVector p(4);
-  p[0] = x, p[1] = y, p[2] = z, p[3] = 1.0;
-  return p;
-}
 
 // The largest image motion [px] over an exposure, from wMc0 at its start to wMc1 at its end, of
 // what each tile (Scene::kTile) of `window` may show.
@@ -116,35 +114,43 @@ class TileMotion {
             motion);
   }
 
-  // The room turns with the camera by `turn` [px]; its walls travel with it, the floor does not:
-  // where a tile corner sees the floor, the floor's own motion there, for the tiles that share it.
-  void room(double turn) {
-    raise(0, 0, W_ - 1, H_ - 1, turn);
+  // The room, at each tile corner, for the tiles that share it. Its walls travel with the camera
+  // and so move by its turn alone, `turn` [rad] about its (level) y axis: f (1 + x^2) and f x y
+  // per radian in u and v. The floor does not travel: where the corner sees it, its own motion.
+  void room(double f, double turn) {
     for (int cv = tv0_; cv <= tv1_ + 1; ++cv)
       for (int cu = tu0_; cu <= tu1_ + 1; ++cu) {
         const double pu = std::min(cu * kTile, W_) - 0.5, pv = std::min(cv * kTile, H_) - 0.5;
         double x = 0, y = 0;
         vpPixelMeterConversion::convertPoint(cam_, pu, pv, x, y);
-        const vpColVector d = wMc0_ * point(x, y, 1.0) - wMc0_ * point(0, 0, 0);
-        if (!(d[2] < -1e-9)) continue;
-        const double t = wMc0_[2][3] / -d[2];
-        const vpColVector w = point(wMc0_[0][3] + t * d[0], wMc0_[1][3] + t * d[1], 0.0);
-        double u0 = 0, v0 = 0, u1 = 0, v1 = 0;
-        bool seen = false;
-        if (track(w, w, u0, v0, u1, v1, seen) && seen)
-          raise(static_cast<int>(pu), static_cast<int>(pv), static_cast<int>(pu) + 1, static_cast<int>(pv) + 1,
-                std::hypot(u1 - u0, v1 - v0));
+        double motion = f * turn * std::hypot(1.0 + x * x, x * y);
+        const double d[3] = {wMc0_[0][0] * x + wMc0_[0][1] * y + wMc0_[0][2],
+                             wMc0_[1][0] * x + wMc0_[1][1] * y + wMc0_[1][2],
+                             wMc0_[2][0] * x + wMc0_[2][1] * y + wMc0_[2][2]};  // the ray, world axes
+        if (d[2] < -1e-9) {
+          const double t = wMc0_[2][3] / -d[2];
+          const vpColVector w = point(wMc0_[0][3] + t * d[0], wMc0_[1][3] + t * d[1], 0.0);
+          double u0 = 0, v0 = 0, u1 = 0, v1 = 0;
+          bool seen = false;
+          if (track(w, w, u0, v0, u1, v1, seen) && seen) motion = std::max(motion, std::hypot(u1 - u0, v1 - v0));
+        }
+        const int left = static_cast<int>(pu), top = static_cast<int>(pv);
+        raise(left, top, left + 1, top + 1, motion);
       }
   }
 
   // Each sub-frame is already box-filtered over its pixels, so copies one pixel apart add up to
-  // the continuous smear of a uniform motion: one sub-frame per pixel of the tile's largest motion.
+  // the continuous smear of a uniform motion: at least one sub-frame per pixel of the tile's largest
+  // motion, rounded up to a power of two (so that a frame's scenes, one per sub-frame of each count
+  // in it, number at most twice the largest count).
   std::vector<std::uint8_t> subframes() const {
     std::vector<std::uint8_t> counts(worst_.size(), 0);
     for (int tv = tv0_; tv <= tv1_; ++tv)
       for (int tu = tu0_; tu <= tu1_; ++tu) {
         const std::size_t k = static_cast<std::size_t>(tv) * tiles_u_ + tu;
-        counts[k] = static_cast<std::uint8_t>(std::clamp(static_cast<int>(std::ceil(worst_[k])), 1, kMaxSubframes));
+        int n = 1;
+        while (n < kMaxSubframes && n < worst_[k]) n *= 2;
+        counts[k] = static_cast<std::uint8_t>(n);
       }
     return counts;
   }
@@ -199,7 +205,7 @@ std::vector<std::uint8_t> SceneRenderer::subframes(const VehicleState& self, con
       motion.vehicle(hull_, wMb(integrateUnicycle(v.pose, v.command, -0.5 * T)),
                      wMb(integrateUnicycle(v.pose, v.command, 0.5 * T)));
     const double f = std::max(camera_.cam.get_px(), camera_.cam.get_py());
-    if (opt_.scene.type == SceneType::room) motion.room(f * std::abs(self.command.omega) * T);
+    if (opt_.scene.type == SceneType::room) motion.room(f, std::abs(self.command.omega) * T);
   }
   return motion.subframes();
 }
@@ -208,6 +214,7 @@ void SceneRenderer::renderWindow(vpImage<unsigned char>& I, const VehicleState& 
                                  const std::vector<VehicleState>& ahead, const PixelWindow& window) {
   const int W = static_cast<int>(camera_.width), H = static_cast<int>(camera_.height);
   const PixelWindow w = (opt_.blur_sigma > 0.0 ? PixelWindow{} : window).within(W, H);
+  if (w.empty()) return;  // a window off the image: no pixel to read
   for (int v = w.top; v < w.bottom; ++v) {
     float* row = radiance_.data() + static_cast<std::size_t>(v) * W;
     std::fill(row + w.left, row + w.right, 0.0f);

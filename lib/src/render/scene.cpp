@@ -117,7 +117,8 @@ struct Scene::Primitive {
 
   // A tag whose hits h0..h3 are modules of one colour, as are all the modules between them:
   // a pixel whose corners they are sees that colour alone. (A projective map takes the pixel to
-  // the convex quadrilateral of its corners' hits, within their modules' rows and columns.)
+  // the convex quadrilateral of its corners' hits, within their modules' rows and columns; through
+  // a lens's distortion its sides bow by a small fraction of a pixel.)
   bool uniformModules(std::uint32_t h0, std::uint32_t h1, std::uint32_t h2, std::uint32_t h3) const {
     if (!tag) return false;
     const int W = static_cast<int>(tag->texture.getWidth());

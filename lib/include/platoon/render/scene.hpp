@@ -91,7 +91,8 @@ class Scene {
   ~Scene();
 
   /// Adds `weight` x the box-filtered radiance of every pixel to `radiance` (row-major): a pixel
-  /// whose four corners hit the same surface patch gets the mean of its corners, any other pixel
+  /// whose four corners hit the same surface patch (or modules of a tag that, with every module
+  /// between them, have one colour) gets the mean of its corners, any other pixel
   /// (an edge, or a primitive too thin for the corner test) the mean of its `pattern` samples
   /// (offsets from its centre [px]). A tile that only the room covers, with its four corners on the
   /// same convex patch, holds no edge at all: it is filled (flat shading) or sampled at pixel

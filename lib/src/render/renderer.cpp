@@ -79,12 +79,12 @@ class TileMotion {
         cMw1_(wMc1.inverse()),
         W_(static_cast<int>(camera.width)),
         H_(static_cast<int>(camera.height)),
-        tiles_u_((W_ + kTile - 1) / kTile),
+        tiles_u_(Scene::tilesOver(W_)),
         tu0_(window.left / kTile),
         tu1_((window.right - 1) / kTile),
         tv0_(window.top / kTile),
         tv1_((window.bottom - 1) / kTile),
-        worst_(static_cast<std::size_t>(tiles_u_) * ((H_ + kTile - 1) / kTile), 0.0) {}
+        worst_(static_cast<std::size_t>(tiles_u_) * Scene::tilesOver(H_), 0.0) {}
 
   // A vehicle (hull: body-frame corners, at wMb0 and wMb1): the largest motion of its visible
   // corners, over every tile its image sweeps (the pixel box of its corners at both ends; all tiles

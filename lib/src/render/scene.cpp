@@ -324,8 +324,8 @@ Scene::Scene(const SceneSpec& spec, const SceneTextures& textures, const CameraM
 void Scene::bin() {
   const CameraModel& camera = camera_;
   const int W = width_, H = height_;
-  tiles_u_ = (W + kTile - 1) / kTile;
-  const int tiles_v = (H + kTile - 1) / kTile;
+  tiles_u_ = tilesOver(W);
+  const int tiles_v = tilesOver(H);
   tiles_.assign(static_cast<std::size_t>(tiles_u_) * tiles_v, {});
   thin_.assign(static_cast<std::size_t>(W) * H, 0);
   const bool distorted = distorted_;

@@ -77,6 +77,8 @@ class SceneTextures {
 class Scene {
  public:
   static constexpr int kTile = 16;
+  /// Tiles across `pixels` pixels (the last one may be partial).
+  static constexpr int tilesOver(int pixels) { return (pixels + kTile - 1) / kTile; }
   struct Primitive;
   using Tile = std::vector<std::uint16_t>;  // indices of the primitives that may cover it, nearest first
 
